@@ -7,69 +7,6 @@
 
 /* ---- the GL state a pass changes ----------------------------------------------------------- */
 
-typedef struct saved_state {
-    GLint draw_fbo, viewport[4], program, vao, active_texture, texture, sampler;
-    GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
-    GLint blend_eq_rgb, blend_eq_alpha, polygon_mode[2];
-    GLboolean blend, depth_test, stencil_test, cull_face, logic_op, color_mask[4];
-} saved_state;
-
-static saved_state save_state(void)
-{
-    saved_state s = { 0 };
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw_fbo);
-    glGetIntegerv(GL_VIEWPORT, s.viewport);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
-    glGetIntegerv(GL_SAMPLER_BINDING, &s.sampler);
-    glGetIntegerv(GL_BLEND_SRC_RGB, &s.blend_src_rgb);
-    glGetIntegerv(GL_BLEND_DST_RGB, &s.blend_dst_rgb);
-    glGetIntegerv(GL_BLEND_SRC_ALPHA, &s.blend_src_alpha);
-    glGetIntegerv(GL_BLEND_DST_ALPHA, &s.blend_dst_alpha);
-    glGetIntegerv(GL_BLEND_EQUATION_RGB, &s.blend_eq_rgb);
-    glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &s.blend_eq_alpha);
-    glGetIntegerv(GL_POLYGON_MODE, s.polygon_mode);
-    glGetBooleanv(GL_COLOR_WRITEMASK, s.color_mask);
-    s.blend = glIsEnabled(GL_BLEND);
-    s.depth_test = glIsEnabled(GL_DEPTH_TEST);
-    s.stencil_test = glIsEnabled(GL_STENCIL_TEST);
-    s.cull_face = glIsEnabled(GL_CULL_FACE);
-    s.logic_op = glIsEnabled(GL_COLOR_LOGIC_OP);
-    return s;
-}
-
-static void set_enabled(GLenum cap, GLboolean on)
-{
-    if (on)
-        glEnable(cap);
-    else
-        glDisable(cap);
-}
-
-static void restore_state(const saved_state* s)
-{
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)s->draw_fbo);
-    glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-    glUseProgram((GLuint)s->program);
-    glBindVertexArray((GLuint)s->vao);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)s->texture); /* unit 0 is active here */
-    glBindSampler(0, (GLuint)s->sampler);
-    glActiveTexture((GLenum)s->active_texture);
-    glBlendFuncSeparate((GLenum)s->blend_src_rgb, (GLenum)s->blend_dst_rgb,
-                        (GLenum)s->blend_src_alpha, (GLenum)s->blend_dst_alpha);
-    glBlendEquationSeparate((GLenum)s->blend_eq_rgb, (GLenum)s->blend_eq_alpha);
-    glPolygonMode(GL_FRONT_AND_BACK, (GLenum)s->polygon_mode[0]);
-    glColorMask(s->color_mask[0], s->color_mask[1], s->color_mask[2], s->color_mask[3]);
-    set_enabled(GL_BLEND, s->blend);
-    set_enabled(GL_DEPTH_TEST, s->depth_test);
-    set_enabled(GL_STENCIL_TEST, s->stencil_test);
-    set_enabled(GL_CULL_FACE, s->cull_face);
-    set_enabled(GL_COLOR_LOGIC_OP, s->logic_op);
-}
-
 /* How a pass combines its fragment with the buffer. */
 typedef enum blend_mode { BLEND_REPLACE, BLEND_ADD, BLEND_MULTIPLY } blend_mode;
 
@@ -115,7 +52,8 @@ typedef struct pass_desc {
 /* Saves and restores the state of the contract around the draw. */
 static void run_pass(const adv_accum* a, const pass_desc* p)
 {
-    saved_state saved = save_state();
+    adv__gl_state saved;
+    adv__gl_state_save(&saved);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, p->fbo);
     glViewport(0, 0, a->width, a->height);
     set_pass_state(p->blend, p->all_channels);
@@ -129,7 +67,7 @@ static void run_pass(const adv_accum* a, const pass_desc* p)
     }
     glBindVertexArray(a->triangle.vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    restore_state(&saved);
+    adv__gl_state_restore(&saved);
 }
 
 /* src must be a 2D texture with a level 0 covering the buffer; its size goes to *w, *h.
@@ -380,7 +318,7 @@ static void restore_jitter_state(const saved_jitter_state* s)
     glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)s->read_fbo);
     glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
     glScissor(s->scissor[0], s->scissor[1], s->scissor[2], s->scissor[3]);
-    set_enabled(GL_SCISSOR_TEST, s->scissor_test);
+    adv__gl_set_enabled(GL_SCISSOR_TEST, s->scissor_test);
 }
 
 /* Pass i of n: draw it into the frame, then load or accumulate the frame with weight 1/n. */

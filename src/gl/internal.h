@@ -14,4 +14,23 @@ char* adv__glsl_rewrite_log(const char* name, const char* source, const char* lo
 /* True when the current context has KHR_debug (GL 4.3 or the extension). */
 bool adv__gl_has_khr_debug(void);
 
+/* The GL state library passes change (bindings, viewport, scissor, per-fragment tests and
+ * masks, blending, culling, polygon offset, depth clamp), saved before a pass and restored
+ * after it. Saving leaves texture unit 0 active until the restore. */
+typedef struct adv__gl_state {
+    GLint draw_fbo, read_fbo, viewport[4], scissor_box[4], program, vao, active_texture, texture, sampler;
+    GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
+    GLint blend_eq_rgb, blend_eq_alpha, polygon_mode[2], depth_func, cull_face_mode;
+    GLint stencil_writemask, stencil_func, stencil_ref, stencil_value_mask;
+    GLint stencil_fail, stencil_zfail, stencil_zpass;
+    GLfloat offset_factor, offset_units;
+    GLboolean color_mask[4], depth_mask;
+    GLboolean blend, depth_test, stencil_test, cull_face, logic_op, scissor_test, depth_clamp,
+        polygon_offset_fill;
+} adv__gl_state;
+
+void adv__gl_state_save(adv__gl_state* s);
+void adv__gl_state_restore(const adv__gl_state* s);
+void adv__gl_set_enabled(GLenum cap, GLboolean on);
+
 #endif /* ADVGL_GL_INTERNAL_H */
