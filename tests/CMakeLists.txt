@@ -6,15 +6,16 @@ set(ADVGL_TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 set(ADVGL_TEST_ENV
   "ADVGL_TEST_OUTPUT=${ADVGL_TEST_OUTPUT}"
   "ADVGL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data"
+  "ADVGL_SCENES=${PROJECT_SOURCE_DIR}/scenes"
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
-  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:intercept_tls_get_addr=0"
   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 
 # cpu tests link only the GL-free layers, which proves they need no GL; gl tests get all.
-add_library(advgl_test_cpu STATIC common/advgl_test.c)
+add_library(advgl_test_cpu STATIC common/advgl_test.c common/csg_raycast.c)
 target_include_directories(advgl_test_cpu PUBLIC common)
 target_link_libraries(advgl_test_cpu PUBLIC advgl_nogl PkgConfig::CMOCKA)
-add_library(advgl_test_gl STATIC common/advgl_test.c common/advgl_test_gl.c)
+add_library(advgl_test_gl STATIC common/advgl_test.c common/advgl_test_gl.c common/csg_raycast.c)
 target_include_directories(advgl_test_gl PUBLIC common)
 target_link_libraries(advgl_test_gl PUBLIC advgl_demos advgl PkgConfig::CMOCKA)
 

@@ -84,6 +84,48 @@ adv_result adv_mesh_validate(const adv_mesh* m, const char* name);
 /* Axis-aligned bounds of the positions; false for an empty mesh. */
 bool adv_mesh_bounds(const adv_mesh* m, float min[3], float max[3]);
 
+/* An axis-aligned box. Empty when min > max on any axis (adv_box3_empty() gives one that
+ * any union fills). Used for bounding volumes (CSG pruning, screen bounds, scenes). */
+typedef struct adv_box3 {
+    float min[3], max[3];
+} adv_box3;
+
+static inline adv_box3 adv_box3_empty(void)
+{
+    adv_box3 b = { { 1e30f, 1e30f, 1e30f }, { -1e30f, -1e30f, -1e30f } };
+    return b;
+}
+static inline bool adv_box3_is_empty(const adv_box3* b)
+{
+    return b->min[0] > b->max[0] || b->min[1] > b->max[1] || b->min[2] > b->max[2];
+}
+/* Closed boxes: touching boxes overlap (touching primitives must not be pruned). */
+static inline bool adv_box3_overlap(const adv_box3* a, const adv_box3* b)
+{
+    for (int i = 0; i < 3; i++)
+        if (a->min[i] > b->max[i] || b->min[i] > a->max[i])
+            return false;
+    return !adv_box3_is_empty(a) && !adv_box3_is_empty(b);
+}
+static inline adv_box3 adv_box3_union(const adv_box3* a, const adv_box3* b)
+{
+    adv_box3 r;
+    for (int i = 0; i < 3; i++) {
+        r.min[i] = a->min[i] < b->min[i] ? a->min[i] : b->min[i];
+        r.max[i] = a->max[i] > b->max[i] ? a->max[i] : b->max[i];
+    }
+    return r;
+}
+static inline adv_box3 adv_box3_intersect(const adv_box3* a, const adv_box3* b)
+{
+    adv_box3 r;
+    for (int i = 0; i < 3; i++) {
+        r.min[i] = a->min[i] > b->min[i] ? a->min[i] : b->min[i];
+        r.max[i] = a->max[i] < b->max[i] ? a->max[i] : b->max[i];
+    }
+    return r;
+}
+
 /* Length of the bounding box's diagonal (0 for an empty mesh): the "model size" that relative
  * tolerances are fractions of. */
 float adv_mesh_size(const adv_mesh* m);

@@ -343,24 +343,23 @@ static adv_result too_large(const char* name, uint64_t size, uint64_t cap)
                           (unsigned long long)size, (unsigned long long)cap);
 }
 
-/* The whole file into a buffer with a 0 after it, refusing more than cap bytes. */
-static adv_result read_file(const char* path, uint64_t cap, const adv_allocator* a, char** data,
-                            size_t* size)
+adv_result adv__read_file(const char* path, const char* name, uint64_t cap,
+                          const adv_allocator* a, char** data, size_t* size)
 {
     *data = NULL;
     *size = 0;
     FILE* fp = fopen(path, "rb");
     if (!fp)
-        return adv__mesh_fail(ADV_ERR_IO, path, 0, "cannot open: %s", strerror(errno));
+        return adv__mesh_fail(ADV_ERR_IO, name, 0, "cannot open: %s", strerror(errno));
     struct stat st;
     if (fstat(fileno(fp), &st) != 0) {
         int e = errno;
         fclose(fp);
-        return adv__mesh_fail(ADV_ERR_IO, path, 0, "cannot stat: %s", strerror(e));
+        return adv__mesh_fail(ADV_ERR_IO, name, 0, "cannot stat: %s", strerror(e));
     }
     if (S_ISDIR(st.st_mode)) {
         fclose(fp);
-        return adv__mesh_fail(ADV_ERR_IO, path, 0, "is a directory");
+        return adv__mesh_fail(ADV_ERR_IO, name, 0, "is a directory");
     }
     adv__vec buf = adv__vec_make(1, a);
     adv_result r = ADV_OK;
@@ -368,14 +367,14 @@ static adv_result read_file(const char* path, uint64_t cap, const adv_allocator*
         uint64_t n = (uint64_t)st.st_size;
         if (n > cap || n >= SIZE_MAX) {
             fclose(fp);
-            return too_large(path, n, cap);
+            return too_large(name, n, cap);
         }
         char* p = adv__vec_push(&buf, (size_t)n + 1);
         if (!p) {
-            r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, path, 0, "out of memory for %llu bytes",
+            r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory for %llu bytes",
                                (unsigned long long)n);
         } else if (fread(p, 1, (size_t)n, fp) != (size_t)n) {
-            r = adv__mesh_fail(ADV_ERR_IO, path, 0, "read failed: %s",
+            r = adv__mesh_fail(ADV_ERR_IO, name, 0, "read failed: %s",
                                ferror(fp) ? strerror(errno) : "the file got shorter");
         } else {
             p[n] = 0;
@@ -385,21 +384,21 @@ static adv_result read_file(const char* path, uint64_t cap, const adv_allocator*
         for (;;) {
             char* p = adv__vec_push(&buf, 65536);
             if (!p) {
-                r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, path, 0, "out of memory");
+                r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory");
                 break;
             }
             size_t got = fread(p, 1, 65536, fp);
             buf.count -= 65536 - got;
             if (buf.count > cap) {
-                r = too_large(path, buf.count, cap);
+                r = too_large(name, buf.count, cap);
                 break;
             }
             if (got < 65536) {
                 if (ferror(fp))
-                    r = adv__mesh_fail(ADV_ERR_IO, path, 0, "read failed: %s",
+                    r = adv__mesh_fail(ADV_ERR_IO, name, 0, "read failed: %s",
                                        strerror(errno));
                 else if (!adv__vec_push(&buf, 1))
-                    r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, path, 0, "out of memory");
+                    r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory");
                 else
                     ((char*)buf.data)[--buf.count] = 0;
                 break;
@@ -585,7 +584,7 @@ adv_result adv_mesh_load(const char* path, adv_mesh* out, const adv_mesh_load_de
     ADV_ASSERT((unsigned)d.format < ADV_MESH_FORMAT_COUNT);
     char* data;
     size_t size;
-    adv_result r = read_file(path, d.max_file_size, d.allocator, &data, &size);
+    adv_result r = adv__read_file(path, path, d.max_file_size, d.allocator, &data, &size);
     if (r != ADV_OK)
         return r;
     adv__mesh_source src = { .data = data, .size = size, .name = path, .path = path,

@@ -32,6 +32,12 @@ adv_result adv__mesh_fail(adv_result r, const char* name, size_t line, const cha
  * '?', "..." when cut. out must hold 48 bytes. */
 const char* adv__mesh_quote(const char* s, size_t len, char out[48]);
 
+/* The whole file at path into a buffer (through a) with a 0 after it, refusing more than cap
+ * bytes (ADV_ERR_LIMIT); failures are logged as "NAME: cannot open: reason" (name: the label
+ * for messages, usually path). Also used by the scene loader. */
+adv_result adv__read_file(const char* path, const char* name, uint64_t cap,
+                          const adv_allocator* a, char** data, size_t* size);
+
 /* ---- the mesh being built ---------------------------------------------------------------- */
 
 /* adv_mesh_init with the limits and the out-of-memory case logged once, naming the file. */
