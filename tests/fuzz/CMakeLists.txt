@@ -45,3 +45,5 @@ advgl_fuzzer(png tests/data/png)
 # Mesh files through adv_mesh_load_memory (the first byte may pick the format; see
 # fuzz_mesh.c). Seeds: the malformed corpus and the valid models.
 advgl_fuzzer(mesh tests/data/bad tests/data/mesh)
+advgl_fuzzer(scene tests/data/scene)
+advgl_fuzzer(csg_expr tests/data/csg_expr)
