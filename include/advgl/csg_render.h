@@ -1,0 +1,83 @@
+/*
+ * advgl/csg_render.h -- stencil CSG on GL 3.3 core (course 3.6, Wiegand/Goldfeather).
+ *
+ * Layer: advgl_gl.
+ *
+ * The renderer takes closed meshes (world space) and a list of partial products
+ * (advgl/csg.h) and computes, per pixel, the nearest surface of the CSG solid: its depth, the
+ * primitive it belongs to and its normal, in an offscreen buffer. Every partial product's
+ * target layer is drawn into a scratch depth-stencil buffer and classified against each
+ * trimming primitive by stencil parity (counted behind the target, with depth clamping, so a
+ * near plane that cuts a primitive or an eye inside one does not flip the parity); what
+ * survives is merged into the result by depth. adv_csg_shade then draws the lit picture and
+ * its depth into the bound framebuffer, so ordinary geometry can be drawn after it.
+ *
+ * A clip plane with a cap (course 3.5 for CSG results) is one more CSG term: intersect the
+ * expression with adv_solid_halfspace (advgl/solids.h); the cap is that primitive's plane face,
+ * trimmed like every other surface, so concave and shelled results get correct caps.
+ *
+ * Needs a current GL 3.3 core context; every call leaves GL state as the driver expects
+ * (default state except the bound framebuffer and viewport, which are restored).
+ */
+#ifndef ADVGL_CSG_RENDER_H
+#define ADVGL_CSG_RENDER_H
+
+#include <advgl/csg.h>
+#include <advgl/gl.h>
+#include <advgl/image.h>
+#include <advgl/mesh.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct adv_csg_renderer adv_csg_renderer;
+
+/* One primitive: a closed, outward-facing mesh in world space. */
+typedef struct adv_csg_shape {
+    const adv_mesh* mesh;
+    float color[4];
+} adv_csg_shape;
+
+typedef struct adv_csg_view {
+    float view[16], proj[16]; /* column-major */
+    int width, height;        /* result size in pixels */
+    float light[4];           /* world-space light position (w = 0: direction) */
+    float background[4];
+} adv_csg_view;
+
+/* What one adv_csg_render did (for --timing and the benchmark's notes). */
+typedef struct adv_csg_stats {
+    size_t partials;       /* partial products drawn (after screen-bounds culling) */
+    size_t layers;         /* target layers classified */
+    size_t trim_draws;     /* trimming primitive draws */
+    size_t merges;         /* merge passes into the result */
+    size_t batches;        /* scratch-buffer rounds */
+} adv_csg_stats;
+
+adv_result adv_csg_renderer_create(adv_csg_renderer** out);
+void adv_csg_renderer_destroy(adv_csg_renderer* r);
+
+/* Upload the primitives (copied to GL buffers; the meshes may be freed afterwards).
+ * ADV_ERR_INVALID_ARGUMENT for an empty or non-triangle mesh, naming its index. */
+adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count);
+
+/* Compute the CSG solid of `partials` (indices into the shapes) for the view. */
+adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
+                          adv_csg_stats* stats);
+
+/* Draw the result lit (per-primitive colours, the view's light) with its depth into the
+ * bound framebuffer, whose viewport must be v->width x v->height; background pixels are
+ * cleared to the view's background and depth 1. */
+void adv_csg_shade(adv_csg_renderer* r);
+
+/* The result as one-channel F32 images, top row first. ids: the 1-based primitive index
+ * seen at each pixel divided by 65535 (0: none), so adv_png_write with bit_depth 16 stores
+ * the index exactly; read it back with lroundf(v * 65535). depth: window depth (1: none). */
+adv_result adv_csg_read_ids(adv_csg_renderer* r, adv_image* out);
+adv_result adv_csg_read_depth(adv_csg_renderer* r, adv_image* out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* ADVGL_CSG_RENDER_H */

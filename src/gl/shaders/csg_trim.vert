@@ -1,0 +1,12 @@
+#version 330 core
+// Stencil CSG: a trimming primitive, drawn depth-only to toggle its parity bit.
+layout(location = 0) in vec3 a_position;
+
+uniform mat4 u_view_proj;
+
+invariant gl_Position;
+
+void main()
+{
+    gl_Position = u_view_proj * vec4(a_position, 1.0);
+}

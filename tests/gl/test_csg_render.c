@@ -1,0 +1,267 @@
+/* Stencil CSG (course 3.6) against an independent CPU ray caster over the same analytic CSG
+ * (tests/common/csg_raycast.c): at 256x256, at least 99.5% of the pixels away from
+ * silhouettes see the same primitive, and their depth agrees. Plus capping by a clip plane,
+ * an underestimated convexity, and the GL state contract. */
+#include "advgl_test.h"
+#include "csg_raycast.h"
+
+#include <advgl/csg_render.h>
+#include <advgl/png.h>
+#include <advgl/scene.h>
+#include <advgl/scene_csg.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { SIZE = 256 };
+#define ID_FRACTION 0.995
+#define DEPTH_TOLERANCE 2e-3f /* window z; the meshes' facets sit inside the exact shapes */
+
+static const char* scene_path(const char* name)
+{
+    static char path[1024];
+    const char* dir = getenv("ADVGL_SCENES");
+    assert_non_null(dir);
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    return path;
+}
+
+/* Render s (its own expression, or clipped) with advgl into ids and depth images. */
+static void render_scene(const adv_scene* s, const float* clip, adv_image* ids, adv_image* depth,
+                         adv_csg_stats* stats)
+{
+    adv_scene_csg prepared;
+    assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, clip, NULL), ADV_OK);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    adv_csg_shape* shapes = calloc(prepared.shape_count, sizeof *shapes);
+    assert_non_null(shapes);
+    for (size_t i = 0; i < prepared.shape_count; i++) {
+        shapes[i].mesh = prepared.meshes[i];
+        memcpy(shapes[i].color, prepared.colors[i], sizeof shapes[i].color);
+    }
+    assert_int_equal(adv_csg_renderer_set_shapes(r, shapes, prepared.shape_count), ADV_OK);
+    free(shapes);
+    adv_csg_view v = { .width = SIZE, .height = SIZE };
+    adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s->light, sizeof v.light);
+    assert_int_equal(adv_csg_render(r, &prepared.partials, &v, stats), ADV_OK);
+    assert_int_equal(adv_csg_read_ids(r, ids), ADV_OK);
+    assert_int_equal(adv_csg_read_depth(r, depth), ADV_OK);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg render");
+    adv_csg_renderer_destroy(r);
+    adv_scene_csg_deinit(&prepared);
+}
+
+static void save_pictures(const char* name, const adv_image* ref, const adv_image* got)
+{
+    char path[512];
+    snprintf(path, sizeof path, "csg-%s-expected.png", name);
+    csg_raycast_write_ids_png(adv_test_out_path(path), ref);
+    snprintf(path, sizeof path, "csg-%s-actual.png", name);
+    csg_raycast_write_ids_png(adv_test_out_path(path), got);
+}
+
+/* The rendering of scene `file` equals the ray caster's. */
+static void check_against_raycast(const adv_scene* s, const char* name)
+{
+    adv_image ids, depth, ref_ids, ref_depth;
+    adv_csg_stats stats;
+    render_scene(s, NULL, &ids, &depth, &stats);
+    assert_int_equal(csg_raycast(s, NULL, &(csg_raycast_desc){ .width = SIZE, .height = SIZE },
+                                 &ref_ids, &ref_depth), ADV_OK);
+    csg_raycast_score score;
+    csg_raycast_compare(&ref_ids, &ref_depth, &ids, &depth, 2, DEPTH_TOLERANCE, &score);
+    printf("# %-18s considered %6zu  ids %.4f  depth %.4f  (partials %zu, trims %zu, batches %zu)\n",
+           name, score.considered, score.id_fraction, score.depth_fraction, stats.partials,
+           stats.trim_draws, stats.batches);
+    bool failed = score.id_fraction < ID_FRACTION || score.depth_fraction < ID_FRACTION;
+    for (size_t i = 0; i < score.mismatch_count && failed; i++)
+        printf("#   at %u,%u: expected id %ld depth %.5f, got id %ld depth %.5f\n",
+               score.mismatches[i].x, score.mismatches[i].y, score.mismatches[i].ref_id,
+               score.mismatches[i].ref_depth, score.mismatches[i].id, score.mismatches[i].depth);
+    if (score.id_fraction < ID_FRACTION || score.depth_fraction < ID_FRACTION)
+        save_pictures(name, &ref_ids, &ids);
+    /* The reference must show something, or the comparison proves nothing. */
+    assert_true(score.considered > SIZE * SIZE / 8);
+    assert_true(score.id_fraction >= ID_FRACTION);
+    assert_true(score.depth_fraction >= ID_FRACTION);
+    adv_image_deinit(&ids);
+    adv_image_deinit(&depth);
+    adv_image_deinit(&ref_ids);
+    adv_image_deinit(&ref_depth);
+}
+
+static void check_scene_file(const char* file)
+{
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path(file), &s, NULL), ADV_OK);
+    check_against_raycast(&s, file);
+    adv_scene_deinit(&s);
+}
+
+static void test_cube_minus_sphere(void** state) { (void)state; check_scene_file("cube_minus_sphere.json"); }
+static void test_csg_logo(void** state) { (void)state; check_scene_file("csg_logo.json"); }
+static void test_box_minus_torus(void** state) { (void)state; check_scene_file("box_minus_torus.json"); }
+static void test_plate_16x16(void** state) { (void)state; check_scene_file("plate_16x16.json"); }
+static void test_sub300(void** state) { (void)state; check_scene_file("sub300.json"); }
+static void test_touching(void** state) { (void)state; check_scene_file("touching.json"); }
+static void test_camera_inside(void** state) { (void)state; check_scene_file("camera_inside.json"); }
+
+/* A torus declared 1-convex (wrong: it is 2-convex) still renders right: the renderer probes
+ * for further layers with an occlusion query instead of trusting the number. */
+static void test_underestimated_convexity(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("box_minus_torus.json"), &s, NULL), ADV_OK);
+    bool found = false;
+    for (size_t i = 0; i < s.primitive_count; i++)
+        if (s.primitives[i].shape == ADV_SCENE_TORUS) {
+            s.primitives[i].convexity = 1;
+            found = true;
+        }
+    assert_true(found);
+    check_against_raycast(&s, "torus_convexity_1");
+    adv_scene_deinit(&s);
+}
+
+/* The expression of a ray caster scene can be changed in memory: the same scene with the
+ * subtraction reversed must differ from the original (the comparison can fail). */
+static void test_comparison_can_fail(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("cube_minus_sphere.json"), &s, NULL), ADV_OK);
+    adv_image ids, depth, ref_ids, ref_depth;
+    render_scene(&s, NULL, &ids, &depth, NULL);
+    char expr[256];
+    snprintf(expr, sizeof expr, "%s & %s", s.primitives[0].name, s.primitives[1].name);
+    assert_int_equal(csg_raycast(&s, expr, &(csg_raycast_desc){ .width = SIZE, .height = SIZE }, &ref_ids,
+                                 &ref_depth), ADV_OK);
+    csg_raycast_score score;
+    csg_raycast_compare(&ref_ids, &ref_depth, &ids, &depth, 2, DEPTH_TOLERANCE, &score);
+    assert_true(score.id_fraction < 0.9);
+    adv_image_deinit(&ids);
+    adv_image_deinit(&depth);
+    adv_image_deinit(&ref_ids);
+    adv_image_deinit(&ref_depth);
+    adv_scene_deinit(&s);
+}
+
+/* Capping (3.5) through CSG: a unit sphere cut through its centre by a plane facing the
+ * camera at an angle; the cap (id primitives + 1) covers exactly the pixels whose ray meets
+ * the unit disc in the plane, within 1%, and the rest of the sphere shows beside it. */
+static void test_clip_cap_area(void** state)
+{
+    (void)state;
+    static const char json[] =
+        "{\"camera\": {\"eye\": [0.8, 1.1, 3.6], \"center\": [0, 0, 0], \"up\": [0, 1, 0],"
+        " \"fovy\": 40, \"near\": 1, \"far\": 10},"
+        " \"primitives\": [{\"name\": \"ball\", \"shape\": \"sphere\", \"slices\": 128, \"stacks\": 64}]}";
+    adv_scene s;
+    assert_int_equal(adv_scene_parse(json, sizeof json - 1, "cap", NULL, &s, NULL), ADV_OK);
+    const float plane[4] = { -1, 0, -0.5f, 0 }; /* keeps x + z/2 <= 0 */
+    adv_image ids, depth;
+    render_scene(&s, plane, &ids, &depth, NULL);
+    float view[16], proj[16];
+    adv_scene_camera_matrices(&s.camera, 1.0f, view, proj);
+    size_t cap = 0, disc = 0, sphere = 0;
+    for (uint32_t y = 0; y < SIZE; y++)
+        for (uint32_t x = 0; x < SIZE; x++) {
+            long id = csg_raycast_id_at(&ids, x, y);
+            cap += id == 2;
+            sphere += id == 1;
+            double o[3], d[3];
+            assert_true(csg_raycast_pixel_ray(view, proj, SIZE, SIZE, x, y, o, d));
+            /* The ray meets the plane n.p = 0 at t; the disc is |p| <= 1 there. */
+            double t = -(plane[0] * o[0] + plane[1] * o[1] + plane[2] * o[2]) /
+                       (plane[0] * d[0] + plane[1] * d[1] + plane[2] * d[2]);
+            double p[3] = { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
+            disc += t > 0 && p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= 1.0;
+        }
+    printf("# cap pixels %zu, disc pixels %zu, sphere pixels %zu\n", cap, disc, sphere);
+    assert_true(disc > 3000);
+    assert_true(sphere > 500); /* the lower half shows around the cap */
+    assert_true(fabs((double)cap - (double)disc) <= 0.01 * (double)disc);
+    adv_image_deinit(&ids);
+    adv_image_deinit(&depth);
+    adv_scene_deinit(&s);
+}
+
+/* adv_csg_render and adv_csg_shade leave the caller's state as it was. */
+static void test_state_restored(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    adv_target out;
+    assert_int_equal(adv_target_init(&out, &(adv_target_desc){ .width = 64, .height = 64 }), ADV_OK);
+    adv_target_bind(&out);
+    glEnable(GL_CULL_FACE);
+    glDepthFunc(GL_LEQUAL);
+    glViewport(0, 0, 64, 64);
+    adv_image ids, depth;
+    render_scene(&s, NULL, &ids, &depth, NULL);
+    GLint fbo, func, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    glGetIntegerv(GL_DEPTH_FUNC, &func);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    assert_int_equal(fbo, (GLint)out.fbo);
+    assert_int_equal(func, GL_LEQUAL);
+    assert_true(glIsEnabled(GL_CULL_FACE));
+    assert_false(glIsEnabled(GL_STENCIL_TEST));
+    assert_false(glIsEnabled(GL_SCISSOR_TEST));
+    assert_false(glIsEnabled(GL_DEPTH_CLAMP));
+    assert_int_equal(viewport[2], 64);
+    glDisable(GL_CULL_FACE);
+    glDepthFunc(GL_LESS);
+    adv_target_deinit(&out);
+    adv_image_deinit(&ids);
+    adv_image_deinit(&depth);
+    adv_scene_deinit(&s);
+}
+
+/* Quads are refused with a message naming the shape and face. */
+static void test_rejects_polygons(void** state)
+{
+    (void)state;
+    adv_mesh quad;
+    assert_int_equal(adv_mesh_init(&quad, 4, 0, 1, 4, NULL), ADV_OK);
+    adv_mesh_set_uniform_faces(&quad, 4);
+    for (uint32_t i = 0; i < 4; i++) {
+        quad.indices[i] = i;
+        quad.positions[3 * i] = (float)(i & 1);
+        quad.positions[3 * i + 1] = (float)(i >> 1);
+    }
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    adv_test_log_clear();
+    adv_csg_shape shape = { .mesh = &quad, .color = { 1, 1, 1, 1 } };
+    assert_int_equal(adv_csg_renderer_set_shapes(r, &shape, 1), ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("CSG shape 0: face 0 has 4 vertices"));
+    adv_csg_renderer_destroy(r);
+    adv_mesh_deinit(&quad);
+}
+
+int main(void)
+{
+    adv_test_log_capture();
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_cube_minus_sphere),
+        cmocka_unit_test(test_csg_logo),
+        cmocka_unit_test(test_box_minus_torus),
+        cmocka_unit_test(test_plate_16x16),
+        cmocka_unit_test(test_sub300),
+        cmocka_unit_test(test_touching),
+        cmocka_unit_test(test_camera_inside),
+        cmocka_unit_test(test_underestimated_convexity),
+        cmocka_unit_test(test_comparison_can_fail),
+        cmocka_unit_test(test_clip_cap_area),
+        cmocka_unit_test(test_state_restored),
+        cmocka_unit_test(test_rejects_polygons),
+    };
+    return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
+}
