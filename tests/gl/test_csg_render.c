@@ -128,6 +128,21 @@ static void test_underestimated_convexity(void** state)
     adv_scene_deinit(&s);
 }
 
+/* The near plane cuts the solid: the cut parts are clipped away (no cap), the surfaces behind
+ * show, and the parity of the primitives the plane cuts stays right. */
+static void test_near_plane_cuts(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    float d = 0;
+    for (int k = 0; k < 3; k++)
+        d += (s.camera.eye[k] - s.camera.center[k]) * (s.camera.eye[k] - s.camera.center[k]);
+    s.camera.near_z = sqrtf(d) - 0.7f; /* 0.7 in front of the centre: inside the cube */
+    check_against_raycast(&s, "near_plane_cuts");
+    adv_scene_deinit(&s);
+}
+
 /* The expression of a ray caster scene can be changed in memory: the same scene with the
  * subtraction reversed must differ from the original (the comparison can fail). */
 static void test_comparison_can_fail(void** state)
@@ -258,6 +273,7 @@ int main(void)
         cmocka_unit_test(test_touching),
         cmocka_unit_test(test_camera_inside),
         cmocka_unit_test(test_underestimated_convexity),
+        cmocka_unit_test(test_near_plane_cuts),
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
         cmocka_unit_test(test_state_restored),

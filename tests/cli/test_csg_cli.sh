@@ -1,0 +1,79 @@
+#!/bin/sh
+# `advgl csg`: outputs (lit picture, 16-bit ids and depth), the --timing line, exit codes
+# (0, 1 runtime naming the file, 2 usage) and messages. Usage: test_csg_cli.sh ADVGL SCENES DATA OUTDIR
+set -u
+ADVGL=$1
+SCENES=$2
+DATA=$3
+OUT=$4
+rm -rf "$OUT" && mkdir -p "$OUT"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect() {
+    code=$1; what=$2; shift 3
+    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
+    got=$?
+    if [ "$got" -ne "$code" ]; then
+        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
+    else
+        echo "ok: $what"
+    fi
+}
+has() {
+    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
+        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
+}
+# PNG header fields: width, height (4 bytes each, big-endian), bit depth, colour type.
+ihdr() { od -An -t u1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
+check_ihdr() {
+    got=$(ihdr "$1")
+    if [ "$got" = "$2" ]; then echo "ok: $3"; else fail "$3: IHDR '$got', expected '$2'"; fi
+}
+
+expect 2 "no scene" -- "$ADVGL" csg
+has err "which scene file" "asks for the scene"
+expect 2 "unknown option" -- "$ADVGL" csg "$SCENES/csg_logo.json" --frob
+has err "unknown option '--frob'" "option named"
+expect 2 "bad --clip" -- "$ADVGL" csg "$SCENES/csg_logo.json" --clip 1,2,3
+has err "expected four numbers" "clip format explained"
+expect 2 "bad --size" -- "$ADVGL" csg "$SCENES/csg_logo.json" --size 0x5
+expect 0 "--help" -- "$ADVGL" csg --help
+has out "usage: advgl csg SCENE.json" "usage shown"
+
+expect 1 "missing scene" -- "$ADVGL" csg "$OUT/nosuch.json" -o "$OUT/x.png"
+has err "nosuch.json" "missing file named"
+expect 1 "malformed scene" -- "$ADVGL" csg "$DATA/scene/camera_eye_two.json" -o "$OUT/x.png"
+has err "camera_eye_two.json: camera.eye" "JSON path named"
+expect 1 "bad expression" -- "$ADVGL" csg "$SCENES/csg_logo.json" --csg "cube & (ball" -o "$OUT/x.png"
+has err "--csg: column 13: expected ')'" "expression error with its column"
+expect 1 "unknown primitive" -- "$ADVGL" csg "$SCENES/csg_logo.json" --csg "cube - nosuch" -o "$OUT/x.png"
+has err "unknown primitive 'nosuch'" "unknown name reported"
+# A box without its top face.
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n' > "$OUT/open.obj"
+cat > "$OUT/open.json" <<'JSON'
+{ "primitives": [ {"name": "box", "shape": "box"}, {"name": "open", "mesh": "open.obj"} ],
+  "csg": "box - open" }
+JSON
+expect 1 "open mesh in CSG" -- "$ADVGL" csg "$OUT/open.json" -o "$OUT/x.png"
+has err "primitives\[1\] 'open' is not a closed solid" "open primitive named"
+[ ! -e "$OUT/x.png" ] && echo "ok: nothing written on failure" || fail "x.png written on failure"
+
+expect 0 "render" -- "$ADVGL" csg "$SCENES/csg_logo.json" --size 96x64 -o "$OUT/logo.png" \
+    --ids "$OUT/ids.png" --depth "$OUT/depth.png"
+has out "^wrote $OUT/logo.png (96x64)$" "picture reported"
+has out "^wrote $OUT/ids.png (96x64)$" "ids reported"
+check_ihdr "$OUT/logo.png" "0 0 0 96 0 0 0 64 8 6" "picture: 96x64 8-bit RGBA"
+check_ihdr "$OUT/ids.png" "0 0 0 96 0 0 0 64 16 0" "ids: 16-bit grey"
+check_ihdr "$OUT/depth.png" "0 0 0 96 0 0 0 64 16 0" "depth: 16-bit grey"
+ls "$OUT" | grep -q tmp && fail "temporary files left" || echo "ok: no temporary files"
+
+expect 0 "timing" -- "$ADVGL" csg "$SCENES/plate_4x4.json" --size 64x64 --frames 3 --timing
+has out "^frames=3 median_ms=[0-9][0-9.]* min_ms=[0-9][0-9.]*$" "timing line"
+expect 0 "clip" -- "$ADVGL" csg "$SCENES/cube_minus_sphere.json" --size 64x64 --clip 0,0,-1,0.2 \
+    -o "$OUT/clip.png" --stats
+has out "^partials=[1-9]" "stats line"
+(cd "$OUT" && "$ADVGL" csg "$SCENES/touching.json" --size 32x32 >/dev/null 2>&1)
+[ -s "$OUT/touching.png" ] && echo "ok: default output name" || fail "no touching.png by default"
+
+echo "$failures failure(s)"
+[ "$failures" -eq 0 ]
