@@ -1,6 +1,17 @@
 # Benchmarks against peer libraries; `make bench` builds and runs every bench_*.c here.
 # Not part of the tests: timings never go into tests.
+# bench_csg's peer, OpenCSG, is C++ (bench/csg_opencsg.cpp, bench/bench_csg.cmake); nothing
+# else in advgl is, so without a C++ compiler only bench_csg is left out.
+include(CheckLanguage)
+check_language(CXX)
+if(CMAKE_CXX_COMPILER)
+  enable_language(CXX)
+endif()
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c)
+if(NOT CMAKE_CXX_COMPILER)
+  message(STATUS "bench_csg: no C++ compiler; not built")
+  list(FILTER bench_srcs EXCLUDE REGEX "/bench_csg\\.c$")
+endif()
 add_custom_target(bench)
 foreach(src IN LISTS bench_srcs)
   get_filename_component(stem ${src} NAME_WE)
