@@ -129,11 +129,10 @@ static void frame(adv_demo_ctx* ctx)
     memcpy(v.view, ctx->view, sizeof v.view);
     memcpy(v.proj, ctx->proj, sizeof v.proj);
     memcpy(v.light, (float[4]){ -0.4f, 0.8f, 0.6f, 0.0f }, sizeof v.light);
-    memcpy(v.background, (float[4]){ 0.12f, 0.12f, 0.14f, 1.0f }, sizeof v.background);
-    if (adv_csg_render(s.renderer, &s.prepared.partials, &v, NULL) != ADV_OK)
+    glClearColor(0.12f, 0.12f, 0.14f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (adv_csg_draw(s.renderer, &s.prepared.partials, &v, NULL) != ADV_OK)
         return;
-    glBindFramebuffer(GL_FRAMEBUFFER, ctx->fbo);
-    adv_csg_shade(s.renderer);
     if (ctx->params[P_WIRE] != 0.0f)
         draw_wires(ctx);
 }

@@ -8,6 +8,7 @@
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
 
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -101,23 +102,30 @@ static adv_result upload(csg_run* run)
 
 static void make_view(const csg_run* run, const csg_options* o, adv_csg_view* v)
 {
-    *v = (adv_csg_view){ .width = o->width, .height = o->height };
+    *v = (adv_csg_view){ .width = o->width, .height = o->height, .ids = o->ids != NULL };
     adv_scene_camera_matrices(&run->scene.camera, (float)o->width / (float)o->height, v->view, v->proj);
     memcpy(v->light, run->scene.light, sizeof v->light);
     memcpy(v->background, run->scene.background, sizeof v->background);
 }
 
-/* One frame: the CSG passes, then the lit picture into the target; glFinish so the time is
- * the GPU's too. */
-static adv_result frame(csg_run* run, const adv_csg_view* v, adv_csg_stats* stats)
+/* One frame into the target; glFinish so the time is the GPU's too. With ids or depth to
+ * write, through the renderer's own result buffers (adv_csg_render, then adv_csg_shade
+ * copies the picture); otherwise straight into the target (adv_csg_draw). */
+static adv_result frame(csg_run* run, const adv_csg_view* v, bool readback, adv_csg_stats* stats)
 {
-    adv_result r = adv_csg_render(run->renderer, &run->prepared.partials, v, stats);
-    if (r != ADV_OK)
-        return r;
+    adv_result r;
     adv_target_bind(&run->target);
-    adv_csg_shade(run->renderer);
+    if (readback) {
+        r = adv_csg_render(run->renderer, &run->prepared.partials, v, stats);
+        if (r == ADV_OK)
+            adv_csg_shade(run->renderer);
+    } else {
+        glClearColor(v->background[0], v->background[1], v->background[2], v->background[3]);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        r = adv_csg_draw(run->renderer, &run->prepared.partials, v, stats);
+    }
     glFinish();
-    return ADV_OK;
+    return r;
 }
 
 static int render_frames(csg_run* run, const csg_options* o)
@@ -128,10 +136,11 @@ static int render_frames(csg_run* run, const csg_options* o)
     double* ms = calloc((size_t)o->frames, sizeof *ms);
     if (!ms)
         return cli_runtime_error(&cmd_csg, "out of memory");
-    adv_result r = o->timing ? frame(run, &v, &stats) : ADV_OK; /* warm-up: compile, allocate */
+    bool readback = o->ids || o->depth;
+    adv_result r = o->timing ? frame(run, &v, readback, &stats) : ADV_OK; /* warm-up: compile, allocate */
     for (int i = 0; i < o->frames && r == ADV_OK; i++) {
         double t0 = adv_time_seconds();
-        r = frame(run, &v, &stats);
+        r = frame(run, &v, readback, &stats);
         ms[i] = 1000.0 * (adv_time_seconds() - t0);
     }
     if (r == ADV_OK && o->timing) {
@@ -221,6 +230,11 @@ static const char* default_output(const char* scene, char* buf, size_t size)
 
 static int csg_main(int argc, char** argv)
 {
+    /* Mesa's llvmpipe frees and allocates megabytes per frame; glibc hands such blocks back
+     * to the kernel, and on virtual machines the page faults of touching them again cost
+     * more than the CSG passes (measured: plate_4x4 at 512x512, 11 ms -> 5.7 ms). Keep them. */
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     csg_options o = { .width = 512, .height = 512, .frames = 1 };
     int code = parse(argc, argv, &o);
     if (code)

@@ -4,13 +4,14 @@
  * Layer: advgl_gl.
  *
  * The renderer takes closed meshes (world space) and a list of partial products
- * (advgl/csg.h) and computes, per pixel, the nearest surface of the CSG solid: its depth, the
- * primitive it belongs to and its normal, in an offscreen buffer. Every partial product's
- * target layer is drawn into a scratch depth-stencil buffer and classified against each
- * trimming primitive by stencil parity (counted behind the target, with depth clamping, so a
- * near plane that cuts a primitive or an eye inside one does not flip the parity); what
- * survives is merged into the result by depth. adv_csg_shade then draws the lit picture and
- * its depth into the bound framebuffer, so ordinary geometry can be drawn after it.
+ * (advgl/csg.h) and draws the CSG solid into an offscreen result: lit colour, depth and,
+ * when asked, the primitive seen at each pixel. Every partial product's target layer is drawn
+ * into a scratch depth-stencil buffer and classified against each trimming primitive by
+ * stencil parity (counted behind the target, with depth clamping, so a near plane that cuts a
+ * primitive or an eye inside one does not flip the parity); where it survives it is drawn
+ * again, lit, into the result, whose depth test unites the partial products. adv_csg_shade
+ * then copies the picture and its depth into the bound framebuffer, so ordinary geometry can
+ * be drawn after it.
  *
  * A clip plane with a cap (course 3.5 for CSG results) is one more CSG term: intersect the
  * expression with adv_solid_halfspace (advgl/solids.h); the cap is that primitive's plane face,
@@ -44,6 +45,7 @@ typedef struct adv_csg_view {
     int width, height;        /* result size in pixels */
     float light[4];           /* world-space light position (w = 0: direction) */
     float background[4];
+    bool ids;                 /* also keep per-pixel primitive ids for adv_csg_read_ids */
 } adv_csg_view;
 
 /* What one adv_csg_render did (for --timing and the benchmark's notes). */
@@ -66,12 +68,24 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
 adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
                           adv_csg_stats* stats);
 
-/* Draw the result lit (per-primitive colours, the view's light) with its depth into the
- * bound framebuffer, whose viewport must be v->width x v->height; background pixels are
- * cleared to the view's background and depth 1. */
+/* Draw the CSG solid of `partials` straight into the bound framebuffer at its viewport (whose
+ * size must be v->width x v->height): lit colour and depth, depth-tested against what the
+ * framebuffer already holds (so it composes with other geometry; clear it first for a
+ * picture of the solid alone). It needs a depth buffer and an 8-bit stencil buffer, whose
+ * contents are lost in the solid's screen area; ADV_ERR_INVALID_ARGUMENT without. The
+ * fastest way to a picture: no result buffer, no copy. v->ids and v->background are not
+ * used; adv_csg_shade and the readbacks then have nothing to give. */
+adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
+                        adv_csg_stats* stats);
+
+/* Copy the result (lit with per-primitive colours and the view's light; the view's
+ * background where nothing is, depth 1 there) with its depth into the bound framebuffer at
+ * its viewport's origin; the viewport must be v->width x v->height. A blit when the
+ * framebuffer has a depth24-stencil8 single-sampled attachment, else a full-screen pass. */
 void adv_csg_shade(adv_csg_renderer* r);
 
-/* The result as one-channel F32 images, top row first. ids: the 1-based primitive index
+/* The result as one-channel F32 images, top row first. ids (only after a render with
+ * view.ids, else ADV_ERR_INVALID_ARGUMENT): the 1-based primitive index
  * seen at each pixel divided by 65535 (0: none), so adv_png_write with bit_depth 16 stores
  * the index exactly; read it back with lroundf(v * 65535). depth: window depth (1: none). */
 adv_result adv_csg_read_ids(adv_csg_renderer* r, adv_image* out);

@@ -2,16 +2,20 @@
  *
  * Per frame, for every partial product (target surface, trimming terms) and every layer of
  * its target:
- *   1. draw the target layer into the scratch buffer S (depth, id, normal), scissored to the
- *      partial's projected bounds; layer k of a concave target is the k-th fragment per pixel,
- *      selected with a stencil counter (the course's Scount);
+ *   1. draw the target layer's depth into the scratch buffer S, scissored to the partial's
+ *      projected bounds; layer k of a concave target is the k-th fragment per pixel, selected
+ *      with a stencil counter (the course's Scount);
  *   2. classify: draw each trimming primitive with depth test GREATER and stencil INVERT on
  *      its own bit (up to 8 per round, the course's Sp per primitive), then one pass writes
  *      the far depth where the bits say "out" (inside a subtracted primitive, or outside an
  *      intersected one) and clears the bits;
- *   3. merge what survives into the result R by depth (the union of all partial products).
+ *   3. draw the same target layer again into the result R, lit, depth-tested against what R
+ *      holds, keeping only the fragments whose pixel survived in S (the course's Sa test
+ *      after its depth restore; S is simply a second depth buffer, so nothing is saved or
+ *      restored). R's depth test makes the union of all partial products.
  * Partials whose screen rectangles do not overlap share one round through S (the course's
- * grouping between depth saves and restores, limited to the projected bounds).
+ * grouping between depth saves and restores, limited to the projected bounds). A partial
+ * without trimming primitives (a plain union term) is drawn into R directly.
  *
  * Three choices make it robust where the course's version is not:
  *   - Parity counts the trimming surfaces BEHIND the target point, with depth clamping on, so
@@ -47,35 +51,53 @@ typedef struct rect {
     int x0, y0, x1, y1; /* pixels, half-open; empty when x0 >= x1 or y0 >= y1 */
 } rect;
 
-typedef struct gbuffer {
-    GLuint fbo, depth, id, normal;
-} gbuffer;
+typedef struct buffer {
+    GLuint fbo, depth, color, id; /* color and id: the result only */
+} buffer;
 
 typedef struct item {
     const adv_csg_partial* partial;
     uint32_t layer;
     bool counted; /* layer selected by the stencil counter (else: nearest fragment) */
     rect r;
+    bool by_stencil; /* survival read from S's stencil bits (no discard pass) */
+    GLuint plain_mask, comp_mask; /* by_stencil: the round's parity bits */
 } item;
 
+/* With stencil texturing, a single-layer target with at most this many trimming terms keeps
+ * its classification in the stencil: bit 7 marks the drawn pixels, bits 0..6 the parities. */
+#define DRAWN_BIT 0x80u
+#define STENCIL_ROUND_BITS 7
+
+/* The output pass's program: survival by depth, or by stencil bits. */
+typedef struct target_program {
+    adv_program program;
+    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want;
+} target_program;
+
 struct adv_csg_renderer {
-    adv_program target, trim, fill, merge, shade;
-    GLint target_vp, target_id, target_flip, trim_vp;
-    GLint merge_depth, merge_id, merge_normal;
-    GLint shade_depth, shade_id, shade_normal, shade_colors, shade_inv, shade_origin, shade_size,
-        shade_eye, shade_light, shade_background;
+    target_program target[2]; /* [by_stencil] */
+    bool stencil_texturing;   /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
+    adv_program trim, fill, copy;
+    GLint trim_vp, copy_color, copy_depth;
     adv_fullscreen triangle;
     GLuint query;
 
     adv_gl_mesh* meshes;
     adv_box3* bounds;
     bool* convex; /* exactly convex: one layer, no probe */
+    float (*colors)[4];
     size_t shape_count;
-    GLuint color_buffer, color_texture;
 
     int width, height;
-    gbuffer scratch, result;
-    float view_proj[16], inv_view_proj[16], eye[3], light[4], background[4];
+    bool ids;
+    buffer scratch, result;
+    GLuint out_fbo;       /* where targets are drawn lit: result.fbo, or the caller's */
+    int out_x, out_y;     /* the output's viewport origin */
+    int scissor_x, scissor_y; /* origin of the bound framebuffer's rectangles */
+    bool have_result;     /* the last call was a successful adv_csg_render */
+    mat4 view_proj;
+    float eye[3], light[4], background[4];
     rect* shape_rects;
     item* items;
     size_t item_capacity;
@@ -104,7 +126,26 @@ static rect rect_union(rect a, rect b)
 
 static bool rect_overlap(rect a, rect b) { return !rect_empty(rect_intersect(a, b)); }
 
-static void scissor(rect r) { glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0); }
+/* Bind S or the output, with the viewport and the origin rectangles are scissored at. */
+static void bind_scratch(adv_csg_renderer* r)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, r->scratch.fbo);
+    glViewport(0, 0, r->width, r->height);
+    r->scissor_x = r->scissor_y = 0;
+}
+
+static void bind_output(adv_csg_renderer* r)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, r->out_fbo);
+    glViewport(r->out_x, r->out_y, r->width, r->height);
+    r->scissor_x = r->out_x;
+    r->scissor_y = r->out_y;
+}
+
+static void scissor(const adv_csg_renderer* r, rect q)
+{
+    glScissor(r->scissor_x + q.x0, r->scissor_y + q.y0, q.x1 - q.x0, q.y1 - q.y0);
+}
 
 /* The pixels a box can cover: its corners projected, padded by a pixel. Conservative: the
  * whole screen when a corner is at or behind the eye plane. `cull_far`: empty when the box
@@ -159,43 +200,52 @@ static GLuint make_texture(GLenum internal, GLenum format, GLenum type, int w, i
     return t;
 }
 
-static void gbuffer_deinit(gbuffer* g)
+static void buffer_deinit(buffer* g)
 {
     glDeleteFramebuffers(1, &g->fbo);
-    GLuint t[3] = { g->depth, g->id, g->normal };
+    GLuint t[3] = { g->depth, g->color, g->id };
     glDeleteTextures(3, t);
-    *g = (gbuffer){ 0 };
+    *g = (buffer){ 0 };
 }
 
-/* Depth-stencil, a 16-bit id and a half-float normal: the scratch and the result buffers. */
-static adv_result gbuffer_init(gbuffer* g, int w, int h, const char* label)
+/* The scratch buffer is depth-stencil only; the result adds the colour and a 16-bit id. */
+static adv_result buffer_init(buffer* g, int w, int h, bool result, const char* label)
 {
     g->depth = make_texture(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, w, h);
-    g->id = make_texture(GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, w, h);
-    g->normal = make_texture(GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, w, h);
     glGenFramebuffers(1, &g->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, g->depth, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g->id, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g->normal, 0);
-    const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
-    glDrawBuffers(2, bufs);
+    if (result) {
+        g->color = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
+        g->id = make_texture(GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, w, h);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g->color, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g->id, 0);
+        const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+        glDrawBuffers(2, bufs);
+    } else {
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+    }
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     adv_gl_label(GL_FRAMEBUFFER, g->fbo, label);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         adv_logf(ADV_LOG_ERROR, "CSG %s buffer %dx%d: %s", label, w, h, adv_gl_enum_name(status));
-        gbuffer_deinit(g);
+        buffer_deinit(g);
         return ADV_ERR_GL;
     }
     return ADV_OK;
 }
 
-static adv_result ensure_buffers(adv_csg_renderer* r, int w, int h)
+/* S, and R when `result` (adv_csg_render) -- made at the first call that needs them. */
+static adv_result ensure_buffers(adv_csg_renderer* r, int w, int h, bool result)
 {
-    if (r->width == w && r->height == h && r->scratch.fbo)
-        return ADV_OK;
-    gbuffer_deinit(&r->scratch);
-    gbuffer_deinit(&r->result);
+    if (r->width == w && r->height == h && r->scratch.fbo) {
+        if (!result || r->result.fbo)
+            return ADV_OK;
+        return buffer_init(&r->result, w, h, true, "csg result");
+    }
+    buffer_deinit(&r->scratch);
+    buffer_deinit(&r->result);
     r->width = r->height = 0;
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -203,11 +253,11 @@ static adv_result ensure_buffers(adv_csg_renderer* r, int w, int h)
         adv_logf(ADV_LOG_ERROR, "CSG: size %dx%d is outside 1..%d", w, h, max_size);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    adv_result res = gbuffer_init(&r->scratch, w, h, "csg scratch");
-    if (res == ADV_OK)
-        res = gbuffer_init(&r->result, w, h, "csg result");
+    adv_result res = buffer_init(&r->scratch, w, h, false, "csg scratch");
+    if (res == ADV_OK && result)
+        res = buffer_init(&r->result, w, h, true, "csg result");
     if (res != ADV_OK) {
-        gbuffer_deinit(&r->scratch);
+        buffer_deinit(&r->scratch);
         return res;
     }
     r->width = w;
@@ -223,37 +273,47 @@ static adv_result make_program(adv_program* p, const adv_shader_source* vs, cons
     return adv_program_init(p, &(adv_program_desc){ .vs = vs, .fs = fs, .label = label });
 }
 
+static adv_result init_target_program(target_program* t, bool by_stencil)
+{
+    adv_result res = adv_program_init(&t->program, &(adv_program_desc){
+        .vs = &adv_glsl_csg_target_vert, .fs = &adv_glsl_csg_target_frag,
+        .defines = by_stencil ? "#define STENCIL_SURVIVAL 1\n" : NULL,
+        .label = by_stencil ? "csg target (stencil survival)" : "csg target" });
+    if (res != ADV_OK)
+        return res;
+    const adv_program* p = &t->program;
+    t->vp = adv_program_uniform(p, "u_view_proj");
+    t->scratch = adv_program_uniform(p, "u_scratch");
+    t->check = adv_program_uniform(p, "u_check");
+    t->size = adv_program_uniform(p, "u_size");
+    t->origin = adv_program_uniform(p, "u_origin");
+    t->id = adv_program_uniform(p, "u_id");
+    t->flip = adv_program_uniform(p, "u_flip");
+    t->color = adv_program_uniform(p, "u_color");
+    t->eye = adv_program_uniform(p, "u_eye");
+    t->light = adv_program_uniform(p, "u_light");
+    t->mask = adv_program_uniform(p, "u_mask");
+    t->want = adv_program_uniform(p, "u_want");
+    return ADV_OK;
+}
+
 static adv_result init_programs(adv_csg_renderer* r)
 {
-    adv_result res = make_program(&r->target, &adv_glsl_csg_target_vert, &adv_glsl_csg_target_frag,
-                                  "csg target");
+    r->stencil_texturing = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_stencil_texturing");
+    adv_result res = init_target_program(&r->target[0], false);
+    if (res == ADV_OK && r->stencil_texturing)
+        res = init_target_program(&r->target[1], true);
     if (res == ADV_OK)
         res = make_program(&r->trim, &adv_glsl_csg_trim_vert, &adv_glsl_csg_trim_frag, "csg trim");
     if (res == ADV_OK)
         res = make_program(&r->fill, &adv_glsl_csg_fill_vert, &adv_glsl_csg_trim_frag, "csg discard");
     if (res == ADV_OK)
-        res = make_program(&r->merge, &adv_glsl_fullscreen_vert, &adv_glsl_csg_merge_frag, "csg merge");
-    if (res == ADV_OK)
-        res = make_program(&r->shade, &adv_glsl_fullscreen_vert, &adv_glsl_csg_shade_frag, "csg shade");
+        res = make_program(&r->copy, &adv_glsl_fullscreen_vert, &adv_glsl_csg_copy_frag, "csg copy");
     if (res != ADV_OK)
         return res;
-    r->target_vp = adv_program_uniform(&r->target, "u_view_proj");
-    r->target_id = adv_program_uniform(&r->target, "u_id");
-    r->target_flip = adv_program_uniform(&r->target, "u_flip");
     r->trim_vp = adv_program_uniform(&r->trim, "u_view_proj");
-    r->merge_depth = adv_program_uniform(&r->merge, "u_depth");
-    r->merge_id = adv_program_uniform(&r->merge, "u_id");
-    r->merge_normal = adv_program_uniform(&r->merge, "u_normal");
-    r->shade_depth = adv_program_uniform(&r->shade, "u_depth");
-    r->shade_id = adv_program_uniform(&r->shade, "u_id");
-    r->shade_normal = adv_program_uniform(&r->shade, "u_normal");
-    r->shade_colors = adv_program_uniform(&r->shade, "u_colors");
-    r->shade_inv = adv_program_uniform(&r->shade, "u_inv_view_proj");
-    r->shade_origin = adv_program_uniform(&r->shade, "u_origin");
-    r->shade_size = adv_program_uniform(&r->shade, "u_size");
-    r->shade_eye = adv_program_uniform(&r->shade, "u_eye");
-    r->shade_light = adv_program_uniform(&r->shade, "u_light");
-    r->shade_background = adv_program_uniform(&r->shade, "u_background");
+    r->copy_color = adv_program_uniform(&r->copy, "u_color");
+    r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
     return ADV_OK;
 }
 
@@ -269,11 +329,8 @@ adv_result adv_csg_renderer_create(adv_csg_renderer** out)
     adv_result res = init_programs(r);
     if (res == ADV_OK)
         res = adv_fullscreen_init(&r->triangle);
-    if (res == ADV_OK) {
+    if (res == ADV_OK)
         glGenQueries(1, &r->query);
-        glGenBuffers(1, &r->color_buffer);
-        glGenTextures(1, &r->color_texture);
-    }
     adv__gl_state_restore(&saved);
     if (res != ADV_OK) {
         adv_csg_renderer_destroy(r);
@@ -290,10 +347,12 @@ static void free_shapes(adv_csg_renderer* r)
     free(r->meshes);
     free(r->bounds);
     free(r->convex);
+    free(r->colors);
     free(r->shape_rects);
     r->meshes = NULL;
     r->bounds = NULL;
     r->convex = NULL;
+    r->colors = NULL;
     r->shape_rects = NULL;
     r->shape_count = 0;
 }
@@ -304,17 +363,15 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r)
         return;
     free_shapes(r);
     free(r->items);
-    gbuffer_deinit(&r->scratch);
-    gbuffer_deinit(&r->result);
-    adv_program_deinit(&r->target);
+    buffer_deinit(&r->scratch);
+    buffer_deinit(&r->result);
+    adv_program_deinit(&r->target[0].program);
+    adv_program_deinit(&r->target[1].program);
     adv_program_deinit(&r->trim);
     adv_program_deinit(&r->fill);
-    adv_program_deinit(&r->merge);
-    adv_program_deinit(&r->shade);
+    adv_program_deinit(&r->copy);
     adv_fullscreen_deinit(&r->triangle);
     glDeleteQueries(1, &r->query);
-    glDeleteBuffers(1, &r->color_buffer);
-    glDeleteTextures(1, &r->color_texture);
     free(r);
 }
 
@@ -366,20 +423,6 @@ static adv_result check_shape(const adv_csg_shape* s, size_t i)
     return ADV_OK;
 }
 
-static adv_result upload_colors(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count)
-{
-    float* rgba = malloc(count * 4 * sizeof *rgba);
-    if (!rgba)
-        return ADV_ERR_OUT_OF_MEMORY;
-    for (size_t i = 0; i < count; i++)
-        memcpy(rgba + 4 * i, shapes[i].color, 4 * sizeof *rgba);
-    glBindBuffer(GL_TEXTURE_BUFFER, r->color_buffer);
-    glBufferData(GL_TEXTURE_BUFFER, (GLsizeiptr)(count * 4 * sizeof *rgba), rgba, GL_STATIC_DRAW);
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    free(rgba);
-    return ADV_OK;
-}
-
 adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count)
 {
     ADV_ASSERT(r && (shapes || count == 0));
@@ -398,8 +441,9 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
     r->meshes = calloc(count, sizeof *r->meshes);
     r->bounds = calloc(count, sizeof *r->bounds);
     r->convex = calloc(count, sizeof *r->convex);
+    r->colors = calloc(count, sizeof *r->colors);
     r->shape_rects = calloc(count, sizeof *r->shape_rects);
-    if (!r->meshes || !r->bounds || !r->convex || !r->shape_rects) {
+    if (!r->meshes || !r->bounds || !r->convex || !r->colors || !r->shape_rects) {
         free_shapes(r);
         return ADV_ERR_OUT_OF_MEMORY;
     }
@@ -412,48 +456,51 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
         r->shape_count = i + 1; /* so free_shapes releases what was made */
         adv_mesh_bounds(m, r->bounds[i].min, r->bounds[i].max);
         r->convex[i] = mesh_is_convex(m);
+        memcpy(r->colors[i], shapes[i].color, sizeof r->colors[i]);
     }
-    if (res == ADV_OK)
-        res = upload_colors(r, shapes, count);
-    if (res != ADV_OK) {
+    if (res != ADV_OK)
         free_shapes(r);
-        return res;
-    }
-    glBindTexture(GL_TEXTURE_BUFFER, r->color_texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, r->color_buffer);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    return ADV_OK;
+    return res;
 }
 
 /* ---- the passes ---------------------------------------------------------------------------- */
 
-/* Step 1: the target layer's depth, id and normal, in the item's rectangle of S. */
-static void draw_target(adv_csg_renderer* r, const item* it)
+/* Layer selection: fragment i (in drawing order) meets stencil value i; only i == layer
+ * passes the stencil test, and every fragment counts, whatever the depth test says. */
+static void select_layer(const item* it)
+{
+    if (!it->counted) {
+        glDisable(GL_STENCIL_TEST);
+        return;
+    }
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+    glStencilFunc(GL_EQUAL, (GLint)it->layer, 0xFF);
+    glStencilOp(GL_INCR, GL_INCR, GL_INCR);
+}
+
+/* Step 1: the target layer's depth in the item's rectangle of S, pushed slightly away. */
+static void draw_target_depth(adv_csg_renderer* r, const item* it)
 {
     const adv_csg_partial* p = it->partial;
-    scissor(it->r);
+    scissor(r, it->r);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
     glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_DEPTH_CLAMP);
     glEnable(GL_CULL_FACE);
     glCullFace(p->back ? GL_FRONT : GL_BACK);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(TARGET_OFFSET_FACTOR, TARGET_OFFSET_UNITS);
-    if (it->counted) {
-        /* Fragment i (in drawing order) meets stencil value i; only i == layer passes. */
-        glDepthFunc(GL_ALWAYS);
+    glDepthFunc(it->counted ? GL_ALWAYS : GL_LESS);
+    select_layer(it);
+    if (it->by_stencil) { /* mark the drawn pixels */
         glEnable(GL_STENCIL_TEST);
-        glStencilFunc(GL_EQUAL, (GLint)it->layer, 0xFF);
-        glStencilOp(GL_INCR, GL_INCR, GL_INCR);
-    } else {
-        glDepthFunc(GL_LESS);
-        glDisable(GL_STENCIL_TEST);
+        glStencilMask(DRAWN_BIT);
+        glStencilFunc(GL_ALWAYS, (GLint)DRAWN_BIT, DRAWN_BIT);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     }
-    glUseProgram(r->target.id);
-    glUniform1ui(r->target_id, p->target + 1);
-    glUniform1f(r->target_flip, p->back ? -1.0f : 1.0f);
+    glUseProgram(r->trim.id);
     adv_gl_mesh_draw(&r->meshes[p->target]);
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (it->counted)
@@ -471,7 +518,6 @@ typedef struct trim_round {
 static void set_trim_state(adv_csg_renderer* r)
 {
     glUseProgram(r->trim.id);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_GREATER); /* count surfaces behind the target point */
     glEnable(GL_DEPTH_CLAMP); /* ...including those beyond the far plane */
@@ -486,7 +532,7 @@ static void discard_outside(adv_csg_renderer* r, trim_round* t)
 {
     if (t->bits == 0)
         return;
-    scissor(t->where);
+    scissor(r, t->where);
     glUseProgram(r->fill.id);
     glDisable(GL_DEPTH_CLAMP);
     glDepthFunc(GL_ALWAYS);
@@ -499,8 +545,9 @@ static void discard_outside(adv_csg_renderer* r, trim_round* t)
     set_trim_state(r);
 }
 
-/* Step 2: classify the target pixels in it->r against every trimming term. */
-static void classify(adv_csg_renderer* r, const adv_csg_partials* ps, const item* it)
+/* Step 2: classify the target pixels in it->r against every trimming term. A by_stencil
+ * item (at most STENCIL_ROUND_BITS terms) keeps its one round of bits for the output pass. */
+static void classify(adv_csg_renderer* r, const adv_csg_partials* ps, item* it)
 {
     const adv_csg_partial* p = it->partial;
     set_trim_state(r);
@@ -516,7 +563,7 @@ static void classify(adv_csg_renderer* r, const adv_csg_partials* ps, const item
         }
         GLuint bit = 1u << t.bits;
         glStencilMask(bit);
-        scissor(where);
+        scissor(r, where);
         adv_gl_mesh_draw(&r->meshes[term->primitive]);
         r->stats.trim_draws++;
         if (term->complement)
@@ -527,59 +574,75 @@ static void classify(adv_csg_renderer* r, const adv_csg_partials* ps, const item
         if (++t.bits == STENCIL_BITS)
             discard_outside(r, &t);
     }
+    if (it->by_stencil) {
+        ADV_ASSERT(t.bits <= STENCIL_ROUND_BITS);
+        it->plain_mask = t.plain_mask;
+        it->comp_mask = t.comp_mask;
+        return;
+    }
     discard_outside(r, &t);
 }
 
-/* Texture units 1..3 back to nothing (unit 0 is the saved state's). */
-static void unbind_units(void)
+/* Step 3: the target layer lit into R where it survived in S (check) and is nearest. */
+static void draw_target_color(adv_csg_renderer* r, const item* it, bool check)
 {
-    for (GLenum u = GL_TEXTURE1; u <= GL_TEXTURE3; u++) {
-        glActiveTexture(u);
-        glBindTexture(GL_TEXTURE_2D, 0);
-        glBindTexture(GL_TEXTURE_BUFFER, 0);
+    const adv_csg_partial* p = it->partial;
+    scissor(r, it->r);
+    if (it->counted) {
+        glStencilMask(0xFF);
+        glClear(GL_STENCIL_BUFFER_BIT);
     }
-}
-
-static void bind_gbuffer_textures(const gbuffer* g, GLint u_depth, GLint u_id, GLint u_normal)
-{
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g->depth);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, g->id);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, g->normal);
-    glUniform1i(u_depth, 0);
-    glUniform1i(u_id, 1);
-    glUniform1i(u_normal, 2);
-}
-
-/* Step 3: the batch's surviving target pixels into the result, nearest wins. */
-static void merge(adv_csg_renderer* r, const item* batch, size_t n)
-{
-    glBindFramebuffer(GL_FRAMEBUFFER, r->result.fbo);
-    glDisable(GL_STENCIL_TEST);
     glDisable(GL_DEPTH_CLAMP);
-    glDisable(GL_CULL_FACE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(p->back ? GL_FRONT : GL_BACK);
     glDepthFunc(GL_LESS);
-    glUseProgram(r->merge.id);
-    bind_gbuffer_textures(&r->scratch, r->merge_depth, r->merge_id, r->merge_normal);
-    for (size_t i = 0; i < n; i++) {
-        scissor(batch[i].r);
-        adv_fullscreen_draw(&r->triangle);
+    glDepthMask(GL_TRUE);
+    select_layer(it);
+    const target_program* t = &r->target[it->by_stencil];
+    glUseProgram(t->program.id);
+    glUniform1i(t->check, check);
+    glUniform1ui(t->id, p->target + 1);
+    glUniform1f(t->flip, p->back ? -1.0f : 1.0f);
+    glUniform4fv(t->color, 1, r->colors[p->target]);
+    if (it->by_stencil) {
+        glUniform1ui(t->mask, DRAWN_BIT | it->plain_mask | it->comp_mask);
+        glUniform1ui(t->want, DRAWN_BIT | it->plain_mask);
     }
-    r->stats.merges += n;
+    adv_gl_mesh_draw(&r->meshes[p->target]);
 }
 
-static void run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, const item* batch, size_t n)
+/* Which of S's channels the output pass samples (a depth-stencil texture gives one). */
+static void sample_scratch(adv_csg_renderer* r, bool stencil)
 {
-    glBindFramebuffer(GL_FRAMEBUFFER, r->scratch.fbo);
+    if (!r->stencil_texturing)
+        return;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->scratch.depth);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_STENCIL_TEXTURE_MODE, stencil ? GL_STENCIL_INDEX : GL_DEPTH_COMPONENT);
+}
+
+static void run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, item* batch, size_t n)
+{
+    bind_scratch(r);
     for (size_t i = 0; i < n; i++) {
-        draw_target(r, &batch[i]);
+        draw_target_depth(r, &batch[i]);
         classify(r, ps, &batch[i]);
     }
-    merge(r, batch, n);
+    bind_output(r);
+    /* by_stencil items first, then the others: one texture-mode switch at most each way */
+    for (int pass = 1; pass >= 0; pass--) {
+        bool any = false;
+        for (size_t i = 0; i < n; i++)
+            any = any || batch[i].by_stencil == (pass == 1);
+        if (!any)
+            continue;
+        sample_scratch(r, pass == 1);
+        for (size_t i = 0; i < n; i++)
+            if (batch[i].by_stencil == (pass == 1))
+                draw_target_color(r, &batch[i], true);
+    }
+    sample_scratch(r, false);
+    r->stats.merges += n;
     r->stats.batches++;
 }
 
@@ -588,26 +651,26 @@ static void run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, const ite
 static void probe_layers(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_partial* p, rect where)
 {
     for (uint32_t k = p->layers; k < MAX_LAYERS; k++) {
-        item it = { p, k, true, where };
-        glBindFramebuffer(GL_FRAMEBUFFER, r->scratch.fbo);
+        item it = { .partial = p, .layer = k, .counted = true, .r = where };
+        bind_scratch(r);
         glBeginQuery(GL_ANY_SAMPLES_PASSED, r->query);
-        draw_target(r, &it);
+        draw_target_depth(r, &it);
         glEndQuery(GL_ANY_SAMPLES_PASSED);
         GLuint any = 0;
         glGetQueryObjectuiv(r->query, GL_QUERY_RESULT, &any);
         if (!any)
             return;
-        classify(r, ps, &it);
-        merge(r, &it, 1);
-        r->stats.batches++;
+        run_batch(r, ps, &it, 1);
     }
 }
 
 static bool needs_probe(const adv_csg_renderer* r, const adv_csg_partial* p)
 {
-    return !(p->layers == 1 && r->convex[p->target]);
+    return p->count > 0 && !(p->layers == 1 && r->convex[p->target]);
 }
 
+/* The items (partial, layer) to classify, in partial order; a partial without trimming
+ * terms is drawn into R at once instead (every layer: R's depth test keeps the nearest). */
 static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, size_t* count)
 {
     size_t n = 0;
@@ -627,12 +690,18 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
         rect where = project_box(r, &p->bounds, true);
         if (rect_empty(where))
             continue;
+        r->stats.partials++;
+        if (p->count == 0) {
+            draw_target_color(r, &(item){ .partial = p, .r = where }, false);
+            continue;
+        }
         /* Not a known-convex target: every layer by the counter, so layers partition. */
         bool counted = needs_probe(r, p);
         uint32_t layers = p->layers < MAX_LAYERS ? p->layers : MAX_LAYERS;
+        bool by_stencil = r->stencil_texturing && !counted && layers == 1 && p->count <= STENCIL_ROUND_BITS;
         for (uint32_t k = 0; k < layers; k++)
-            r->items[n++] = (item){ p, k, counted, where };
-        r->stats.partials++;
+            r->items[n++] = (item){ .partial = p, .layer = k, .counted = counted, .r = where,
+                                    .by_stencil = by_stencil };
     }
     *count = n;
     return ADV_OK;
@@ -640,61 +709,72 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
 
 static void set_view(adv_csg_renderer* r, const adv_csg_view* v)
 {
-    glm_mat4_mul((vec4*)v->proj, (vec4*)v->view, (vec4*)r->view_proj);
-    glm_mat4_inv((vec4*)r->view_proj, (vec4*)r->inv_view_proj);
-    mat4 inv_view;
-    glm_mat4_inv((vec4*)v->view, inv_view);
+    mat4 view, proj, inv_view; /* the caller's arrays need not be aligned for cglm */
+    glm_mat4_ucopy((vec4*)v->view, view);
+    glm_mat4_ucopy((vec4*)v->proj, proj);
+    glm_mat4_mul(proj, view, r->view_proj);
+    glm_mat4_inv(view, inv_view);
     glm_vec3_copy(inv_view[3], r->eye);
     memcpy(r->light, v->light, sizeof r->light);
+    if (r->light[3] == 0.0f) /* a direction: the shader takes it normalised */
+        glm_vec3_normalize(r->light);
     memcpy(r->background, v->background, sizeof r->background);
     for (size_t i = 0; i < r->shape_count; i++)
         r->shape_rects[i] = project_box(r, &r->bounds[i], false);
 }
 
+/* R: the background colour, no id, depth 1; draw buffers for the ids only when asked. */
 static void clear_result(adv_csg_renderer* r)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, r->result.fbo);
+    const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
+    glDrawBuffers(2, bufs);
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const GLuint zero_id[4] = { 0 };
-    const GLfloat zero_normal[4] = { 0 };
-    glClearBufferuiv(GL_COLOR, 0, zero_id);
-    glClearBufferfv(GL_COLOR, 1, zero_normal);
+    glClearBufferfv(GL_COLOR, 0, r->background);
+    if (r->ids)
+        glClearBufferuiv(GL_COLOR, 1, zero_id);
     glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
 }
 
-adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v,
-                          adv_csg_stats* stats)
+static void set_uniforms(adv_csg_renderer* r)
 {
-    ADV_ASSERT(r && ps && v);
-    r->stats = (adv_csg_stats){ 0 };
-    adv__gl_state saved;
-    adv__gl_state_save(&saved);
-    adv_result res = ensure_buffers(r, v->width, v->height);
-    size_t n = 0;
-    if (res == ADV_OK) {
-        set_view(r, v);
-        res = build_items(r, ps, &n);
+    for (int i = 0; i < 1 + r->stencil_texturing; i++) {
+        const target_program* t = &r->target[i];
+        glUseProgram(t->program.id);
+        glUniformMatrix4fv(t->vp, 1, GL_FALSE, r->view_proj[0]);
+        glUniform1i(t->scratch, 0);
+        glUniform2f(t->size, (float)r->width, (float)r->height);
+        glUniform2f(t->origin, (float)r->out_x, (float)r->out_y);
+        glUniform3fv(t->eye, 1, r->eye);
+        glUniform4fv(t->light, 1, r->light);
     }
-    if (res != ADV_OK) {
-        adv__gl_state_restore(&saved);
-        return res;
-    }
-    clear_result(r);
-    glViewport(0, 0, r->width, r->height);
+    glUseProgram(r->trim.id);
+    glUniformMatrix4fv(r->trim_vp, 1, GL_FALSE, r->view_proj[0]);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->scratch.depth); /* never sampled while S is drawn into */
+    glBindSampler(0, 0);
+}
+
+/* Everything after the buffers: classify and draw every partial into the output. */
+static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v)
+{
+    set_view(r, v);
+    set_uniforms(r);
+    bind_output(r);
     glEnable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glUseProgram(r->target.id);
-    glUniformMatrix4fv(r->target_vp, 1, GL_FALSE, r->view_proj);
-    glUseProgram(r->trim.id);
-    glUniformMatrix4fv(r->trim_vp, 1, GL_FALSE, r->view_proj);
-
+    size_t n = 0;
+    adv_result res = build_items(r, ps, &n); /* draws the untrimmed partials into the output */
     /* Batches of items with pairwise disjoint rectangles share one round through S. */
     size_t start = 0;
-    while (start < n) {
+    while (res == ADV_OK && start < n) {
         size_t end = start + 1;
         while (end < n && end - start < MAX_BATCH) {
             bool disjoint = true;
@@ -707,45 +787,130 @@ adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* ps, const
         run_batch(r, ps, r->items + start, end - start);
         start = end;
     }
-    for (size_t i = 0; i < ps->count; i++) {
+    for (size_t i = 0; res == ADV_OK && i < ps->count; i++) {
         const adv_csg_partial* p = &ps->partials[i];
         rect where = project_box(r, &p->bounds, true);
         if (!rect_empty(where) && needs_probe(r, p))
             probe_layers(r, ps, p, where);
     }
-    unbind_units();
+    return res;
+}
+
+adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v,
+                          adv_csg_stats* stats)
+{
+    ADV_ASSERT(r && ps && v);
+    r->stats = (adv_csg_stats){ 0 };
+    adv__gl_state saved;
+    adv__gl_state_save(&saved);
+    adv_result res = ensure_buffers(r, v->width, v->height, true);
+    if (res == ADV_OK) {
+        r->out_fbo = r->result.fbo;
+        r->out_x = r->out_y = 0;
+        r->ids = v->ids;
+        memcpy(r->background, v->background, sizeof r->background);
+        clear_result(r);
+        res = draw_partials(r, ps, v);
+    }
+    r->have_result = res == ADV_OK;
     adv__gl_state_restore(&saved);
     if (stats)
         *stats = r->stats;
-    return ADV_OK;
+    return res;
+}
+
+/* The bound draw framebuffer has a depth and a stencil buffer (what adv_csg_draw needs). */
+static bool has_depth_stencil(GLint fbo)
+{
+    GLenum depth = fbo ? GL_DEPTH_ATTACHMENT : GL_DEPTH, stencil = fbo ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
+    GLint depth_bits = 0, stencil_bits = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                                          &depth_bits);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
+    return depth_bits > 0 && stencil_bits >= 8;
+}
+
+adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v,
+                        adv_csg_stats* stats)
+{
+    ADV_ASSERT(r && ps && v);
+    r->stats = (adv_csg_stats){ 0 };
+    adv__gl_state saved;
+    adv__gl_state_save(&saved);
+    if (!has_depth_stencil(saved.draw_fbo)) {
+        adv_logf(ADV_LOG_ERROR, "adv_csg_draw: the bound framebuffer needs a depth and an 8-bit stencil buffer");
+        adv__gl_state_restore(&saved);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
+    adv_result res = ensure_buffers(r, v->width, v->height, false);
+    if (res == ADV_OK) {
+        r->out_fbo = (GLuint)saved.draw_fbo;
+        r->out_x = saved.viewport[0];
+        r->out_y = saved.viewport[1];
+        r->ids = false;
+        r->have_result = false; /* the result buffers are not drawn: nothing to read back */
+        res = draw_partials(r, ps, v);
+        r->out_fbo = 0;
+    }
+    adv__gl_state_restore(&saved);
+    if (stats)
+        *stats = r->stats;
+    return res;
+}
+
+/* A blit copies depth only between identical depth formats, and never into a multisampled
+ * or the default framebuffer: check the bound draw framebuffer. */
+static bool can_blit_into(GLint fbo)
+{
+    if (fbo == 0)
+        return false;
+    GLint samples = 0, type = GL_NONE, depth = 0, stencil = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (samples != 0 || type == GL_NONE)
+        return false;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+    return depth == 24 && stencil == 8;
 }
 
 void adv_csg_shade(adv_csg_renderer* r)
 {
-    ADV_ASSERT(r && r->width > 0);
+    ADV_ASSERT(r && r->have_result);
     adv__gl_state saved;
     adv__gl_state_save(&saved);
     glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glUseProgram(r->shade.id);
-    bind_gbuffer_textures(&r->result, r->shade_depth, r->shade_id, r->shade_normal);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_BUFFER, r->color_texture);
-    glUniform1i(r->shade_colors, 3);
-    glUniformMatrix4fv(r->shade_inv, 1, GL_FALSE, r->inv_view_proj);
-    glUniform2f(r->shade_origin, (float)saved.viewport[0], (float)saved.viewport[1]);
-    glUniform2f(r->shade_size, (float)r->width, (float)r->height);
-    glUniform3fv(r->shade_eye, 1, r->eye);
-    glUniform4fv(r->shade_light, 1, r->light);
-    glUniform4fv(r->shade_background, 1, r->background);
-    adv_fullscreen_draw(&r->triangle);
-    unbind_units();
+    glDepthMask(GL_TRUE);
+    const GLint* vp = saved.viewport;
+    if (can_blit_into(saved.draw_fbo)) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, r->result.fbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glBlitFramebuffer(0, 0, r->width, r->height, vp[0], vp[1], vp[0] + r->width, vp[1] + r->height,
+                          GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    } else {
+        glDisable(GL_STENCIL_TEST);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glUseProgram(r->copy.id);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, r->result.depth);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, r->result.color);
+        glBindSampler(0, 0);
+        glBindSampler(1, 0);
+        glUniform1i(r->copy_color, 0);
+        glUniform1i(r->copy_depth, 1);
+        adv_fullscreen_draw(&r->triangle);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
     adv__gl_state_restore(&saved);
 }
 
@@ -757,8 +922,10 @@ static adv_result read_result(adv_csg_renderer* r, adv_image* out, GLenum attach
                               GLenum type, size_t texel, float (*convert)(const void* texel))
 {
     ADV_ASSERT(r && out);
-    if (r->width == 0)
+    if (!r->have_result) {
+        adv_logf(ADV_LOG_ERROR, "CSG readback: no adv_csg_render result (adv_csg_draw keeps none)");
         return ADV_ERR_INVALID_ARGUMENT;
+    }
     size_t w = (size_t)r->width, h = (size_t)r->height;
     unsigned char* raw = malloc(w * h * texel);
     if (!raw)
@@ -805,7 +972,11 @@ static float depth_to_float(const void* texel)
 
 adv_result adv_csg_read_ids(adv_csg_renderer* r, adv_image* out)
 {
-    return read_result(r, out, GL_COLOR_ATTACHMENT0, GL_RED_INTEGER, GL_UNSIGNED_SHORT, 2, id_to_float);
+    if (!r->ids) {
+        adv_logf(ADV_LOG_ERROR, "adv_csg_read_ids: the last adv_csg_render did not keep ids (view.ids)");
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
+    return read_result(r, out, GL_COLOR_ATTACHMENT1, GL_RED_INTEGER, GL_UNSIGNED_SHORT, 2, id_to_float);
 }
 
 adv_result adv_csg_read_depth(adv_csg_renderer* r, adv_image* out)

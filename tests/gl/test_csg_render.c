@@ -44,7 +44,7 @@ static void render_scene(const adv_scene* s, const float* clip, adv_image* ids, 
     }
     assert_int_equal(adv_csg_renderer_set_shapes(r, shapes, prepared.shape_count), ADV_OK);
     free(shapes);
-    adv_csg_view v = { .width = SIZE, .height = SIZE };
+    adv_csg_view v = { .width = SIZE, .height = SIZE, .ids = true };
     adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s->light, sizeof v.light);
     assert_int_equal(adv_csg_render(r, &prepared.partials, &v, stats), ADV_OK);
@@ -239,6 +239,83 @@ static void test_state_restored(void** state)
     adv_scene_deinit(&s);
 }
 
+/* adv_csg_draw straight into a framebuffer gives the picture adv_csg_render + adv_csg_shade
+ * gives, and composes with what the framebuffer holds: a quad drawn first, nearer than the
+ * solid, stays in front of it. */
+static void test_draw_into_framebuffer(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    adv_scene_csg prepared;
+    assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    adv_csg_shape shapes[8];
+    assert_true(prepared.shape_count <= 8);
+    for (size_t i = 0; i < prepared.shape_count; i++) {
+        shapes[i].mesh = prepared.meshes[i];
+        memcpy(shapes[i].color, prepared.colors[i], sizeof shapes[i].color);
+    }
+    assert_int_equal(adv_csg_renderer_set_shapes(r, shapes, prepared.shape_count), ADV_OK);
+    adv_csg_view v = { .width = SIZE, .height = SIZE, .background = { 0.1f, 0.2f, 0.3f, 1 } };
+    adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s.light, sizeof v.light);
+    adv_target a, b;
+    assert_int_equal(adv_target_init(&a, &(adv_target_desc){ .width = SIZE, .height = SIZE }), ADV_OK);
+    assert_int_equal(adv_target_init(&b, &(adv_target_desc){ .width = SIZE, .height = SIZE }), ADV_OK);
+    adv_target_bind(&a);
+    assert_int_equal(adv_csg_render(r, &prepared.partials, &v, NULL), ADV_OK);
+    adv_csg_shade(r);
+    adv_target_bind(&b);
+    glClearColor(0.1f, 0.2f, 0.3f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, NULL), ADV_OK);
+    adv_image ia, ib;
+    assert_int_equal(adv_target_read(&a, &ia, ADV_PIXEL_U8), ADV_OK);
+    assert_int_equal(adv_target_read(&b, &ib, ADV_PIXEL_U8), ADV_OK);
+    assert_false(adv_image_is_uniform(&ia));
+    adv_test_assert_images_close("csg_draw_vs_render", &ib, &ia, 0.0);
+    /* After adv_csg_draw there is no result to read back. */
+    adv_image none;
+    assert_int_equal(adv_csg_read_depth(r, &none), ADV_ERR_INVALID_ARGUMENT);
+
+    /* An occluder at window depth 0 over the left half: the solid must not cover it. */
+    adv_target_bind(&b);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, SIZE / 2, SIZE);
+    glClearColor(1, 0, 1, 1);
+    glClearDepth(0.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearDepth(1.0);
+    glClearColor(0, 0, 0, 0);
+    glDisable(GL_SCISSOR_TEST);
+    assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, NULL), ADV_OK);
+    adv_image ic;
+    assert_int_equal(adv_target_read(&b, &ic, ADV_PIXEL_U8), ADV_OK);
+    size_t magenta_left = 0, solid_right = 0;
+    const uint8_t* px = ic.pixels;
+    const uint8_t* pa = ia.pixels;
+    for (size_t i = 0; i < (size_t)SIZE * SIZE; i++) {
+        bool left = i % SIZE < SIZE / 2;
+        bool magenta = px[4 * i] == 255 && px[4 * i + 1] == 0 && px[4 * i + 2] == 255;
+        magenta_left += left && magenta;
+        solid_right += !left && memcmp(px + 4 * i, pa + 4 * i, 4) == 0;
+    }
+    assert_int_equal(magenta_left, (size_t)SIZE * SIZE / 2);
+    assert_int_equal(solid_right, (size_t)SIZE * SIZE / 2);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg draw");
+    adv_image_deinit(&ia);
+    adv_image_deinit(&ib);
+    adv_image_deinit(&ic);
+    adv_target_deinit(&a);
+    adv_target_deinit(&b);
+    adv_csg_renderer_destroy(r);
+    adv_scene_csg_deinit(&prepared);
+    adv_scene_deinit(&s);
+}
+
 /* Quads are refused with a message naming the shape and face. */
 static void test_rejects_polygons(void** state)
 {
@@ -277,6 +354,7 @@ int main(void)
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
         cmocka_unit_test(test_state_restored),
+        cmocka_unit_test(test_draw_into_framebuffer),
         cmocka_unit_test(test_rejects_polygons),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);

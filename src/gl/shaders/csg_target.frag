@@ -1,16 +1,40 @@
 #version 330 core
-// Stencil CSG: the target's id (1-based primitive index) and its normal, flipped for the
-// back faces of a subtracted primitive, which face the viewer from inside the cavity.
-in vec3 v_normal;
+// Stencil CSG: a target surface into the output where its classification in the scratch
+// buffer kept it, with its primitive id. Survival is read from the scratch buffer either as
+// depth (< 1: the discard passes left it) or, with STENCIL_SURVIVAL (GL 4.3 stencil
+// texturing), straight from the stencil: the "drawn" bit and the round's parity bits, which
+// saves the discard pass.
+in vec4 v_color;
 
-uniform uint u_id;
-uniform float u_flip; // 1 front faces, -1 back faces
+#ifdef STENCIL_SURVIVAL
+uniform usampler2D u_scratch; // the scratch stencil
+uniform uint u_mask;          // drawn bit | parity bits in use
+uniform uint u_want;          // drawn bit | bits that must be 1 (intersected primitives)
+#else
+uniform sampler2D u_scratch;  // the classified depth of this target layer
+#endif
+uniform bool u_check;         // false: a target without trimming primitives, always kept
+uniform vec2 u_size;          // the buffers' size in pixels
+uniform vec2 u_origin;        // the output viewport's lower-left corner
+uniform uint u_id;            // 1-based primitive index
 
-layout(location = 0) out uint o_id;
-layout(location = 1) out vec4 o_normal;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uint o_id;
+
+bool survived()
+{
+    vec2 uv = (gl_FragCoord.xy - u_origin) / u_size;
+#ifdef STENCIL_SURVIVAL
+    return (texture(u_scratch, uv).r & u_mask) == u_want;
+#else
+    return texture(u_scratch, uv).r < 1.0;
+#endif
+}
 
 void main()
 {
+    if (u_check && !survived())
+        discard;
+    o_color = v_color;
     o_id = u_id;
-    o_normal = vec4(u_flip * normalize(v_normal), 0.0);
 }

@@ -1,5 +1,6 @@
 #version 330 core
-// Stencil CSG: trimming primitives and the discard pass write only depth and stencil.
+// Stencil CSG: depth and stencil only (targets into the scratch buffer, trimming
+// primitives, the discard pass).
 void main()
 {
 }

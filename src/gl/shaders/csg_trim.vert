@@ -1,5 +1,6 @@
 #version 330 core
-// Stencil CSG: a trimming primitive, drawn depth-only to toggle its parity bit.
+// Stencil CSG: a primitive drawn depth-only -- a target layer into the scratch buffer, or a
+// trimming primitive toggling its parity bit. Invariant like csg_target.vert.
 layout(location = 0) in vec3 a_position;
 
 uniform mat4 u_view_proj;
