@@ -7,22 +7,7 @@ SCENES=$2
 DATA=$3
 OUT=$4
 rm -rf "$OUT" && mkdir -p "$OUT"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {
-    code=$1; what=$2; shift 3
-    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
-    got=$?
-    if [ "$got" -ne "$code" ]; then
-        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
-    else
-        echo "ok: $what"
-    fi
-}
-has() {
-    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
-        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
-}
+. "$(dirname "$0")/lib.sh"
 # PNG header fields: width, height (4 bytes each, big-endian), bit depth, colour type.
 ihdr() { od -An -t u1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
 check_ihdr() {
@@ -75,5 +60,4 @@ has out "^partials=[1-9]" "stats line"
 (cd "$OUT" && "$ADVGL" csg "$SCENES/touching.json" --size 32x32 >/dev/null 2>&1)
 [ -s "$OUT/touching.png" ] && echo "ok: default output name" || fail "no touching.png by default"
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

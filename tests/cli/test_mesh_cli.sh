@@ -6,22 +6,7 @@ ADVGL=$1
 DATA=$2
 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {
-    code=$1; what=$2; shift 3
-    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
-    got=$?
-    if [ "$got" -ne "$code" ]; then
-        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
-    else
-        echo "ok: $what"
-    fi
-}
-has() {
-    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
-        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
-}
+. "$(dirname "$0")/lib.sh"
 
 expect 2 "no verb" -- "$ADVGL" mesh
 expect 2 "unknown verb" -- "$ADVGL" mesh frob
@@ -78,5 +63,4 @@ expect 1 "write into a missing directory" -- "$ADVGL" mesh weld "$DATA/mesh/cube
 has err "/nonexistent/w.obj" "output path named"
 ls "$OUT" | grep -q tmp && fail "temporary files left in $OUT"
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

@@ -7,22 +7,7 @@ ADVGL=$1
 DATA=$2
 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {
-    code=$1; what=$2; shift 3
-    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
-    got=$?
-    if [ "$got" -ne "$code" ]; then
-        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
-    else
-        echo "ok: $what"
-    fi
-}
-has() {
-    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
-        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
-}
+. "$(dirname "$0")/lib.sh"
 # No file of the prefix may exist (after a failure).
 none() {
     n=$(ls "$OUT" | grep -c "^$1-") || true
@@ -117,5 +102,4 @@ has err "half-1.png" "the failing level named"
 [ -e "$OUT/half-0.png" ] && fail "half-0.png left behind" || echo "ok: nothing half-written"
 ls "$OUT" | grep -q "tmp" && fail "temporary files left in $OUT"
 
-echo "$failures failure(s)"
-[ "$failures" -eq 0 ]
+finish

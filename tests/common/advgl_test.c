@@ -150,6 +150,31 @@ adv_allocator adv_test_counting_allocator(adv_test_counting* n)
     return (adv_allocator){ count_alloc, count_free, n };
 }
 
+static void* failing_alloc(size_t size, void* user)
+{
+    adv_test_failing* f = user;
+    if (f->budget-- <= 0)
+        return NULL;
+    f->allocs++;
+    f->live++;
+    return malloc(size);
+}
+
+static void failing_free(void* p, void* user)
+{
+    adv_test_failing* f = user;
+    if (p) {
+        f->frees++;
+        f->live--;
+    }
+    free(p);
+}
+
+adv_allocator adv_test_failing_allocator(adv_test_failing* f)
+{
+    return (adv_allocator){ failing_alloc, failing_free, f };
+}
+
 static bool is_dot_entry(const char* n)
 {
     return n[0] == '.' && (!n[1] || (n[1] == '.' && !n[2]));

@@ -58,6 +58,15 @@ typedef struct adv_test_counting {
 } adv_test_counting;
 adv_allocator adv_test_counting_allocator(adv_test_counting* n);
 
+/* An allocator that fails every allocation after the first `budget` and counts the blocks
+ * it hands out and takes back: for "every allocation failing in turn" tests, where
+ * live == 0 afterwards proves nothing leaked. */
+typedef struct adv_test_failing {
+    int budget;
+    int allocs, frees, live;
+} adv_test_failing;
+adv_allocator adv_test_failing_allocator(adv_test_failing* f);
+
 /* cmocka group setup/teardown for GL tests: capture the log and create one headless context
  * (adv_test_ctx), then clear the log and destroy it. */
 int adv_test_gl_setup(void** state);

@@ -1063,26 +1063,6 @@ static void test_normalize_limit(void** st)
     adv_test_log_clear();
 }
 
-/* An allocator that fails after `budget` successful allocations. */
-typedef struct failing {
-    int budget, live;
-} failing;
-
-static void* fail_alloc(size_t size, void* user)
-{
-    failing* f = user;
-    if (f->budget-- <= 0)
-        return NULL;
-    f->live++;
-    return malloc(size);
-}
-
-static void fail_free(void* p, void* user)
-{
-    ((failing*)user)->live--;
-    free(p);
-}
-
 /* The text of a tree whose allocator fails: the walk's stack (for trees deeper than its
  * initial storage) comes from malloc instead; format has no error result. */
 static const char* text_with_malloc(adv_csg_tree* t)
@@ -1156,8 +1136,8 @@ static void test_out_of_memory(void** st)
             int failures[STAGE_DONE] = { 0 };
             int budget = 0;
             for (;; budget++) {
-                failing f = { budget, 0 };
-                adv_allocator a = { fail_alloc, fail_free, &f };
+                adv_test_failing f = { .budget = budget };
+                adv_allocator a = adv_test_failing_allocator(&f);
                 adv_test_log_clear();
                 int stage = pipeline(exprs[e], bounded ? boxes : NULL, &a);
                 assert_int_equal(f.live, 0);

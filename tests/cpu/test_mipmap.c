@@ -640,27 +640,6 @@ static void test_invalid_desc(void** state)
     adv_image_deinit(&img);
 }
 
-/* Fails every allocation after the first `budget`. */
-typedef struct failing {
-    int budget, allocs, frees;
-} failing;
-
-static void* failing_alloc(size_t size, void* user)
-{
-    failing* f = user;
-    if (f->budget-- <= 0)
-        return NULL;
-    f->allocs++;
-    return malloc(size);
-}
-
-static void failing_free(void* p, void* user)
-{
-    if (p)
-        ((failing*)user)->frees++;
-    free(p);
-}
-
 static void test_allocator_and_out_of_memory(void** state)
 {
     (void)state;
@@ -669,8 +648,8 @@ static void test_allocator_and_out_of_memory(void** state)
     for (adv_mip_filter f = ADV_MIP_FILTER_BOX; f <= ADV_MIP_FILTER_CUBIC; f++) {
         bool succeeded = false;
         for (int budget = 0; !succeeded; budget++) {
-            failing n = { budget, 0, 0 };
-            adv_allocator a = { failing_alloc, failing_free, &n };
+            adv_test_failing n = { .budget = budget };
+            adv_allocator a = adv_test_failing_allocator(&n);
             adv_mip_chain chain;
             adv_test_log_clear();
             adv_result r = adv_mip_generate(&chain, &img, &(adv_mip_desc){

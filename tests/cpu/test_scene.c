@@ -674,26 +674,6 @@ static void test_touching_is_exact(void** st)
     adv_scene_deinit(&s);
 }
 
-/* An allocator that fails after `budget` successful allocations. */
-typedef struct failing {
-    int budget, live;
-} failing;
-
-static void* fail_alloc(size_t size, void* user)
-{
-    failing* f = user;
-    if (f->budget-- <= 0)
-        return NULL;
-    f->live++;
-    return malloc(size);
-}
-
-static void fail_free(void* p, void* user)
-{
-    ((failing*)user)->live--;
-    free(p);
-}
-
 /* Every allocation failing in turn: ADV_ERR_OUT_OF_MEMORY, nothing leaked, out zeroed. */
 static void test_out_of_memory(void** st)
 {
@@ -701,8 +681,8 @@ static void test_out_of_memory(void** st)
     adv_test_log_capture();
     int ok_at = -1;
     for (int budget = 0; budget < 400 && ok_at < 0; budget++) {
-        failing f = { budget, 0 };
-        adv_allocator a = { fail_alloc, fail_free, &f };
+        adv_test_failing f = { .budget = budget };
+        adv_allocator a = adv_test_failing_allocator(&f);
         adv_scene s;
         adv_test_log_clear();
         adv_result r = adv_scene_parse(example, strlen(example), "t.json", adv_test_data("mesh"),

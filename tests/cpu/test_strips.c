@@ -860,26 +860,6 @@ static void test_allocator(void** st)
     free_list(&g);
 }
 
-/* An allocator that fails after `budget` successful allocations. */
-typedef struct failing {
-    int budget, live;
-} failing;
-
-static void* fail_alloc(size_t size, void* user)
-{
-    failing* f = user;
-    if (f->budget-- <= 0)
-        return NULL;
-    f->live++;
-    return malloc(size);
-}
-
-static void fail_free(void* p, void* user)
-{
-    ((failing*)user)->live--;
-    free(p);
-}
-
 static void test_out_of_memory(void** st)
 {
     (void)st;
@@ -895,8 +875,8 @@ static void test_out_of_memory(void** st)
     assert_non_null(dst);
     int ok_at = -1;
     for (int budget = 0; budget < 10 && ok_at < 0; budget++) {
-        failing f = { budget, 0 };
-        adv_allocator a = { fail_alloc, fail_free, &f };
+        adv_test_failing f = { .budget = budget };
+        adv_allocator a = adv_test_failing_allocator(&f);
         adv_test_log_clear();
         n = 1;
         adv_result r = adv_strips_build(dst, cap, &m, &(adv_strips_desc){ .allocator = &a }, &n,
@@ -912,8 +892,8 @@ static void test_out_of_memory(void** st)
     }
     assert_true(ok_at >= 2); /* the block, the key buffer, the sequential pass's output */
     for (int budget = 0; budget < 10; budget++) {
-        failing f = { budget, 0 };
-        adv_allocator a = { fail_alloc, fail_free, &f };
+        adv_test_failing f = { .budget = budget };
+        adv_allocator a = adv_test_failing_allocator(&f);
         adv_result r = adv_fans_build(dst, cap, &m, &(adv_fans_desc){ .allocator = &a }, &n,
                                       NULL);
         assert_int_equal(f.live, 0);

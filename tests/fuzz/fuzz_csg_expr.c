@@ -10,6 +10,7 @@
  *   - the sum of products' text parses to a tree that classifies as the sum does.
  * A normalization may end at ADV_ERR_LIMIT, leaving the tree as it was. Any mismatch traps;
  * so do crashes, leaks, hangs and sanitizer reports. */
+#include "fuzz_common.h"
 #include <advgl/csg.h>
 
 #include <stdlib.h>
@@ -19,26 +20,6 @@
 #define MEMBERSHIPS 6
 
 static const char* const names[NAMES] = { "a", "b", "c", "d", "e", "f", "g", "h" };
-
-static void quiet(adv_log_level level, const char* msg, void* user)
-{
-    (void)level;
-    (void)user;
-    volatile size_t n = strlen(msg); /* touch the message: a bad format shows up */
-    (void)n;
-}
-
-int LLVMFuzzerInitialize(int* argc, char*** argv);
-int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
-
-int LLVMFuzzerInitialize(int* argc, char*** argv)
-{
-    (void)argc;
-    (void)argv;
-    adv_log_set_callback(quiet, NULL);
-    adv_log_set_level(ADV_LOG_DEBUG);
-    return 0;
-}
 
 static void check(bool ok)
 {

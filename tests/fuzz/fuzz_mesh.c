@@ -7,32 +7,12 @@
  * are small too. Any result is fine; a crash, a leak, a sanitizer report, a hang, or a mesh
  * that does not validate is not. assimp's other formats (ADV_MESH_FORMAT_ASSIMP) are not
  * fuzzed here: advgl does not guard them (see advgl/mesh_io.h). */
+#include "fuzz_common.h"
 #include <advgl/mesh_io.h>
 
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
-
-static void quiet(adv_log_level level, const char* msg, void* user)
-{
-    (void)level;
-    (void)user;
-    /* Touch the message so a bad format string or dangling name is still caught. */
-    volatile size_t n = strlen(msg);
-    (void)n;
-}
-
-int LLVMFuzzerInitialize(int* argc, char*** argv);
-int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
-
-int LLVMFuzzerInitialize(int* argc, char*** argv)
-{
-    (void)argc;
-    (void)argv;
-    adv_log_set_callback(quiet, NULL);
-    adv_log_set_level(ADV_LOG_DEBUG); /* format every message */
-    return 0;
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

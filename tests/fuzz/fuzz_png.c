@@ -1,32 +1,12 @@
 /* libFuzzer target: adv_png_read_memory on arbitrary bytes, with small limits so that a
  * header claiming a huge image is refused rather than allocated. Any result is fine; a
  * crash, a leak, a sanitizer report or a hang is not. Seed corpus: tests/data/png. */
+#include "fuzz_common.h"
 #include <advgl/png.h>
 
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
-
-static void quiet(adv_log_level level, const char* msg, void* user)
-{
-    (void)level;
-    (void)user;
-    /* Touch the message so a bad format string or dangling name is still caught. */
-    volatile size_t n = strlen(msg);
-    (void)n;
-}
-
-int LLVMFuzzerInitialize(int* argc, char*** argv);
-int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
-
-int LLVMFuzzerInitialize(int* argc, char*** argv)
-{
-    (void)argc;
-    (void)argv;
-    adv_log_set_callback(quiet, NULL);
-    adv_log_set_level(ADV_LOG_DEBUG); /* format every message */
-    return 0;
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

@@ -7,6 +7,7 @@
  *
  * Inputs asking for more than about a million tessellated vertices in all are skipped: a
  * 4096 x 4096 sphere is legal and merely slow, which is not what this fuzzer looks for. */
+#include "fuzz_common.h"
 #include <advgl/scene.h>
 
 #include <jansson.h>
@@ -16,26 +17,6 @@
 #include <string.h>
 
 #define MAX_WORK ((double)(1 << 20))
-
-static void quiet(adv_log_level level, const char* msg, void* user)
-{
-    (void)level;
-    (void)user;
-    volatile size_t n = strlen(msg); /* touch it: a dangling name or bad format shows up */
-    (void)n;
-}
-
-int LLVMFuzzerInitialize(int* argc, char*** argv);
-int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
-
-int LLVMFuzzerInitialize(int* argc, char*** argv)
-{
-    (void)argc;
-    (void)argv;
-    adv_log_set_callback(quiet, NULL);
-    adv_log_set_level(ADV_LOG_DEBUG);
-    return 0;
-}
 
 static double segments(const json_t* prim, const char* key)
 {

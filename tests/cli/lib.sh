@@ -1,0 +1,29 @@
+# Shared by the tests/cli/test_*.sh scripts (sourced after they set OUT): run a command and
+# check its exit code and output. Each check prints "ok: ..." or "FAIL: ..." and counts
+# failures; a script ends with `finish`.
+failures=0
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect CODE DESCRIPTION -- COMMAND...: run it, keep stdout/stderr in $OUT/last.{out,err}
+expect() {
+    code=$1; what=$2; shift 3
+    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
+    got=$?
+    if [ "$got" -ne "$code" ]; then
+        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
+    else
+        echo "ok: $what"
+    fi
+}
+
+# has out|err PATTERN DESCRIPTION: the last command's stdout or stderr matches (grep)
+has() {
+    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
+        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
+}
+
+finish() {
+    echo "$failures failure(s)"
+    [ "$failures" -eq 0 ]
+}
