@@ -8,6 +8,7 @@
 #include "geom/solids_internal.h" /* adv__mesh_closed */
 
 #include <advgl/mesh_io.h>
+#include <advgl/mesh_orient.h>
 #include <advgl/normals.h>
 #include <advgl/solids.h>
 #include <advgl/tessellate.h>
@@ -246,6 +247,16 @@ static adv_result prepare_mesh(const adv__scene_ctx* c, const char* label, adv_m
             return r;
         adv_mesh_deinit(m);
         *m = t;
+    }
+    /* Files may be inside out (whole or in part): CSG and capping tell the outside by the
+     * winding. Flipped faces make the file's normals wrong too: they are recomputed. */
+    adv_mesh_orient_report report = { 0 };
+    adv_result orient = adv_mesh_orient(m, &(adv_mesh_orient_desc){ .allocator = c->allocator }, &report);
+    if (orient != ADV_OK)
+        return orient;
+    if (report.faces_flipped > 0 && m->normals) {
+        adv_free(m->allocator, m->normals);
+        m->normals = NULL;
     }
     if (!m->normals) {
         adv_result r = adv_mesh_normals(&t, m, &(adv_normals_desc){ .allocator = c->allocator });

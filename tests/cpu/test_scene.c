@@ -505,6 +505,38 @@ static void test_mesh_primitives(void** st)
     assert_float_equal(s.bounds.max[2], 2.0, 0);
     adv_scene_deinit(&s);
 
+    /* An inside-out mesh (every face wound clockwise from outside) comes out outward. */
+    snprintf(path, sizeof path, "%s/parts/inverted.obj", dir);
+    fp = fopen(path, "wb");
+    assert_non_null(fp);
+    fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n", fp);
+    fclose(fp);
+    const char* inverted = "{\"primitives\": [{\"name\": \"t\", \"mesh\": \"parts/inverted.obj\"}]}";
+    assert_int_equal(adv_scene_parse(inverted, strlen(inverted), "i.json", dir, &s, NULL), ADV_OK);
+    const adv_mesh* tm = &s.primitives[0].mesh;
+    double volume = 0;
+    for (size_t f = 0; f < tm->face_count; f++) {
+        const uint32_t* ix = adv_mesh_face(tm, f);
+        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1], *cc = tm->positions + 3 * ix[2];
+        volume += (a[0] * ((double)b[1] * cc[2] - (double)b[2] * cc[1]) - a[1] * ((double)b[0] * cc[2] - (double)b[2] * cc[0]) +
+                   a[2] * ((double)b[0] * cc[1] - (double)b[1] * cc[0])) / 6.0;
+    }
+    assert_float_equal(volume, 1.0 / 6.0, 1e-6);
+    /* ...and every face and its vertex normals point away from the centre. */
+    for (size_t f = 0; f < tm->face_count; f++) {
+        const uint32_t* ix = adv_mesh_face(tm, f);
+        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1], *cc = tm->positions + 3 * ix[2];
+        double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+        double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+        double out = n[0] * (a[0] - 0.25) + n[1] * (a[1] - 0.25) + n[2] * (a[2] - 0.25);
+        assert_true(out > 0);
+        for (int k = 0; k < 3; k++) {
+            const float* vn = tm->normals + 3 * ix[k];
+            assert_true(vn[0] * n[0] + vn[1] * n[1] + vn[2] * n[2] > 0);
+        }
+    }
+    adv_scene_deinit(&s);
+
     /* A mesh the loader rejects: one message, labelled with the scene and JSON path. */
     snprintf(path, sizeof path, "%s/parts/bad.obj", dir);
     fp = fopen(path, "wb");
