@@ -153,8 +153,9 @@ static int render_frames(csg_run* run, const csg_options* o)
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "rendering %s failed: %s", o->scene, adv_result_string(r));
     if (o->stats)
-        printf("partials=%zu layers=%zu trim_draws=%zu merges=%zu batches=%zu\n", stats.partials,
-               stats.layers, stats.trim_draws, stats.merges, stats.batches);
+        printf("partials=%zu layers=%zu extra_layers=%zu trim_draws=%zu merges=%zu batches=%zu\n",
+               stats.partials, stats.layers, stats.extra_layers, stats.trim_draws, stats.merges,
+               stats.batches);
     return 0;
 }
 

@@ -55,6 +55,7 @@ typedef struct adv_csg_stats {
     size_t trim_draws;     /* trimming primitive draws */
     size_t merges;         /* merge passes into the result */
     size_t batches;        /* scratch-buffer rounds */
+    size_t extra_layers;   /* layers found beyond the declared convexity */
 } adv_csg_stats;
 
 adv_result adv_csg_renderer_create(adv_csg_renderer** out);

@@ -24,9 +24,11 @@
  *   - The target is drawn with a polygon offset pushing it slightly away from the eye: a point
  *     is classified as if just inside its own solid, so faces shared with or touching a
  *     trimming primitive resolve the way regularized set operations do instead of z-fighting.
- *   - A target whose convexity is not known exactly (not 1 by an exact test) gets further
- *     layers while an occlusion query still finds fragments, so an underestimated convexity
- *     costs a pass instead of a wrong picture.
+ *   - A target whose convexity is not known exactly (not 1 by an exact test) has its
+ *     fragments counted per pixel while its last declared layer is selected (the stencil
+ *     counter ends at the count); one read of that counter gives how many layers really
+ *     exist and where, and the missing ones are drawn in that tight rectangle. An
+ *     underestimated convexity costs a small pass instead of a wrong picture.
  */
 #include "internal.h"
 
@@ -61,6 +63,8 @@ typedef struct item {
     bool counted; /* layer selected by the stencil counter (else: nearest fragment) */
     rect r;
     bool by_stencil; /* survival read from S's stencil bits (no discard pass) */
+    bool count_layers; /* the last declared layer of a counted target: read the counter */
+    size_t partial_index;
     GLuint plain_mask, comp_mask; /* by_stencil: the round's parity bits */
 } item;
 
@@ -81,11 +85,16 @@ struct adv_csg_renderer {
     adv_program trim, fill, copy;
     GLint trim_vp, copy_color, copy_depth;
     adv_fullscreen triangle;
-    GLuint query;
+    struct extra_layers {
+        uint32_t count; /* fragments per pixel at most: the layers that exist */
+        rect r;         /* where there are more than the declared layers */
+    } * extra;          /* per partial, for the frame being drawn */
+    size_t extra_capacity;
+    uint8_t* counts;    /* stencil read back, width * height */
 
     adv_gl_mesh* meshes;
     adv_box3* bounds;
-    bool* convex; /* exactly convex: one layer, no probe */
+    bool* convex; /* exactly convex: one layer, nothing counted */
     float (*colors)[4];
     size_t shape_count;
 
@@ -253,6 +262,10 @@ static adv_result ensure_buffers(adv_csg_renderer* r, int w, int h, bool result)
         adv_logf(ADV_LOG_ERROR, "CSG: size %dx%d is outside 1..%d", w, h, max_size);
         return ADV_ERR_INVALID_ARGUMENT;
     }
+    free(r->counts);
+    r->counts = malloc((size_t)w * (size_t)h);
+    if (!r->counts)
+        return ADV_ERR_OUT_OF_MEMORY;
     adv_result res = buffer_init(&r->scratch, w, h, false, "csg scratch");
     if (res == ADV_OK && result)
         res = buffer_init(&r->result, w, h, true, "csg result");
@@ -329,8 +342,7 @@ adv_result adv_csg_renderer_create(adv_csg_renderer** out)
     adv_result res = init_programs(r);
     if (res == ADV_OK)
         res = adv_fullscreen_init(&r->triangle);
-    if (res == ADV_OK)
-        glGenQueries(1, &r->query);
+
     adv__gl_state_restore(&saved);
     if (res != ADV_OK) {
         adv_csg_renderer_destroy(r);
@@ -371,14 +383,15 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r)
     adv_program_deinit(&r->fill);
     adv_program_deinit(&r->copy);
     adv_fullscreen_deinit(&r->triangle);
-    glDeleteQueries(1, &r->query);
+    free(r->extra);
+    free(r->counts);
     free(r);
 }
 
 /* ---- shapes -------------------------------------------------------------------------------- */
 
 /* Exactly convex: every vertex on or behind every face's plane (relative tolerance). Meshes
- * too large to test in reasonable time count as not convex: they get the layer probe. */
+ * too large to test in reasonable time count as not convex: their layers are counted. */
 static bool mesh_is_convex(const adv_mesh* m)
 {
     if ((double)m->face_count * (double)m->vertex_count > 4e7)
@@ -479,6 +492,33 @@ static void select_layer(const item* it)
     glStencilOp(GL_INCR, GL_INCR, GL_INCR);
 }
 
+/* After the counted draw of a target's last declared layer, S's stencil holds how many of
+ * its fragments each pixel got: read it back and note how many layers exist, and where
+ * there are more than declared. */
+static void count_layers(adv_csg_renderer* r, const item* it)
+{
+    const adv_csg_partial* p = it->partial;
+    struct extra_layers* e = &r->extra[it->partial_index];
+    rect q = it->r;
+    int w = q.x1 - q.x0, h = q.y1 - q.y0;
+    GLint alignment;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(q.x0, q.y0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, r->counts);
+    glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+    rect more = { q.x1, q.y1, q.x0, q.y0 };
+    uint32_t most = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint32_t c = r->counts[(size_t)y * (size_t)w + (size_t)x];
+            most = c > most ? c : most;
+            if (c > p->layers)
+                more = rect_union(more, (rect){ q.x0 + x, q.y0 + y, q.x0 + x + 1, q.y0 + y + 1 });
+        }
+    e->count = most;
+    e->r = more;
+}
+
 /* Step 1: the target layer's depth in the item's rectangle of S, pushed slightly away. */
 static void draw_target_depth(adv_csg_renderer* r, const item* it)
 {
@@ -503,6 +543,8 @@ static void draw_target_depth(adv_csg_renderer* r, const item* it)
     glUseProgram(r->trim.id);
     adv_gl_mesh_draw(&r->meshes[p->target]);
     glDisable(GL_POLYGON_OFFSET_FILL);
+    if (it->count_layers)
+        count_layers(r, it);
     if (it->counted)
         glClear(GL_STENCIL_BUFFER_BIT); /* the counter's bits become parity bits */
     r->stats.layers++;
@@ -646,25 +688,23 @@ static void run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, item* bat
     r->stats.batches++;
 }
 
-/* Layers beyond the declared convexity of a target not known to be convex: draw the next
- * layer with an occlusion query and go on while it has fragments. */
-static void probe_layers(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_partial* p, rect where)
+/* The layers the counter found beyond the declared convexity, each in the tight rectangle
+ * where they exist. */
+static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
 {
-    for (uint32_t k = p->layers; k < MAX_LAYERS; k++) {
-        item it = { .partial = p, .layer = k, .counted = true, .r = where };
-        bind_scratch(r);
-        glBeginQuery(GL_ANY_SAMPLES_PASSED, r->query);
-        draw_target_depth(r, &it);
-        glEndQuery(GL_ANY_SAMPLES_PASSED);
-        GLuint any = 0;
-        glGetQueryObjectuiv(r->query, GL_QUERY_RESULT, &any);
-        if (!any)
-            return;
-        run_batch(r, ps, &it, 1);
+    for (size_t i = 0; i < ps->count; i++) {
+        const adv_csg_partial* p = &ps->partials[i];
+        const struct extra_layers* e = &r->extra[i];
+        uint32_t count = e->count < MAX_LAYERS ? e->count : MAX_LAYERS;
+        for (uint32_t k = p->layers; k < count && !rect_empty(e->r); k++) {
+            item it = { .partial = p, .partial_index = i, .layer = k, .counted = true, .r = e->r };
+            run_batch(r, ps, &it, 1);
+            r->stats.extra_layers++;
+        }
     }
 }
 
-static bool needs_probe(const adv_csg_renderer* r, const adv_csg_partial* p)
+static bool layers_counted(const adv_csg_renderer* r, const adv_csg_partial* p)
 {
     return p->count > 0 && !(p->layers == 1 && r->convex[p->target]);
 }
@@ -683,6 +723,14 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
         r->items = grown;
         r->item_capacity = n;
     }
+    if (ps->count > r->extra_capacity) {
+        struct extra_layers* grown = realloc(r->extra, ps->count * sizeof *grown);
+        if (!grown)
+            return ADV_ERR_OUT_OF_MEMORY;
+        r->extra = grown;
+        r->extra_capacity = ps->count;
+    }
+    memset(r->extra, 0, ps->count * sizeof *r->extra);
     n = 0;
     for (size_t i = 0; i < ps->count; i++) {
         const adv_csg_partial* p = &ps->partials[i];
@@ -696,12 +744,13 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
             continue;
         }
         /* Not a known-convex target: every layer by the counter, so layers partition. */
-        bool counted = needs_probe(r, p);
+        bool counted = layers_counted(r, p);
         uint32_t layers = p->layers < MAX_LAYERS ? p->layers : MAX_LAYERS;
         bool by_stencil = r->stencil_texturing && !counted && layers == 1 && p->count <= STENCIL_ROUND_BITS;
         for (uint32_t k = 0; k < layers; k++)
-            r->items[n++] = (item){ .partial = p, .layer = k, .counted = counted, .r = where,
-                                    .by_stencil = by_stencil };
+            r->items[n++] = (item){ .partial = p, .partial_index = i, .layer = k, .counted = counted,
+                                    .r = where, .by_stencil = by_stencil,
+                                    .count_layers = counted && k + 1 == layers };
     }
     *count = n;
     return ADV_OK;
@@ -787,12 +836,8 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
         run_batch(r, ps, r->items + start, end - start);
         start = end;
     }
-    for (size_t i = 0; res == ADV_OK && i < ps->count; i++) {
-        const adv_csg_partial* p = &ps->partials[i];
-        rect where = project_box(r, &p->bounds, true);
-        if (!rect_empty(where) && needs_probe(r, p))
-            probe_layers(r, ps, p, where);
-    }
+    if (res == ADV_OK)
+        draw_extra_layers(r, ps);
     return res;
 }
 
