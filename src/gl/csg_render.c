@@ -888,6 +888,12 @@ adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* ps, const a
         adv__gl_state_restore(&saved);
         return ADV_ERR_INVALID_ARGUMENT;
     }
+    if (saved.viewport[2] != v->width || saved.viewport[3] != v->height) {
+        adv_logf(ADV_LOG_ERROR, "adv_csg_draw: the viewport is %dx%d but the view %dx%d", saved.viewport[2],
+                 saved.viewport[3], v->width, v->height);
+        adv__gl_state_restore(&saved);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
     adv_result res = ensure_buffers(r, v->width, v->height, false);
     if (res == ADV_OK) {
         r->out_fbo = (GLuint)saved.draw_fbo;

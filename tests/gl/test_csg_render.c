@@ -279,6 +279,12 @@ static void test_draw_into_framebuffer(void** state)
     /* After adv_csg_draw there is no result to read back. */
     adv_image none;
     assert_int_equal(adv_csg_read_depth(r, &none), ADV_ERR_INVALID_ARGUMENT);
+    /* A viewport of another size than the view's is refused, naming both. */
+    glViewport(0, 0, SIZE / 2, SIZE);
+    adv_test_log_clear();
+    assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, NULL), ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("the viewport is 128x256 but the view 256x256"));
+    glViewport(0, 0, SIZE, SIZE);
 
     /* An occluder at window depth 0 over the left half: the solid must not cover it. */
     adv_target_bind(&b);
