@@ -10,7 +10,8 @@
 #include <unistd.h>
 
 static const cli_command* const commands[] = { &cmd_list, &cmd_run, &cmd_gallery, &cmd_info,
-                                                 &cmd_mesh, &cmd_csg, &cmd_mipmap };
+                                                 &cmd_mesh, &cmd_csg, &cmd_mipmap,
+                                                 &cmd_zprec, &cmd_zplot };
 enum { command_count = sizeof commands / sizeof commands[0] };
 
 static void print_overview(FILE* f)
