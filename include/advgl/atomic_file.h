@@ -7,6 +7,10 @@
  * rename cannot cross file systems); write through ->fp; adv_atomic_file_commit flushes,
  * closes and renames it over path; adv_atomic_file_abort removes it. A reader of path sees
  * the old file or the whole new one, never a part.
+ *
+ * A path that exists and is not a regular file -- a terminal, a pipe, /dev/stdout, /dev/null --
+ * is written directly (renaming over it would replace the device with a file; a stream has
+ * no "whole or nothing" anyway). A directory is ADV_ERR_IO.
  */
 #ifndef ADVGL_ATOMIC_FILE_H
 #define ADVGL_ATOMIC_FILE_H
@@ -21,7 +25,7 @@ extern "C" {
 typedef struct adv_atomic_file {
     FILE* fp;          /* open for binary writing after a successful open */
     char* path;        /* final path (owned copy) */
-    char* temp_path;   /* temporary path (owned) */
+    char* temp_path;   /* temporary path (owned); NULL when writing a device or pipe directly */
 } adv_atomic_file;
 
 /* ADV_ERR_IO (logged with the path and strerror) when the directory is missing or

@@ -6,6 +6,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -63,10 +64,38 @@ static void release(adv_atomic_file* f)
     memset(f, 0, sizeof *f);
 }
 
+/* An existing path that is not a regular file: a device or pipe is opened as it is (see the
+ * header), a directory refused. Returns 1 when handled (result in *r), 0 for a regular or
+ * missing file. */
+static int open_special(adv_atomic_file* f, const char* path, adv_result* r)
+{
+    struct stat st;
+    if (stat(path, &st) != 0 || S_ISREG(st.st_mode))
+        return 0;
+    if (S_ISDIR(st.st_mode)) {
+        adv_logf(ADV_LOG_ERROR, "%s: is a directory", path);
+        *r = ADV_ERR_IO;
+        return 1;
+    }
+    f->path = copy_string(path);
+    f->fp = f->path ? fopen(path, "wb") : NULL;
+    if (!f->fp) {
+        adv_logf(ADV_LOG_ERROR, "%s: cannot open for writing: %s", path, f->path ? strerror(errno) : "out of memory");
+        release(f);
+        *r = ADV_ERR_IO;
+        return 1;
+    }
+    *r = ADV_OK;
+    return 1;
+}
+
 adv_result adv_atomic_file_open(adv_atomic_file* f, const char* path)
 {
     ADV_ASSERT(f && path);
     memset(f, 0, sizeof *f);
+    adv_result special;
+    if (open_special(f, path, &special))
+        return special;
     static const char suffix[] = ".tmp-XXXXXX";
     size_t len = strlen(path);
     f->path = copy_string(path);
@@ -97,7 +126,7 @@ adv_result adv_atomic_file_open(adv_atomic_file* f, const char* path)
 
 adv_result adv_atomic_file_commit(adv_atomic_file* f)
 {
-    ADV_ASSERT(f && f->fp && f->path && f->temp_path);
+    ADV_ASSERT(f && f->fp && f->path);
     /* No fsync: a concurrent reader already sees old-or-new; durability across a power cut
      * is not promised and would make every test image cost a disk flush. */
     const char* what = NULL;
@@ -113,14 +142,15 @@ adv_result adv_atomic_file_commit(adv_atomic_file* f)
         err = errno;
     }
     f->fp = NULL;
-    if (!what && rename(f->temp_path, f->path) != 0) {
+    if (!what && f->temp_path && rename(f->temp_path, f->path) != 0) {
         what = "cannot rename temporary file into place";
         err = errno;
     }
     if (what) {
         adv_logf(ADV_LOG_ERROR, "%s: %s: %s", f->path, what,
                  err ? strerror(err) : "earlier write error");
-        unlink(f->temp_path);
+        if (f->temp_path)
+            unlink(f->temp_path);
         release(f);
         return ADV_ERR_IO;
     }

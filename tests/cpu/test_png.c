@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -932,12 +933,21 @@ static void test_atomic_file(void** state)
     adv_atomic_file_abort(&f);
     adv_atomic_file_abort(&g);
 
-    /* A rename onto a directory fails: ADV_ERR_IO, temporary removed. */
-    assert_int_equal(adv_atomic_file_open(&f, dir), ADV_OK);
+    /* A directory is refused at once: ADV_ERR_IO, nothing created. */
     adv_test_log_clear();
-    assert_int_equal(adv_atomic_file_commit(&f), ADV_ERR_IO);
-    assert_true(adv_test_log_contains("cannot rename temporary file into place"));
+    assert_int_equal(adv_atomic_file_open(&f, dir), ADV_ERR_IO);
+    assert_true(adv_test_log_contains("is a directory"));
+    assert_null(f.fp);
     assert_int_equal(count_entries(dir), 1);
+
+    /* A device is written directly, not replaced by a renamed file (`-o /dev/null`). */
+    assert_int_equal(adv_atomic_file_open(&f, "/dev/null"), ADV_OK);
+    assert_null(f.temp_path);
+    fputs("discarded", f.fp);
+    assert_int_equal(adv_atomic_file_commit(&f), ADV_OK);
+    struct stat st;
+    assert_int_equal(stat("/dev/null", &st), 0);
+    assert_true(S_ISCHR(st.st_mode));
 
     adv_test_log_clear();
     assert_int_equal(adv_atomic_file_open(&f, "/no/dir/x.png"), ADV_ERR_IO);
