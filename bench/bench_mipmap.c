@@ -8,7 +8,15 @@
  * from the one before, the cheapest way to the same chain. Each is timed as the median of
  * 5 whole chains (or argv[1]); MB/s is level 0's size over that time. Accuracy is the largest
  * difference from a double-precision reference, computed on a few rows (edges included) of
- * levels 1, 3, 6, 9 and the last. Not a test: nothing is asserted. */
+ * levels 1, 3, 6, 9 and the last.
+ * Then the GPU paths on the RGBA8 image, in a headless context (adv_context_create): the
+ * course's way (adv_gpu_mipmap_draw: each level drawn at half size from the one before through
+ * GL_LINEAR) and glGenerateMipmap (adv_gl_generate_mipmap), level 0 already uploaded, each
+ * run ended by glFinish, median of the same number of runs after one warm-up run (which also
+ * allocates the levels); their largest difference from advgl's CPU box chain over all
+ * texels of all levels. Not a test: nothing is asserted. */
+#include <advgl/context.h>
+#include <advgl/gpu_mipmap.h>
 #include <advgl/mipmap.h>
 
 #include <malloc.h>
@@ -266,6 +274,95 @@ static result time_stb(const adv_image* img, const method* m)
     return res;
 }
 
+/* ---- the GPU paths ------------------------------------------------------------------------- */
+
+/* Largest difference of texture tex's levels from the CPU chain, over every texel. */
+static double gpu_chain_diff(GLuint tex, const adv_mip_chain* cpu)
+{
+    double worst = 0;
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (uint32_t k = 0; k < cpu->level_count; k++) {
+        const adv_image* want = &cpu->levels[k];
+        adv_image got;
+        adv_image_comparison cmp;
+        if (adv_image_init(&got, want->width, want->height, CHANNELS, ADV_PIXEL_U8, NULL) != ADV_OK)
+            exit(1);
+        glGetTexImage(GL_TEXTURE_2D, (GLint)k, GL_RGBA, GL_UNSIGNED_BYTE, got.pixels);
+        if (adv_image_compare(&got, want, 0.0, &cmp) != ADV_OK)
+            exit(1);
+        worst = fmax(worst, cmp.max_abs_diff);
+        adv_image_deinit(&got);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return worst;
+}
+
+typedef enum gpu_path { GPU_COURSE_DRAW, GPU_GENERATE_MIPMAP } gpu_path;
+
+static void gpu_run(adv_gpu_mipmap* g, GLuint tex, gpu_path path)
+{
+    adv_result r = path == GPU_COURSE_DRAW ? adv_gpu_mipmap_draw(g, tex, NULL)
+                                           : adv_gl_generate_mipmap(tex);
+    if (r != ADV_OK)
+        exit(1);
+}
+
+/* Median time of `runs` builds of tex's levels (after one warm-up) and their error. */
+static result time_gpu(adv_gpu_mipmap* g, GLuint tex, gpu_path path, const adv_mip_chain* cpu)
+{
+    double t[MAX_RUNS];
+    gpu_run(g, tex, path);
+    glFinish();
+    for (int r = 0; r < runs; r++) {
+        double t0 = adv_time_seconds();
+        gpu_run(g, tex, path);
+        glFinish();
+        t[r] = (adv_time_seconds() - t0) * 1e3;
+    }
+    return (result){ adv_median(t, (size_t)runs), gpu_chain_diff(tex, cpu) };
+}
+
+static void print_gpu_row(const char* name, const adv_image* img, result r)
+{
+    double mb = (double)img->stride * img->height / 1e6;
+    printf("| %s | %.1f | %.0f | %.2g (%.0f/255) |\n", name, r.ms, mb / (r.ms / 1e3), r.error,
+           r.error * 255);
+}
+
+static void bench_gpu(const adv_image* u8, double cpu_box_ms)
+{
+    adv_context* ctx = NULL;
+    if (adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx) != ADV_OK) {
+        printf("\nGPU paths: no GL context, skipped\n");
+        return;
+    }
+    adv_mip_chain cpu = { 0 };
+    adv_mip_desc box = { .filter = ADV_MIP_FILTER_BOX, .wrap = ADV_MIP_WRAP_CLAMP };
+    adv_texture drawn = { 0 }, generated = { 0 };
+    adv_gpu_mipmap g = { 0 };
+    if (adv_mip_generate(&cpu, u8, &box) != ADV_OK || adv_texture_init(&drawn, u8, NULL) != ADV_OK ||
+        adv_texture_init(&generated, u8, NULL) != ADV_OK || adv_gpu_mipmap_init(&g) != ADV_OK)
+        exit(1);
+    printf("\nGPU paths, %dx%d RGBA8, on %s (%s); glFinish, median of %d runs\n\n", SIZE, SIZE,
+           adv_context_gl_string(ctx, 1), adv_context_gl_string(ctx, 2), runs);
+    printf("| path | ms | MB/s | max diff from the CPU box |\n|---|---|---|---|\n");
+    printf("| CPU box (adv_mip_generate) | %.1f | %.0f | 0 |\n", cpu_box_ms,
+           (double)u8->stride * u8->height / 1e6 / (cpu_box_ms / 1e3));
+    fflush(stdout);
+    print_gpu_row("course: draw each level (adv_gpu_mipmap_draw)", u8,
+                  time_gpu(&g, drawn.id, GPU_COURSE_DRAW, &cpu));
+    print_gpu_row("glGenerateMipmap", u8, time_gpu(&g, generated.id, GPU_GENERATE_MIPMAP, &cpu));
+    adv_result e = adv_context_check_errors(ctx, "bench_mipmap");
+    if (e != ADV_OK)
+        printf("(GL errors: %u)\n", (unsigned)adv_context_error_count(ctx));
+    adv_gpu_mipmap_deinit(&g);
+    adv_texture_deinit(&drawn);
+    adv_texture_deinit(&generated);
+    adv_mip_chain_deinit(&cpu);
+    adv_context_destroy(ctx);
+}
+
 int main(int argc, char** argv)
 {
     if (argc > 1)
@@ -283,11 +380,14 @@ int main(int argc, char** argv)
            runs);
     printf("| filter | type | advgl ms | advgl MB/s | stb ms | stb MB/s | speed advgl/stb | "
            "advgl max err | stb max err |\n|---|---|---|---|---|---|---|---|---|\n");
+    double cpu_box_ms = NAN;
     for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++)
         for (int i = 0; i < 2; i++) {
             const adv_image* img = imgs[i];
             double mb = (double)img->stride * img->height / 1e6;
             result a = time_advgl(img, &methods[m]);
+            if (methods[m].filter == ADV_MIP_FILTER_BOX && img->type == ADV_PIXEL_U8)
+                cpu_box_ms = a.ms;
             result s = time_stb(img, &methods[m]);
             printf("| %s | %s | %.0f | %.0f | %.0f | %.0f | %.2f | %.2g | %.2g |\n",
                    methods[m].name, img->type == ADV_PIXEL_U8 ? "RGBA8" : "RGBA F32", a.ms,
@@ -295,6 +395,7 @@ int main(int argc, char** argv)
             fflush(stdout);
         }
     printf("\n(errors on the 0..1 scale; 1/255 = %.2g)\n", 1.0 / 255);
+    bench_gpu(&u8, cpu_box_ms);
     adv_image_deinit(&u8);
     adv_image_deinit(&f32);
     return 0;

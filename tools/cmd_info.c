@@ -3,9 +3,26 @@
 
 #include <advgl/context.h>
 #include <advgl/gl.h>
+#include <advgl/texture_limits.h>
 
 #include <stdio.h>
 #include <string.h>
+
+/* One line per common format: the largest square 2D, cubic 3D and cube-map edge that the
+ * driver's proxy textures accept, with and without a full mipmap set (0: none, as for 3D depth
+ * textures, which GL does not have). Appended after the limits; the format is stable. */
+static void print_texture_limits(void)
+{
+    size_t n = 0;
+    const adv_tex_format* f = adv_tex_common_formats(&n);
+    for (size_t i = 0; i < n; i++) {
+        adv_tex_format_limits l;
+        adv_tex_format_limits_query(&f[i], &l);
+        printf("texture %s: 2d=%d 2d_mipmapped=%d 3d=%d 3d_mipmapped=%d cube=%d "
+               "cube_mipmapped=%d\n", f[i].name, l.size_2d, l.size_2d_mipmapped, l.size_3d,
+               l.size_3d_mipmapped, l.size_cube, l.size_cube_mipmapped);
+    }
+}
 
 static int info_main(int argc, char** argv)
 {
@@ -54,6 +71,7 @@ static int info_main(int argc, char** argv)
            (double)l.line_width[1]);
     printf("%-24s %g to %g\n", "point size range:", (double)l.point_size[0],
            (double)l.point_size[1]);
+    print_texture_limits();
     adv_result e = adv_context_check_errors(ctx, "advgl info");
     adv_context_destroy(ctx);
     return e == ADV_OK ? 0 : EXIT_RUNTIME;
@@ -67,6 +85,9 @@ const cli_command cmd_info = {
              "platform taken, GL vendor, renderer, version, and the limits: texture, 3D texture,\n"
              "cube map and renderbuffer sizes, samples, stencil and depth bits, clip distances,\n"
              "anisotropy, colour attachments, texture units, viewport, line and point sizes.\n"
+             "Then one line per common format with the largest square texture the driver's\n"
+             "proxy textures accept (0: none), with and without mipmaps:\n"
+             "  texture RGBA8: 2d=N 2d_mipmapped=N 3d=N 3d_mipmapped=N cube=N cube_mipmapped=N\n"
              "  --platform P   auto, glfw, egl-surfaceless, egl-device or egl-default\n",
     .main = info_main,
 };

@@ -77,6 +77,13 @@ for field in "platform:" "renderer:" "version:" "max texture size:" "max renderb
              "max 3d texture size:"; do
     has out "$field" "info prints $field"
 done
+# Texture limits by proxy, one stable line per format, appended after the limits.
+for fmt in RGBA8 RGB8 R8 SRGB8_ALPHA8 RGBA16F RGBA32F R32F DEPTH_COMPONENT24 DEPTH24_STENCIL8 \
+           DEPTH_COMPONENT32F; do
+    has out "^texture $fmt: 2d=[1-9][0-9]* 2d_mipmapped=[1-9][0-9]* 3d=[0-9]* 3d_mipmapped=[0-9]* cube=[1-9][0-9]* cube_mipmapped=[1-9][0-9]*\$" \
+        "info prints the texture limits of $fmt"
+done
+has out "^texture DEPTH24_STENCIL8: .* 3d=0 3d_mipmapped=0 " "no 3D depth textures"
 
 expect 0 "gallery" -- "$ADVGL" gallery --out "$OUT/gallery" --size 64x64 --frames 1
 has out "ok *hello" "gallery reports hello"
