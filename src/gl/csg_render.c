@@ -8,14 +8,17 @@
  *   2. classify: draw each trimming primitive with depth test GREATER and stencil INVERT on
  *      its own bit (up to 8 per round, the course's Sp per primitive), then one pass writes
  *      the far depth where the bits say "out" (inside a subtracted primitive, or outside an
- *      intersected one) and clears the bits;
- *   3. draw the same target layer again into the result R, lit, depth-tested against what R
- *      holds, keeping only the fragments whose pixel survived in S (the course's Sa test
- *      after its depth restore; S is simply a second depth buffer, so nothing is saved or
- *      restored). R's depth test makes the union of all partial products.
+ *      intersected one) and clears the bits; with GL 4.3 stencil texturing, a target with at
+ *      most 7 trimming terms skips that pass and keeps its bits for step 3;
+ *   3. draw the same target layer again into the output (the result buffers of
+ *      adv_csg_render, or the caller's framebuffer for adv_csg_draw), lit, depth-tested
+ *      against what it holds, keeping only the fragments whose pixel survived in S (read as
+ *      S's depth < 1 or from its stencil bits: the course's Sa test after its depth restore;
+ *      S is simply a second depth buffer, so nothing is saved or restored). The output's
+ *      depth test makes the union of all partial products.
  * Partials whose screen rectangles do not overlap share one round through S (the course's
  * grouping between depth saves and restores, limited to the projected bounds). A partial
- * without trimming primitives (a plain union term) is drawn into R directly.
+ * without trimming primitives (a plain union term) is drawn into the output directly.
  *
  * Three choices make it robust where the course's version is not:
  *   - Parity counts the trimming surfaces BEHIND the target point, with depth clamping on, so
