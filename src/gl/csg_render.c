@@ -69,6 +69,8 @@ typedef struct item {
     bool count_layers; /* the last declared layer of a counted target: read the counter */
     size_t partial_index;
     GLuint plain_mask, comp_mask; /* by_stencil: the round's parity bits */
+    bool clip;                    /* target passes clipped to clip_min..clip_max */
+    float clip_min[3], clip_max[3];
 } item;
 
 /* With stencil texturing, a single-layer target with at most this many trimming terms keeps
@@ -79,25 +81,31 @@ typedef struct item {
 /* The output pass's program: survival by depth, or by stencil bits. */
 typedef struct target_program {
     adv_program program;
-    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want;
+    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want, clip_min, clip_max;
 } target_program;
 
 struct adv_csg_renderer {
     target_program target[2]; /* [by_stencil] */
     bool stencil_texturing;   /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
     adv_program trim, fill, copy;
-    GLint trim_vp, copy_color, copy_depth;
+    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth;
     adv_fullscreen triangle;
     struct extra_layers {
         uint32_t count; /* fragments per pixel at most: the layers that exist */
         rect r;         /* where there are more than the declared layers */
+        bool clip;      /* the partial's target passes are clipped to its box: */
+        float clip_min[3], clip_max[3];
     } * extra;          /* per partial, for the frame being drawn */
     size_t extra_capacity;
+    bool* skip;         /* per trimming term: a plain term containing the partial's clip box */
+    size_t skip_capacity;
     uint8_t* counts;    /* stencil read back, width * height */
 
     adv_gl_mesh* meshes;
     adv_box3* bounds;
     bool* convex; /* exactly convex: one layer, nothing counted */
+    float** planes;      /* convex shapes: 4 floats (n, d: n.x <= d inside) per face, else NULL */
+    size_t* plane_count;
     float (*colors)[4];
     size_t shape_count;
 
@@ -310,6 +318,8 @@ static adv_result init_target_program(target_program* t, bool by_stencil)
     t->light = adv_program_uniform(p, "u_light");
     t->mask = adv_program_uniform(p, "u_mask");
     t->want = adv_program_uniform(p, "u_want");
+    t->clip_min = adv_program_uniform(p, "u_clip_min");
+    t->clip_max = adv_program_uniform(p, "u_clip_max");
     return ADV_OK;
 }
 
@@ -328,6 +338,8 @@ static adv_result init_programs(adv_csg_renderer* r)
     if (res != ADV_OK)
         return res;
     r->trim_vp = adv_program_uniform(&r->trim, "u_view_proj");
+    r->trim_clip_min = adv_program_uniform(&r->trim, "u_clip_min");
+    r->trim_clip_max = adv_program_uniform(&r->trim, "u_clip_max");
     r->copy_color = adv_program_uniform(&r->copy, "u_color");
     r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
     return ADV_OK;
@@ -357,8 +369,15 @@ adv_result adv_csg_renderer_create(adv_csg_renderer** out)
 
 static void free_shapes(adv_csg_renderer* r)
 {
-    for (size_t i = 0; i < r->shape_count; i++)
+    for (size_t i = 0; i < r->shape_count; i++) {
         adv_gl_mesh_deinit(&r->meshes[i]);
+        if (r->planes)
+            free(r->planes[i]);
+    }
+    free(r->planes);
+    free(r->plane_count);
+    r->planes = NULL;
+    r->plane_count = NULL;
     free(r->meshes);
     free(r->bounds);
     free(r->convex);
@@ -387,19 +406,28 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r)
     adv_program_deinit(&r->copy);
     adv_fullscreen_deinit(&r->triangle);
     free(r->extra);
+    free(r->skip);
     free(r->counts);
     free(r);
 }
 
 /* ---- shapes -------------------------------------------------------------------------------- */
 
-/* Exactly convex: every vertex on or behind every face's plane (relative tolerance). Meshes
- * too large to test in reasonable time count as not convex: their layers are counted. */
-static bool mesh_is_convex(const adv_mesh* m)
+/* Exactly convex (every vertex on or behind every face's plane, relative tolerance): the
+ * face planes into *planes (malloc'd, 4 floats each: unit n and d, n.x <= d inside), else
+ * false. Meshes too large to test in reasonable time count as not convex: their layers are
+ * counted. */
+static bool convex_planes(const adv_mesh* m, float** planes, size_t* count)
 {
+    *planes = NULL;
+    *count = 0;
     if ((double)m->face_count * (double)m->vertex_count > 4e7)
         return false;
+    float* pl = malloc(m->face_count * 4 * sizeof *pl);
+    if (!pl)
+        return false; /* only an optimisation is lost: the target is treated as concave */
     float tol = 1e-5f * adv_mesh_size(m);
+    size_t n_planes = 0;
     for (size_t f = 0; f < m->face_count; f++) {
         const uint32_t* idx = adv_mesh_face(m, f);
         vec3 a, b, c, n;
@@ -414,9 +442,31 @@ static bool mesh_is_convex(const adv_mesh* m)
         for (size_t v = 0; v < m->vertex_count; v++) {
             vec3 d;
             glm_vec3_sub(m->positions + 3 * v, a, d);
-            if (glm_vec3_dot(d, n) > tol)
+            if (glm_vec3_dot(d, n) > tol) {
+                free(pl);
                 return false;
+            }
         }
+        glm_vec3_copy(n, pl + 4 * n_planes);
+        pl[4 * n_planes + 3] = glm_vec3_dot(n, a);
+        n_planes++;
+    }
+    *planes = pl;
+    *count = n_planes;
+    return true;
+}
+
+/* Whether every point of box b lies in the convex shape with these planes, allowing tol
+ * outside: per plane, the box's farthest corner along n. */
+static bool box_inside(const float* planes, size_t count, const float lo[3], const float hi[3], float tol)
+{
+    for (size_t i = 0; i < count; i++) {
+        const float* p = planes + 4 * i;
+        float far = 0.0f;
+        for (int k = 0; k < 3; k++)
+            far += p[k] * (p[k] > 0 ? hi[k] : lo[k]);
+        if (far > p[3] + tol)
+            return false;
     }
     return true;
 }
@@ -459,7 +509,10 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
     r->convex = calloc(count, sizeof *r->convex);
     r->colors = calloc(count, sizeof *r->colors);
     r->shape_rects = calloc(count, sizeof *r->shape_rects);
-    if (!r->meshes || !r->bounds || !r->convex || !r->colors || !r->shape_rects) {
+    r->planes = calloc(count, sizeof *r->planes);
+    r->plane_count = calloc(count, sizeof *r->plane_count);
+    if (!r->meshes || !r->bounds || !r->convex || !r->colors || !r->shape_rects || !r->planes ||
+        !r->plane_count) {
         free_shapes(r);
         return ADV_ERR_OUT_OF_MEMORY;
     }
@@ -471,7 +524,7 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
             .indices = m->indices, .index_count = m->face_offsets[m->face_count], .label = "csg shape" });
         r->shape_count = i + 1; /* so free_shapes releases what was made */
         adv_mesh_bounds(m, r->bounds[i].min, r->bounds[i].max);
-        r->convex[i] = mesh_is_convex(m);
+        r->convex[i] = convex_planes(m, &r->planes[i], &r->plane_count[i]);
         memcpy(r->colors[i], shapes[i].color, sizeof r->colors[i]);
     }
     if (res != ADV_OK)
@@ -480,6 +533,30 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
 }
 
 /* ---- the passes ---------------------------------------------------------------------------- */
+
+/* The clip box of the bound program (csg_trim.vert and csg_target.vert). Mesa's llvmpipe
+ * (22.3) clips by the distances a shader writes even when GL_CLIP_DISTANCEi is disabled, so a
+ * pass that must not be clipped gets a box that contains everything. */
+static void set_clip_box(GLint u_min, GLint u_max, const float* lo, const float* hi)
+{
+    static const float all_lo[3] = { -1e30f, -1e30f, -1e30f }, all_hi[3] = { 1e30f, 1e30f, 1e30f };
+    glUniform3fv(u_min, 1, lo ? lo : all_lo);
+    glUniform3fv(u_max, 1, hi ? hi : all_hi);
+}
+
+/* Target passes are clipped to the item's box (GL_CLIP_DISTANCE0..5), trimming passes not. */
+static void set_clip(const item* it, GLint u_min, GLint u_max)
+{
+    for (GLenum i = 0; i < 6; i++)
+        adv__gl_set_enabled(GL_CLIP_DISTANCE0 + i, it->clip);
+    set_clip_box(u_min, u_max, it->clip ? it->clip_min : NULL, it->clip ? it->clip_max : NULL);
+}
+
+static void clear_clip(void)
+{
+    for (GLenum i = 0; i < 6; i++)
+        glDisable(GL_CLIP_DISTANCE0 + i);
+}
 
 /* Layer selection: fragment i (in drawing order) meets stencil value i; only i == layer
  * passes the stencil test, and every fragment counts, whatever the depth test says. */
@@ -544,7 +621,9 @@ static void draw_target_depth(adv_csg_renderer* r, const item* it)
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     }
     glUseProgram(r->trim.id);
+    set_clip(it, r->trim_clip_min, r->trim_clip_max);
     adv_gl_mesh_draw(&r->meshes[p->target]);
+    clear_clip();
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (it->count_layers)
         count_layers(r, it);
@@ -563,6 +642,7 @@ typedef struct trim_round {
 static void set_trim_state(adv_csg_renderer* r)
 {
     glUseProgram(r->trim.id);
+    set_clip_box(r->trim_clip_min, r->trim_clip_max, NULL, NULL);
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_GREATER); /* count surfaces behind the target point */
     glEnable(GL_DEPTH_CLAMP); /* ...including those beyond the far plane */
@@ -599,6 +679,8 @@ static void classify(adv_csg_renderer* r, const adv_csg_partials* ps, item* it)
     trim_round t = { 0 };
     for (size_t i = 0; i < p->count; i++) {
         const adv_csg_term* term = &ps->trims[p->first + i];
+        if (r->skip[p->first + i])
+            continue;
         rect where = it->r;
         if (term->complement) {
             /* Outside its projection the parity stays 0: "outside", which keeps the pixel. */
@@ -653,7 +735,9 @@ static void draw_target_color(adv_csg_renderer* r, const item* it, bool check)
         glUniform1ui(t->mask, DRAWN_BIT | it->plain_mask | it->comp_mask);
         glUniform1ui(t->want, DRAWN_BIT | it->plain_mask);
     }
+    set_clip(it, t->clip_min, t->clip_max);
     adv_gl_mesh_draw(&r->meshes[p->target]);
+    clear_clip();
 }
 
 /* Which of S's channels the output pass samples (a depth-stencil texture gives one). */
@@ -700,25 +784,64 @@ static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
         const struct extra_layers* e = &r->extra[i];
         uint32_t count = e->count < MAX_LAYERS ? e->count : MAX_LAYERS;
         for (uint32_t k = p->layers; k < count && !rect_empty(e->r); k++) {
-            item it = { .partial = p, .partial_index = i, .layer = k, .counted = true, .r = e->r };
+            item it = { .partial = p, .partial_index = i, .layer = k, .counted = true, .r = e->r,
+                        .clip = e->clip };
+            memcpy(it.clip_min, e->clip_min, sizeof it.clip_min);
+            memcpy(it.clip_max, e->clip_max, sizeof it.clip_max);
             run_batch(r, ps, &it, 1);
             r->stats.extra_layers++;
         }
     }
 }
 
-static bool layers_counted(const adv_csg_renderer* r, const adv_csg_partial* p)
+/* The partial's clip box -- its bounds (the target's box and every plain term's) grown by a
+ * hair, so that faces lying on a box face are not cut at random -- and which trimming terms it
+ * makes needless: a plain convex term that contains the whole box cannot discard anything
+ * the clip leaves. Returns how many trimming terms are left, or -1 when a subtracted convex
+ * term contains the whole box (nothing of the partial can survive). */
+static long prepare_partial(adv_csg_renderer* r, const adv_csg_partials* ps, size_t i)
 {
-    return p->count > 0 && !(p->layers == 1 && r->convex[p->target]);
+    const adv_csg_partial* p = &ps->partials[i];
+    struct extra_layers* e = &r->extra[i];
+    const adv_box3* b = &p->bounds;
+    float size = 0.0f, magnitude = 0.0f;
+    for (int k = 0; k < 3; k++) {
+        size = fmaxf(size, b->max[k] - b->min[k]);
+        magnitude = fmaxf(magnitude, fmaxf(fabsf(b->min[k]), fabsf(b->max[k])));
+    }
+    e->clip = !adv_box3_is_empty(b) && magnitude < 1e20f; /* not the "no bounds" box */
+    float eps = 1e-5f * (size + magnitude);
+    for (int k = 0; k < 3; k++) {
+        e->clip_min[k] = b->min[k] - eps;
+        e->clip_max[k] = b->max[k] + eps;
+    }
+    long left = 0;
+    for (size_t t = 0; t < p->count; t++) {
+        const adv_csg_term* term = &ps->trims[p->first + t];
+        const float* planes = r->planes[term->primitive];
+        bool skip = false;
+        if (e->clip && planes) {
+            size_t n = r->plane_count[term->primitive];
+            if (term->complement && box_inside(planes, n, e->clip_min, e->clip_max, -eps))
+                return -1;
+            skip = !term->complement && box_inside(planes, n, e->clip_min, e->clip_max, 2.0f * eps);
+        }
+        r->skip[p->first + t] = skip;
+        left += !skip;
+    }
+    return left;
 }
 
-/* The items (partial, layer) to classify, in partial order; a partial without trimming
- * terms is drawn into R at once instead (every layer: R's depth test keeps the nearest). */
-static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, size_t* count)
+static item make_item(const adv_csg_partial* p, size_t i, const struct extra_layers* e, rect where)
 {
-    size_t n = 0;
-    for (size_t i = 0; i < ps->count; i++)
-        n += ps->partials[i].layers < MAX_LAYERS ? ps->partials[i].layers : MAX_LAYERS;
+    item it = { .partial = p, .partial_index = i, .r = where, .clip = e->clip };
+    memcpy(it.clip_min, e->clip_min, sizeof it.clip_min);
+    memcpy(it.clip_max, e->clip_max, sizeof it.clip_max);
+    return it;
+}
+
+static adv_result grow_frame_arrays(adv_csg_renderer* r, const adv_csg_partials* ps, size_t n)
+{
     if (n > r->item_capacity) {
         item* grown = realloc(r->items, n * sizeof *grown);
         if (!grown)
@@ -733,27 +856,52 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
         r->extra = grown;
         r->extra_capacity = ps->count;
     }
+    if (ps->trim_count > r->skip_capacity) {
+        bool* grown = realloc(r->skip, ps->trim_count * sizeof *grown);
+        if (!grown)
+            return ADV_ERR_OUT_OF_MEMORY;
+        r->skip = grown;
+        r->skip_capacity = ps->trim_count;
+    }
     memset(r->extra, 0, ps->count * sizeof *r->extra);
+    return ADV_OK;
+}
+
+/* The items (partial, layer) to classify, in partial order; a partial left without trimming
+ * terms is drawn into the output at once instead (every layer: its depth test keeps the
+ * nearest). */
+static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, size_t* count)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < ps->count; i++)
+        n += ps->partials[i].layers < MAX_LAYERS ? ps->partials[i].layers : MAX_LAYERS;
+    adv_result res = grow_frame_arrays(r, ps, n);
+    if (res != ADV_OK)
+        return res;
     n = 0;
     for (size_t i = 0; i < ps->count; i++) {
         const adv_csg_partial* p = &ps->partials[i];
         ADV_ASSERT(p->target < r->shape_count);
         rect where = project_box(r, &p->bounds, true);
-        if (rect_empty(where))
+        long left = rect_empty(where) ? -1 : prepare_partial(r, ps, i);
+        if (left < 0)
             continue;
         r->stats.partials++;
-        if (p->count == 0) {
-            draw_target_color(r, &(item){ .partial = p, .r = where }, false);
+        item it = make_item(p, i, &r->extra[i], where);
+        if (left == 0) {
+            draw_target_color(r, &it, false);
             continue;
         }
         /* Not a known-convex target: every layer by the counter, so layers partition. */
-        bool counted = layers_counted(r, p);
         uint32_t layers = p->layers < MAX_LAYERS ? p->layers : MAX_LAYERS;
-        bool by_stencil = r->stencil_texturing && !counted && layers == 1 && p->count <= STENCIL_ROUND_BITS;
-        for (uint32_t k = 0; k < layers; k++)
-            r->items[n++] = (item){ .partial = p, .partial_index = i, .layer = k, .counted = counted,
-                                    .r = where, .by_stencil = by_stencil,
-                                    .count_layers = counted && k + 1 == layers };
+        it.counted = !(p->layers == 1 && r->convex[p->target]);
+        it.by_stencil = r->stencil_texturing && !it.counted && left <= STENCIL_ROUND_BITS;
+        for (uint32_t k = 0; k < layers; k++) {
+            r->items[n] = it;
+            r->items[n].layer = k;
+            r->items[n].count_layers = it.counted && k + 1 == layers;
+            n++;
+        }
     }
     *count = n;
     return ADV_OK;
