@@ -19,6 +19,7 @@ typedef struct cli_command {
 extern const cli_command cmd_list, cmd_run, cmd_gallery, cmd_info, cmd_mesh, cmd_csg,
     cmd_mipmap;
 extern const cli_command cmd_zprec, cmd_zplot;
+extern const cli_command cmd_tile;
 
 /* Print "advgl CMD: REASON" and the command's usage to stderr; returns EXIT_USAGE. */
 int cli_usage_error(const cli_command* cmd, const char* fmt, ...) ADV_PRINTF(2, 3);

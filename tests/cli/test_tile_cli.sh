@@ -1,0 +1,111 @@
+#!/bin/sh
+# `advgl tile`: a tiled render (sizes that do not divide into tiles) equals the same scene
+# rendered as one tile, for CSG scenes and plain lit solids, perspective and orthographic,
+# by both methods; the progress bar and the "wrote" line; exit codes (0, 1 runtime naming
+# the file, 2 usage) and messages; nothing left behind on failure.
+# Usage: test_tile_cli.sh ADVGL SCENES DATA OUTDIR
+set -u
+ADVGL=$1
+SCENES=$2
+DATA=$3
+OUT=$4
+rm -rf "$OUT" && mkdir -p "$OUT"
+. "$(dirname "$0")/lib.sh"
+ihdr() { od -An -t u1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
+
+# close A B WHAT [N]: same size, at most N (default 0) channel values differ by more than 1
+# (8-bit RGBA PNGs as advgl writes).
+close() {
+    if got=$(python3 - "$1" "$2" "${4:-0}" <<'PY'
+import struct, sys, zlib
+def load(path):
+    d = open(path, 'rb').read(); i = 8; idat = b''
+    while i < len(d):
+        n, = struct.unpack('>I', d[i:i + 4]); kind = d[i + 4:i + 8]; body = d[i + 8:i + 8 + n]
+        if kind == b'IHDR': w, h = struct.unpack('>II', body[:8])
+        if kind == b'IDAT': idat += body
+        i += 12 + n
+    raw = zlib.decompress(idat); st = w * 4; rows = []; prev = bytearray(st); k = 0
+    for _ in range(h):
+        f = raw[k]; row = bytearray(raw[k + 1:k + 1 + st]); k += 1 + st
+        for x in range(st):
+            a = row[x - 4] if x >= 4 else 0; b = prev[x]; c = prev[x - 4] if x >= 4 else 0
+            if f == 1: row[x] = (row[x] + a) & 255
+            elif f == 2: row[x] = (row[x] + b) & 255
+            elif f == 3: row[x] = (row[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                row[x] = (row[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(row); prev = row
+    return w, h, rows
+a, b = load(sys.argv[1]), load(sys.argv[2])
+if a[:2] != b[:2]: print('sizes', a[:2], b[:2]); sys.exit(1)
+bad = sum(1 for ra, rb in zip(a[2], b[2]) for x, y in zip(ra, rb) if abs(x - y) > 1)
+print(bad); sys.exit(1 if bad > int(sys.argv[3]) else 0)
+PY
+    ); then echo "ok: $3"; else fail "$3: values over 1/255 apart: $got"; fi
+}
+
+expect 2 "no scene" -- "$ADVGL" tile
+has err "which scene file" "asks for the scene"
+expect 2 "no size" -- "$ADVGL" tile "$SCENES/csg_logo.json" -o "$OUT/x.png"
+has err "--size WxH is required" "asks for the size"
+expect 2 "no output" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 10x10
+has err "-o OUT.png is required" "asks for the output"
+expect 2 "bad size" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 0x5 -o "$OUT/x.png"
+has err "expected WxH" "size format explained"
+expect 2 "bad tile" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 50x50 --tile 8 -o "$OUT/x.png"
+expect 2 "bad method" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 50x50 --method warp -o "$OUT/x.png"
+has err "expected ndc or frustum" "methods named"
+expect 2 "unknown option" -- "$ADVGL" tile "$SCENES/csg_logo.json" --frob
+has err "unknown option '--frob'" "option named"
+expect 0 "--help" -- "$ADVGL" tile --help
+has out "usage: advgl tile SCENE.json --size WxH" "usage shown"
+expect 1 "missing scene" -- "$ADVGL" tile "$OUT/nosuch.json" --size 20x20 -o "$OUT/x.png"
+has err "nosuch.json" "missing file named"
+expect 1 "malformed scene" -- "$ADVGL" tile "$DATA/scene/camera_eye_two.json" --size 20x20 -o "$OUT/x.png"
+has err "camera_eye_two.json: camera.eye" "JSON path named"
+expect 1 "unwritable output" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 20x20 -o "$OUT/no/dir/x.png"
+has err "cannot write" "output failure reported"
+[ ! -e "$OUT/x.png" ] && echo "ok: nothing written on failure" || fail "x.png written on failure"
+
+# CSG: 5 x 5 tiles of 64x48 (the last column 45 wide, the top row 5 high) against one tile.
+expect 0 "csg tiled" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 301x197 --tile 64x48 -o "$OUT/logo_t.png"
+has out "^wrote $OUT/logo_t.png (301x197, 25 tiles of 64x48, csg)$" "tiled render reported"
+has err "tile 25/25 \[#*\] 100%" "progress bar reaches 100%"
+has err "tile 1/25 " "progress bar starts at the first tile"
+[ "$(grep -c '' "$OUT/last.err")" -eq 1 ] && echo "ok: progress is one line" || fail "progress spans lines"
+expect 0 "csg single" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 301x197 --tile 301x197 -o "$OUT/logo_1.png"
+has out "1 tiles of 301x197" "one tile"
+# CSG classifies each pixel by stencil parity at depths that can tie where surfaces meet: a
+# tile's projection, rounded differently (seen with the sanitizer build's float code), may flip
+# such a pixel. Identical in the normal build; at most 2 pixels (8 values) of 59297 allowed.
+close "$OUT/logo_t.png" "$OUT/logo_1.png" "csg: tiled equals single within 1/255" 8
+expect 0 "csg frustum method" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 301x197 --tile 64x48 --method frustum -o "$OUT/logo_f.png"
+close "$OUT/logo_f.png" "$OUT/logo_1.png" "csg: split frustum equals single within 1/255" 8
+[ "$(ihdr "$OUT/logo_t.png")" = "0 0 1 45 0 0 0 197 8 6" ] && echo "ok: 301x197 RGBA8" || fail "IHDR $(ihdr "$OUT/logo_t.png")"
+
+# Plain solids (no "csg" key), perspective and orthographic. Their shading is interpolated
+# across each tile's own window coordinates, so a tile may differ from the single render by
+# rounding (as may the CSG pictures under other compilers' float code): compared within 1/255.
+cat > "$OUT/plain.json" <<'JSON'
+{ "camera": {"eye": [3, 2.5, 4], "center": [0, 0, 0], "fovy": 40, "near": 1, "far": 12},
+  "primitives": [
+    {"name": "cube", "shape": "box", "color": [0.85, 0.65, 0.2]},
+    {"name": "ball", "shape": "sphere", "color": [0.8, 0.25, 0.2], "transform": [{"translate": [1, 1, 0.5]}]},
+    {"name": "ring", "shape": "torus", "major": 1.4, "minor": 0.2, "color": [0.2, 0.5, 0.9]} ] }
+JSON
+sed 's/"fovy": 40,/"projection": "orthographic", "height": 4.5,/' "$OUT/plain.json" > "$OUT/ortho.json"
+for s in plain ortho; do
+    expect 0 "$s tiled" -- "$ADVGL" tile "$OUT/$s.json" --size 173x131 --tile 40x32 -o "$OUT/${s}_t.png"
+    has out "(173x131, 25 tiles of 40x32, solids)" "$s: tiles counted"
+    expect 0 "$s frustum" -- "$ADVGL" tile "$OUT/$s.json" --size 173x131 --tile 40x32 --method frustum -o "$OUT/${s}_f.png"
+    expect 0 "$s single" -- "$ADVGL" tile "$OUT/$s.json" --size 173x131 -o "$OUT/${s}_1.png"
+    has out "1 tiles of 173x131" "$s: default tile is the whole image"
+    close "$OUT/${s}_t.png" "$OUT/${s}_1.png" "$s: tiled equals single within 1/255"
+    close "$OUT/${s}_f.png" "$OUT/${s}_1.png" "$s: split frustum equals single within 1/255"
+done
+cmp -s "$OUT/plain_1.png" "$OUT/ortho_1.png" && fail "orthographic scene drew the same picture" ||
+    echo "ok: orthographic differs from perspective"
+ls "$OUT" | grep -q tmp && fail "temporary files left" || echo "ok: no temporary files"
+finish
