@@ -30,6 +30,7 @@
 #include <advgl/csg_render.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
+#include <advgl/scene_csg.h>
 
 #include "csg_opencsg.h"
 #include "csg_raycast.h"
@@ -66,11 +67,7 @@ typedef struct options {
 typedef struct csg_case {
     const char* name; /* file stem */
     adv_scene scene;
-    adv_csg_tree tree;
-    adv_csg_sop sop;
-    adv_csg_partials partials;
-    adv_box3* bounds;
-    uint32_t* convexity;
+    adv_scene_csg prepared; /* tree, sum of products, partials, convexity (advgl/scene_csg.h) */
     float view[16], proj[16];
     bool has_reference;
     adv_image ref_ids, ref_depth;
@@ -156,55 +153,18 @@ static options parse_options(int argc, char** argv)
 
 /* ---- scenes -------------------------------------------------------------------------- */
 
-/* The union of every primitive, for a scene without a "csg" expression. */
-static adv_result union_tree(adv_csg_tree* t, size_t count)
-{
-    adv_csg_tree_init(t, NULL);
-    uint32_t root = ADV_CSG_NONE;
-    for (size_t i = 0; i < count; i++) {
-        uint32_t leaf = adv_csg_add_primitive(t, (uint32_t)i);
-        root = root == ADV_CSG_NONE ? leaf : adv_csg_add_op(t, ADV_CSG_UNION, root, leaf);
-        if (leaf == ADV_CSG_NONE || root == ADV_CSG_NONE)
-            return ADV_ERR_OUT_OF_MEMORY;
-    }
-    t->root = root;
-    return ADV_OK;
-}
-
-/* Tree -> normal form (pruned by bounds) -> sum of products -> partial products. */
+/* Tree -> normal form (pruned by bounds) -> sum of products -> partial products, as advgl csg
+ * does it (a scene without an expression: the union of its primitives). */
 static adv_result build_csg(csg_case* c)
 {
-    const adv_scene* s = &c->scene;
-    size_t n = s->primitive_count;
-    c->bounds = xcalloc(n, sizeof *c->bounds);
-    c->convexity = xcalloc(n, sizeof *c->convexity);
-    for (size_t i = 0; i < n; i++) {
-        c->bounds[i] = s->primitives[i].bounds;
-        c->convexity[i] = s->primitives[i].convexity ? s->primitives[i].convexity
-                                                     : adv_mesh_convexity(&s->primitives[i].mesh);
-        if (c->convexity[i] == 0)
-            c->convexity[i] = 1;
-    }
-    adv_result r = s->csg ? adv_csg_parse(&c->tree, s->csg, adv_scene_names(s), n, s->path, NULL)
-                          : union_tree(&c->tree, n);
-    if (r == ADV_OK)
-        r = adv_csg_normalize(&c->tree, c->bounds);
-    if (r == ADV_OK)
-        r = adv_csg_sop_from_tree(&c->sop, &c->tree, NULL);
-    if (r == ADV_OK)
-        r = adv_csg_partials_build(&c->partials, &c->sop, c->convexity, c->bounds, NULL);
-    return r;
+    return adv_scene_csg_build(&c->prepared, &c->scene, NULL, NULL, NULL);
 }
 
 static void case_deinit(csg_case* c)
 {
     adv_image_deinit(&c->ref_ids);
     adv_image_deinit(&c->ref_depth);
-    adv_csg_partials_deinit(&c->partials);
-    adv_csg_sop_deinit(&c->sop);
-    adv_csg_tree_deinit(&c->tree);
-    free(c->bounds);
-    free(c->convexity);
+    adv_scene_csg_deinit(&c->prepared);
     adv_scene_deinit(&c->scene);
 }
 
@@ -378,12 +338,7 @@ static adv_result advgl_frame(void* user)
 static adv_result advgl_setup(advgl_run* a, const csg_case* c, int size)
 {
     const adv_scene* s = &c->scene;
-    adv_csg_shape* shapes = xcalloc(s->primitive_count, sizeof *shapes);
-    for (size_t i = 0; i < s->primitive_count; i++) {
-        shapes[i].mesh = &s->primitives[i].mesh;
-        memcpy(shapes[i].color, s->primitives[i].color, sizeof shapes[i].color);
-    }
-    a->partials = &c->partials;
+    a->partials = &c->prepared.partials;
     a->view = (adv_csg_view){ .width = size, .height = size };
     memcpy(a->view.view, c->view, sizeof a->view.view);
     memcpy(a->view.proj, c->proj, sizeof a->view.proj);
@@ -391,10 +346,10 @@ static adv_result advgl_setup(advgl_run* a, const csg_case* c, int size)
     memcpy(a->view.background, s->background, sizeof a->view.background);
     adv_result r = adv_csg_renderer_create(&a->renderer);
     if (r == ADV_OK)
-        r = adv_csg_renderer_set_shapes(a->renderer, shapes, s->primitive_count);
+        r = adv_csg_renderer_set_meshes(a->renderer, c->prepared.meshes, c->prepared.colors,
+                                        c->prepared.shape_count);
     if (r == ADV_OK)
         r = adv_target_init(&a->target, &(adv_target_desc){ .width = size, .height = size });
-    free(shapes);
     return r;
 }
 
@@ -459,13 +414,13 @@ static adv_result ocsg_setup(ocsg_peer* peer, const csg_case* c)
     ocsg_primitive* prims = xcalloc(s->primitive_count, sizeof *prims);
     for (size_t i = 0; i < s->primitive_count; i++) {
         prims[i].mesh = &s->primitives[i].mesh;
-        prims[i].convexity = c->convexity[i];
+        prims[i].convexity = c->prepared.convexity[i];
         memcpy(prims[i].color, s->primitives[i].color, sizeof prims[i].color);
         prims[i].bounds = s->primitives[i].bounds;
     }
     adv_result r = ocsg_peer_set_primitives(peer, prims, s->primitive_count);
     if (r == ADV_OK)
-        r = ocsg_peer_set_products(peer, &c->sop);
+        r = ocsg_peer_set_products(peer, &c->prepared.sop);
     free(prims);
     return r;
 }
@@ -566,7 +521,7 @@ static void print_cell(const outcome* o)
 
 static void print_row(const csg_case* c, const outcome* adv, const outcome ocsg[VARIANTS])
 {
-    printf("| %s | %zu | %zu", c->name, c->scene.primitive_count, c->sop.product_count);
+    printf("| %s | %zu | %zu", c->name, c->scene.primitive_count, c->prepared.sop.product_count);
     print_cell(adv);
     for (int v = 0; v < VARIANTS; v++)
         print_cell(&ocsg[v]);

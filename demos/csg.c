@@ -69,19 +69,16 @@ static void cleanup(adv_demo_ctx* ctx);
 static adv_result upload(void)
 {
     size_t n = s.scene.primitive_count;
-    adv_csg_shape shapes[8];
-    ADV_ASSERT(n <= sizeof shapes / sizeof shapes[0]);
     s.wires = calloc(n, sizeof *s.wires);
     if (!s.wires)
         return ADV_ERR_OUT_OF_MEMORY;
     for (size_t i = 0; i < n; i++) {
-        shapes[i].mesh = &s.scene.primitives[i].mesh;
-        memcpy(shapes[i].color, s.scene.primitives[i].color, sizeof shapes[i].color);
         adv_result r = adv_gl_mesh_init_from_mesh(&s.wires[i], &s.scene.primitives[i].mesh, NULL);
         if (r != ADV_OK)
             return r;
     }
-    return adv_csg_renderer_set_shapes(s.renderer, shapes, n);
+    return adv_csg_renderer_set_meshes(s.renderer, s.prepared.meshes, s.prepared.colors,
+                                       s.prepared.shape_count);
 }
 
 static adv_result init(adv_demo_ctx* ctx)

@@ -85,21 +85,6 @@ static void csg_run_deinit(csg_run* run)
     adv_scene_deinit(&run->scene);
 }
 
-static adv_result upload(csg_run* run)
-{
-    size_t n = run->prepared.shape_count;
-    adv_csg_shape* shapes = calloc(n ? n : 1, sizeof *shapes);
-    if (!shapes)
-        return ADV_ERR_OUT_OF_MEMORY;
-    for (size_t i = 0; i < n; i++) {
-        shapes[i].mesh = run->prepared.meshes[i];
-        memcpy(shapes[i].color, run->prepared.colors[i], sizeof shapes[i].color);
-    }
-    adv_result r = adv_csg_renderer_set_shapes(run->renderer, shapes, n);
-    free(shapes);
-    return r;
-}
-
 static void make_view(const csg_run* run, const csg_options* o, adv_csg_view* v)
 {
     *v = (adv_csg_view){ .width = o->width, .height = o->height, .ids = o->ids != NULL };
@@ -212,7 +197,8 @@ static int setup(csg_run* run, const csg_options* o)
     if (r == ADV_OK)
         r = adv_csg_renderer_create(&run->renderer);
     if (r == ADV_OK)
-        r = upload(run);
+        r = adv_csg_renderer_set_meshes(run->renderer, run->prepared.meshes, run->prepared.colors,
+                                        run->prepared.shape_count);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "cannot set up the renderer: %s", adv_result_string(r));
     return 0;

@@ -115,18 +115,10 @@ static void tile_run_deinit(tile_run* run)
 
 static adv_result upload_csg(tile_run* run)
 {
-    size_t n = run->prepared.shape_count;
-    adv_csg_shape* shapes = calloc(n ? n : 1, sizeof *shapes);
-    if (!shapes)
-        return ADV_ERR_OUT_OF_MEMORY;
-    for (size_t i = 0; i < n; i++) {
-        shapes[i].mesh = run->prepared.meshes[i];
-        memcpy(shapes[i].color, run->prepared.colors[i], sizeof shapes[i].color);
-    }
     adv_result r = adv_csg_renderer_create(&run->renderer);
     if (r == ADV_OK)
-        r = adv_csg_renderer_set_shapes(run->renderer, shapes, n);
-    free(shapes);
+        r = adv_csg_renderer_set_meshes(run->renderer, run->prepared.meshes, run->prepared.colors,
+                                        run->prepared.shape_count);
     return r;
 }
 

@@ -64,6 +64,9 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r);
 /* Upload the primitives (copied to GL buffers; the meshes may be freed afterwards).
  * ADV_ERR_INVALID_ARGUMENT for an empty or non-triangle mesh, naming its index. */
 adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count);
+/* The same from parallel arrays, as advgl/scene_csg.h's adv_scene_csg holds them. */
+adv_result adv_csg_renderer_set_meshes(adv_csg_renderer* r, const adv_mesh* const* meshes,
+                                       const float (*colors)[4], size_t count);
 
 /* Compute the CSG solid of `partials` (indices into the shapes) for the view. */
 adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,

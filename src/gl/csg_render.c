@@ -532,6 +532,22 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
     return res;
 }
 
+adv_result adv_csg_renderer_set_meshes(adv_csg_renderer* r, const adv_mesh* const* meshes,
+                                       const float (*colors)[4], size_t count)
+{
+    ADV_ASSERT(r && ((meshes && colors) || count == 0));
+    adv_csg_shape* shapes = calloc(count ? count : 1, sizeof *shapes);
+    if (!shapes)
+        return ADV_ERR_OUT_OF_MEMORY;
+    for (size_t i = 0; i < count; i++) {
+        shapes[i].mesh = meshes[i];
+        memcpy(shapes[i].color, colors[i], sizeof shapes[i].color);
+    }
+    adv_result res = adv_csg_renderer_set_shapes(r, shapes, count);
+    free(shapes);
+    return res;
+}
+
 /* ---- the passes ---------------------------------------------------------------------------- */
 
 /* The clip box of the bound program (csg_trim.vert and csg_target.vert). Mesa's llvmpipe

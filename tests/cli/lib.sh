@@ -23,6 +23,12 @@ has() {
         fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
 }
 
+# png_ihdr FILE: "WIDTH HEIGHT BITDEPTH COLOURTYPE" from a PNG's header (big-endian at byte 16)
+png_ihdr() {
+    od -An -tu1 -j16 -N10 "$1" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4,
+                                               $5*16777216 + $6*65536 + $7*256 + $8, $9, $10 }'
+}
+
 finish() {
     echo "$failures failure(s)"
     [ "$failures" -eq 0 ]

@@ -9,9 +9,8 @@ OUT=$4
 rm -rf "$OUT" && mkdir -p "$OUT"
 . "$(dirname "$0")/lib.sh"
 # PNG header fields: width, height (4 bytes each, big-endian), bit depth, colour type.
-ihdr() { od -An -t u1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
 check_ihdr() {
-    got=$(ihdr "$1")
+    got=$(png_ihdr "$1")
     if [ "$got" = "$2" ]; then echo "ok: $3"; else fail "$3: IHDR '$got', expected '$2'"; fi
 }
 
@@ -47,9 +46,9 @@ expect 0 "render" -- "$ADVGL" csg "$SCENES/csg_logo.json" --size 96x64 -o "$OUT/
     --ids "$OUT/ids.png" --depth "$OUT/depth.png"
 has out "^wrote $OUT/logo.png (96x64)$" "picture reported"
 has out "^wrote $OUT/ids.png (96x64)$" "ids reported"
-check_ihdr "$OUT/logo.png" "0 0 0 96 0 0 0 64 8 6" "picture: 96x64 8-bit RGBA"
-check_ihdr "$OUT/ids.png" "0 0 0 96 0 0 0 64 16 0" "ids: 16-bit grey"
-check_ihdr "$OUT/depth.png" "0 0 0 96 0 0 0 64 16 0" "depth: 16-bit grey"
+check_ihdr "$OUT/logo.png" "96 64 8 6" "picture: 96x64 8-bit RGBA"
+check_ihdr "$OUT/ids.png" "96 64 16 0" "ids: 16-bit grey"
+check_ihdr "$OUT/depth.png" "96 64 16 0" "depth: 16-bit grey"
 ls "$OUT" | grep -q tmp && fail "temporary files left" || echo "ok: no temporary files"
 
 expect 0 "timing" -- "$ADVGL" csg "$SCENES/plate_4x4.json" --size 64x64 --frames 3 --timing

@@ -13,11 +13,6 @@ none() {
     n=$(ls "$OUT" | grep -c "^$1-") || true
     [ "$n" -eq 0 ] && echo "ok: no $1-* files after $2" || fail "$2 left $n $1-* files"
 }
-# ihdr FILE: "WIDTH HEIGHT BITDEPTH" from the PNG header (big-endian at byte 16).
-ihdr() {
-    od -An -tu1 -j16 -N9 "$1" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4,
-                                              $5*16777216 + $6*65536 + $7*256 + $8, $9 }'
-}
 # levels PREFIX "W H" "W H" ...: exactly these files, with these sizes, in order.
 levels() {
     prefix=$1; shift
@@ -26,7 +21,7 @@ levels() {
         f="$OUT/$prefix-$k.png"
         if [ ! -f "$f" ]; then fail "$prefix-$k.png missing"
         else
-            got=$(ihdr "$f" | cut -d' ' -f1,2)
+            got=$(png_ihdr "$f" | cut -d' ' -f1,2)
             [ "$got" = "$size" ] || fail "$prefix-$k.png is $got, expected $size"
         fi
         k=$((k + 1))
@@ -68,9 +63,9 @@ expect 0 "srgb, RGB with tRNS" -- "$ADVGL" mipmap "$DATA/png/valid_rgb8_trns.png
 levels srgb "4 3" "2 1" "1 1"
 expect 0 "16-bit RGBA" -- "$ADVGL" mipmap "$DATA/png/valid_rgba16.png" -o "$OUT/deep" --filter cubic
 levels deep "3 2" "1 1"
-depth=$(ihdr "$OUT/deep-1.png" | cut -d' ' -f3)
+depth=$(png_ihdr "$OUT/deep-1.png" | cut -d' ' -f3)
 [ "$depth" = 16 ] && echo "ok: 16-bit input gives 16-bit levels" || fail "deep-1.png has depth $depth"
-depth=$(ihdr "$OUT/rgb-1.png" | cut -d' ' -f3)
+depth=$(png_ihdr "$OUT/rgb-1.png" | cut -d' ' -f3)
 [ "$depth" = 8 ] && echo "ok: 8-bit input gives 8-bit levels" || fail "rgb-1.png has depth $depth"
 # A level is an ordinary PNG again: it makes its own chain.
 expect 0 "a level as input" -- "$ADVGL" mipmap "$OUT/cubic-1.png" -o "$OUT/again"

@@ -11,7 +11,6 @@ DATA=$3
 OUT=$4
 rm -rf "$OUT" && mkdir -p "$OUT"
 . "$(dirname "$0")/lib.sh"
-ihdr() { od -An -t u1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
 
 # close A B WHAT [N]: same size, at most N (default 0) channel values differ by more than 1
 # (8-bit RGBA PNGs as advgl writes).
@@ -83,7 +82,7 @@ has out "1 tiles of 301x197" "one tile"
 close "$OUT/logo_t.png" "$OUT/logo_1.png" "csg: tiled equals single within 1/255" 8
 expect 0 "csg frustum method" -- "$ADVGL" tile "$SCENES/csg_logo.json" --size 301x197 --tile 64x48 --method frustum -o "$OUT/logo_f.png"
 close "$OUT/logo_f.png" "$OUT/logo_1.png" "csg: split frustum equals single within 1/255" 8
-[ "$(ihdr "$OUT/logo_t.png")" = "0 0 1 45 0 0 0 197 8 6" ] && echo "ok: 301x197 RGBA8" || fail "IHDR $(ihdr "$OUT/logo_t.png")"
+[ "$(png_ihdr "$OUT/logo_t.png")" = "301 197 8 6" ] && echo "ok: 301x197 RGBA8" || fail "IHDR $(png_ihdr "$OUT/logo_t.png")"
 
 # Plain solids (no "csg" key), perspective and orthographic. Their shading is interpolated
 # across each tile's own window coordinates, so a tile may differ from the single render by

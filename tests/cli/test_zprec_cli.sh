@@ -6,30 +6,11 @@ set -u
 ADVGL=$1
 OUT=$2
 rm -rf "$OUT" && mkdir -p "$OUT"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect() {
-    code=$1; what=$2; shift 3
-    "$@" >"$OUT/last.out" 2>"$OUT/last.err"
-    got=$?
-    if [ "$got" -ne "$code" ]; then
-        fail "$what: exit $got, expected $code: $*"; sed 's/^/  /' "$OUT/last.err"
-    else
-        echo "ok: $what"
-    fi
-}
-has() {
-    if grep -q -- "$2" "$OUT/last.$1"; then echo "ok: $3"; else
-        fail "$3: '$2' not in std$1:"; sed 's/^/  /' "$OUT/last.$1"; fi
-}
+. "$(dirname "$0")/lib.sh"
 # same EXPECTED-FILE: stdout equals it exactly.
 same() {
     if cmp -s "$1" "$OUT/last.out"; then echo "ok: $2"; else
         fail "$2: output differs:"; diff "$1" "$OUT/last.out" | sed 's/^/  /'; fi
-}
-ihdr() {
-    od -An -tu1 -j16 -N9 "$1" | awk '{ print $1*16777216 + $2*65536 + $3*256 + $4,
-                                              $5*16777216 + $6*65536 + $7*256 + $8, $9 }'
 }
 
 # ---- zprec: known values ------------------------------------------------------------------
@@ -88,11 +69,11 @@ has out "distance=D window_z=Z resolution=R" "help shows the line format"
 # ---- zplot -------------------------------------------------------------------------------
 expect 0 "zplot default" -- "$ADVGL" zplot -o "$OUT/z.png"
 has out "wrote $OUT/z.png: 1280 x 560" "zplot reports the file"
-[ "$(ihdr "$OUT/z.png")" = "1280 560 8" ] && echo "ok: 1280x560 8-bit PNG" ||
-    fail "z.png IHDR: $(ihdr "$OUT/z.png")"
+[ "$(png_ihdr "$OUT/z.png")" = "1280 560 8 2" ] && echo "ok: 1280x560 8-bit PNG" ||
+    fail "z.png IHDR: $(png_ihdr "$OUT/z.png")"
 expect 0 "zplot --size" -- "$ADVGL" zplot -o "$OUT/small.png" --size 600x300
-[ "$(ihdr "$OUT/small.png")" = "600 300 8" ] && echo "ok: 600x300" ||
-    fail "small.png IHDR: $(ihdr "$OUT/small.png")"
+[ "$(png_ihdr "$OUT/small.png")" = "600 300 8 2" ] && echo "ok: 600x300" ||
+    fail "small.png IHDR: $(png_ihdr "$OUT/small.png")"
 ls "$OUT" | grep -q tmp && fail "temporary files left in $OUT"
 expect 2 "zplot no -o" -- "$ADVGL" zplot
 has err "needs -o FILE.png" "-o named"
@@ -104,5 +85,4 @@ has err "\-\-size '12'" "bad --size named"
 expect 1 "zplot unwritable" -- "$ADVGL" zplot -o "$OUT/no/such/dir/z.png"
 has err "cannot write $OUT/no/such/dir/z.png" "unwritable path named"
 
-[ "$failures" -eq 0 ] && echo "all passed" || echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish

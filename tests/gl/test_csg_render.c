@@ -36,14 +36,8 @@ static void render_scene(const adv_scene* s, const float* clip, adv_image* ids, 
     assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, clip, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
     assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
-    adv_csg_shape* shapes = calloc(prepared.shape_count, sizeof *shapes);
-    assert_non_null(shapes);
-    for (size_t i = 0; i < prepared.shape_count; i++) {
-        shapes[i].mesh = prepared.meshes[i];
-        memcpy(shapes[i].color, prepared.colors[i], sizeof shapes[i].color);
-    }
-    assert_int_equal(adv_csg_renderer_set_shapes(r, shapes, prepared.shape_count), ADV_OK);
-    free(shapes);
+    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+                     ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .ids = true };
     adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s->light, sizeof v.light);
@@ -251,13 +245,8 @@ static void test_draw_into_framebuffer(void** state)
     assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
     assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
-    adv_csg_shape shapes[8];
-    assert_true(prepared.shape_count <= 8);
-    for (size_t i = 0; i < prepared.shape_count; i++) {
-        shapes[i].mesh = prepared.meshes[i];
-        memcpy(shapes[i].color, prepared.colors[i], sizeof shapes[i].color);
-    }
-    assert_int_equal(adv_csg_renderer_set_shapes(r, shapes, prepared.shape_count), ADV_OK);
+    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+                     ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .background = { 0.1f, 0.2f, 0.3f, 1 } };
     adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s.light, sizeof v.light);
