@@ -35,11 +35,12 @@ test-asan: deps $(ASAN)/CMakeCache.txt
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ctest -j $(JOBS) --output-on-failure
 
-# Fuzzers only (not the whole tree) in a clang build: corpus replays and bounded runs.
+# A clang build: the fuzzers (corpus replays and bounded runs), and the tool with every demo,
+# so clang's warnings (-Werror) are checked too, not only gcc's.
 test-fuzz: deps
 	CC=clang cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Debug -DADVGL_FUZZ=ON \
 	    -DADVGL_SANITIZE=address,undefined -DADVGL_FUZZ_SECONDS=$(FUZZ_SECONDS) $(CMAKE_FLAGS)
-	cmake --build $(FUZZ) -j $(JOBS) --target fuzzers
+	cmake --build $(FUZZ) -j $(JOBS) --target fuzzers advgl_cli
 	cd $(FUZZ) && ctest -L fuzz --output-on-failure
 
 gallery: all

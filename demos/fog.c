@@ -12,9 +12,9 @@
 enum { P_NEAR, P_DENSITY, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_NEAR] = { "near", "near plane distance", ADV_PARAM_FLOAT, 0.5f, 0.05f, 3, 0.05f },
+    [P_NEAR] = { "near", "near plane distance", ADV_PARAM_FLOAT, 0.5f, 0.05f, 3, 0.05f, NULL },
     [P_DENSITY] = { "density", "exp and exp2 density per unit of eye distance", ADV_PARAM_FLOAT,
-                    0.09f, 0.01f, 0.5f, 0.01f },
+                    0.09f, 0.01f, 0.5f, 0.01f, NULL },
 };
 
 enum { SPHERES = 9 };

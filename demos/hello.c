@@ -9,9 +9,9 @@
 enum { P_SPEED, P_SHININESS, P_WIREFRAME, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_SPEED] = { "speed", "rotation speed in turns per minute", ADV_PARAM_FLOAT, 6, 0, 60, 1 },
-    [P_SHININESS] = { "shininess", "specular exponent", ADV_PARAM_FLOAT, 40, 1, 128, 4 },
-    [P_WIREFRAME] = { "wireframe", "draw the triangle edges only", ADV_PARAM_BOOL, 0, 0, 1, 1 },
+    [P_SPEED] = { "speed", "rotation speed in turns per minute", ADV_PARAM_FLOAT, 6, 0, 60, 1, NULL },
+    [P_SHININESS] = { "shininess", "specular exponent", ADV_PARAM_FLOAT, 40, 1, 128, 4, NULL },
+    [P_WIREFRAME] = { "wireframe", "draw the triangle edges only", ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
 };
 
 static struct state {

@@ -14,12 +14,12 @@ static const adv_param params[P_COUNT] = {
     [P_EVAL] = { "eval", "evaluate lighting per vertex (Gouraud) or per fragment",
                  ADV_PARAM_CHOICE, 0, 0, 1, 1, eval_names },
     [P_SLICES] = { "slices", "sphere tessellation (slices; stacks are half)", ADV_PARAM_INT,
-                   16, 6, 64, 2 },
-    [P_SPOT] = { "spot", "the spotlight", ADV_PARAM_BOOL, 1, 0, 1, 1 },
-    [P_SPOT_X] = { "spot_x", "spotlight position, x", ADV_PARAM_FLOAT, 0.9f, -3, 3, 0.2f },
-    [P_SPOT_Y] = { "spot_y", "spotlight position, y", ADV_PARAM_FLOAT, 0.4f, -2, 2, 0.2f },
-    [P_CUTOFF] = { "cutoff", "spotlight cutoff angle (degrees)", ADV_PARAM_FLOAT, 22, 2, 90, 2 },
-    [P_EXPONENT] = { "exponent", "spotlight exponent", ADV_PARAM_FLOAT, 6, 0, 128, 2 },
+                   16, 6, 64, 2, NULL },
+    [P_SPOT] = { "spot", "the spotlight", ADV_PARAM_BOOL, 1, 0, 1, 1, NULL },
+    [P_SPOT_X] = { "spot_x", "spotlight position, x", ADV_PARAM_FLOAT, 0.9f, -3, 3, 0.2f, NULL },
+    [P_SPOT_Y] = { "spot_y", "spotlight position, y", ADV_PARAM_FLOAT, 0.4f, -2, 2, 0.2f, NULL },
+    [P_CUTOFF] = { "cutoff", "spotlight cutoff angle (degrees)", ADV_PARAM_FLOAT, 22, 2, 90, 2, NULL },
+    [P_EXPONENT] = { "exponent", "spotlight exponent", ADV_PARAM_FLOAT, 6, 0, 128, 2, NULL },
 };
 
 enum { COLS = 5 };

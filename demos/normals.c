@@ -15,9 +15,9 @@ enum { P_CREASE, P_SIDES, P_SPEED, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
     [P_CREASE] = { "crease", "crease angle of the right-hand model (degrees)", ADV_PARAM_FLOAT,
-                   45, 1, 180, 5 },
-    [P_SIDES] = { "sides", "sides of the cylinder", ADV_PARAM_INT, 16, 3, 64, 1 },
-    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 4, 0, 30, 1 },
+                   45, 1, 180, 5, NULL },
+    [P_SIDES] = { "sides", "sides of the cylinder", ADV_PARAM_INT, 16, 3, 64, 1, NULL },
+    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 4, 0, 30, 1, NULL },
 };
 
 static struct state {

@@ -20,10 +20,10 @@ static const char* const models[] = { "icosphere", "torus", NULL };
 static const adv_param params[P_COUNT] = {
     [P_MODEL] = { "model", "what to strip", ADV_PARAM_CHOICE, 0, 0, 1, 1, models },
     [P_DETAIL] = { "detail", "subdivision (icosphere frequency; torus rings / 4)", ADV_PARAM_INT,
-                   6, 1, 24, 1 },
+                   6, 1, 24, 1, NULL },
     [P_SWAPS] = { "swaps", "let strips turn the same way twice (a repeated index each): "
-                  "far fewer, longer strips", ADV_PARAM_BOOL, 0, 0, 1, 1 },
-    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 3, 0, 30, 1 },
+                  "far fewer, longer strips", ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
+    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 3, 0, 30, 1, NULL },
 };
 
 static struct state {

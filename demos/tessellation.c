@@ -16,8 +16,8 @@
 enum { P_FREQ, P_SPEED, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_FREQ] = { "freq", "segments per edge of the base solid", ADV_PARAM_INT, 3, 1, 12, 1 },
-    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 3, 0, 30, 1 },
+    [P_FREQ] = { "freq", "segments per edge of the base solid", ADV_PARAM_INT, 3, 1, 12, 1, NULL },
+    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 3, 0, 30, 1, NULL },
 };
 
 static const adv_sphere_base bases[3] = { ADV_SPHERE_LATLONG, ADV_SPHERE_OCTAHEDRON,

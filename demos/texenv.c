@@ -11,9 +11,9 @@
 enum { P_CELLS, P_TILT, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_CELLS] = { "cells", "checker cells across the texture", ADV_PARAM_INT, 4, 1, 16, 1 },
+    [P_CELLS] = { "cells", "checker cells across the texture", ADV_PARAM_INT, 4, 1, 16, 1, NULL },
     [P_TILT] = { "tilt", "squares turned about the vertical (degrees)", ADV_PARAM_FLOAT, 0, -60,
-                 60, 5 },
+                 60, 5, NULL },
 };
 
 static const adv_texenv_mode modes[5] = { ADV_TEXENV_MODULATE, ADV_TEXENV_DECAL,

@@ -11,8 +11,8 @@
 enum { P_SPEED, P_STRIPES, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 5, 0, 60, 1 },
-    [P_STRIPES] = { "stripes", "stripes per unit length", ADV_PARAM_FLOAT, 3, 0.5f, 12, 0.5f },
+    [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 5, 0, 60, 1, NULL },
+    [P_STRIPES] = { "stripes", "stripes per unit length", ADV_PARAM_FLOAT, 3, 0.5f, 12, 0.5f, NULL },
 };
 
 static struct state {

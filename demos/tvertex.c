@@ -15,8 +15,8 @@
 enum { P_AMPLITUDE, P_SPEED, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_AMPLITUDE] = { "amplitude", "height of the ripple", ADV_PARAM_FLOAT, 0.5f, 0, 1, 0.05f },
-    [P_SPEED] = { "speed", "ripple speed", ADV_PARAM_FLOAT, 1, 0, 5, 0.25f },
+    [P_AMPLITUDE] = { "amplitude", "height of the ripple", ADV_PARAM_FLOAT, 0.5f, 0, 1, 0.05f, NULL },
+    [P_SPEED] = { "speed", "ripple speed", ADV_PARAM_FLOAT, 1, 0, 5, 0.25f, NULL },
 };
 
 /* Grid on half units: x in [-4, 4], y in [-2, 2]. Bands of 2 units alternate coarse (1-unit
