@@ -137,6 +137,23 @@ static void test_near_plane_cuts(void** state)
     adv_scene_deinit(&s);
 }
 
+/* Several products sharing trimming terms: (cube | ball) - (cx | cy | cz) normalizes to two
+ * products, each with three subtractions, drawn into one output. */
+static void test_union_of_products(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    char* own = s.csg;
+    char expr[256];
+    snprintf(expr, sizeof expr, "(%s | %s) - (%s | %s | %s)", s.names[0], s.names[1], s.names[2], s.names[3],
+             s.names[4]);
+    s.csg = expr;
+    check_against_raycast(&s, "union_of_products");
+    s.csg = own;
+    adv_scene_deinit(&s);
+}
+
 /* The expression of a ray caster scene can be changed in memory: the same scene with the
  * subtraction reversed must differ from the original (the comparison can fail). */
 static void test_comparison_can_fail(void** state)
@@ -346,6 +363,7 @@ int main(void)
         cmocka_unit_test(test_camera_inside),
         cmocka_unit_test(test_underestimated_convexity),
         cmocka_unit_test(test_near_plane_cuts),
+        cmocka_unit_test(test_union_of_products),
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
         cmocka_unit_test(test_state_restored),
