@@ -1,0 +1,234 @@
+/* stereo: a stereo pair of a few lit objects around the fusion distance (one in front of the
+ * screen plane, one on it, two behind it, on a checkered floor), from the rig of
+ * advgl/stereo.h in physical units: the output is taken to be a monitor 0.5 m wide seen from
+ * 0.6 m, the scene is in metres. Layouts: a red/cyan anaglyph (left eye red), side by side
+ * (left eye left: parallel viewing) or over/under (left eye on top). The object on the screen
+ * plane has no colour fringes in the anaglyph; the others are split by the parallax the
+ * header derives. method=toe_in shows the course's "less correct" rotation: vertical fringes
+ * in the corners as well.
+ *
+ * Quad-buffered stereo (GL_BACK_LEFT / GL_BACK_RIGHT) needs a stereo visual, which the driver
+ * does not ask for (GLFW's GLFW_STEREO hint is not set; EGL and Xvfb offer none) and which
+ * an offscreen target, where every demo draws, cannot have. The demo queries GL_STEREO of the
+ * default framebuffer once and logs it (ADVGL_LOG=info); the picture is always one of the
+ * layouts. */
+#include <advgl/classic.h>
+#include <advgl/demo.h>
+#include <advgl/pattern.h>
+#include <advgl/shape_mesh.h>
+#include <advgl/stereo.h>
+#include <advgl/texture.h>
+
+enum { P_METHOD, P_LAYOUT, P_IOD, P_FUSION, P_COUNT };
+enum { LAYOUT_ANAGLYPH, LAYOUT_SIDE_BY_SIDE, LAYOUT_OVER_UNDER };
+
+static const char* const method_names[] = { "correct", "toe_in", NULL };
+static const char* const layout_names[] = { "anaglyph", "side_by_side", "over_under", NULL };
+
+static const adv_param params[P_COUNT] = {
+    [P_METHOD] = { "method", "correct (off-axis frustum) or toe_in (rotated eyes)",
+                   ADV_PARAM_CHOICE, 0, 0, 1, 1, method_names },
+    [P_LAYOUT] = { "layout", "how the two eyes share the output", ADV_PARAM_CHOICE, 0, 0, 2, 1,
+                   layout_names },
+    [P_IOD] = { "iod", "interocular distance, metres", ADV_PARAM_FLOAT, 0.065f, 0.005f, 0.2f,
+                0.005f, NULL },
+    [P_FUSION] = { "fusion", "fusion distance (appears on the screen), metres", ADV_PARAM_FLOAT,
+                   0.6f, 0.25f, 2.5f, 0.05f, NULL },
+};
+
+/* The display: metres per output pixel (a 0.5 m wide monitor) and the viewer's distance. */
+static const double monitor_width = 0.5, viewer_distance = 0.6;
+static const double znear = 0.05, zfar = 10;
+static const float background[4] = { 0.5f, 0.5f, 0.5f, 1 };
+
+/* The objects, in metres around the orbit target (0.6 m from the viewer): distance from the
+ * viewer 0.38 (in front of the screen), 0.6 (on it), 1.0 and 1.7 (behind it). */
+typedef struct object {
+    bool torus;
+    float position[3];
+    float tilt_degrees;
+    float diffuse[3];
+} object;
+
+static const object objects[] = {
+    { false, { -0.04f, -0.04f, 0.22f }, 0, { 0.85f, 0.8f, 0.55f } },
+    { true, { 0.03f, 0.01f, 0.0f }, 70, { 0.7f, 0.75f, 0.85f } },
+    { false, { 0.13f, 0.03f, -0.4f }, 0, { 0.6f, 0.85f, 0.65f } },
+    { true, { -0.2f, 0.09f, -1.1f }, 60, { 0.9f, 0.7f, 0.75f } },
+};
+enum { OBJECTS = sizeof objects / sizeof objects[0] };
+static const float floor_y = -0.12f;
+
+static struct state {
+    adv_classic classic;
+    adv_classic_state st;
+    adv_gl_mesh sphere, torus, floor;
+    adv_texture checker;
+} s;
+
+/* GL_STEREO of the default framebuffer (the FBO the demo draws into has none). */
+static void report_quad_buffer(const adv_demo_ctx* ctx)
+{
+    GLboolean stereo = GL_FALSE;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetBooleanv(GL_STEREO, &stereo);
+    glBindFramebuffer(GL_FRAMEBUFFER, ctx->fbo);
+    adv_logf(ADV_LOG_INFO,
+             "stereo: GL_STEREO is %s; the driver draws into an offscreen target, so the "
+             "output is the chosen layout, not quad-buffered",
+             stereo ? "true" : "false");
+}
+
+static adv_result init(adv_demo_ctx* ctx)
+{
+    report_quad_buffer(ctx);
+    adv_classic_init(&s.classic);
+    adv_classic_state_default(&s.st);
+    s.st.lights[0].enabled = true;
+    adv_result r = adv_gl_mesh_init_sphere(&s.sphere, &(adv_sphere_desc){ .radius = 0.035f });
+    if (r == ADV_OK)
+        r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.05f,
+                                                                .minor_radius = 0.017f });
+    if (r == ADV_OK)
+        r = adv_gl_mesh_init_square(&s.floor, 12.0f);
+    adv_image img = { 0 };
+    if (r == ADV_OK)
+        r = adv_pattern_checker(&img, 64, 64, 32, (float[4]){ 0.68f, 0.68f, 0.66f, 1 },
+                                (float[4]){ 0.42f, 0.42f, 0.44f, 1 });
+    if (r == ADV_OK)
+        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .mipmaps = true,
+                                                                    .label = "stereo floor" });
+    adv_image_deinit(&img);
+    return r;
+}
+
+/* The rig for the current viewport: its physical size is its pixels times the monitor's
+ * pixel pitch, so each panel of a side-by-side pair is a viewing area of its own. */
+static adv_stereo_desc rig_for_viewport(const adv_demo_ctx* ctx)
+{
+    GLint vp[4];
+    glGetIntegerv(GL_VIEWPORT, vp);
+    double pitch = monitor_width / ctx->width;
+    return (adv_stereo_desc){ .screen_width = vp[2] * pitch, .screen_height = vp[3] * pitch,
+                              .viewer_distance = viewer_distance,
+                              .iod = ctx->params[P_IOD],
+                              .fusion_distance = ctx->params[P_FUSION], .znear = znear,
+                              .zfar = zfar, .method = (adv_stereo_method)ctx->params[P_METHOD] };
+}
+
+static void draw_objects(mat4 world_view)
+{
+    s.st.lighting = true;
+    s.st.texture_target = ADV_TEXTURE_NONE;
+    for (int i = 0; i < OBJECTS; i++) {
+        const object* o = &objects[i];
+        mat4 model;
+        glm_translate_make(model, (vec3){ o->position[0], o->position[1], o->position[2] });
+        glm_rotate_x(model, glm_rad(o->tilt_degrees), model);
+        glm_mat4_mul(world_view, model, s.st.modelview);
+        adv_material m = adv_material_default();
+        for (int k = 0; k < 3; k++)
+            m.diffuse[k] = o->diffuse[k], m.specular[k] = 0.4f;
+        m.shininess = 30;
+        adv_classic_set_material(&s.st, 2, &m);
+        adv_classic_draw(&s.classic, &s.st, o->torus ? &s.torus : &s.sphere);
+    }
+}
+
+/* A 3 m x 3 m checkered floor below the objects, unlit. */
+static void draw_floor(mat4 world_view)
+{
+    s.st.lighting = false;
+    s.st.texture_target = ADV_TEXTURE_2D;
+    s.st.texture = s.checker.id;
+    mat4 model;
+    glm_translate_make(model, (vec3){ 0, floor_y, -1.2f });
+    glm_rotate_x(model, glm_rad(-90.0f), model);
+    glm_scale(model, (vec3){ 1.5f, 1.5f, 1 });
+    glm_mat4_mul(world_view, model, s.st.modelview);
+    adv_classic_draw(&s.classic, &s.st, &s.floor);
+}
+
+/* One eye's image into the current viewport: modelview = eye view * viewing * modeling. */
+static void draw_eye(adv_demo_ctx* ctx, adv_stereo_eye eye)
+{
+    adv_stereo_desc rig = rig_for_viewport(ctx);
+    adv_stereo_view v;
+    if (adv_stereo_eye_compute(&rig, eye, &v) != ADV_OK)
+        return; /* logged; the parameter ranges keep the rig valid */
+    glm_mat4_copy(v.projection, s.st.projection);
+    mat4 world_view;
+    glm_mat4_mul(v.view, ctx->view, world_view);
+    adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 1.0f, 0.8f, 0 }, world_view);
+    draw_objects(world_view);
+    draw_floor(world_view);
+}
+
+/* The course-era anaglyph: the left eye writes red only, the right eye green and blue, each
+ * with its own depth buffer contents. */
+static void draw_anaglyph(adv_demo_ctx* ctx)
+{
+    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
+    draw_eye(ctx, ADV_STEREO_LEFT);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);
+    draw_eye(ctx, ADV_STEREO_RIGHT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+/* Left eye in the first panel (left or top), right eye in the second. */
+static void draw_panels(adv_demo_ctx* ctx, bool side_by_side)
+{
+    for (int eye = 0; eye < 2; eye++) {
+        if (side_by_side)
+            adv_demo_panel(ctx, eye, 0, 2, 1, 4);
+        else
+            adv_demo_panel(ctx, 0, eye, 1, 2, 4);
+        glClearColor(background[0], background[1], background[2], 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw_eye(ctx, (adv_stereo_eye)eye);
+    }
+    adv_demo_panels_end(ctx);
+}
+
+static void frame(adv_demo_ctx* ctx)
+{
+    int layout = (int)ctx->params[P_LAYOUT];
+    bool anaglyph = layout == LAYOUT_ANAGLYPH;
+    float shade = anaglyph ? 1.0f : 0.15f; /* the gap between panels is dark */
+    glClearColor(background[0] * shade, background[1] * shade, background[2] * shade, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    if (anaglyph)
+        draw_anaglyph(ctx);
+    else
+        draw_panels(ctx, layout == LAYOUT_SIDE_BY_SIDE);
+    glDisable(GL_DEPTH_TEST);
+}
+
+static void cleanup(adv_demo_ctx* ctx)
+{
+    (void)ctx;
+    adv_texture_deinit(&s.checker);
+    adv_gl_mesh_deinit(&s.sphere);
+    adv_gl_mesh_deinit(&s.torus);
+    adv_gl_mesh_deinit(&s.floor);
+    adv_classic_deinit(&s.classic);
+}
+
+const adv_demo adv_demo_stereo = {
+    .name = "stereo",
+    .section = "4.1",
+    .title = "Stereo Viewing",
+    .summary = "Stereo pair in physical units (0.5 m monitor at 0.6 m): objects in front of, on "
+               "and behind the screen plane; anaglyph, side by side or over/under, correct or "
+               "toe-in (quad-buffered output only with a stereo visual, which the offscreen "
+               "driver never has).",
+    .params = params,
+    .param_count = P_COUNT,
+    .camera = { .near_plane = 0.05f, .far_plane = 10.0f,
+                .orbit = { .yaw = 0, .pitch = 4, .distance = 0.6f, .target = { 0, 0, 0 } } },
+    .init = init,
+    .frame = frame,
+    .cleanup = cleanup,
+};
