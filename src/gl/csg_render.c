@@ -208,14 +208,7 @@ static rect project_box(const adv_csg_renderer* r, const adv_box3* b, bool cull_
 
 static GLuint make_texture(GLenum internal, GLenum format, GLenum type, int w, int h)
 {
-    GLuint t;
-    glGenTextures(1, &t);
-    glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)internal, w, h, 0, format, type, NULL);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    GLuint t = adv__gl_texture_2d(internal, format, type, GL_NEAREST, w, h);
     glBindTexture(GL_TEXTURE_2D, 0);
     return t;
 }

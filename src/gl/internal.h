@@ -29,6 +29,10 @@ typedef struct adv__gl_state {
         polygon_offset_fill;
 } adv__gl_state;
 
+/* A w x h GL_TEXTURE_2D level 0 without data, CLAMP_TO_EDGE, with `filter` for min and mag.
+ * Leaves it bound to GL_TEXTURE_2D of the active unit. */
+GLuint adv__gl_texture_2d(GLenum internal, GLenum format, GLenum type, GLint filter, int w, int h);
+
 void adv__gl_state_save(adv__gl_state* s);
 void adv__gl_state_restore(const adv__gl_state* s);
 void adv__gl_set_enabled(GLenum cap, GLboolean on);

@@ -42,7 +42,7 @@ static void restore_bindings(const saved_bindings* s)
     glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)s->read_fbo);
 }
 
-static GLuint make_texture(GLenum internal, GLenum format, GLenum type, GLint filter, int w, int h)
+GLuint adv__gl_texture_2d(GLenum internal, GLenum format, GLenum type, GLint filter, int w, int h)
 {
     GLuint tex = 0;
     glGenTextures(1, &tex);
@@ -124,9 +124,9 @@ static adv_result build(adv_target* t)
 {
     color_format_info ci = color_info(t->color);
     if (t->color != ADV_COLOR_NONE)
-        t->color_tex = make_texture(ci.internal, GL_RGBA, ci.type, GL_LINEAR, t->width, t->height);
+        t->color_tex = adv__gl_texture_2d(ci.internal, GL_RGBA, ci.type, GL_LINEAR, t->width, t->height);
     if (t->depth != ADV_DEPTH_NONE)
-        t->depth_tex = make_texture(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8,
+        t->depth_tex = adv__gl_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8,
                                     GL_NEAREST, t->width, t->height);
     glGenFramebuffers(1, &t->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, t->fbo);
