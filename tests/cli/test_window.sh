@@ -42,16 +42,29 @@ else
     xdotool key --window "$wid" F12
     wait_for advgl-hello-001.png && echo "ok: F12 saved advgl-hello-001.png" || fail "F12 saved nothing"
     xdotool windowsize --sync "$wid" 320 200
-    sleep 0.5
-    xdotool key --window "$wid" F12
-    wait_for advgl-hello-002.png && echo "ok: second screenshot" || fail "second F12 saved nothing"
-    # The second screenshot has the new size: width and height are PNG bytes 16-23.
-    size=$(od -An -tu1 -j16 -N8 advgl-hello-002.png 2>/dev/null | tr -s ' ' | sed 's/^ //')
+    # The driver sees the resize on a later frame; under load that can take a while, so take
+    # screenshots until one has the new size (at most 10 tries, 0.5 s apart).
+    size=""
+    for n in 2 3 4 5 6 7 8 9 10 11; do
+        sleep 0.5
+        shot=$(printf 'advgl-hello-%03d.png' "$n")
+        xdotool key --window "$wid" F12
+        wait_for "$shot" || { fail "F12 number $n saved nothing"; break; }
+        [ "$n" -eq 2 ] && echo "ok: second screenshot"
+        # width and height are PNG bytes 16-23
+        size=$(od -An -tu1 -j16 -N8 "$shot" 2>/dev/null | tr -s ' ' | sed 's/^ //')
+        [ "$size" = "0 0 1 64 0 0 0 200" ] && break
+    done
     [ "$size" = "0 0 1 64 0 0 0 200" ] && echo "ok: screenshot follows the resize (320x200)" ||
         fail "screenshot after resize has IHDR size bytes '$size', expected 320x200"
     xdotool key --window "$wid" Tab Up
-    sleep 0.3
-    xdotool search --name "shininess=44" >/dev/null 2>&1 && echo "ok: Tab + Up changed shininess to 44" ||
+    # the title shows the new value once the driver has handled the keys (at most 5 s)
+    title=no
+    for i in $(seq 1 50); do
+        xdotool search --name "shininess=44" >/dev/null 2>&1 && { title=yes; break; }
+        sleep 0.1
+    done
+    [ "$title" = yes ] && echo "ok: Tab + Up changed shininess to 44" ||
         fail "title does not show shininess=44: $(xdotool getwindowname "$wid")"
     xdotool key --window "$wid" Escape
     for i in $(seq 1 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
