@@ -238,7 +238,7 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
     ply_property* ps = h->props.data;
     size_t k = 0;
     for (size_t i = 0; i < h->elements.count; i++) {
-        es[i].props = ps + k;
+        es[i].props = ps ? ps + k : NULL; /* no property at all: no array (NULL + 0 is UB) */
         k += es[i].prop_count;
     }
     h->data_offset = (size_t)(t.p - src->data);

@@ -207,6 +207,8 @@ static const corpus_entry corpus[] = {
       "face 0 value '300' is out of range" },
     { "ply_bad_format.ply", ADV_ERR_FORMAT,
       "unknown PLY format 'binary_middle_endian'" },
+    { "ply_element_without_properties.ply", ADV_ERR_FORMAT,
+      "the vertex element has no x property" },
     { "ply_bad_magic.ply", ADV_ERR_FORMAT,
       "not a PLY file (no 'ply' line)" },
     { "ply_bad_type.ply", ADV_ERR_FORMAT,

@@ -57,6 +57,9 @@ def ply_files(f):
     good = ply_header("binary_little_endian", 4, 4) + tetra_binary()
     f["ply_empty.ply"] = b""
     f["ply_bad_magic.ply"] = b"plx\n" + good[4:]
+    # Found by fuzz.mesh_run: an element without properties (the property array was NULL).
+    f["ply_element_without_properties.ply"] = (b"ply\nformat ascii 1.0\nelement vertex 4\n"
+                                               b"end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
     f["ply_no_end_header.ply"] = ply_header("ascii", 4, 4)[:-len(b"end_header\n")]
     f["ply_bad_format.ply"] = ply_header("binary_middle_endian", 4, 4) + tetra_binary()
     f["ply_bad_version.ply"] = ply_header("ascii", 4, 4).replace(b"1.0", b"2.0") + ascii_body
