@@ -159,9 +159,7 @@ static void frame(adv_demo_ctx* ctx)
         if (r != ADV_OK)
             break;
         draw_sample(ctx, &smp);
-        float weight = 1.0f / (float)n;
-        r = i == 0 ? adv_accum_load(&s.accum, s.frame.color_tex, weight)
-                   : adv_accum_accum(&s.accum, s.frame.color_tex, weight);
+        r = adv_accum_add_pass(&s.accum, s.frame.color_tex, (int)i, (int)n);
     }
     if (r == ADV_OK)
         r = adv_accum_return(&s.accum, ctx->fbo, 1.0f);

@@ -124,6 +124,11 @@ adv_result adv_accum_mult(adv_accum* a, float value);
  * is unchanged. Leaves the previously bound draw framebuffer bound. */
 adv_result adv_accum_return(const adv_accum* a, GLuint fbo, float value);
 
+/* Pass `index` of `count` into an equal-weight average of `texture`: adv_accum_load for
+ * index 0, adv_accum_accum after, each with weight 1 / count -- the step every multi-pass
+ * technique shares (jittered antialiasing below, depth of field's lens samples). */
+adv_result adv_accum_add_pass(adv_accum* a, GLuint texture, int index, int count);
+
 /* ---- jittered passes ---------------------------------------------------------------------
  *
  * Antialiasing with the accumulation buffer (course section 7.5): draw the scene n times,

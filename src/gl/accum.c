@@ -296,29 +296,11 @@ static bool jitter_viewport(const adv_accum* a, const adv_accum_jitter_desc* d, 
            vp[1] + vp[3] <= a->height;
 }
 
-typedef struct saved_jitter_state {
-    GLint draw_fbo, read_fbo, viewport[4], scissor[4];
-    GLboolean scissor_test;
-} saved_jitter_state;
-
-static saved_jitter_state save_jitter_state(void)
+adv_result adv_accum_add_pass(adv_accum* a, GLuint texture, int index, int count)
 {
-    saved_jitter_state s;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw_fbo);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.read_fbo);
-    glGetIntegerv(GL_VIEWPORT, s.viewport);
-    glGetIntegerv(GL_SCISSOR_BOX, s.scissor);
-    s.scissor_test = glIsEnabled(GL_SCISSOR_TEST);
-    return s;
-}
-
-static void restore_jitter_state(const saved_jitter_state* s)
-{
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)s->draw_fbo);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)s->read_fbo);
-    glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);
-    glScissor(s->scissor[0], s->scissor[1], s->scissor[2], s->scissor[3]);
-    adv__gl_set_enabled(GL_SCISSOR_TEST, s->scissor_test);
+    ADV_ASSERT(count >= 1 && index >= 0 && index < count);
+    float weight = 1.0f / (float)count;
+    return index == 0 ? adv_accum_load(a, texture, weight) : adv_accum_accum(a, texture, weight);
 }
 
 /* Pass i of n: draw it into the frame, then load or accumulate the frame with weight 1/n. */
@@ -332,9 +314,7 @@ static adv_result jitter_pass(adv_accum* a, const adv_accum_jitter_desc* d, cons
     glScissor(vp[0], vp[1], vp[2], vp[3]);
     d->draw(pass, d->user);
     adv_target_resolve(d->frame);
-    float weight = 1.0f / (float)pass->count;
-    return pass->index == 0 ? adv_accum_load(a, d->frame->color_tex, weight)
-                            : adv_accum_accum(a, d->frame->color_tex, weight);
+    return adv_accum_add_pass(a, d->frame->color_tex, pass->index, pass->count);
 }
 
 adv_result adv_accum_jitter(adv_accum* a, const adv_accum_jitter_desc* desc)
@@ -356,7 +336,8 @@ adv_result adv_accum_jitter(adv_accum* a, const adv_accum_jitter_desc* desc)
                  "buffer", vp[0], vp[1], vp[2], vp[3], a->width, a->height);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    saved_jitter_state saved = save_jitter_state();
+    adv__gl_state saved;
+    adv__gl_state_save(&saved);
     adv_result r = ADV_OK;
     for (int i = 0; i < n && r == ADV_OK; i++) {
         adv_accum_pass pass = { .index = i, .count = n };
@@ -364,6 +345,6 @@ adv_result adv_accum_jitter(adv_accum* a, const adv_accum_jitter_desc* desc)
             pass.offset = table[i];
         r = jitter_pass(a, desc, vp, &pass);
     }
-    restore_jitter_state(&saved);
+    adv__gl_state_restore(&saved);
     return r;
 }

@@ -136,10 +136,7 @@ static void render_edge(rig* g, const adv_dof_desc* c, double d, double* gl, dou
         glUniformMatrix4fv(g->u_mvp, 1, GL_FALSE, &mvp[0][0]);
         adv_gl_mesh_draw(&quad);
         glUseProgram(0);
-        float weight = 1.0f / SAMPLES;
-        assert_int_equal(i == 0 ? adv_accum_load(&g->accum, g->frame.color_tex, weight)
-                                : adv_accum_accum(&g->accum, g->frame.color_tex, weight),
-                         ADV_OK);
+        assert_int_equal(adv_accum_add_pass(&g->accum, g->frame.color_tex, i, SAMPLES), ADV_OK);
         /* The pass covers the pixel centres right of the projected edge. */
         double e = project_x(&s, edge_x(c, d), d);
         for (int x = 0; x < W; x++)
