@@ -49,6 +49,14 @@ has out "^wrote $OUT/ids.png (96x64)$" "ids reported"
 check_ihdr "$OUT/logo.png" "96 64 8 6" "picture: 96x64 8-bit RGBA"
 check_ihdr "$OUT/ids.png" "96 64 16 0" "ids: 16-bit grey"
 check_ihdr "$OUT/depth.png" "96 64 16 0" "depth: 16-bit grey"
+# The ids hold the 1-based indices of what is seen: every primitive of the logo shows (the
+# cube and ball outside, the three cylinders as the holes' walls), and nothing else.
+ids=$(python3 "$(dirname "$0")/png.py" values "$OUT/ids.png")
+[ "$ids" = "0 1 2 3 4 5" ] && echo "ok: ids 0..5 seen" || fail "ids seen: '$ids', expected '0 1 2 3 4 5'"
+bad=$(python3 "$(dirname "$0")/png.py" idsdepth "$OUT/ids.png" "$OUT/depth.png") &&
+    echo "ok: depth 65535 exactly where the id is 0" || fail "$bad pixels where ids and depth disagree"
+depths=$(python3 "$(dirname "$0")/png.py" values "$OUT/depth.png" | wc -w)
+[ "$depths" -gt 100 ] && echo "ok: $depths distinct depths" || fail "only $depths distinct depth values"
 ls "$OUT" | grep -q tmp && fail "temporary files left" || echo "ok: no temporary files"
 
 expect 0 "timing" -- "$ADVGL" csg "$SCENES/plate_4x4.json" --size 64x64 --frames 3 --timing

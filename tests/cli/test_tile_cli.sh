@@ -13,36 +13,9 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 . "$(dirname "$0")/lib.sh"
 
 # close A B WHAT [N]: same size, at most N (default 0) channel values differ by more than 1
-# (8-bit RGBA PNGs as advgl writes).
 close() {
-    if got=$(python3 - "$1" "$2" "${4:-0}" <<'PY'
-import struct, sys, zlib
-def load(path):
-    d = open(path, 'rb').read(); i = 8; idat = b''
-    while i < len(d):
-        n, = struct.unpack('>I', d[i:i + 4]); kind = d[i + 4:i + 8]; body = d[i + 8:i + 8 + n]
-        if kind == b'IHDR': w, h = struct.unpack('>II', body[:8])
-        if kind == b'IDAT': idat += body
-        i += 12 + n
-    raw = zlib.decompress(idat); st = w * 4; rows = []; prev = bytearray(st); k = 0
-    for _ in range(h):
-        f = raw[k]; row = bytearray(raw[k + 1:k + 1 + st]); k += 1 + st
-        for x in range(st):
-            a = row[x - 4] if x >= 4 else 0; b = prev[x]; c = prev[x - 4] if x >= 4 else 0
-            if f == 1: row[x] = (row[x] + a) & 255
-            elif f == 2: row[x] = (row[x] + b) & 255
-            elif f == 3: row[x] = (row[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                row[x] = (row[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(row); prev = row
-    return w, h, rows
-a, b = load(sys.argv[1]), load(sys.argv[2])
-if a[:2] != b[:2]: print('sizes', a[:2], b[:2]); sys.exit(1)
-bad = sum(1 for ra, rb in zip(a[2], b[2]) for x, y in zip(ra, rb) if abs(x - y) > 1)
-print(bad); sys.exit(1 if bad > int(sys.argv[3]) else 0)
-PY
-    ); then echo "ok: $3"; else fail "$3: values over 1/255 apart: $got"; fi
+    if got=$(python3 "$(dirname "$0")/png.py" close "$1" "$2" "${4:-0}"); then echo "ok: $3"; else
+        fail "$3: values over 1/255 apart: $got"; fi
 }
 
 expect 2 "no scene" -- "$ADVGL" tile
