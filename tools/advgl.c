@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <malloc.h>
 #include <unistd.h>
 
 static const cli_command* const commands[] = { &cmd_list, &cmd_run, &cmd_gallery, &cmd_info,
@@ -155,6 +156,12 @@ const char* cli_self_path(void)
 
 int main(int argc, char** argv)
 {
+    /* Mesa's llvmpipe frees and allocates megabytes per frame; glibc hands such blocks back to
+     * the kernel, and on virtual machines the page faults of touching them again cost more
+     * than the rendering (measured: advgl csg plate_4x4 at 512x512, 11 ms -> 5.7 ms a frame).
+     * Every command that renders frames keeps them. */
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     if (argc < 2) {
         print_overview(stderr);
         return EXIT_USAGE;

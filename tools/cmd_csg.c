@@ -8,7 +8,6 @@
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
 
-#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -217,11 +216,6 @@ static const char* default_output(const char* scene, char* buf, size_t size)
 
 static int csg_main(int argc, char** argv)
 {
-    /* Mesa's llvmpipe frees and allocates megabytes per frame; glibc hands such blocks back
-     * to the kernel, and on virtual machines the page faults of touching them again cost
-     * more than the CSG passes (measured: plate_4x4 at 512x512, 11 ms -> 5.7 ms). Keep them. */
-    mallopt(M_MMAP_MAX, 0);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     csg_options o = { .width = 512, .height = 512, .frames = 1 };
     int code = parse(argc, argv, &o);
     if (code)

@@ -11,7 +11,6 @@
 #include <advgl/shape_mesh.h>
 #include <advgl/tile_render.h>
 
-#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -260,9 +259,6 @@ static int render(tile_run* run, const tile_options* o)
 
 static int tile_main(int argc, char** argv)
 {
-    /* As `advgl csg`: keep llvmpipe's per-frame megabytes instead of faulting them in again. */
-    mallopt(M_MMAP_MAX, 0);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     tile_options o = { 0 };
     int code = parse(argc, argv, &o);
     if (code)
