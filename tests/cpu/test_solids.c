@@ -390,6 +390,36 @@ static void test_signed_zero_is_one_position(void** st)
     adv_mesh_deinit(&m);
 }
 
+/* The box [-1, 1]^3 cut by planes: closed, outward, with the analytic volume of what is kept;
+ * a plane with a zero normal or keeping nothing is refused with a message. */
+static void test_halfspace(void** state)
+{
+    (void)state;
+    const adv_box3 box = { { -1, -1, -1 }, { 1, 1, 1 } };
+    const struct { float plane[4]; double volume; } cases[] = {
+        { { 1, 0, 0, -0.3f }, 0.7 * 4.0 },   /* x >= 0.3 */
+        { { 1, 1, 1, 0 }, 4.0 },             /* through the centre: half, by symmetry */
+        { { 1, 2, 3, 0 }, 4.0 },
+        { { 1, 1, 1, -2 }, 1.0 / 6.0 },      /* the corner tetrahedron at (1, 1, 1) */
+        { { 0, 0, 1, 5 }, 8.0 },             /* keeps all: the box itself */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        adv_mesh m;
+        assert_int_equal(adv_solid_halfspace(&m, &box, cases[i].plane, NULL), ADV_OK);
+        assert_true(adv_mesh_is_closed(&m));
+        assert_float_equal(signed_volume(&m), cases[i].volume, 1e-5);
+        adv_mesh_deinit(&m);
+    }
+    adv_test_log_capture();
+    adv_mesh m;
+    adv_test_log_clear();
+    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 0, 1 }, NULL), ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("must be finite and non-zero"));
+    adv_test_log_clear();
+    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 1, -5 }, NULL), ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("keeps nothing"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -404,6 +434,7 @@ int main(void)
         cmocka_unit_test(test_transform_rejects_and_leaves_mesh),
         cmocka_unit_test(test_broken_meshes_are_not_closed),
         cmocka_unit_test(test_signed_zero_is_one_position),
+        cmocka_unit_test(test_halfspace),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
