@@ -27,7 +27,7 @@
  * tree's scenes/. LP_NUM_THREADS (llvmpipe's threads) is left as the caller set it. */
 #include <advgl/context.h>
 #include <advgl/csg.h>
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>

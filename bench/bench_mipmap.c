@@ -16,7 +16,7 @@
  * allocates the levels); their largest difference from advgl's CPU box chain over all
  * texels of all levels. Not a test: nothing is asserted. */
 #include <advgl/context.h>
-#include <advgl/gpu_mipmap.h>
+#include <advgl/mipmap_gl.h>
 #include <advgl/mipmap.h>
 
 #include <malloc.h>

@@ -15,11 +15,11 @@
  * relative to the current directory: run it from the source tree). LP_NUM_THREADS is left as
  * the caller set it. */
 #include <advgl/context.h>
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
-#include <advgl/tile_render.h>
+#include <advgl/tiling_gl.h>
 
 #include <malloc.h>
 #include <stdio.h>

@@ -106,7 +106,7 @@ adv_result ocsg_peer_set_products(ocsg_peer* p, const adv_csg_sop* sop);
 adv_result ocsg_peer_render(ocsg_peer* p, const ocsg_frame_desc* desc);
 
 /* The last frame read back, top row first, in adv_csg_read_ids / adv_csg_read_depth's
- * formats (advgl/csg_render.h): ids one-channel F32, 1-based primitive index / 65535 (0:
+ * formats (advgl/csg_gl.h): ids one-channel F32, 1-based primitive index / 65535 (0:
  * none; meaningful after an OCSG_SHADE_IDS frame); depth one-channel F32 window depth (1:
  * none); colour RGBA8. *out is initialised here. */
 adv_result ocsg_peer_read_ids(ocsg_peer* p, adv_image* out);

@@ -7,7 +7,7 @@
  * the dark inside walls. The technique is adv_capping (advgl/capping.h). */
 #include <advgl/capping.h>
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/solids.h>
 
 #include <math.h>

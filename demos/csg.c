@@ -3,11 +3,11 @@
  * the same four primitives (parameter `expr`), drawn by advgl's stencil CSG renderer, with the
  * primitives optionally shown as wireframes over it (parameter `wire`). */
 #include <advgl/classic.h>
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/demo.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 #include <stdlib.h>
 #include <string.h>

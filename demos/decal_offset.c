@@ -9,7 +9,7 @@
  * grows with the polygon's steepness. */
 #include <advgl/classic.h>
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 #include <math.h>
 

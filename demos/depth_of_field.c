@@ -8,7 +8,7 @@
 #include <advgl/demo.h>
 #include <advgl/depth_of_field.h>
 #include <advgl/pattern.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/texture.h>
 
 #include "props.h"

@@ -1,5 +1,5 @@
 /* distortion: correcting a projected picture for where the viewer and the projector are and
- * for the shape of the screen (course 4.7, advgl/distortion.h and advgl/distortion_warp.h).
+ * for the shape of the screen (course 4.7, advgl/distortion.h and advgl/distortion_gl.h).
  * The picture is a small lit scene in front of a checkered wall and floor, rendered for the
  * observer into a texture. Screens:
  *   - flat_offcentre: a monitor seen from off its axis; the picture uses the asymmetric
@@ -14,10 +14,10 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/distortion.h>
-#include <advgl/distortion_warp.h>
+#include <advgl/distortion_gl.h>
 #include <advgl/matrix_stack.h>
 #include <advgl/pattern.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/text.h>
 #include <advgl/texture.h>
 

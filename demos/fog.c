@@ -6,7 +6,7 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/pattern.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/texture.h>
 
 enum { P_NEAR, P_DENSITY, P_COUNT };

@@ -1,7 +1,7 @@
 /* hello: a lit, rotating torus. It exists to prove the stack: context, embedded shaders,
  * mesh upload, render target, driver, PNG. */
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 #include "demo_shaders.h"
 

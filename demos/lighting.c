@@ -4,7 +4,7 @@
  * the course's highlight techniques exist: the highlight falls apart between vertices. */
 #include <advgl/classic.h>
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 enum { P_EVAL, P_SLICES, P_SPOT, P_SPOT_X, P_SPOT_Y, P_CUTOFF, P_EXPONENT, P_COUNT };
 

@@ -9,7 +9,7 @@
  * the far grey has the brightness of the lines' average light. */
 #include <advgl/classic.h>
 #include <advgl/demo.h>
-#include <advgl/gpu_mipmap.h>
+#include <advgl/mipmap_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/text.h>
 #include <advgl/texture_lod.h>

@@ -6,7 +6,7 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/normals.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 #include <math.h>
 #include <stdlib.h>

@@ -16,7 +16,7 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/pattern.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/stereo.h>
 #include <advgl/texture.h>
 

@@ -4,7 +4,7 @@
  * tools print the counts: `advgl mesh strip MODEL --stats`. */
 #include <advgl/classic.h>
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/shapes.h>
 #include <advgl/strips.h>
 #include <advgl/tessellate.h>

@@ -7,7 +7,7 @@
  * `advgl mesh sphere --base icosa --freq 3 -o s.ply` to see the area ratio in numbers. */
 #include <advgl/classic.h>
 #include <advgl/demo.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/tessellate.h>
 
 #include <math.h>

@@ -8,7 +8,7 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/roamgen.h>
-#include <advgl/roaming_texture.h>
+#include <advgl/texture_roam_gl.h>
 #include <advgl/text.h>
 #include <advgl/tiled_image.h>
 

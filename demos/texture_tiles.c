@@ -1,5 +1,5 @@
 /* texture_tiles: a texture drawn through tiles, the course's way around a texture too large
- * for GL (5.1, Figure 24; advgl/tiled_texture.h). A small image of random texel colours,
+ * for GL (5.1, Figure 24; advgl/texture_tiles_gl.h). A small image of random texel colours,
  * magnified on a tilted quad with GL_LINEAR so every texel is a soft blob, four times:
  *   top left      the whole image as one texture (the reference);
  *   top right     through tiles whose one-texel borders hold their neighbours' texels: the
@@ -11,7 +11,7 @@
 #include <advgl/classic.h>
 #include <advgl/demo.h>
 #include <advgl/text.h>
-#include <advgl/tiled_texture.h>
+#include <advgl/texture_tiles_gl.h>
 
 #include <stdio.h>
 

@@ -3,7 +3,7 @@
 #include "cli.h"
 
 #include <advgl/context.h>
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>

@@ -9,7 +9,7 @@
 #include <advgl/mesh_repair.h>
 #include <advgl/normals.h>
 #include <advgl/strips.h>
-#include <advgl/tessellate.h>
+#include <advgl/tessellate_gl.h>
 
 #include <stdio.h>
 #include <stdlib.h>

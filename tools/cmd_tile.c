@@ -4,12 +4,12 @@
 
 #include <advgl/classic.h>
 #include <advgl/context.h>
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
-#include <advgl/shape_mesh.h>
-#include <advgl/tile_render.h>
+#include <advgl/shapes_gl.h>
+#include <advgl/tiling_gl.h>
 
 #include <math.h>
 #include <stdio.h>

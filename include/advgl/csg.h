@@ -6,7 +6,7 @@
  *
  * A tree is an array of nodes in caller storage (owned arrays, like adv_mesh). Leaves name
  * primitives by index (0-based, in the caller's primitive list); a primitive may appear in
- * several leaves. The renderer (advgl/csg_render.h) draws a list of partial products, the
+ * several leaves. The renderer (advgl/csg_gl.h) draws a list of partial products, the
  * end of the pipeline:
  *
  *     adv_csg_parse -> adv_csg_normalize (with bounds: pruned) -> adv_csg_sop_from_tree

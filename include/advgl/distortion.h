@@ -4,7 +4,7 @@
  * projector that lights a flat screen at an angle, and the warp grid that pre-distorts an
  * image for a curved screen (a spherical dome or a cylinder).
  *
- * Layer: advgl_geom (core, cglm, libm; no GL). advgl/distortion_warp.h draws with it.
+ * Layer: advgl_geom (core, cglm, libm; no GL). advgl/distortion_gl.h draws with it.
  *
  * The technique, as the course explains it:
  *   1. A viewer who is not on the axis of a flat screen sees it through an asymmetric frustum:

@@ -4,7 +4,7 @@
  * a sum of partial products with each primitive's convexity.
  *
  * Layer: advgl_io (uses scene files and the CSG trees of advgl_geom; no GL). The GL side is
- * advgl/csg_render.h: hand it meshes[], colors[] and partials.
+ * advgl/csg_gl.h: hand it meshes[], colors[] and partials.
  */
 #ifndef ADVGL_SCENE_CSG_H
 #define ADVGL_SCENE_CSG_H

@@ -1,9 +1,8 @@
 /*
  * advgl/tessellate.h -- decomposition and tessellation, course section 3.2.
  *
- * Layer: advgl_geom (core, libm; no GL), except adv_mesh_triangulate, which is in advgl_gl
- * because it drives GLU's polygon tessellator (it needs no GL context; no GL type appears
- * here).
+ * Layer: advgl_geom (core, libm; no GL). adv_mesh_triangulate, which drives GLU's polygon
+ * tessellator, is in advgl_gl: advgl/tessellate_gl.h.
  *
  * The course's argument: an implementation splits quads and polygons into triangles anyway,
  * along diagonals of its own choosing, so two implementations shade and silhouette one model
@@ -23,7 +22,7 @@
  * 2. Polygons of more than four vertices: a strictly convex one (every turn the same way
  *    around its Newell normal, once around, no collinear corner) is a fan from its first
  *    vertex. Concave polygons, polygons with collinear vertices and self-intersecting ones go
- *    to GLU's tessellator (adv_mesh_triangulate), which the course recommends.
+ *    to GLU's tessellator (adv_mesh_triangulate, advgl/tessellate_gl.h), which the course recommends.
  * 3. Spheres. A latitude-longitude sphere (what gluSphere draws) has triangles of widely
  *    varying size: tiny at the poles, large at the equator. Subdividing an octahedron or an
  *    icosahedron whose vertices are on the sphere is far more uniform: each edge is split
@@ -103,25 +102,6 @@ typedef struct adv_triangulate_desc {
 adv_result adv_mesh_split_quads(adv_mesh* dst, const adv_mesh* src,
                                 const adv_triangulate_desc* desc);
 
-/* advgl_gl (GLU; no GL context needed). As adv_mesh_split_quads, but a face of four or more
- * vertices that is not strictly convex (a dart or bow-tie quad, a concave polygon, one with
- * collinear or repeated vertices, one that intersects itself) goes through GLU's
- * tessellator with desc->winding and the face's Newell normal, so every triangle faces the
- * way the polygon does (a self-intersecting polygon: the way its larger-area part does).
- *   - Crossings need new vertices: GLU's combine callback creates them after the source
- *     vertices, position from GLU, normals (renormalised), texture coordinates and colours
- *     interpolated with GLU's weights; each is logged at ADV_LOG_DEBUG. Coincident vertices
- *     are merged onto the existing vertex.
- *   - GLU's sweep can emit a zero-area triangle where a vertex lies on the line between two
- *     others; it is removed by splitting its neighbour at that vertex (same count, no
- *     T-junction), so every triangle has area.
- *   - Errors, dst zeroed: GLU's (ADV_ERR_FORMAT, "face 3 (9 vertices): GLU: ..."), a
- *     crossing with reject_self_intersections (ADV_ERR_FORMAT, "face 3 (9 vertices)
- *     intersects itself"), ADV_ERR_FORMAT for a mesh that fails adv_mesh_validate,
- *     ADV_ERR_OUT_OF_MEMORY.
- * A polygon whose winding rule leaves nothing inside gives no triangles. */
-adv_result adv_mesh_triangulate(adv_mesh* dst, const adv_mesh* src,
-                                const adv_triangulate_desc* desc);
 
 /* ---- triangle sizes ----------------------------------------------------------------------- */
 

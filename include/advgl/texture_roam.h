@@ -1,7 +1,7 @@
 /*
  * advgl/texture_roam.h -- roaming over an image many times larger than the largest texture
  * (course 5.5, "Paging Textures", Figure 29): the GL-free half. The GL half, which owns the
- * texture, subloads and draws, is advgl/roaming_texture.h.
+ * texture, subloads and draws, is advgl/texture_roam_gl.h.
  *
  * Layer: advgl_image (src/image/texture_roam.c). No GL.
  *

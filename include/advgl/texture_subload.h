@@ -11,7 +11,7 @@
  * the corner of the rectangle inside it. The texture keeps its storage and every texel
  * outside the rectangle: the cost is the texels sent, which the stats count. It is how the
  * texmovie demo plays frames laid out in one image through one texture, and how a roaming
- * window (advgl/roaming_texture.h) loads only what a move exposes.
+ * window (advgl/texture_roam_gl.h) loads only what a move exposes.
  *
  * Rows follow advgl/texture.h: an adv_image's row src_y goes to texture row dst_y (t grows
  * with the image's row index).

@@ -1,6 +1,6 @@
 /*
  * advgl/texture_tiles.h -- a texture larger than GL allows, as tiles with borders (course 5.1,
- * Figure 24): the GL-free half. The GL half, which uploads and draws, is advgl/tiled_texture.h.
+ * Figure 24): the GL-free half. The GL half, which uploads and draws, is advgl/texture_tiles_gl.h.
  *
  * Layer: advgl_image (src/image/texture_tiles.c: the grid, the tile images and the texture
  * matrices; src/image/texture_clip.c: the clipper, on plain arrays). No GL; the header

@@ -1,6 +1,6 @@
 /*
  * advgl/tiled_image.h -- an image file read in tiles, never whole: the backing store of texture
- * roaming (course 5.5, advgl/roaming_texture.h), where the image is many times larger than
+ * roaming (course 5.5, advgl/texture_roam_gl.h), where the image is many times larger than
  * any texture and than the memory one would spend on it.
  *
  * Layer: advgl_io (core, image; zlib). No GL.
@@ -114,7 +114,7 @@ adv_tiled_image_stats adv_tiled_image_get_stats(const adv_tiled_image* t);
  * (logged: the file, the tile and what is wrong) for a damaged tile; ADV_ERR_IO. */
 adv_result adv_tiled_image_read_rect(adv_tiled_image* t, uint64_t x, uint64_t y, adv_image* dst);
 
-/* A source for advgl/roaming_texture.h reading from t (which must outlive its use). */
+/* A source for advgl/texture_roam_gl.h reading from t (which must outlive its use). */
 adv_roam_source adv_tiled_image_roam_source(adv_tiled_image* t);
 
 #ifdef __cplusplus

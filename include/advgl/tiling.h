@@ -3,7 +3,7 @@
  * large for the framebuffer, by both of the course's methods.
  *
  * Layer: advgl_geom (core, cglm, libm; no GL). The GL side, which renders the tiles and
- * streams them out, is advgl/tile_render.h.
+ * streams them out, is advgl/tiling_gl.h.
  *
  * A W x H image is cut into columns x rows tiles of tile_width x tile_height pixels, from the
  * lower left corner as GL counts pixels (x right, y up). The last column and the top row are

@@ -1,6 +1,6 @@
 /* advgl_gl: capping clipped solids with the stencil buffer (course 3.5; advgl/capping.h). */
 #include <advgl/capping.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 #include <math.h>
 #include <string.h>

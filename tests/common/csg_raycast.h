@@ -46,7 +46,7 @@ typedef struct csg_raycast_desc {
  * Ray-cast the solid `expr` (over the scene's primitive names; NULL: scene->csg, and when the
  * scene has none either, the union of all primitives) into
  *   ids:   1-channel F32, the 1-based index of the primitive seen divided by 65535, 0 none --
- *          exactly the format of adv_csg_read_ids (advgl/csg_render.h);
+ *          exactly the format of adv_csg_read_ids (advgl/csg_gl.h);
  *   depth: 1-channel F32 window depth (ndc_z + 1) / 2 of the visible point, 1 where none.
  * Either output may be NULL; each given one is initialised here (adv_image_deinit it), and
  * zeroed on failure. Errors (one message each): ADV_ERR_FORMAT for an expression that does

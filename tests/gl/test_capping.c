@@ -8,7 +8,7 @@
 #include "classic_test.h"
 
 #include <advgl/capping.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 #include <advgl/solids.h>
 
 #include <stdio.h>

@@ -11,7 +11,7 @@
 #include "advgl_test.h"
 
 #include <advgl/distortion.h>
-#include <advgl/distortion_warp.h>
+#include <advgl/distortion_gl.h>
 #include <advgl/pattern.h>
 #include <advgl/texture.h>
 

@@ -10,7 +10,7 @@
 
 #include <advgl/classic.h>
 #include <advgl/depth_precision.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 enum { SIZE = 128, GRID = 9 };
 

@@ -1,5 +1,5 @@
 /* Texture subloading and roaming (course 5.5; advgl/texture_subload.h,
- * advgl/roaming_texture.h). Subloading: a rectangle cut out of a larger image with row
+ * advgl/texture_roam_gl.h). Subloading: a rectangle cut out of a larger image with row
  * length and skips lands exactly there, the rest of the texture untouched, the unpack state
  * restored. Roaming: a 256 x 256 toroidal window over a 2048 x 2048 map file read in tiles;
  * after each move of a sequence (small, diagonal, negative, jumps past the window size, to
@@ -11,7 +11,7 @@
 
 #include <advgl/classic.h>
 #include <advgl/roamgen.h>
-#include <advgl/roaming_texture.h>
+#include <advgl/texture_roam_gl.h>
 #include <advgl/texture_subload.h>
 #include <advgl/tiled_image.h>
 

@@ -1,5 +1,5 @@
 #version 330 core
-// Stencil CSG (csg_render.c): a target surface drawn lit into the output. Shares its position
+// Stencil CSG (csg_gl.c): a target surface drawn lit into the output. Shares its position
 // transform with csg_trim.vert, both invariant, so the surface lands on exactly the pixels
 // and depths its classification in the scratch buffer saw. Lit per vertex (Blinn-Phong):
 // per-fragment lighting doubled the cost of this pass on llvmpipe, and the output pass runs

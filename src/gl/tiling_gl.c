@@ -1,7 +1,7 @@
-/* advgl_gl: tiled rendering into bands of rows (course 4.4), see advgl/tile_render.h. */
+/* advgl_gl: tiled rendering into bands of rows (course 4.4), see advgl/tiling_gl.h. */
 #include "internal.h"
 
-#include <advgl/tile_render.h>
+#include <advgl/tiling_gl.h>
 
 #include <string.h>
 

@@ -5,7 +5,7 @@
 #include "advgl_test.h"
 #include "csg_raycast.h"
 
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 #include <advgl/png.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>

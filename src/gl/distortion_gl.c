@@ -1,10 +1,10 @@
-/* advgl_gl: the passes of distortion correction (course 4.7; see advgl/distortion_warp.h):
+/* advgl_gl: the passes of distortion correction (course 4.7; see advgl/distortion_gl.h):
  * the grid warp, the keystone quad with a projective texture matrix, and the simulated view
  * of the lit screen. */
 #include "internal.h"
 
-#include <advgl/distortion_warp.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/distortion_gl.h>
+#include <advgl/shapes_gl.h>
 
 #include "advgl_gl_shaders.h"
 

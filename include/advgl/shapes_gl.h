@@ -1,5 +1,5 @@
 /*
- * advgl/shape_mesh.h -- the shapes of advgl/shapes.h built and uploaded as adv_gl_mesh in one
+ * advgl/shapes_gl.h -- the shapes of advgl/shapes.h built and uploaded as adv_gl_mesh in one
  * call, with positions, normals and texture coordinates.
  *
  * Layer: advgl_gl. Requires a current GL context; changes what adv_gl_mesh_init changes.

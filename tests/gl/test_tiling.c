@@ -1,4 +1,4 @@
-/* Tiled rendering (course 4.4 with 4.6's margins, advgl/tile_render.h): a 301x197 image in
+/* Tiled rendering (course 4.4 with 4.6's margins, advgl/tiling_gl.h): a 301x197 image in
  * 64x48 tiles (sizes that do not divide) equals one render of the same scene at the full size
  * within 1/255 on every channel, by both methods (NDC matrix, split frustum), for perspective
  * and orthographic projections, with 7-pixel points and 5-pixel lines placed across tile
@@ -9,7 +9,7 @@
 
 #include <advgl/matrix_stack.h>
 #include <advgl/png.h>
-#include <advgl/tile_render.h>
+#include <advgl/tiling_gl.h>
 
 #include <cglm/cglm.h>
 #include <stdlib.h>

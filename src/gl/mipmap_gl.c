@@ -1,8 +1,8 @@
 /* advgl_gl: mipmap levels drawn by the GL pipeline, the course's way, and glGenerateMipmap
- * (see advgl/gpu_mipmap.h). */
+ * (see advgl/mipmap_gl.h). */
 #include "internal.h"
 
-#include <advgl/gpu_mipmap.h>
+#include <advgl/mipmap_gl.h>
 #include <advgl/mipmap.h>
 
 #include "advgl_gl_shaders.h"

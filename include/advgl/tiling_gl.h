@@ -1,5 +1,5 @@
 /*
- * advgl/tile_render.h -- render an image of any size tile by tile (course 4.4) and hand it
+ * advgl/tiling_gl.h -- render an image of any size tile by tile (course 4.4) and hand it
  * out as bands of finished rows, top first, so the whole image is never in memory.
  *
  * Layer: advgl_gl. The tile projections are advgl/tiling.h's; the PNG streaming writer that

@@ -4,7 +4,7 @@
 #include "advgl_test.h"
 
 #include <advgl/classic.h>
-#include <advgl/shape_mesh.h>
+#include <advgl/shapes_gl.h>
 
 /* Two unit quads side by side covering x in [-1, 1], y in [-1, 1]. */
 static void two_quads(adv_mesh* m)

@@ -1,6 +1,6 @@
 /* advgl_gl: the roaming texture -- a toroidal window subloaded as it moves (see
- * advgl/roaming_texture.h). */
-#include <advgl/roaming_texture.h>
+ * advgl/texture_roam_gl.h). */
+#include <advgl/texture_roam_gl.h>
 
 static bool window_fits(const adv_roam_source* s, int64_t x, int64_t y, uint32_t w, uint32_t h)
 {

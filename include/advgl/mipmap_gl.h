@@ -1,5 +1,5 @@
 /*
- * advgl/gpu_mipmap.h -- mipmap levels made by the GL pipeline (course 5.2): the course's
+ * advgl/mipmap_gl.h -- mipmap levels made by the GL pipeline (course 5.2): the course's
  * way, drawing each level from the one before at half size through GL_LINEAR, and
  * glGenerateMipmap, for comparison with the CPU filters of advgl/mipmap.h.
  *

@@ -1,5 +1,5 @@
 /*
- * advgl/csg_render.h -- stencil CSG on GL 3.3 core (course 3.6, Wiegand/Goldfeather).
+ * advgl/csg_gl.h -- stencil CSG on GL 3.3 core (course 3.6, Wiegand/Goldfeather).
  *
  * Layer: advgl_gl.
  *

@@ -1,7 +1,7 @@
 /* advgl_gl: adv_mesh_triangulate, polygons through GLU's tessellator (see advgl/tessellate.h).
  * GLU's header needs GL's; no GL context is needed or touched. */
 #include <advgl/normals.h>
-#include <advgl/tessellate.h>
+#include <advgl/tessellate_gl.h>
 
 #include <epoxy/gl.h>
 #include <GL/glu.h>

@@ -6,7 +6,7 @@
 #include "advgl_test.h"
 
 #include <advgl/normals.h>
-#include <advgl/tessellate.h>
+#include <advgl/tessellate_gl.h>
 
 #include <math.h>
 #include <string.h>

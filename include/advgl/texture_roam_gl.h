@@ -1,5 +1,5 @@
 /*
- * advgl/roaming_texture.h -- roaming over an image many times larger than the largest texture
+ * advgl/texture_roam_gl.h -- roaming over an image many times larger than the largest texture
  * (course 5.5, Figure 29): the GL half of advgl/texture_roam.h.
  *
  * Layer: advgl_gl. Requires a current GL context.

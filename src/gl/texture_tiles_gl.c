@@ -1,6 +1,6 @@
 /* advgl_gl: a large texture as bordered tiles, and meshes drawn through them (course 5.1,
- * Figure 24; see advgl/tiled_texture.h). */
-#include <advgl/tiled_texture.h>
+ * Figure 24; see advgl/texture_tiles_gl.h). */
+#include <advgl/texture_tiles_gl.h>
 
 #include <stdio.h>
 #include <string.h>

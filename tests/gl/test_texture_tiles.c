@@ -1,4 +1,4 @@
-/* Tiled textures (course 5.1, Figure 24; advgl/tiled_texture.h): a 300 x 200 image in tiles of
+/* Tiled textures (course 5.1, Figure 24; advgl/texture_tiles_gl.h): a 300 x 200 image in tiles of
  * 64 x 64 interior texels, drawn on a magnified axis-aligned quad and on a rotated quad in
  * perspective, equals the same image drawn as one texture within 1/255; the control, the same
  * tiles without borders, shows the seams (some pixel off by more than 8/255), so the
@@ -6,7 +6,7 @@
 #include "advgl_test.h"
 
 #include <advgl/classic.h>
-#include <advgl/tiled_texture.h>
+#include <advgl/texture_tiles_gl.h>
 
 #include <cglm/cglm.h>
 #include <string.h>

@@ -1,5 +1,5 @@
 /*
- * advgl/tiled_texture.h -- draw through a texture too large for GL, as tiles with borders
+ * advgl/texture_tiles_gl.h -- draw through a texture too large for GL, as tiles with borders
  * (course 5.1, Figure 24): the GL half of advgl/texture_tiles.h.
  *
  * Layer: advgl_gl. Requires a current GL context.

@@ -4,7 +4,7 @@
  * reported. */
 #include "advgl_test.h"
 
-#include <advgl/gpu_mipmap.h>
+#include <advgl/mipmap_gl.h>
 #include <advgl/mipmap.h>
 
 #include <math.h>

@@ -1,5 +1,5 @@
-/* advgl_gl: shapes built into temporary buffers and uploaded (see advgl/shape_mesh.h). */
-#include <advgl/shape_mesh.h>
+/* advgl_gl: shapes built into temporary buffers and uploaded (see advgl/shapes_gl.h). */
+#include <advgl/shapes_gl.h>
 
 #include <math.h>
 #include <stdlib.h>

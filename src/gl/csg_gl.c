@@ -35,7 +35,7 @@
  */
 #include "internal.h"
 
-#include <advgl/csg_render.h>
+#include <advgl/csg_gl.h>
 
 #include <cglm/cglm.h>
 #include <math.h>

@@ -1,5 +1,5 @@
 /*
- * advgl/distortion_warp.h -- the GL passes of distortion correction (course 4.7): draw the
+ * advgl/distortion_gl.h -- the GL passes of distortion correction (course 4.7): draw the
  * observer's picture, pre-distorted, into a projector's framebuffer; and, to see the result
  * without a projector, draw the screen lit by the projector's image as the observer sees it.
  *
