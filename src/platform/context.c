@@ -1,6 +1,12 @@
-/* advgl_platform: adv_context_create's platform order, the KHR_debug callback, GL error
- * counting. The platforms themselves are in egl.c and glfw.c. */
+/* advgl_platform: adv_context_create's platform order, which backend's context is current,
+ * keeping the GL driver loaded, the KHR_debug callback, GL error counting. The backends
+ * themselves are in egl.c and glfw.c; they never call each other: this file releases one
+ * backend's context before the other makes its own current. */
+#define _GNU_SOURCE /* dl_iterate_phdr */
 #include "internal.h"
+
+#include <dlfcn.h>
+#include <link.h>
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -121,6 +127,44 @@ static void install_debug_callback(adv_context* ctx)
 
 /* ---- creation ------------------------------------------------------------------------- */
 
+/* Mesa unloads its driver (swrast_dri.so with LLVM; libgallium in newer Mesa) at the last
+ * eglTerminate (and, under GLFW, at glfwTerminate through GLX). The driver's process-lifetime allocations (shader compiler state) then look
+ * like leaks from an "<unknown module>" that no LeakSanitizer suppression can name, and the
+ * next context reloads tens of megabytes. So keep loaded Mesa drivers resident, as in a
+ * process that never terminates its display: RTLD_NOLOAD takes a reference without loading
+ * anything, RTLD_NODELETE keeps it for the life of the process. */
+static int pin_if_mesa_driver(struct dl_phdr_info* info, size_t size, void* data)
+{
+    (void)size;
+    (void)data;
+    const char* name = info->dlpi_name;
+    if (!name)
+        return 0;
+    size_t n = strlen(name);
+    bool driver = (n > 7 && strcmp(name + n - 7, "_dri.so") == 0) || strstr(name, "libgallium");
+    if (driver)
+        (void)dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); /* never closed: pinned */
+    return 0;
+}
+
+static void pin_gl_driver(void)
+{
+    dl_iterate_phdr(pin_if_mesa_driver, NULL);
+}
+
+/* One context current per thread: EGL and GLX (GLFW) contexts do not mix on a thread. Before
+ * the EGL backend makes a context current, any GLFW context of this thread is released, and
+ * the other way round (notes/headless-gl.md: a GLX context current makes eglMakeCurrent fail
+ * with EGL_BAD_ACCESS). */
+static void release_other_backend(adv_platform p)
+{
+    if (p == ADV_PLATFORM_GLFW)
+        adv__egl_release_current();
+    else
+        adv__glfw_release_current();
+}
+
+
 static void copy_string(char* dst, size_t cap, GLenum name)
 {
     const char* s = (const char*)glGetString(name);
@@ -161,10 +205,12 @@ static adv_result try_platform(adv_context* ctx, adv_platform p, const adv_conte
                                adv__reasons* why)
 {
     ctx->platform = p;
+    release_other_backend(p);
     adv_result r = p == ADV_PLATFORM_GLFW ? adv__glfw_create(ctx, desc, why)
                                           : adv__egl_create(ctx, p, desc, why);
     if (r != ADV_OK)
         return r;
+    pin_gl_driver(); /* the backend's context exists, so its driver is loaded */
     r = finish(ctx, desc, why);
     if (r != ADV_OK)
         platform_destroy(ctx);
@@ -244,6 +290,7 @@ adv_platform adv_context_platform(const adv_context* ctx)
 void adv_context_make_current(adv_context* ctx)
 {
     ADV_ASSERT(ctx);
+    release_other_backend(ctx->platform);
     if (ctx->platform == ADV_PLATFORM_GLFW)
         adv__glfw_make_current(ctx);
     else

@@ -1,10 +1,7 @@
 /* advgl_platform: headless OpenGL 3.3 core contexts through EGL (Mesa surfaceless, EGL
  * devices for NVIDIA GPUs, the default display). */
-#define _GNU_SOURCE /* dl_iterate_phdr */
 #include "internal.h"
 
-#include <dlfcn.h>
-#include <link.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
@@ -58,31 +55,6 @@ static bool has_ext(const char* list, const char* name)
     return false;
 }
 
-/* Mesa unloads its driver (swrast_dri.so with LLVM; libgallium in newer Mesa) at the last
- * eglTerminate (and, under GLFW, at glfwTerminate through GLX). The driver's process-lifetime allocations (shader compiler state) then look
- * like leaks from an "<unknown module>" that no LeakSanitizer suppression can name, and the
- * next context reloads tens of megabytes. So keep loaded Mesa drivers resident, as in a
- * process that never terminates its display: RTLD_NOLOAD takes a reference without loading
- * anything, RTLD_NODELETE keeps it for the life of the process. */
-static int pin_if_mesa_driver(struct dl_phdr_info* info, size_t size, void* data)
-{
-    (void)size;
-    (void)data;
-    const char* name = info->dlpi_name;
-    if (!name)
-        return 0;
-    size_t n = strlen(name);
-    bool driver = (n > 7 && strcmp(name + n - 7, "_dri.so") == 0) || strstr(name, "libgallium");
-    if (driver)
-        (void)dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); /* never closed: pinned */
-    return 0;
-}
-
-void adv__pin_gl_driver(void)
-{
-    dl_iterate_phdr(pin_if_mesa_driver, NULL);
-}
-
 /* eglInitialize dpy unless advgl already holds it; count one more context on it. */
 static EGLBoolean display_acquire(EGLDisplay dpy)
 {
@@ -111,7 +83,6 @@ static EGLBoolean display_acquire(EGLDisplay dpy)
         live_contexts++;
         adv_logf(ADV_LOG_DEBUG, "EGL %d.%d initialised: %s", (int)major, (int)minor,
                  eglQueryString(dpy, EGL_VENDOR));
-        adv__pin_gl_driver();
     }
 done:
     pthread_mutex_unlock(&displays_lock);
@@ -245,8 +216,8 @@ static adv_result try_display(adv_context* ctx, EGLDisplay dpy, const adv_contex
             goto fail;
         }
     }
-    /* A GLX context current on this thread makes eglMakeCurrent fail with EGL_BAD_ACCESS. */
-    adv__glfw_release_current();
+    /* context.c has released any GLFW context of this thread first: a GLX context current
+     * here makes eglMakeCurrent fail with EGL_BAD_ACCESS. */
     if (!eglMakeCurrent(dpy, ctx->egl_surface, ctx->egl_surface, ctx->egl_context)) {
         adv__reason_add(why, "%seglMakeCurrent: %s", who, adv__egl_error_name(eglGetError()));
         goto fail;
@@ -341,7 +312,6 @@ void adv__egl_destroy(adv_context* ctx)
 
 void adv__egl_make_current(adv_context* ctx)
 {
-    adv__glfw_release_current();
     if (!eglMakeCurrent(ctx->egl_display, ctx->egl_surface, ctx->egl_surface, ctx->egl_context))
         adv_logf(ADV_LOG_ERROR, "eglMakeCurrent: %s", adv__egl_error_name(eglGetError()));
 }

@@ -78,8 +78,6 @@ adv_result adv__glfw_create(adv_context* ctx, const adv_context_desc* desc, adv_
         goto done;
     }
     windows++;
-    adv__pin_gl_driver(); /* glfwTerminate would unload it: see egl.c */
-    adv__egl_release_current(); /* see notes/headless-gl.md: EGL and GLX on one thread */
     glfwMakeContextCurrent(win);
     /* swap_interval: 0 means the default (vsync), -1 means none. */
     glfwSwapInterval(desc->swap_interval == 0 ? 1 : desc->swap_interval < 0 ? 0 : desc->swap_interval);
@@ -109,7 +107,6 @@ void adv__glfw_destroy(adv_context* ctx)
 
 void adv__glfw_make_current(adv_context* ctx)
 {
-    adv__egl_release_current();
     glfwMakeContextCurrent(ctx->window);
 }
 

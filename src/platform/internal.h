@@ -1,4 +1,5 @@
-/* advgl_platform internals shared by context.c, egl.c and glfw.c. Never installed. */
+/* advgl_platform internals shared by context.c, egl.c and glfw.c. Never installed.
+ * context.c calls both backends; egl.c and glfw.c never call each other. */
 #ifndef ADVGL_PLATFORM_INTERNAL_H
 #define ADVGL_PLATFORM_INTERNAL_H
 
@@ -35,7 +36,8 @@ typedef struct adv__reasons {
 /* Append "; " (unless first) and the formatted text; silently truncates when full. */
 void adv__reason_add(adv__reasons* r, const char* fmt, ...) ADV_PRINTF(2, 3);
 
-/* Create a context on one EGL platform (SURFACELESS, DEVICE or DEFAULT) and make it current.
+/* Create a context on one EGL platform (SURFACELESS, DEVICE or DEFAULT) and make it current
+ * (the caller has released any GLFW context of this thread).
  * On failure ctx's EGL fields are cleared, ADV_ERR_NO_CONTEXT is returned and why gets the
  * reason (without the platform name). */
 adv_result adv__egl_create(adv_context* ctx, adv_platform platform, const adv_context_desc* desc,
@@ -45,7 +47,8 @@ void adv__egl_make_current(adv_context* ctx);
 /* Release whatever EGL context is current on this thread (no-op if EGL was never used). */
 void adv__egl_release_current(void);
 
-/* A GLFW window context, made current. Fails when no display exists or GLFW does. */
+/* A GLFW window context, made current (the caller has released any EGL context of this
+ * thread). Fails when no display exists or GLFW does. */
 adv_result adv__glfw_create(adv_context* ctx, const adv_context_desc* desc, adv__reasons* why);
 void adv__glfw_destroy(adv_context* ctx);
 void adv__glfw_make_current(adv_context* ctx);
@@ -54,10 +57,6 @@ void adv__glfw_swap(adv_context* ctx);
 void adv__glfw_release_current(void);
 /* True when $DISPLAY or $WAYLAND_DISPLAY is set and not empty. */
 bool adv__display_available(void);
-
-/* Keep the loaded Mesa driver library resident for the life of the process (egl.c says
- * why). Call once a context of that driver exists. */
-void adv__pin_gl_driver(void);
 
 /* "EGL_BAD_MATCH" etc.; never NULL. */
 const char* adv__egl_error_name(EGLint e);
