@@ -31,6 +31,20 @@
  *      shrank but kept 3 or more is kept; one that still repeats a vertex (pinched, e.g. a
  *      hexagon folded to a figure 8) is kept and counted, for adv_mesh_check to report.
  *
+ * adv_mesh_weld with mode ADV_WELD_EXACT -- join identical vertices, losslessly (what
+ * adv_mesh_load_desc.join_identical_vertices does after a load):
+ *   1. Two vertices are identical when every component of the position and of every
+ *      attribute the mesh has has the same bits, except that -0.0 and +0.0 count as one
+ *      value (they compare equal; the first vertex's bits are kept). So a NaN joins a NaN of
+ *      the same bits, and for finite numbers identical means equal as floats. No tolerance,
+ *      no positions-only.
+ *   2. A hash of those bits (-0.0 hashed as +0.0); in source order each vertex joins the
+ *      first vertex identical to it. Expected O(n). Output vertices are those first vertices
+ *      in source order, as in the tolerance mode.
+ *   3. Faces are kept as they are, only renumbered: none is dropped or shrunk (faces_pinched
+ *      counts those that now repeat a vertex). Drawing the result gives exactly the corners
+ *      of src, so nothing is lost but the sign of a zero.
+ *
  * adv_mesh_check -- find what cracks or opens a mesh (nothing is changed). Edges are by vertex
  * index; weld first when duplicates at one position should count as shared.
  *   1. Edge table: every face corner's half-edge (corner -> next corner) is bucketed by its
@@ -89,7 +103,14 @@ extern "C" {
 
 /* ---- weld ------------------------------------------------------------------------------- */
 
+typedef enum adv_mesh_weld_mode {
+    ADV_WELD_TOLERANCE = 0, /* the default: within tolerance, collapsed faces removed */
+    ADV_WELD_EXACT,         /* identical vertices only, faces kept: lossless (see above) */
+} adv_mesh_weld_mode;
+
 typedef struct adv_mesh_weld_desc {
+    adv_mesh_weld_mode mode;   /* default ADV_WELD_TOLERANCE. ADV_WELD_EXACT takes none of
+                                  the three fields below (they must stay 0) */
     float tolerance;           /* merge distance as a fraction of adv_mesh_size(src); default
                                   ADV_MESH_DEFAULT_TOLERANCE; negative: bit-equal positions */
     float attribute_tolerance; /* largest difference of any attribute component, default

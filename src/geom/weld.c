@@ -1,4 +1,5 @@
-/* advgl_geom: welding coincident vertices through a spatial hash (see advgl/mesh_repair.h). */
+/* advgl_geom: welding coincident vertices through a spatial hash, or identical ones through a
+ * hash of their bits (ADV_WELD_EXACT); see advgl/mesh_repair.h. */
 #include "mesh_internal.h"
 
 #include <math.h>
@@ -130,6 +131,73 @@ adv_result adv__weld_classes(const adv_mesh* m, double eps, bool positions_only,
     return ADV_OK;
 }
 
+/* ---- ADV_WELD_EXACT: identical bits (-0.0 as +0.0), found through a hash ---------------- */
+
+/* The bits of a component as the exact mode compares them. */
+static uint32_t exact_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u == 0x80000000u ? 0u : u;
+}
+
+/* The components of vertex v that exact mode compares (position, then each attribute the
+ * mesh has); returns how many (at most 12). */
+static size_t exact_key(const adv_mesh* m, size_t v, uint32_t key[12])
+{
+    const float* arrays[] = { m->positions, m->normals, m->texcoords, m->colors };
+    const size_t widths[] = { 3, 3, 2, 4 };
+    size_t n = 0;
+    for (int k = 0; k < 4; k++)
+        if (arrays[k])
+            for (size_t i = 0; i < widths[k]; i++)
+                key[n++] = exact_bits(arrays[k][widths[k] * v + i]);
+    return n;
+}
+
+/* rep[v] = the first vertex identical to v (v itself when it is the first). */
+static adv_result exact_classes(const adv_mesh* m, uint32_t* rep, const adv_allocator* a)
+{
+    size_t n = m->vertex_count;
+    if (n == 0)
+        return ADV_OK;
+    size_t slots = 16;
+    while (slots < 2 * n)
+        slots *= 2;
+    uint32_t* slot = adv_alloc(a, slots * sizeof *slot); /* a first vertex, or ADV__NONE */
+    if (!slot) {
+        adv_logf(ADV_LOG_ERROR, "out of memory welding %zu vertices", n);
+        return ADV_ERR_OUT_OF_MEMORY;
+    }
+    memset(slot, 0xFF, slots * sizeof *slot);
+    for (size_t v = 0; v < n; v++) {
+        uint32_t key[12], other[12];
+        size_t len = exact_key(m, v, key);
+        uint64_t x = 0x9E3779B97F4A7C15ull; /* each component mixed in by murmur3's finaliser */
+        for (size_t i = 0; i < len; i++) {
+            x = (x ^ key[i] ^ (x >> 33)) * 0xFF51AFD7ED558CCDull;
+            x = (x ^ (x >> 33)) * 0xC4CEB9FE1A85EC53ull;
+        }
+        size_t s = (size_t)(x ^ (x >> 33)) & (slots - 1);
+        for (;; s = (s + 1) & (slots - 1)) {
+            uint32_t r = slot[s];
+            if (r == ADV__NONE) {
+                slot[s] = rep[v] = (uint32_t)v;
+                break;
+            }
+            exact_key(m, r, other);
+            if (memcmp(key, other, len * sizeof *key) == 0) {
+                rep[v] = r;
+                break;
+            }
+        }
+    }
+    adv_free(a, slot);
+    return ADV_OK;
+}
+
+/* ---- the weld --------------------------------------------------------------------------- */
+
 static void copy_vertex(adv_mesh* dst, size_t i, const adv_mesh* src, size_t v)
 {
     memcpy(dst->positions + 3 * i, src->positions + 3 * v, 3 * sizeof(float));
@@ -148,6 +216,10 @@ adv_result adv_mesh_weld(adv_mesh* dst, const adv_mesh* src, const adv_mesh_weld
     ADV_ASSERT(src->vertex_count == 0 || src->positions);
     ADV_ASSERT(src->face_count == 0 || (src->face_offsets && src->indices));
     adv_mesh_weld_desc d = desc ? *desc : (adv_mesh_weld_desc){ 0 };
+    ADV_ASSERT(d.mode == ADV_WELD_TOLERANCE || d.mode == ADV_WELD_EXACT);
+    ADV_ASSERT(d.mode != ADV_WELD_EXACT ||
+               (d.tolerance == 0.0f && d.attribute_tolerance == 0.0f && !d.positions_only));
+    bool exact = d.mode == ADV_WELD_EXACT;
     if (d.tolerance == 0.0f)
         d.tolerance = ADV_MESH_DEFAULT_TOLERANCE;
     if (d.attribute_tolerance == 0.0f)
@@ -169,7 +241,8 @@ adv_result adv_mesh_weld(adv_mesh* dst, const adv_mesh* src, const adv_mesh_weld
         adv_logf(ADV_LOG_ERROR, "out of memory welding %zu vertices", nv);
         goto done;
     }
-    r = adv__weld_classes(src, eps, d.positions_only, d.attribute_tolerance, rep, a);
+    r = exact ? exact_classes(src, rep, a)
+              : adv__weld_classes(src, eps, d.positions_only, d.attribute_tolerance, rep, a);
     if (r != ADV_OK)
         goto done;
     /* Representatives keep source order; rep[v] becomes v's output index. */
@@ -187,10 +260,10 @@ adv_result adv_mesh_weld(adv_mesh* dst, const adv_mesh* src, const adv_mesh_weld
         for (uint32_t k = b; k < e; k++) {
             ADV_ASSERT(src->indices[k] < nv);
             uint32_t w = rep[src->indices[k]];
-            if (out_i == start || indices[out_i - 1] != w)
+            if (exact || out_i == start || indices[out_i - 1] != w)
                 indices[out_i++] = w;
         }
-        while (out_i - start > 1 && indices[out_i - 1] == indices[start])
+        while (!exact && out_i - start > 1 && indices[out_i - 1] == indices[start])
             out_i--;
         size_t kept = out_i - start;
         if (kept < 3) {

@@ -872,6 +872,135 @@ static void test_weld_matches_brute_force(void** st)
     adv_mesh_deinit(&m);
 }
 
+/* The exact mode's rule written out: the same bits, except that -0.0 and +0.0 are one. */
+static bool same_component(float a, float b)
+{
+    uint32_t x, y;
+    memcpy(&x, &a, sizeof x);
+    memcpy(&y, &b, sizeof y);
+    return x == y || (a == 0.0f && b == 0.0f);
+}
+
+/* Vertex a of m and vertex b of n agree in every component of every array m has. */
+static bool same_vertex(const adv_mesh* m, size_t a, const adv_mesh* n, size_t b)
+{
+    const float* x[] = { m->positions, m->normals, m->texcoords, m->colors };
+    const float* y[] = { n->positions, n->normals, n->texcoords, n->colors };
+    const size_t widths[] = { 3, 3, 2, 4 };
+    for (int k = 0; k < 4; k++)
+        for (size_t i = 0; x[k] && i < widths[k]; i++)
+            if (!same_component(x[k][widths[k] * a + i], y[k][widths[k] * b + i]))
+                return false;
+    return true;
+}
+
+static float nan_with(uint32_t payload)
+{
+    uint32_t bits = 0x7FC00000u | payload;
+    float f;
+    memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+/* 600 vertices with every attribute, drawn from 150 originals with one component in three
+ * changed to a value of a small pool (+0, -0, 1 and the float after it, two NaNs); random
+ * triangles and quads, some repeating a vertex. Against a brute-force join of every pair:
+ * the same classes, the first vertex of each kept in source order with its bits, faces kept
+ * as they are (renumbered), and every corner drawn as before. */
+static void test_weld_exact_mode_matches_brute_force(void** st)
+{
+    (void)st;
+    enum { N = 600, BASE = 150, F = 400 };
+    const float pool[] = { 0.0f, -0.0f, 1.0f, nextafterf(1.0f, 2.0f), 0.25f, nan_with(1),
+                           nan_with(2) };
+    const int np = (int)(sizeof pool / sizeof pool[0]);
+    uint32_t sizes[F], total = 0;
+    for (int f = 0; f < F; f++)
+        total += sizes[f] = 3 + (uint32_t)(f % 2);
+    adv_mesh src;
+    assert_int_equal(adv_mesh_init(&src, N, ADV_MESH_NORMALS | ADV_MESH_TEXCOORDS | ADV_MESH_COLORS,
+                                   F, total, NULL),
+                     ADV_OK);
+    float* dst[] = { src.positions, src.normals, src.texcoords, src.colors };
+    const size_t widths[] = { 3, 3, 2, 4 };
+    uint32_t s = 99u;
+    for (size_t v = 0; v < N; v++) {
+        for (int k = 0; k < 4; k++)
+            for (size_t i = 0; i < widths[k]; i++)
+                dst[k][widths[k] * v + i] =
+                    v < BASE ? pool[lcg(&s) % (uint32_t)np] : dst[k][widths[k] * (v % BASE) + i];
+        if (v >= BASE && lcg(&s) % 3 == 0) {
+            int k = (int)(lcg(&s) % 4);
+            dst[k][widths[k] * v + lcg(&s) % widths[k]] = pool[lcg(&s) % (uint32_t)np];
+        }
+    }
+    /* Faces: triangles and quads; every fifth repeats its first vertex. */
+    src.face_offsets[0] = 0;
+    for (uint32_t f = 0, c = 0; f < F; f++) {
+        for (uint32_t k = 0; k < sizes[f]; k++, c++)
+            src.indices[c] = k > 0 && f % 5 == 0 ? src.indices[c - k] : lcg(&s) % N;
+        src.face_offsets[f + 1] = c;
+    }
+
+    /* Brute force: each vertex joins the first vertex identical to it. */
+    static uint32_t rep[N], out_index[N];
+    size_t reps = 0, zero_joins = 0, nan_joins = 0;
+    for (size_t v = 0; v < N; v++) {
+        size_t u = 0;
+        while (!same_vertex(&src, u, &src, v))
+            u++;
+        rep[v] = (uint32_t)u;
+        if (u == v)
+            out_index[v] = (uint32_t)reps++;
+        else
+            for (int k = 0; k < 4; k++)
+                for (size_t i = 0; i < widths[k]; i++) {
+                    float a = dst[k][widths[k] * u + i], b = dst[k][widths[k] * v + i];
+                    zero_joins += a == 0.0f && signbit(a) != signbit(b);
+                    nan_joins += isnan(a);
+                }
+    }
+    /* The data exercises the rule: -0 joins +0, NaN joins the same NaN, both outcomes occur. */
+    assert_true(reps > BASE / 2 && reps < N - 100);
+    assert_true(zero_joins > 0 && nan_joins > 0);
+    size_t pinched = 0;
+    for (uint32_t f = 0; f < F; f++) {
+        bool repeats = false;
+        for (uint32_t a = src.face_offsets[f]; a < src.face_offsets[f + 1]; a++)
+            for (uint32_t b = a + 1; b < src.face_offsets[f + 1]; b++)
+                repeats |= rep[src.indices[a]] == rep[src.indices[b]];
+        pinched += repeats;
+    }
+    assert_true(pinched >= F / 5);
+
+    static uint32_t remap[N];
+    adv_mesh_weld_report r = { .remap = remap };
+    adv_mesh out;
+    assert_int_equal(adv_mesh_weld(&out, &src, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT }, &r),
+                     ADV_OK);
+    assert_int_equal(out.vertex_count, reps);
+    assert_int_equal(r.vertices_merged, N - reps);
+    assert_int_equal(r.faces_dropped + r.faces_shrunk, 0);
+    assert_int_equal(r.faces_pinched, pinched);
+    assert_int_equal(adv_mesh_attribs_of(&out), adv_mesh_attribs_of(&src));
+    float* got[] = { out.positions, out.normals, out.texcoords, out.colors };
+    for (size_t v = 0; v < N; v++) {
+        assert_int_equal(remap[v], out_index[rep[v]]);
+        if (rep[v] == v) /* the first vertex's own bits, -0 and NaN payloads included */
+            for (int k = 0; k < 4; k++)
+                assert_memory_equal(got[k] + widths[k] * remap[v], dst[k] + widths[k] * v,
+                                    widths[k] * sizeof(float));
+    }
+    assert_int_equal(out.face_count, F);
+    assert_memory_equal(out.face_offsets, src.face_offsets, (F + 1) * sizeof(uint32_t));
+    for (uint32_t c = 0; c < total; c++) {
+        assert_int_equal(out.indices[c], remap[src.indices[c]]);
+        assert_true(same_vertex(&out, out.indices[c], &src, src.indices[c])); /* lossless */
+    }
+    adv_mesh_deinit(&out);
+    adv_mesh_deinit(&src);
+}
+
 /* A soup of random triangles with vertices placed on other triangles' edges (and some just
  * off them): the grid walk finds exactly the pairs a test of every vertex against every edge
  * finds. */
@@ -935,6 +1064,11 @@ static void test_empty_mesh(void** st)
     assert_int_equal(adv_mesh_weld(&out, &m, NULL, NULL), ADV_OK);
     assert_int_equal(out.vertex_count + out.face_count, 0);
     adv_mesh_deinit(&out);
+    assert_int_equal(adv_mesh_weld(&out, &m, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT },
+                                   NULL),
+                     ADV_OK);
+    assert_int_equal(out.vertex_count + out.face_count, 0);
+    adv_mesh_deinit(&out);
     adv_mesh_check_report r = check(&m);
     assert_int_equal(r.edge_count + r.component_count, 0);
     assert_int_equal(adv_mesh_fix_tjunctions(&out, &m, NULL, NULL), ADV_OK);
@@ -952,6 +1086,7 @@ int main(void)
         cmocka_unit_test(test_weld_exact),
         cmocka_unit_test(test_weld_collapsing_faces),
         cmocka_unit_test(test_weld_allocator),
+        cmocka_unit_test(test_weld_exact_mode_matches_brute_force),
         cmocka_unit_test(test_tjunction_detect),
         cmocka_unit_test(test_tjunction_tolerance),
         cmocka_unit_test(test_tjunction_repair_closes_box),
