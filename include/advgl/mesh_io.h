@@ -13,9 +13,10 @@
  *   - Faces keep their polygons: a quad stays a quad, a pentagon a pentagon. Nothing is
  *     triangulated on load.
  *   - Vertices are the file's vertices, in the file's order (OBJ, STL and glTF: see below);
- *     nothing is welded (so that `advgl mesh weld` has something to do). desc.join_identical_vertices merges vertices
- *     whose position and every kept attribute are exactly equal (0.0 == -0.0), keeping the
- *     first of each and its place in the order.
+ *     nothing is welded (so that `advgl mesh weld` has something to do).
+ *     desc.join_identical_vertices merges vertices whose position and every kept attribute
+ *     are exactly equal (0.0 == -0.0), keeping the first of each and its place in the order,
+ *     and every face as it is: adv_mesh_weld's lossless ADV_WELD_EXACT (advgl/mesh_repair.h).
  *   - An attribute is kept only when the whole file has it (every OBJ face corner, every OBJ
  *     v line for colours, every merged glTF primitive); otherwise it is dropped, with a
  *     warning, rather than padded with made-up values.

@@ -1,7 +1,8 @@
 /* advgl_io: glTF 2.0 and the other formats assimp reads (checked here first, then imported
  * through assimp's C API from the bytes already in memory, and merged into one mesh), and the
  * glTF writer (.gltf with a data: URI buffer, .glb). */
-#include "io/mesh_io_internal.h"
+#include "io/mesh_format.h"
+#include "io/mesh_io_gltf.h"
 
 #include <assimp/cfileio.h>
 #include <assimp/cimport.h>
@@ -144,23 +145,23 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
         char c = *p++;
         if (c == '{' || c == '[') {
             if (++depth > MAX_JSON_DEPTH)
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0,
-                                      "JSON nested deeper than %d levels", MAX_JSON_DEPTH);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0,
+                                    "JSON nested deeper than %d levels", MAX_JSON_DEPTH);
         } else if (c == '}' || c == ']') {
             if (--depth < 0)
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0, "malformed JSON (unbalanced '%c')",
-                                      c);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "malformed JSON (unbalanced '%c')",
+                                    c);
         } else if (c == '"') {
             char key[32];
             bool bad_base64;
             p = scan_string(p, end, key, sizeof key, &bad_base64);
             if (!p)
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0,
-                                      "malformed JSON string (unterminated, or a bad escape)");
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0,
+                                    "malformed JSON string (unterminated, or a bad escape)");
             if (bad_base64)
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0,
-                                      "malformed data: URI (bad base64, or a header over %d "
-                                      "characters)", MAX_URI_HEADER);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0,
+                                    "malformed data: URI (bad base64, or a header over %d "
+                                    "characters)", MAX_URI_HEADER);
             const char* q = p;
             while (q < end && (*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))
                 q++;
@@ -170,9 +171,9 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
             while (q < end && (*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))
                 q++;
             if (strcmp(key, "sparse") == 0)
-                return adv__mesh_fail(ADV_ERR_UNSUPPORTED, name, 0,
-                                      "sparse accessors are not supported (assimp 5.2 reads "
-                                      "them without bounds checks)");
+                return adv__fail_at(ADV_ERR_UNSUPPORTED, name, 0,
+                                    "sparse accessors are not supported (assimp 5.2 reads "
+                                    "them without bounds checks)");
             bool length = strcmp(key, "byteLength") == 0 || strcmp(key, "byteOffset") == 0;
             bool stride = strcmp(key, "byteStride") == 0;
             bool count = strcmp(key, "count") == 0;
@@ -189,16 +190,16 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
             num[n] = 0;
             double v = strtod(num, NULL);
             if (!(v >= 0.0))
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0, "\"%s\" is negative (%s)", key,
-                                      num);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "\"%s\" is negative (%s)", key,
+                                    num);
             if (stride && v > 252.0)
-                return adv__mesh_fail(ADV_ERR_FORMAT, name, 0,
-                                      "\"byteStride\" %s is more than glTF's 252", num);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0,
+                                    "\"byteStride\" %s is more than glTF's 252", num);
             if (length && v > (double)s->src->max_file_size)
-                return adv__mesh_fail(ADV_ERR_LIMIT, name, 0,
-                                      "\"%s\" %s exceeds the limit of %llu bytes "
-                                      "(adv_mesh_load_desc.max_file_size)",
-                                      key, num, (unsigned long long)s->src->max_file_size);
+                return adv__fail_at(ADV_ERR_LIMIT, name, 0,
+                                    "\"%s\" %s exceeds the limit of %llu bytes "
+                                    "(adv_mesh_load_desc.max_file_size)",
+                                    key, num, (unsigned long long)s->src->max_file_size);
             uint64_t u = v >= 1.8e19 ? UINT64_MAX : (uint64_t)v;
             if (strcmp(key, "byteLength") == 0)
                 s->byte_lengths = s->byte_lengths + u < u ? UINT64_MAX : s->byte_lengths + u;
@@ -208,8 +209,8 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
         }
     }
     if (depth > 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, name, 0,
-                              "truncated JSON (an object or array is not closed)");
+        return adv__fail_at(ADV_ERR_FORMAT, name, 0,
+                            "truncated JSON (an object or array is not closed)");
     return ADV_OK;
 }
 
@@ -222,19 +223,19 @@ static adv_result check_gltf(const adv__mesh_source* src, json_scan* s)
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r'))
         p++;
     if (p == end || *p != '{')
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "not a glTF file (the content is not a JSON object)");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "not a glTF file (the content is not a JSON object)");
     return check_json(s, p, end);
 }
 
 static adv_result check_counts(const json_scan* s)
 {
     if (s->largest_count > s->byte_lengths)
-        return adv__mesh_fail(ADV_ERR_FORMAT, s->src->name, 0,
-                              "an accessor \"count\" of %llu is more than the %llu bytes of "
-                              "all buffers and views can hold",
-                              (unsigned long long)s->largest_count,
-                              (unsigned long long)s->byte_lengths);
+        return adv__fail_at(ADV_ERR_FORMAT, s->src->name, 0,
+                            "an accessor \"count\" of %llu is more than the %llu bytes of "
+                            "all buffers and views can hold",
+                            (unsigned long long)s->largest_count,
+                            (unsigned long long)s->byte_lengths);
     return ADV_OK;
 }
 
@@ -244,28 +245,28 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
     const unsigned char* d = (const unsigned char*)src->data;
     size_t n = src->size;
     if (n < GLB_HEADER || memcmp(d, "glTF", 4) != 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "not a GLB file (no glTF magic)");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "not a GLB file (no glTF magic)");
     uint32_t version = adv__le32(d + 4), length = adv__le32(d + 8);
     if (version != 2)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "GLB version %lu is not 2 (glTF 2.0)", (unsigned long)version);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "GLB version %lu is not 2 (glTF 2.0)", (unsigned long)version);
     if (length != n)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "GLB header declares %lu bytes, but the file has %zu "
-                              "(truncated file?)", (unsigned long)length, n);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "GLB header declares %lu bytes, but the file has %zu "
+                            "(truncated file?)", (unsigned long)length, n);
     size_t at = GLB_HEADER;
     for (int chunk = 0; at < n; chunk++) {
         if (n - at < 8)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                                  "truncated GLB chunk header at byte %zu", at);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                "truncated GLB chunk header at byte %zu", at);
         uint32_t len = adv__le32(d + at), type = adv__le32(d + at + 4);
         if (len > n - at - 8)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                                  "GLB chunk %d declares %lu bytes, more than the %zu left "
-                                  "(truncated file?)", chunk, (unsigned long)len, n - at - 8);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                "GLB chunk %d declares %lu bytes, more than the %zu left "
+                                "(truncated file?)", chunk, (unsigned long)len, n - at - 8);
         if (chunk == 0 && type != GLB_CHUNK_JSON)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                                  "the first GLB chunk is not JSON");
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                "the first GLB chunk is not JSON");
         if (chunk == 0) {
             adv_result r = check_json(s, src->data + at + 8, src->data + at + 8 + len);
             if (r != ADV_OK)
@@ -276,7 +277,7 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
         at += 8 + (size_t)len;
     }
     if (at == GLB_HEADER)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "GLB file without a JSON chunk");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "GLB file without a JSON chunk");
     return ADV_OK;
 }
 
@@ -465,17 +466,17 @@ static adv_result visit(merge* g, const struct aiNode* node, const struct aiMatr
                         int depth, bool fill)
 {
     if (depth > MAX_NODE_DEPTH)
-        return adv__mesh_fail(ADV_ERR_FORMAT, g->src->name, 0,
-                              "node hierarchy deeper than %d levels", MAX_NODE_DEPTH);
+        return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0,
+                            "node hierarchy deeper than %d levels", MAX_NODE_DEPTH);
     struct aiMatrix4x4 world;
     mat_mul(parent, &node->mTransformation, &world);
     float w[16];
     memcpy(w, &world, sizeof w);
     for (unsigned i = 0; i < node->mNumMeshes; i++) {
         if (node->mMeshes[i] >= g->scene->mNumMeshes)
-            return adv__mesh_fail(ADV_ERR_FORMAT, g->src->name, 0,
-                                  "a node refers to mesh %u of %u", node->mMeshes[i],
-                                  g->scene->mNumMeshes);
+            return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0,
+                                "a node refers to mesh %u of %u", node->mMeshes[i],
+                                g->scene->mNumMeshes);
         const struct aiMesh* m = g->scene->mMeshes[node->mMeshes[i]];
         if (!fill) {
             g->vertices += m->mNumVertices;
@@ -495,10 +496,10 @@ static adv_result visit(merge* g, const struct aiNode* node, const struct aiMatr
             }
             if (g->vertices > ADV__MESH_MAX_COUNT || g->indices > ADV__MESH_MAX_COUNT ||
                 g->vertices + g->indices > g->src->max_file_size / 4)
-                return adv__mesh_fail(ADV_ERR_LIMIT, g->src->name, 0,
-                                      "the merged mesh would exceed %llu vertices and indices "
-                                      "(max_file_size / 4)",
-                                      (unsigned long long)(g->src->max_file_size / 4));
+                return adv__fail_at(ADV_ERR_LIMIT, g->src->name, 0,
+                                    "the merged mesh would exceed %llu vertices and indices "
+                                    "(max_file_size / 4)",
+                                    (unsigned long long)(g->src->max_file_size / 4));
             continue;
         }
         adv_mesh* out = g->out;
@@ -557,9 +558,9 @@ static adv_result visit(merge* g, const struct aiNode* node, const struct aiMatr
                 unsigned src_k = det < 0.0 ? (n - k) % n : k;
                 unsigned idx = face->mIndices[src_k];
                 if (idx >= m->mNumVertices)
-                    return adv__mesh_fail(ADV_ERR_FORMAT, g->src->name, 0,
-                                          "face %u of a mesh refers to vertex %u of %u", f, idx,
-                                          m->mNumVertices);
+                    return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0,
+                                        "face %u of a mesh refers to vertex %u of %u", f, idx,
+                                        m->mNumVertices);
                 out->indices[g->i_at++] = (uint32_t)(base + idx);
             }
             out->face_offsets[++g->f_at] = (uint32_t)g->i_at;
@@ -577,7 +578,7 @@ static adv_result merge_scene(const adv__mesh_source* src, const struct aiScene*
                               adv_mesh* out)
 {
     if (!scene->mRootNode)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "the scene has no nodes");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "the scene has no nodes");
     merge g = { .src = src, .scene = scene, .normals = true, .texcoords = true, .colors = true };
     struct aiMatrix4x4 identity = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
     adv_result r = visit(&g, scene->mRootNode, &identity, 0, false);
@@ -594,7 +595,7 @@ static adv_result merge_scene(const adv__mesh_source* src, const struct aiScene*
             adv_logf(ADV_LOG_WARN, "%s: some meshes have no %s; %s are not loaded", src->name,
                      what[a], what[a]);
     if (g.vertices == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "no vertices (no mesh instances)");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "no vertices (no mesh instances)");
     uint32_t attribs = (g.normals ? ADV_MESH_NORMALS : 0u) |
                        (g.texcoords ? ADV_MESH_TEXCOORDS : 0u) | (g.colors ? ADV_MESH_COLORS : 0u);
     r = adv__mesh_alloc(out, src->name, g.vertices, attribs, g.faces, g.indices, src->allocator);
@@ -637,7 +638,7 @@ adv_result adv__load_assimp(const adv__mesh_source* src, adv_mesh_format format,
                    adv_mesh_format_from_path(base) != format;
     char* main_path = malloc(n + 6);
     if (!main_path)
-        return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
+        return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
     memcpy(main_path, base, n + 1);
     if (add_ext)
         memcpy(main_path + n, ext, strlen(ext) + 1);
@@ -656,9 +657,9 @@ adv_result adv__load_assimp(const adv__mesh_source* src, adv_mesh_format format,
         main_path, aiProcess_ValidateDataStructure, &io, props);
     if (!scene) {
         const char* why = aiGetErrorString();
-        r = adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "assimp: %s",
-                           why && *why ? why : sink.last_error[0] ? sink.last_error
-                                                                  : "import failed");
+        r = adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "assimp: %s",
+                         why && *why ? why : sink.last_error[0] ? sink.last_error
+                                                                : "import failed");
     } else {
         r = merge_scene(src, scene, out);
         aiReleaseImport(scene);
@@ -803,13 +804,13 @@ adv_result adv__save_gltf(FILE* fp, const adv_mesh* m, const char* path, bool bi
     views[nv++] = (view){ at, triangles * 12 };
     at += triangles * 12;
     if (binary && at > UINT32_MAX - 4096)
-        return adv__mesh_fail(ADV_ERR_LIMIT, path, 0,
-                              "%zu bytes of mesh data do not fit a GLB (4 GiB)", at);
+        return adv__fail_at(ADV_ERR_LIMIT, path, 0,
+                            "%zu bytes of mesh data do not fit a GLB (4 GiB)", at);
 
     adv__vec json = adv__vec_make(1, NULL);
     if (!write_json(&json, m, triangles, views, at, binary)) {
         adv__vec_free(&json);
-        return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, path, 0, "out of memory");
+        return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, path, 0, "out of memory");
     }
     sink s = { .fp = fp, .base64 = !binary };
     if (binary) {

@@ -1,6 +1,7 @@
 /* advgl_io: Wavefront OBJ, read and written here (assimp's reader gives every face corner a
  * vertex of its own; see advgl/mesh_io.h for the rules). */
-#include "io/mesh_io_internal.h"
+#include "io/mesh_format.h"
+#include "io/mesh_io_obj.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -64,7 +65,7 @@ static size_t obj_token(adv__text* t, const char** tok)
 
 static adv_result oom(const adv__mesh_source* src, size_t line)
 {
-    return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, line, "out of memory");
+    return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, line, "out of memory");
 }
 
 /* Up to max numbers of the rest of the line into v; their count in *n. */
@@ -79,15 +80,15 @@ static adv_result read_numbers(const adv__mesh_source* src, adv__text* t, float*
             return ADV_OK;
         if (*n == max) {
             char q[48];
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "%s has more than %d values ('%s')", what, max,
-                                  adv__mesh_quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "%s has more than %d values ('%s')", what, max,
+                                adv__quote(tok, len, q));
         }
         adv__num_status s = adv__parse_float(tok, len, &v[*n]);
         if (s != ADV__NUM_OK) {
             char value[48];
             snprintf(value, sizeof value, "%s value", what);
-            return adv__mesh_bad_number(src, t->line, s, value, tok, len);
+            return adv__bad_number(src->name, t->line, s, value, tok, len);
         }
         (*n)++;
     }
@@ -101,11 +102,11 @@ static adv_result resolve_index(const adv__mesh_source* src, size_t line, const 
     int64_t i;
     adv__num_status s = adv__parse_int(tok, len, &i);
     if (s == ADV__NUM_NOT_A_NUMBER)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line, "%s index '%s' is not an integer",
-                              what, adv__mesh_quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, line, "%s index '%s' is not an integer",
+                            what, adv__quote(tok, len, q));
     if (s == ADV__NUM_OK && i == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line,
-                              "%s index 0 is invalid (OBJ indices start at 1)", what);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
+                            "%s index 0 is invalid (OBJ indices start at 1)", what);
     if (s == ADV__NUM_OK && i < 0 && (uint64_t)(-(i + 1)) < count) {
         *out = (uint32_t)(count - (size_t)(-(i + 1)) - 1);
         return ADV_OK;
@@ -114,9 +115,9 @@ static adv_result resolve_index(const adv__mesh_source* src, size_t line, const 
         *out = (uint32_t)(i - 1); /* may refer forward: checked at the end of the file */
         return ADV_OK;
     }
-    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line,
-                          "%s index '%s' is out of range (%zu so far)", what,
-                          adv__mesh_quote(tok, len, q), count);
+    return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
+                        "%s index '%s' is out of range (%zu so far)", what,
+                        adv__quote(tok, len, q), count);
 }
 
 static adv_result read_corner(const adv__mesh_source* src, const obj_data* o, size_t line,
@@ -130,9 +131,9 @@ static adv_result read_corner(const adv__mesh_source* src, const obj_data* o, si
             continue;
         if (parts == 3) {
             char q[48];
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line,
-                                  "face corner '%s' has more than three parts",
-                                  adv__mesh_quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
+                                "face corner '%s' has more than three parts",
+                                adv__quote(tok, len, q));
         }
         plen[parts - 1] = (size_t)(tok + i - part[parts - 1]);
         part[parts] = tok + i + 1;
@@ -146,8 +147,8 @@ static adv_result read_corner(const adv__mesh_source* src, const obj_data* o, si
     for (int k = 0; k < parts; k++) {
         if (plen[k] == 0) {
             if (k == 0)
-                return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line,
-                                      "face corner without a vertex index");
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
+                                    "face corner without a vertex index");
             continue; /* "1//3": no texture coordinate */
         }
         adv_result r = resolve_index(src, line, part[k], plen[k], counts[k]->count, what[k],
@@ -175,10 +176,10 @@ static adv_result read_face(const adv__mesh_source* src, adv__text* t, obj_data*
         n++;
     }
     if (n < 3)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line,
-                              "face has %zu vertices; a face needs at least 3", n);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
+                            "face has %zu vertices; a face needs at least 3", n);
     if (n > ADV__MESH_MAX_COUNT)
-        return adv__mesh_fail(ADV_ERR_LIMIT, src->name, line, "face has too many vertices");
+        return adv__fail_at(ADV_ERR_LIMIT, src->name, line, "face has too many vertices");
     uint32_t* size = adv__vec_push(&o->face_sizes, 1);
     size_t* at = adv__vec_push(&o->face_lines, 1);
     if (!size || !at)
@@ -200,9 +201,9 @@ static adv_result read_line(const adv__mesh_source* src, adv__text* t, obj_data*
         if ((r = read_numbers(src, t, v, 7, &n, "vertex")) != ADV_OK)
             return r;
         if (n != 3 && n != 4 && n != 6 && n != 7)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "vertex has %d values; expected x y z [w] or x y z r g b [a]",
-                                  n);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "vertex has %d values; expected x y z [w] or x y z r g b [a]",
+                                n);
         float* p = adv__vec_push(&o->pos, 1);
         float* c = adv__vec_push(&o->col, 1);
         if (!p || !c)
@@ -218,8 +219,8 @@ static adv_result read_line(const adv__mesh_source* src, adv__text* t, obj_data*
         if ((r = read_numbers(src, t, v, 3, &n, "texture coordinate")) != ADV_OK)
             return r;
         if (n < 1)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "texture coordinate has no values");
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "texture coordinate has no values");
         float* p = adv__vec_push(&o->tex, 1);
         if (!p)
             return oom(src, t->line);
@@ -229,8 +230,8 @@ static adv_result read_line(const adv__mesh_source* src, adv__text* t, obj_data*
         if ((r = read_numbers(src, t, v, 3, &n, "normal")) != ADV_OK)
             return r;
         if (n != 3)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "normal has %d values; expected 3", n);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "normal has %d values; expected 3", n);
         float* p = adv__vec_push(&o->nrm, 1);
         if (!p)
             return oom(src, t->line);
@@ -256,10 +257,26 @@ static bool corner_less(const corner* a, const corner* b)
     return a->n < b->n;
 }
 
-static bool corner_id_less(const void* corners, uint32_t a, uint32_t b)
+/* Sort the corner ids[0..n) by corner_less: a stable bottom-up merge sort (so equal corners
+ * keep their order); tmp holds n ids. */
+static void sort_corners(uint32_t* ids, uint32_t* tmp, size_t n, const corner* c)
 {
-    const corner* c = corners;
-    return corner_less(&c[a], &c[b]);
+    for (size_t width = 1; width < n; width *= 2) {
+        for (size_t lo = 0; lo < n; lo += 2 * width) {
+            size_t mid = lo + width < n ? lo + width : n;
+            size_t hi = lo + 2 * width < n ? lo + 2 * width : n;
+            size_t i = lo, j = mid, k = lo;
+            while (i < mid && j < hi)
+                tmp[k++] = corner_less(&c[ids[j]], &c[ids[i]]) ? ids[j++] : ids[i++];
+            while (i < mid)
+                tmp[k++] = ids[i++];
+            while (j < hi)
+                tmp[k++] = ids[j++];
+        }
+        memcpy(ids, tmp, n * sizeof *ids);
+        if (width > SIZE_MAX / 4)
+            break;
+    }
 }
 
 /* Every corner's indices against the final counts (forward references are allowed). */
@@ -276,9 +293,9 @@ static adv_result check_corners(const adv__mesh_source* src, const obj_data* o)
             static const char* const what[3] = { "vertex", "texture coordinate", "normal" };
             for (int a = 0; a < 3; a++)
                 if (idx[a] != NONE && idx[a] >= count[a])
-                    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, lines[f],
-                                          "%s index %llu is out of range (%zu in the file)",
-                                          what[a], (unsigned long long)idx[a] + 1, count[a]);
+                    return adv__fail_at(ADV_ERR_FORMAT, src->name, lines[f],
+                                        "%s index %llu is out of range (%zu in the file)",
+                                        what[a], (unsigned long long)idx[a] + 1, count[a]);
         }
     return ADV_OK;
 }
@@ -325,7 +342,7 @@ static adv_result build(const adv__mesh_source* src, obj_data* o, adv_mesh* out)
     }
     for (size_t k = 0; k < nc; k++)
         ids[k] = (uint32_t)k;
-    adv__sort_ids(ids, tmp, nc, corner_id_less, c);
+    sort_corners(ids, tmp, nc, c);
     /* tmp[corner] = its vertex; vertices in order of v, unused v lines included. */
     size_t k = 0;
     for (size_t v = 0; v < o->pos.count; v++) {
@@ -398,9 +415,9 @@ adv_result adv__load_obj(const adv__mesh_source* src, adv_mesh* out)
             adv__text_next_line(&t);
     }
     if (r == ADV_OK && (o.pos.count > ADV__MESH_MAX_COUNT || o.corners.count > ADV__MESH_MAX_COUNT))
-        r = adv__mesh_fail(ADV_ERR_LIMIT, src->name, 0,
-                           "more than %llu vertices or face corners",
-                           (unsigned long long)ADV__MESH_MAX_COUNT);
+        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0,
+                         "more than %llu vertices or face corners",
+                         (unsigned long long)ADV__MESH_MAX_COUNT);
     if (r == ADV_OK)
         r = check_corners(src, &o);
     if (r == ADV_OK)

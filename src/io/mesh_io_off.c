@@ -1,6 +1,7 @@
 /* advgl_io: Geomview OFF, read and written here (assimp has no OFF writer, and its reader
  * caps faces at 9 vertices and clamps bad indices instead of reporting them). */
-#include "io/mesh_io_internal.h"
+#include "io/mesh_format.h"
+#include "io/mesh_io_off.h"
 
 #include <string.h>
 
@@ -41,6 +42,15 @@ static bool parse_keyword(const char* tok, size_t len, off_flags* f, size_t* key
     return true;
 }
 
+bool adv__probe_off(const char* p, const char* end)
+{
+    adv__text t = { .p = p, .end = end, .line = 1, .comment = '#' };
+    const char* tok;
+    size_t len = adv__text_token(&t, &tok), klen = 0;
+    off_flags f;
+    return tok == p && parse_keyword(tok, len, &f, &klen) && klen == len;
+}
+
 /* The next token, skipping blank and comment lines. */
 static size_t next_token(adv__text* t, const char** tok)
 {
@@ -58,18 +68,18 @@ static adv_result read_count(const adv__mesh_source* src, adv__text* t, const ch
     int64_t v;
     adv__num_status s = adv__parse_int(tok, len, &v);
     if (len == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "truncated header (no %s)", what);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "truncated header (no %s)", what);
     if (s == ADV__NUM_OUT_OF_RANGE || (s == ADV__NUM_OK && v > (int64_t)ADV__MESH_MAX_COUNT)) {
         char q[48];
-        return adv__mesh_fail(ADV_ERR_LIMIT, src->name, t->line, "%s %s exceeds the limit of %llu",
-                              what, adv__mesh_quote(tok, len, q),
-                              (unsigned long long)ADV__MESH_MAX_COUNT);
+        return adv__fail_at(ADV_ERR_LIMIT, src->name, t->line, "%s %s exceeds the limit of %llu",
+                            what, adv__quote(tok, len, q),
+                            (unsigned long long)ADV__MESH_MAX_COUNT);
     }
     if (s != ADV__NUM_OK || v < 0) {
         char q[48];
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line, "%s '%s' is not a count", what,
-                              adv__mesh_quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "%s '%s' is not a count", what,
+                            adv__quote(tok, len, q));
     }
     *out = (uint64_t)v;
     return ADV_OK;
@@ -87,7 +97,7 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
     size_t klen = 0;
     char q[48];
     if (len == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line, "no OFF header");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "no OFF header");
     if (parse_keyword(tok, len, &h->flags, &klen)) {
         if (klen < len) { /* "OFF8 6 0": a known glitch of some writers */
             tok += klen;
@@ -96,8 +106,8 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
             len = next_token(t, &tok);
         }
     } else if (tok[0] < '0' || tok[0] > '9') {
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "not an OFF file (header '%s')", adv__mesh_quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "not an OFF file (header '%s')", adv__quote(tok, len, q));
     }
     if (h->flags.ndim) {
         uint64_t dim;
@@ -105,9 +115,9 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
         if (r != ADV_OK)
             return r;
         if (dim != 3)
-            return adv__mesh_fail(ADV_ERR_UNSUPPORTED, src->name, t->line,
-                                  "%llu-dimensional OFF is not supported (only 3)",
-                                  (unsigned long long)dim);
+            return adv__fail_at(ADV_ERR_UNSUPPORTED, src->name, t->line,
+                                "%llu-dimensional OFF is not supported (only 3)",
+                                (unsigned long long)dim);
         len = next_token(t, &tok);
     }
     uint64_t edges;
@@ -126,11 +136,11 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
     uint64_t avail = (uint64_t)(t->end - t->p) + 1;
     if (h->vertices > avail / 6 || h->faces > avail / 8 ||
         h->vertices * 6 + h->faces * 8 > avail)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "the header declares %llu vertices and %llu faces, more than the "
-                              "%llu bytes after it can hold (truncated file?)",
-                              (unsigned long long)h->vertices, (unsigned long long)h->faces,
-                              (unsigned long long)avail - 1);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "the header declares %llu vertices and %llu faces, more than the "
+                            "%llu bytes after it can hold (truncated file?)",
+                            (unsigned long long)h->vertices, (unsigned long long)h->faces,
+                            (unsigned long long)avail - 1);
     adv__text_next_line(t);
     return ADV_OK;
 }
@@ -144,32 +154,32 @@ static adv_result read_vertex(const adv__mesh_source* src, adv__text* t, const o
     while (adv__text_at_eol(t) && t->p < t->end)
         adv__text_next_line(t);
     if (t->p == t->end)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "truncated file (vertex %zu of %zu is missing)", v, m->vertex_count);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "truncated file (vertex %zu of %zu is missing)", v, m->vertex_count);
     float x[MAX_VALUES];
     int n = 0;
     while ((len = adv__text_token(t, &tok)) > 0) {
         if (n == MAX_VALUES)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "vertex %zu has more than %d values", v, MAX_VALUES);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "vertex %zu has more than %d values", v, MAX_VALUES);
         adv__num_status s = adv__parse_float(tok, len, &x[n]);
         if (s != ADV__NUM_OK)
-            return adv__mesh_bad_number(src, t->line, s, "vertex value", tok, len);
+            return adv__bad_number(src->name, t->line, s, "vertex value", tok, len);
         n++;
     }
     int need = 3 + (f->four ? 1 : 0) + (f->n ? 3 : 0) + (f->st ? 2 : 0);
     int colours = n - need;
     if (f->c ? (colours != 3 && colours != 4) : colours != 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "vertex %zu has %d values; expected %d%s", v, n, need,
-                              f->c ? " plus 3 or 4 colour values" : "");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "vertex %zu has %d values; expected %d%s", v, n, need,
+                            f->c ? " plus 3 or 4 colour values" : "");
     int k = 0;
     float w = 1.0f;
     if (f->four) {
         w = x[3];
         if (w == 0.0f)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "vertex %zu is at infinity (w = 0)", v);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "vertex %zu is at infinity (w = 0)", v);
     }
     for (int i = 0; i < 3; i++)
         m->positions[3 * v + i] = x[i] / w;
@@ -199,43 +209,43 @@ static adv_result read_face(const adv__mesh_source* src, adv__text* t, size_t f,
     const char* tok;
     size_t len = next_token(t, &tok);
     if (len == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "truncated file (face %zu is missing)", f);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "truncated file (face %zu is missing)", f);
     int64_t n;
     char q[48];
     adv__num_status s = adv__parse_int(tok, len, &n);
     if (s != ADV__NUM_OK)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "face %zu size '%s' is not a count", f,
-                              adv__mesh_quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "face %zu size '%s' is not a count", f,
+                            adv__quote(tok, len, q));
     if (n < 3)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "face %zu has %lld vertices; a face needs at least 3", f,
-                              (long long)n);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "face %zu has %lld vertices; a face needs at least 3", f,
+                            (long long)n);
     if ((uint64_t)n > (uint64_t)(t->end - t->p) / 2)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "truncated file (face %zu declares %lld vertices)", f, (long long)n);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "truncated file (face %zu declares %lld vertices)", f, (long long)n);
     if ((uint64_t)n > ADV__MESH_MAX_COUNT - indices->count)
-        return adv__mesh_fail(ADV_ERR_LIMIT, src->name, t->line, "too many vertex indices");
+        return adv__fail_at(ADV_ERR_LIMIT, src->name, t->line, "too many vertex indices");
     uint32_t* dst = adv__vec_push(indices, (size_t)n);
     if (!dst)
-        return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, t->line, "out of memory");
+        return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, t->line, "out of memory");
     for (int64_t i = 0; i < n; i++) {
         int64_t idx;
         len = adv__text_token(t, &tok);
         if (len == 0)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "face %zu has %lld of its %lld vertex indices", f,
-                                  (long long)i, (long long)n);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "face %zu has %lld of its %lld vertex indices", f,
+                                (long long)i, (long long)n);
         s = adv__parse_int(tok, len, &idx);
         if (s == ADV__NUM_NOT_A_NUMBER)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "face %zu index '%s' is not an integer", f,
-                                  adv__mesh_quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "face %zu index '%s' is not an integer", f,
+                                adv__quote(tok, len, q));
         if (s != ADV__NUM_OK || idx < 0 || (uint64_t)idx >= vertices)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                                  "face %zu index %s is out of range (%llu vertices)", f,
-                                  adv__mesh_quote(tok, len, q), (unsigned long long)vertices);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                                "face %zu index %s is out of range (%llu vertices)", f,
+                                adv__quote(tok, len, q), (unsigned long long)vertices);
         dst[i] = (uint32_t)idx;
     }
     offsets[f + 1] = (uint32_t)indices->count;
@@ -272,7 +282,7 @@ adv_result adv__load_off(const adv__mesh_source* src, adv_mesh* out)
     if (r == ADV_OK && indices.count) {
         m.indices = adv_alloc(src->allocator, indices.count * sizeof(uint32_t));
         if (!m.indices)
-            r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
+            r = adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
         else
             memcpy(m.indices, indices.data, indices.count * sizeof(uint32_t));
     }

@@ -1,6 +1,7 @@
 /* advgl_io: PLY (ASCII, binary little- and big-endian), read and written here. Every count in
  * the header is checked against the bytes after it before anything is allocated. */
-#include "io/mesh_io_internal.h"
+#include "io/mesh_format.h"
+#include "io/mesh_io_ply.h"
 
 #include <float.h>
 #include <math.h>
@@ -109,7 +110,7 @@ typedef struct ply_header {
 
 static adv_result header_error(const adv__mesh_source* src, size_t line, const char* what)
 {
-    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, line, "%s", what);
+    return adv__fail_at(ADV_ERR_FORMAT, src->name, line, "%s", what);
 }
 
 static adv_result read_header(const adv__mesh_source* src, ply_header* h)
@@ -144,26 +145,26 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             else if (token_is(tok, len, "binary_big_endian"))
                 h->big_endian = true;
             else if (!token_is(tok, len, "binary_little_endian"))
-                return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                      "unknown PLY format '%s'", adv__mesh_quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                    "unknown PLY format '%s'", adv__quote(tok, len, q));
             len = adv__text_token(&t, &tok);
             if (!token_is(tok, len, "1.0"))
-                return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                      "unknown PLY version '%s' (expected 1.0)",
-                                      adv__mesh_quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                    "unknown PLY version '%s' (expected 1.0)",
+                                    adv__quote(tok, len, q));
             have_format = true;
         } else if (token_is(tok, len, "element")) {
             if (h->elements.count == MAX_ELEMENTS)
-                return adv__mesh_fail(ADV_ERR_LIMIT, src->name, t.line,
-                                      "more than %d elements", MAX_ELEMENTS);
+                return adv__fail_at(ADV_ERR_LIMIT, src->name, t.line,
+                                    "more than %d elements", MAX_ELEMENTS);
             ply_element* e = adv__vec_push(&h->elements, 1);
             if (!e)
-                return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
+                return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
             memset(e, 0, sizeof *e);
             len = adv__text_token(&t, &tok);
             if (len == 0)
                 return header_error(src, t.line, "element without a name");
-            adv__mesh_quote(tok, len < 31 ? len : 31, e->name);
+            adv__quote(tok, len < 31 ? len : 31, e->name);
             e->line = t.line;
             len = adv__text_token(&t, &tok);
             int64_t count;
@@ -171,12 +172,12 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             if (s == ADV__NUM_OUT_OF_RANGE || (s == ADV__NUM_OK && count < 0) ||
                 s == ADV__NUM_NOT_A_NUMBER) {
                 if (s == ADV__NUM_OUT_OF_RANGE)
-                    return adv__mesh_fail(ADV_ERR_LIMIT, src->name, t.line,
-                                          "element %s count '%s' is out of range", e->name,
-                                          adv__mesh_quote(tok, len, q));
-                return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                      "element %s count '%s' is not a count", e->name,
-                                      adv__mesh_quote(tok, len, q));
+                    return adv__fail_at(ADV_ERR_LIMIT, src->name, t.line,
+                                        "element %s count '%s' is out of range", e->name,
+                                        adv__quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                    "element %s count '%s' is not a count", e->name,
+                                    adv__quote(tok, len, q));
             }
             e->count = (uint64_t)count;
         } else if (token_is(tok, len, "property")) {
@@ -184,12 +185,12 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
                 return header_error(src, t.line, "property before any element");
             ply_element* e = (ply_element*)h->elements.data + h->elements.count - 1;
             if (e->prop_count == MAX_PROPERTIES)
-                return adv__mesh_fail(ADV_ERR_LIMIT, src->name, t.line,
-                                      "element %s has more than %d properties", e->name,
-                                      MAX_PROPERTIES);
+                return adv__fail_at(ADV_ERR_LIMIT, src->name, t.line,
+                                    "element %s has more than %d properties", e->name,
+                                    MAX_PROPERTIES);
             ply_property* p = adv__vec_push(&h->props, 1);
             if (!p)
-                return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
+                return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
             *p = (ply_property){ 0 };
             e->prop_count++;
             len = adv__text_token(&t, &tok);
@@ -197,15 +198,15 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
                 len = adv__text_token(&t, &tok);
                 p->count_type = find_type(tok, len);
                 if (!p->count_type || p->count_type->kind == PLY_FLOAT)
-                    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                          "list count type '%s' is not an integer type",
-                                          adv__mesh_quote(tok, len, q));
+                    return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                        "list count type '%s' is not an integer type",
+                                        adv__quote(tok, len, q));
                 len = adv__text_token(&t, &tok);
             }
             p->type = find_type(tok, len);
             if (!p->type)
-                return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                      "unknown property type '%s'", adv__mesh_quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                    "unknown property type '%s'", adv__quote(tok, len, q));
             len = adv__text_token(&t, &tok);
             if (len == 0)
                 return header_error(src, t.line, "property without a name");
@@ -214,20 +215,20 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             if (strcmp(e->name, "face") == 0 && p->count_type &&
                 (token_is(tok, len, "vertex_indices") || token_is(tok, len, "vertex_index"))) {
                 if (p->type->kind == PLY_FLOAT)
-                    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                          "vertex index type '%s' is not an integer type",
-                                          p->type->name);
+                    return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                        "vertex index type '%s' is not an integer type",
+                                        p->type->name);
                 p->role = R_INDICES;
             }
         } else {
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                  "unknown header line '%s'", adv__mesh_quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                "unknown header line '%s'", adv__quote(tok, len, q));
         }
         if (!adv__text_at_eol(&t)) {
             len = adv__text_token(&t, &tok);
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                  "unexpected '%s' at the end of a header line",
-                                  adv__mesh_quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                "unexpected '%s' at the end of a header line",
+                                adv__quote(tok, len, q));
         }
         adv__text_next_line(&t);
     }
@@ -256,10 +257,10 @@ static adv_result check_counts(const adv__mesh_source* src, const ply_header* h)
         const ply_element* e = &es[i];
         bool mesh_element = strcmp(e->name, "vertex") == 0 || strcmp(e->name, "face") == 0;
         if (mesh_element && e->count > ADV__MESH_MAX_COUNT)
-            return adv__mesh_fail(ADV_ERR_LIMIT, src->name, e->line,
-                                  "%llu %s elements exceed the limit of %llu",
-                                  (unsigned long long)e->count, e->name,
-                                  (unsigned long long)ADV__MESH_MAX_COUNT);
+            return adv__fail_at(ADV_ERR_LIMIT, src->name, e->line,
+                                "%llu %s elements exceed the limit of %llu",
+                                (unsigned long long)e->count, e->name,
+                                (unsigned long long)ADV__MESH_MAX_COUNT);
         uint64_t min = 0; /* bytes */
         for (size_t k = 0; k < e->prop_count; k++)
             min += h->ascii ? 2 : (e->props[k].count_type ? e->props[k].count_type->size
@@ -268,12 +269,12 @@ static adv_result check_counts(const adv__mesh_source* src, const ply_header* h)
         need = need + bytes < need ? UINT64_MAX : need + bytes;
         /* An ASCII file's last value needs no separator after it. */
         if (need > avail + (h->ascii ? 1 : 0))
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, e->line,
-                                  "the header declares %llu %s elements (at least %llu bytes "
-                                  "each), more than the %llu bytes after the header can hold "
-                                  "(truncated file?)",
-                                  (unsigned long long)e->count, e->name,
-                                  (unsigned long long)min, (unsigned long long)avail);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, e->line,
+                                "the header declares %llu %s elements (at least %llu bytes "
+                                "each), more than the %llu bytes after the header can hold "
+                                "(truncated file?)",
+                                (unsigned long long)e->count, e->name,
+                                (unsigned long long)min, (unsigned long long)avail);
     }
     return ADV_OK;
 }
@@ -310,9 +311,9 @@ static adv_result read_value(ply_reader* rd, const ply_type* ty, ply_value* v, c
         const char* tok;
         size_t len = ascii_token(rd, &tok);
         if (len == 0)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, rd->t.line,
-                                  "truncated file (%s %llu is incomplete)", elem,
-                                  (unsigned long long)index);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, rd->t.line,
+                                "truncated file (%s %llu is incomplete)", elem,
+                                (unsigned long long)index);
         char what[64];
         snprintf(what, sizeof what, "%s %llu value", elem, (unsigned long long)index);
         adv__num_status s;
@@ -333,13 +334,13 @@ static adv_result read_value(ply_reader* rd, const ply_type* ty, ply_value* v, c
             v->d = (double)v->i;
         }
         if (s != ADV__NUM_OK)
-            return adv__mesh_bad_number(src, rd->t.line, s, what, tok, len);
+            return adv__bad_number(src->name, rd->t.line, s, what, tok, len);
         return ADV_OK;
     }
     if ((size_t)(rd->end - rd->p) < ty->size)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "truncated file (%s %llu is cut off)", elem,
-                              (unsigned long long)index);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "truncated file (%s %llu is cut off)", elem,
+                            (unsigned long long)index);
     uint64_t bits = load_uint(rd->p, ty->size, rd->big_endian);
     rd->p += ty->size;
     if (ty->kind == PLY_FLOAT) {
@@ -370,16 +371,16 @@ static adv_result read_list_count(ply_reader* rd, const ply_property* p, const c
     if (r != ADV_OK)
         return r;
     if (v.i < 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
-                              "%s %llu has a list of negative length %lld", elem,
-                              (unsigned long long)index, (long long)v.i);
+        return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
+                            "%s %llu has a list of negative length %lld", elem,
+                            (unsigned long long)index, (long long)v.i);
     uint64_t left = rd->ascii ? (uint64_t)(rd->t.end - rd->t.p) + 1 : (uint64_t)(rd->end - rd->p);
     uint64_t each = rd->ascii ? 2 : p->type->size;
     if ((uint64_t)v.i > left / each)
-        return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
-                              "truncated file (%s %llu has a list of %lld values, more than "
-                              "the rest of the file holds)",
-                              elem, (unsigned long long)index, (long long)v.i);
+        return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
+                            "truncated file (%s %llu has a list of %lld values, more than "
+                            "the rest of the file holds)",
+                            elem, (unsigned long long)index, (long long)v.i);
     *n = (uint64_t)v.i;
     return ADV_OK;
 }
@@ -390,9 +391,9 @@ static adv_result mesh_float(ply_reader* rd, double d, float* out, const char* e
                              uint64_t index)
 {
     if (fabs(d) > FLT_MAX && isfinite(d))
-        return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
-                              "%s %llu has a value (%g) out of float range", elem,
-                              (unsigned long long)index, d);
+        return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
+                            "%s %llu has a value (%g) out of float range", elem,
+                            (unsigned long long)index, d);
     *out = (float)d; /* NaN and inf stay so: adv_mesh_validate names them */
     return ADV_OK;
 }
@@ -498,25 +499,25 @@ static adv_result read_faces(ply_reader* rd, const ply_element* e, adv__vec* ind
             if ((r = read_list_count(rd, p, "face", i, &n)) != ADV_OK)
                 return r;
             if (n < 3)
-                return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
-                                      "face %llu has %llu vertices; a face needs at least 3",
-                                      (unsigned long long)i, (unsigned long long)n);
+                return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
+                                    "face %llu has %llu vertices; a face needs at least 3",
+                                    (unsigned long long)i, (unsigned long long)n);
             if (n > ADV__MESH_MAX_COUNT - indices->count)
-                return adv__mesh_fail(ADV_ERR_LIMIT, rd->src->name, 0,
-                                      "more than %llu vertex indices in all",
-                                      (unsigned long long)ADV__MESH_MAX_COUNT);
+                return adv__fail_at(ADV_ERR_LIMIT, rd->src->name, 0,
+                                    "more than %llu vertex indices in all",
+                                    (unsigned long long)ADV__MESH_MAX_COUNT);
             uint32_t* dst = adv__vec_push(indices, (size_t)n);
             if (!dst)
-                return adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, rd->src->name, 0, "out of memory");
+                return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, rd->src->name, 0, "out of memory");
             for (uint64_t j = 0; j < n; j++) {
                 ply_value v;
                 if ((r = read_value(rd, p->type, &v, "face", i)) != ADV_OK)
                     return r;
                 if (v.i < 0 || (uint64_t)v.i > UINT32_MAX)
-                    return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name,
-                                          rd->ascii ? rd->t.line : 0,
-                                          "face %llu has a vertex index of %lld",
-                                          (unsigned long long)i, (long long)v.i);
+                    return adv__fail_at(ADV_ERR_FORMAT, rd->src->name,
+                                        rd->ascii ? rd->t.line : 0,
+                                        "face %llu has a vertex index of %lld",
+                                        (unsigned long long)i, (long long)v.i);
                 dst[j] = (uint32_t)v.i; /* against the vertex count: adv_mesh_validate */
             }
         }
@@ -537,10 +538,10 @@ static adv_result skip_element(ply_reader* rd, const ply_element* e)
         return ADV_OK;
     if (fixed) {
         if (e->count > (uint64_t)(rd->end - rd->p) / size)
-            return adv__mesh_fail(ADV_ERR_FORMAT, rd->src->name, 0,
-                                  "truncated file (%llu %s elements of %llu bytes do not fit)",
-                                  (unsigned long long)e->count, e->name,
-                                  (unsigned long long)size);
+            return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, 0,
+                                "truncated file (%llu %s elements of %llu bytes do not fit)",
+                                (unsigned long long)e->count, e->name,
+                                (unsigned long long)size);
         rd->p += e->count * size;
         return ADV_OK;
     }
@@ -567,26 +568,26 @@ static adv_result read_body(const adv__mesh_source* src, const ply_header* h, ad
         if (!slot)
             continue;
         if (*slot)
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, es[i].line,
-                                  "a second %s element", es[i].name);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, es[i].line,
+                                "a second %s element", es[i].name);
         *slot = &es[i];
     }
     if (!ve)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0, "no vertex element");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "no vertex element");
     bool xyz[3] = { false, false, false };
     for (size_t k = 0; k < ve->prop_count; k++)
         if (ve->props[k].role >= R_X && ve->props[k].role <= R_Z)
             xyz[ve->props[k].role - R_X] = true;
     for (int c = 0; c < 3; c++)
         if (!xyz[c])
-            return adv__mesh_fail(ADV_ERR_FORMAT, src->name, ve->line,
-                                  "the vertex element has no %c property", "xyz"[c]);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, ve->line,
+                                "the vertex element has no %c property", "xyz"[c]);
     bool has_indices = false;
     for (size_t k = 0; fe && k < fe->prop_count; k++)
         has_indices |= fe->props[k].role == R_INDICES;
     if (fe && !has_indices)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, fe->line,
-                              "the face element has no vertex_indices list");
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, fe->line,
+                            "the face element has no vertex_indices list");
 
     vertex_layout lay = layout_of(ve);
     uint32_t attribs = (lay.normals ? ADV_MESH_NORMALS : 0u) |
@@ -619,7 +620,7 @@ static adv_result read_body(const adv__mesh_source* src, const ply_header* h, ad
         if (indices.count) {
             out->indices = adv_alloc(src->allocator, indices.count * sizeof(uint32_t));
             if (!out->indices)
-                r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
+                r = adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
             else
                 memcpy(out->indices, indices.data, indices.count * sizeof(uint32_t));
         }

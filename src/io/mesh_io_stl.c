@@ -1,6 +1,7 @@
 /* advgl_io: STL (ASCII and binary), read and written here. A binary file's size must match
  * its triangle count exactly; an ASCII file must close its facets and its solid. */
-#include "io/mesh_io_internal.h"
+#include "io/mesh_format.h"
+#include "io/mesh_io_stl.h"
 
 #include <math.h>
 #include <string.h>
@@ -56,20 +57,20 @@ static adv_result fill_triangles(const adv__mesh_source* src, const float* xyz, 
 static adv_result load_binary(const adv__mesh_source* src, adv_mesh* out)
 {
     if (src->size < HEADER_SIZE)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "truncated binary STL (%zu bytes; the header alone is 84)",
-                              src->size);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "truncated binary STL (%zu bytes; the header alone is 84)",
+                            src->size);
     const unsigned char* d = (const unsigned char*)src->data;
     uint32_t n = adv__le32(d + 80);
     uint64_t expect = HEADER_SIZE + (uint64_t)FACET_SIZE * n;
     if (expect != src->size)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, 0,
-                              "binary STL header declares %lu triangles (%llu bytes), but the "
-                              "file has %zu bytes", (unsigned long)n, (unsigned long long)expect,
-                              src->size);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                            "binary STL header declares %lu triangles (%llu bytes), but the "
+                            "file has %zu bytes", (unsigned long)n, (unsigned long long)expect,
+                            src->size);
     if (3 * (uint64_t)n > ADV__MESH_MAX_COUNT)
-        return adv__mesh_fail(ADV_ERR_LIMIT, src->name, 0, "%lu triangles exceed the limit",
-                              (unsigned long)n);
+        return adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "%lu triangles exceed the limit",
+                            (unsigned long)n);
     adv_result r = adv__mesh_alloc(out, src->name, 3 * (uint64_t)n, 0, n, 3 * (uint64_t)n,
                                    src->allocator);
     if (r != ADV_OK)
@@ -106,11 +107,11 @@ static adv_result expect_word(const adv__mesh_source* src, adv__text* t, const c
     if (word_is(tok, len, word))
         return ADV_OK;
     if (len == 0)
-        return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line,
-                              "truncated file (expected '%s' %s)", word, context);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
+                            "truncated file (expected '%s' %s)", word, context);
     char q[48];
-    return adv__mesh_fail(ADV_ERR_FORMAT, src->name, t->line, "expected '%s' %s, found '%s'",
-                          word, context, adv__mesh_quote(tok, len, q));
+    return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "expected '%s' %s, found '%s'",
+                        word, context, adv__quote(tok, len, q));
 }
 
 static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
@@ -126,14 +127,14 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
         len = next_token(&t, &tok);
         if (len == 0) {
             if (in_solid)
-                r = adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                   "truncated file (no endsolid)");
+                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                 "truncated file (no endsolid)");
             break;
         }
         if (!in_solid) {
             if (!word_is(tok, len, "solid")) {
-                r = adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                   "expected 'solid', found '%s'", adv__mesh_quote(tok, len, q));
+                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                 "expected 'solid', found '%s'", adv__quote(tok, len, q));
                 break;
             }
             in_solid = true;
@@ -146,9 +147,9 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
             continue;
         }
         if (!word_is(tok, len, "facet")) {
-            r = adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                               "expected 'facet' or 'endsolid', found '%s'",
-                               adv__mesh_quote(tok, len, q));
+            r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                             "expected 'facet' or 'endsolid', found '%s'",
+                             adv__quote(tok, len, q));
             break;
         }
         size_t facet_line = t.line;
@@ -159,7 +160,7 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
             len = next_token(&t, &tok);
             adv__num_status s = adv__parse_float(tok, len, &ignored);
             if (s == ADV__NUM_NOT_A_NUMBER)
-                r = adv__mesh_bad_number(src, t.line, s, "facet normal", tok, len);
+                r = adv__bad_number(src->name, t.line, s, "facet normal", tok, len);
         }
         if (r != ADV_OK || (r = expect_word(src, &t, "outer", "after the normal")) != ADV_OK ||
             (r = expect_word(src, &t, "loop", "after 'outer'")) != ADV_OK)
@@ -175,7 +176,7 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
                 len = next_token(&t, &tok);
                 adv__num_status s = adv__parse_float(tok, len, &f);
                 if (s != ADV__NUM_OK)
-                    r = adv__mesh_bad_number(src, t.line, s, "vertex coordinate", tok, len);
+                    r = adv__bad_number(src->name, t.line, s, "vertex coordinate", tok, len);
                 else if (n < 4)
                     v[3 * n + k] = f;
             }
@@ -186,30 +187,30 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
         if (r != ADV_OK)
             break;
         if (!word_is(tok, len, "endloop")) {
-            r = len ? adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                     "expected 'vertex' or 'endloop', found '%s'",
-                                     adv__mesh_quote(tok, len, q))
-                    : adv__mesh_fail(ADV_ERR_FORMAT, src->name, t.line,
-                                     "truncated file (facet without 'endloop')");
+            r = len ? adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                   "expected 'vertex' or 'endloop', found '%s'",
+                                   adv__quote(tok, len, q))
+                    : adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
+                                   "truncated file (facet without 'endloop')");
             break;
         }
         if (n != 3) {
-            r = adv__mesh_fail(ADV_ERR_FORMAT, src->name, facet_line,
-                               "facet has %d vertices; STL facets are triangles", n);
+            r = adv__fail_at(ADV_ERR_FORMAT, src->name, facet_line,
+                             "facet has %d vertices; STL facets are triangles", n);
             break;
         }
         if ((r = expect_word(src, &t, "endfacet", "after 'endloop'")) != ADV_OK)
             break;
         float* dst = adv__vec_push(&xyz, 1);
         if (!dst) {
-            r = adv__mesh_fail(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
+            r = adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
             break;
         }
         memcpy(dst, v, 9 * sizeof(float));
     }
     if (r == ADV_OK && 3 * (uint64_t)xyz.count > ADV__MESH_MAX_COUNT)
-        r = adv__mesh_fail(ADV_ERR_LIMIT, src->name, 0, "%zu triangles exceed the limit",
-                           xyz.count);
+        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "%zu triangles exceed the limit",
+                         xyz.count);
     if (r == ADV_OK)
         r = fill_triangles(src, xyz.data, xyz.count, out);
     adv__vec_free(&xyz);

@@ -4,7 +4,7 @@
  * the camera and light, whose defaults depend on the scene's bounds. */
 #include "scene_internal.h"
 
-#include "mesh_io_internal.h"     /* adv__read_file */
+#include "io/text_lexer.h"        /* adv__read_file */
 #include "geom/solids_internal.h" /* adv__mesh_closed */
 
 #include <advgl/mesh_io.h>

@@ -4,7 +4,7 @@
  * so a misspelt key never silently falls back to a default. */
 #include "scene_internal.h"
 
-#include "mesh_io_internal.h" /* adv__mesh_quote */
+#include "io/text_lexer.h" /* adv__quote */
 
 #include <cglm/cglm.h>
 #include <float.h>
@@ -110,7 +110,7 @@ static adv_result check_keys(const adv__scene_ctx* c, const json_t* obj, const c
         if (!known) {
             char q[48];
             return adv__scene_fail(c, ADV_ERR_FORMAT, path, "unknown key '%s'",
-                                   adv__mesh_quote(key, strlen(key), q));
+                                   adv__quote(key, strlen(key), q));
         }
     }
     return ADV_OK;
@@ -239,7 +239,7 @@ static adv_result read_projection(const adv__scene_ctx* c, const json_t* v, cons
         char q[48];
         return adv__scene_fail(c, ADV_ERR_FORMAT, path,
                                "unknown projection '%s' (perspective, orthographic)",
-                               adv__mesh_quote(s, strlen(s), q));
+                               adv__quote(s, strlen(s), q));
     }
     return ADV_OK;
 }
@@ -464,11 +464,11 @@ static adv_result read_name(const adv__scene_ctx* c, const json_t* prim, const c
     char q[48];
     if (len > ADV__SCENE_MAX_NAME)
         return adv__scene_fail(c, ADV_ERR_FORMAT, p.s, "'%s' is longer than %d characters",
-                               adv__mesh_quote(name, len, q), ADV__SCENE_MAX_NAME);
+                               adv__quote(name, len, q), ADV__SCENE_MAX_NAME);
     if (!is_identifier(name))
         return adv__scene_fail(c, ADV_ERR_FORMAT, p.s,
                                "'%s' is not an identifier ([A-Za-z_][A-Za-z0-9_.]*)",
-                               adv__mesh_quote(name, len, q));
+                               adv__quote(name, len, q));
     s->primitives[i].name = adv__scene_strndup(c->allocator, name, len);
     if (!s->primitives[i].name)
         return out_of_memory(c, p.s);
@@ -476,7 +476,7 @@ static adv_result read_name(const adv__scene_ctx* c, const json_t* prim, const c
     if (twin >= 0)
         return adv__scene_fail(c, ADV_ERR_FORMAT, p.s,
                                "'%s' is already the name of primitives[%ld]",
-                               adv__mesh_quote(name, len, q), twin);
+                               adv__quote(name, len, q), twin);
     return ADV_OK;
 }
 
@@ -499,7 +499,7 @@ static adv_result read_shape(const adv__scene_ctx* c, const json_t* v, const cha
     char q[48];
     return adv__scene_fail(c, ADV_ERR_FORMAT, path,
                            "unknown shape '%s' (box, sphere, cylinder, cone, torus)",
-                           adv__mesh_quote(s, strlen(s), q));
+                           adv__quote(s, strlen(s), q));
 }
 
 /* Whether a path component is "..": such a path could leave the scene's directory. */
@@ -529,7 +529,7 @@ static adv_result read_mesh_path(const adv__scene_ctx* c, const json_t* v, const
     if (rel[0] == '/' || has_parent_component(rel))
         return adv__scene_fail(c, ADV_ERR_FORMAT, path,
                                "'%s' is outside the scene's directory (paths are relative to "
-                               "it, without '..')", adv__mesh_quote(rel, len, q));
+                               "it, without '..')", adv__quote(rel, len, q));
     size_t dir = strlen(c->base_dir);
     p->mesh_path = adv_alloc(c->allocator, dir + len + 2);
     if (!p->mesh_path)
