@@ -916,6 +916,71 @@ static void test_join_identical_vertices(void** state)
     adv_mesh_deinit(&m);
 }
 
+/* Vertex a of m and vertex b equal in every kept component, as floats (so 0 == -0). */
+static bool equal_vertices(const adv_mesh* m, size_t a, size_t b)
+{
+    const float* arrays[] = { m->positions, m->normals, m->texcoords, m->colors };
+    const size_t widths[] = { 3, 3, 2, 4 };
+    for (int k = 0; k < 4; k++)
+        for (size_t i = 0; arrays[k] && i < widths[k]; i++)
+            if (arrays[k][widths[k] * a + i] != arrays[k][widths[k] * b + i])
+                return false;
+    return true;
+}
+
+/* Every data mesh loaded joined equals the plain load joined by brute force (each vertex into
+ * the first one equal to it, the kept vertices in order, faces as they were, renumbered). */
+static void test_join_matches_brute_force(void** state)
+{
+    (void)state;
+    setup_log();
+    int n;
+    char** names = list_meshes("mesh", &n);
+    assert_true(n >= 10);
+    size_t merged = 0;
+    for (int i = 0; i < n; i++) {
+        char* path = data_path("mesh", names[i]);
+        adv_mesh plain, joined;
+        assert_int_equal(adv_mesh_load(path, &plain, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(path, &joined, &(adv_mesh_load_desc){
+                                                          .join_identical_vertices = true }),
+                         ADV_OK);
+        size_t nv = plain.vertex_count, kept = 0;
+        uint32_t* to = malloc(nv * sizeof *to);
+        assert_non_null(to);
+        for (size_t v = 0; v < nv; v++) {
+            size_t u = 0;
+            while (!equal_vertices(&plain, u, v))
+                u++;
+            to[v] = u == v ? (uint32_t)kept++ : to[u];
+            if (u == v) {
+                assert_true(to[v] < joined.vertex_count);
+                assert_memory_equal(joined.positions + 3 * to[v], plain.positions + 3 * v, 12);
+            }
+        }
+        assert_int_equal(joined.vertex_count, kept);
+        assert_int_equal(adv_mesh_attribs_of(&joined), adv_mesh_attribs_of(&plain));
+        for (size_t v = 0; v < nv; v++) {
+            if (plain.normals)
+                assert_memory_equal(joined.normals + 3 * to[v], plain.normals + 3 * v, 12);
+            if (plain.texcoords)
+                assert_memory_equal(joined.texcoords + 2 * to[v], plain.texcoords + 2 * v, 8);
+            if (plain.colors)
+                assert_memory_equal(joined.colors + 4 * to[v], plain.colors + 4 * v, 16);
+        }
+        for (size_t c = 0; c < plain.face_offsets[plain.face_count]; c++)
+            plain.indices[c] = to[plain.indices[c]];
+        assert_same_faces(&joined, &plain);
+        merged += nv - kept;
+        free(to);
+        adv_mesh_deinit(&plain);
+        adv_mesh_deinit(&joined);
+        free(path);
+    }
+    assert_true(merged > 0);
+    free_names(names, n);
+}
+
 static void test_obj_details(void** state)
 {
     (void)state;
@@ -1139,6 +1204,46 @@ static void test_allocator_gets_everything_back(void** state)
     free_names(names, n);
 }
 
+/* Every allocation of a joined load failing in turn, for every data mesh: out of memory,
+ * one message, the mesh zeroed, nothing leaked; then it loads. */
+static void test_out_of_memory_every_allocation(void** state)
+{
+    (void)state;
+    setup_log();
+    int n;
+    char** names = list_meshes("mesh", &n);
+    for (int i = 0; i < n; i++) {
+        char* path = data_path("mesh", names[i]);
+        adv_result r = ADV_ERR_OUT_OF_MEMORY;
+        int budget = 0;
+        for (; r != ADV_OK && budget < 200; budget++) {
+            adv_test_failing f = { .budget = budget };
+            adv_allocator a = adv_test_failing_allocator(&f);
+            adv_mesh m;
+            adv_test_log_clear();
+            r = adv_mesh_load(path, &m, &(adv_mesh_load_desc){ .allocator = &a,
+                                                               .join_identical_vertices = true });
+            if (r != ADV_OK) {
+                if (r != ADV_ERR_OUT_OF_MEMORY)
+                    fail_msg("%s, budget %d: %s", names[i], budget, adv_result_string(r));
+                assert_null(m.positions);
+                if (adv_test_log_error_count() != 1 || !adv_test_log_contains("out of memory"))
+                    fail_msg("%s, budget %d: %d error messages", names[i], budget,
+                             adv_test_log_error_count());
+            }
+            adv_mesh_deinit(&m);
+            if (f.live != 0)
+                fail_msg("%s, budget %d: %d blocks leaked", names[i], budget, f.live);
+        }
+        if (r != ADV_OK)
+            fail_msg("%s: no load within 200 allocations", names[i]);
+        assert_true(budget > 3);
+        free(path);
+    }
+    free_names(names, n);
+    adv_test_log_clear();
+}
+
 static void test_numbers_ignore_the_locale(void** state)
 {
     (void)state;
@@ -1291,12 +1396,14 @@ int main(void)
         cmocka_unit_test(test_round_trip_every_format),
         cmocka_unit_test(test_round_trip_models),
         cmocka_unit_test(test_join_identical_vertices),
+        cmocka_unit_test(test_join_matches_brute_force),
         cmocka_unit_test(test_obj_details),
         cmocka_unit_test(test_off_ply_stl_details),
         cmocka_unit_test(test_format_names_and_detection),
         cmocka_unit_test(test_size_cap),
         cmocka_unit_test(test_gltf_external_buffer),
         cmocka_unit_test(test_allocator_gets_everything_back),
+        cmocka_unit_test(test_out_of_memory_every_allocation),
         cmocka_unit_test(test_numbers_ignore_the_locale),
         cmocka_unit_test(test_save_errors_leave_nothing),
         cmocka_unit_test(test_failed_save_keeps_old_file),
