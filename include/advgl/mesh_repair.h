@@ -118,6 +118,8 @@ typedef struct adv_mesh_weld_desc {
     bool positions_only;       /* merge by position alone; the first vertex's attributes win.
                                   Default false: attributes must agree too */
     const adv_allocator* allocator; /* dst's arrays and scratch; default malloc */
+    const char* label;         /* names the mesh in error messages (a file name); default
+                                  "adv_mesh_weld" */
 } adv_mesh_weld_desc;
 
 typedef struct adv_mesh_weld_report {

@@ -112,8 +112,10 @@ static adv_result check_seams(const adv_mesh* m, const adv__edges* e, double eps
         goto done;
     }
     res = adv__weld_classes(m, eps, true, 0.0f, cls, a);
-    if (res != ADV_OK)
+    if (res != ADV_OK) {
+        adv_logf(ADV_LOG_ERROR, "out of memory checking the seams of %zu boundary edges", nb);
         goto done;
+    }
     size_t n = 0;
     for (size_t edge = 0; edge < e->edge_count; edge++) {
         if (adv__edge_uses(e, edge) != 1)

@@ -124,6 +124,7 @@ void adv__face_normal(const adv_mesh* m, size_t f, double n[3]);
 
 /* rep[v] (vertex_count entries): the lowest-index earlier vertex within eps (absolute) of v
  * whose attributes agree within attr_tol (ignored when positions_only), else v itself. */
+/* Out of memory: ADV_ERR_OUT_OF_MEMORY, nothing logged (the caller says what it was doing). */
 adv_result adv__weld_classes(const adv_mesh* m, double eps, bool positions_only, float attr_tol,
                              uint32_t* rep, const adv_allocator* a);
 

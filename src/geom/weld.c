@@ -77,8 +77,7 @@ adv_result adv__weld_classes(const adv_mesh* m, double eps, bool positions_only,
     if (!h.slot || !next) {
         adv_free(a, h.slot);
         adv_free(a, next);
-        adv_logf(ADV_LOG_ERROR, "out of memory welding %zu vertices", n);
-        return ADV_ERR_OUT_OF_MEMORY;
+        return ADV_ERR_OUT_OF_MEMORY; /* the caller says what it was doing */
     }
     double eps2 = eps * eps;
     for (size_t v = 0; v < n; v++) {
@@ -165,10 +164,8 @@ static adv_result exact_classes(const adv_mesh* m, uint32_t* rep, const adv_allo
     while (slots < 2 * n)
         slots *= 2;
     uint32_t* slot = adv_alloc(a, slots * sizeof *slot); /* a first vertex, or ADV__NONE */
-    if (!slot) {
-        adv_logf(ADV_LOG_ERROR, "out of memory welding %zu vertices", n);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
+    if (!slot)
+        return ADV_ERR_OUT_OF_MEMORY; /* adv_mesh_weld says so */
     memset(slot, 0xFF, slots * sizeof *slot);
     for (size_t v = 0; v < n; v++) {
         uint32_t key[12], other[12];
@@ -237,14 +234,14 @@ adv_result adv_mesh_weld(adv_mesh* dst, const adv_mesh* src, const adv_mesh_weld
     uint32_t* offsets = adv_alloc(a, (nf + 1) * sizeof *offsets);
     uint32_t* indices = adv_alloc(a, (ni ? ni : 1) * sizeof *indices);
     adv_result r = ADV_ERR_OUT_OF_MEMORY;
-    if (!rep || !stamp || !offsets || !indices) {
-        adv_logf(ADV_LOG_ERROR, "out of memory welding %zu vertices", nv);
+    if (rep && stamp && offsets && indices)
+        r = exact ? exact_classes(src, rep, a)
+                  : adv__weld_classes(src, eps, d.positions_only, d.attribute_tolerance, rep, a);
+    if (r != ADV_OK) {
+        adv_logf(ADV_LOG_ERROR, "%s: out of memory welding %zu vertices",
+                 d.label ? d.label : "adv_mesh_weld", nv);
         goto done;
     }
-    r = exact ? exact_classes(src, rep, a)
-              : adv__weld_classes(src, eps, d.positions_only, d.attribute_tolerance, rep, a);
-    if (r != ADV_OK)
-        goto done;
     /* Representatives keep source order; rep[v] becomes v's output index. */
     size_t out_v = 0;
     for (size_t v = 0; v < nv; v++)

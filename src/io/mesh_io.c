@@ -131,7 +131,8 @@ static adv_result load_source(const adv__mesh_source* src, adv_mesh_format forma
     if (r == ADV_OK && d->join_identical_vertices) {
         adv_mesh joined;
         r = adv_mesh_weld(&joined, out, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT,
-                                                              .allocator = src->allocator },
+                                                              .allocator = src->allocator,
+                                                              .label = src->name },
                           NULL);
         if (r == ADV_OK) {
             adv_mesh_deinit(out);
