@@ -10,15 +10,14 @@
 /* How a pass combines its fragment with the buffer. */
 typedef enum blend_mode { BLEND_REPLACE, BLEND_ADD, BLEND_MULTIPLY } blend_mode;
 
-/* Per-fragment state of a pass: only the scissor test (left as the caller set it) and, for
- * RETURN, the caller's colour mask survive. */
+/* The state of a pass: only the scissor test (left as the caller set it) and, for RETURN,
+ * the caller's colour mask and sRGB encoding survive. */
 static void set_pass_state(blend_mode blend, bool all_channels)
 {
+    adv__gl_pass_raster();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_STENCIL_TEST);
-    glDisable(GL_CULL_FACE);
     glDisable(GL_COLOR_LOGIC_OP);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (all_channels)
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     if (blend == BLEND_REPLACE) {
@@ -49,11 +48,18 @@ typedef struct pass_desc {
     bool all_channels;   /* false: the caller's colour mask applies (RETURN) */
 } pass_desc;
 
+/* What a pass changes: everything but the pixel store, the clear values, the current
+ * attributes and the draw buffers; of the texture units only unit 0. */
+#define PASS_GROUPS                                                                             \
+    (ADV__GL_FRAMEBUFFERS | ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX |                \
+     ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND |      \
+     ADV__GL_RASTER)
+
 /* Saves and restores the state of the contract around the draw. */
 static void run_pass(const adv_accum* a, const pass_desc* p)
 {
     adv__gl_state saved;
-    adv__gl_state_save(&saved);
+    adv__gl_state_save_only(&saved, PASS_GROUPS);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, p->fbo);
     glViewport(0, 0, a->width, a->height);
     set_pass_state(p->blend, p->all_channels);
@@ -79,15 +85,13 @@ static adv_result check_source(const adv_accum* a, GLuint src, const char* op, i
         adv_logf(ADV_LOG_ERROR, "adv_accum_%s: %u is not a texture name", op, (unsigned)src);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    GLint active = 0, bound = 0, tw = 0, th = 0;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    GLint tw = 0, th = 0;
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     glBindTexture(GL_TEXTURE_2D, src);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &tw);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &th);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)bound);
-    glActiveTexture((GLenum)active);
+    adv__gl_state_restore(&saved);
     *w = tw, *h = th;
     if (tw < a->width || th < a->height) {
         adv_logf(ADV_LOG_ERROR, "adv_accum_%s: source texture %u is %dx%d, smaller than the "
@@ -117,11 +121,11 @@ static adv_result init_program(adv_program* p, const adv_shader_source* fs, cons
     *u_uv_scale = adv_program_uniform(p, "u_uv_scale");
     GLint u_src = adv_program_uniform(p, "u_src");
     if (u_src >= 0) {
-        GLint current = 0;
-        glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+        adv__gl_state saved;
+        adv__gl_state_save_only(&saved, ADV__GL_PROGRAM);
         glUseProgram(p->id);
         glUniform1i(u_src, 0);
-        glUseProgram((GLuint)current);
+        adv__gl_state_restore(&saved);
     }
     return ADV_OK;
 }
@@ -153,10 +157,7 @@ adv_result adv_accum_init(adv_accum* a, const adv_accum_desc* desc)
 {
     ADV_ASSERT(a && desc);
     *a = (adv_accum){ .width = desc->width, .height = desc->height };
-    GLint vao = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
     adv_result r = build(a);
-    glBindVertexArray((GLuint)vao); /* adv_fullscreen_init leaves 0 bound */
     if (r != ADV_OK)
         adv_accum_deinit(a);
     else
@@ -196,15 +197,13 @@ void adv_accum_clear(adv_accum* a, const float value[4])
 {
     check_ready(a);
     ADV_ASSERT(value);
-    GLint fbo = 0;
-    GLboolean mask[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
-    glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS | ADV__GL_BLEND | ADV__GL_RASTER);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, a->buffer.fbo);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_RASTERIZER_DISCARD); /* which would drop the clear */
     glClearBufferfv(GL_COLOR, 0, value); /* honours the scissor box, as glClear does */
-    glColorMask(mask[0], mask[1], mask[2], mask[3]);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)fbo);
+    adv__gl_state_restore(&saved);
 }
 
 /* LOAD and ACCUM: value * src, replacing or added. */
@@ -252,11 +251,11 @@ adv_result adv_accum_mult(adv_accum* a, float value)
 
 static adv_result check_destination(GLuint fbo)
 {
-    GLint bound = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
     GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)bound);
+    adv__gl_state_restore(&saved);
     if (status == GL_FRAMEBUFFER_COMPLETE)
         return ADV_OK;
     adv_logf(ADV_LOG_ERROR, "adv_accum_return: framebuffer %u: %s", (unsigned)fbo,

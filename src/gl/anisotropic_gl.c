@@ -1,5 +1,7 @@
 /* advgl_gl: the course's anisotropic filtering drawn polygon by polygon, and the extension
  * (see advgl/anisotropic_gl.h). */
+#include "internal.h"
+
 #include <advgl/anisotropic_gl.h>
 
 #include <math.h>
@@ -142,6 +144,8 @@ adv_result adv_aniso_draw(const adv_aniso_gl* a, adv_classic* c, const adv_class
     st.texture_target = ADV_TEXTURE_2D;
     st.texture = a->atlas.id;
     GLsizei per_polygon = (GLsizei)(3 * (n - 2));
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_CLASSIC_GROUPS | ADV__GL_VERTEX);
     adv_result r = ADV_OK;
     /* One draw per polygon: its image's texture matrix is a uniform of the draw. */
     for (size_t p = 0; r == ADV_OK && p < m->polygon_count; p++) {
@@ -154,9 +158,9 @@ adv_result adv_aniso_draw(const adv_aniso_gl* a, adv_classic* c, const adv_class
         glBindVertexArray(m->gl.vao);
         glDrawElements(GL_TRIANGLES, per_polygon, GL_UNSIGNED_INT,
                        (const void*)(p * (size_t)per_polygon * sizeof(uint32_t)));
-        glBindVertexArray(0);
     }
     adv_classic_end(c);
+    adv__gl_state_restore(&saved);
     return r;
 }
 
@@ -198,10 +202,10 @@ adv_result adv_aniso_ext_apply(const adv_texture* t, float anisotropy)
                  (double)anisotropy, (double)max);
         anisotropy = max;
     }
-    GLint old = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &old);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     glBindTexture(GL_TEXTURE_2D, t->id);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, anisotropy);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)old);
+    adv__gl_state_restore(&saved);
     return ADV_OK;
 }

@@ -1,87 +1,11 @@
 /* advgl_gl: capping clipped solids with the stencil buffer (course 3.5; advgl/capping.h). */
+#include "internal.h"
+
 #include <advgl/capping.h>
 #include <advgl/shapes_gl.h>
 
 #include <math.h>
 #include <string.h>
-
-/* ---- the GL state a draw changes --------------------------------------------------------- */
-
-typedef struct stencil_face {
-    GLint func, ref, value_mask, fail, zfail, zpass, write_mask;
-} stencil_face;
-
-typedef struct saved_state {
-    GLint program, vao, active_texture;
-    GLboolean depth_test, depth_mask, stencil_test, cull_face, color_mask[4];
-    GLboolean clip[ADV_CLASSIC_MAX_CLIP_PLANES];
-    GLint depth_func;
-    stencil_face front, back;
-} saved_state;
-
-static stencil_face save_stencil_face(bool back)
-{
-    stencil_face f;
-    glGetIntegerv(back ? GL_STENCIL_BACK_FUNC : GL_STENCIL_FUNC, &f.func);
-    glGetIntegerv(back ? GL_STENCIL_BACK_REF : GL_STENCIL_REF, &f.ref);
-    glGetIntegerv(back ? GL_STENCIL_BACK_VALUE_MASK : GL_STENCIL_VALUE_MASK, &f.value_mask);
-    glGetIntegerv(back ? GL_STENCIL_BACK_FAIL : GL_STENCIL_FAIL, &f.fail);
-    glGetIntegerv(back ? GL_STENCIL_BACK_PASS_DEPTH_FAIL : GL_STENCIL_PASS_DEPTH_FAIL, &f.zfail);
-    glGetIntegerv(back ? GL_STENCIL_BACK_PASS_DEPTH_PASS : GL_STENCIL_PASS_DEPTH_PASS, &f.zpass);
-    glGetIntegerv(back ? GL_STENCIL_BACK_WRITEMASK : GL_STENCIL_WRITEMASK, &f.write_mask);
-    return f;
-}
-
-static void restore_stencil_face(GLenum face, const stencil_face* f)
-{
-    glStencilFuncSeparate(face, (GLenum)f->func, f->ref, (GLuint)f->value_mask);
-    glStencilOpSeparate(face, (GLenum)f->fail, (GLenum)f->zfail, (GLenum)f->zpass);
-    glStencilMaskSeparate(face, (GLuint)f->write_mask);
-}
-
-static saved_state save_state(void)
-{
-    saved_state s;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vao);
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &s.active_texture);
-    s.depth_test = glIsEnabled(GL_DEPTH_TEST);
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &s.depth_mask);
-    glGetIntegerv(GL_DEPTH_FUNC, &s.depth_func);
-    s.stencil_test = glIsEnabled(GL_STENCIL_TEST);
-    s.front = save_stencil_face(false);
-    s.back = save_stencil_face(true);
-    glGetBooleanv(GL_COLOR_WRITEMASK, s.color_mask);
-    s.cull_face = glIsEnabled(GL_CULL_FACE);
-    for (int i = 0; i < ADV_CLASSIC_MAX_CLIP_PLANES; i++)
-        s.clip[i] = glIsEnabled((GLenum)(GL_CLIP_DISTANCE0 + i));
-    return s;
-}
-
-static void set_enabled(GLenum cap, GLboolean on)
-{
-    if (on)
-        glEnable(cap);
-    else
-        glDisable(cap);
-}
-
-static void restore_state(const saved_state* s)
-{
-    glUseProgram((GLuint)s->program);
-    glBindVertexArray((GLuint)s->vao);
-    glActiveTexture((GLenum)s->active_texture);
-    set_enabled(GL_DEPTH_TEST, s->depth_test);
-    glDepthMask(s->depth_mask);
-    glDepthFunc((GLenum)s->depth_func);
-    set_enabled(GL_STENCIL_TEST, s->stencil_test);
-    restore_stencil_face(GL_FRONT, &s->front);
-    restore_stencil_face(GL_BACK, &s->back);
-    glColorMask(s->color_mask[0], s->color_mask[1], s->color_mask[2], s->color_mask[3]);
-    set_enabled(GL_CULL_FACE, s->cull_face);
-    for (int i = 0; i < ADV_CLASSIC_MAX_CLIP_PLANES; i++)
-        set_enabled((GLenum)(GL_CLIP_DISTANCE0 + i), s->clip[i]);
-}
 
 /* ---- checks ------------------------------------------------------------------------------- */
 
@@ -222,6 +146,7 @@ static bool cap_model(mat4 view, mat4 proj, vec3 n, float d, mat4 out)
 typedef struct draw_ctx {
     adv_capping* c;
     const adv_capping_desc* desc;
+    const adv__gl_state* caller;  /* the caller's state, restored at the end */
     mat4 view;
     adv_classic_state lit, unlit; /* the solids' passes: lit, and for the stencil */
 } draw_ctx;
@@ -325,10 +250,13 @@ static adv_result stencil_parity(draw_ctx* x, size_t first, size_t end, GLuint b
 
 /* Step 3: the cap polygon where any of the batch's bits is set, lit with the cap material,
  * depth tested against everything drawn so far and written. */
-static adv_result draw_cap(draw_ctx* x, mat4 model, GLuint batch_mask,
-                           const GLboolean color_mask[4])
+static adv_result draw_cap(draw_ctx* x, mat4 model, GLuint batch_mask)
 {
-    glColorMask(color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+    const adv__gl_state* caller = x->caller;
+    for (GLint i = 0; i < caller->draw_buffer_count; i++) {
+        const GLboolean* m = caller->color_mask[i];
+        glColorMaski((GLuint)i, m[0], m[1], m[2], m[3]);
+    }
     glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL); /* a later batch's cap may redraw the same plane */
@@ -343,8 +271,7 @@ static adv_result draw_cap(draw_ctx* x, mat4 model, GLuint batch_mask,
     return adv_classic_draw(&x->c->classic, &st, &x->c->square);
 }
 
-static adv_result draw_caps(draw_ctx* x, vec3 n, float d, int bits,
-                            const GLboolean color_mask[4])
+static adv_result draw_caps(draw_ctx* x, vec3 n, float d, int bits)
 {
     mat4 model, proj;
     memcpy(proj, x->desc->proj, sizeof proj);
@@ -356,7 +283,7 @@ static adv_result draw_caps(draw_ctx* x, vec3 n, float d, int bits,
         GLuint batch_mask = (1u << groups) - 1u;
         r = stencil_parity(x, first, end, batch_mask);
         if (r == ADV_OK)
-            r = draw_cap(x, model, batch_mask, color_mask);
+            r = draw_cap(x, model, batch_mask);
     }
     return r;
 }
@@ -368,10 +295,7 @@ adv_result adv_capping_init(adv_capping* c)
     ADV_ASSERT(c);
     *c = (adv_capping){ 0 };
     adv_classic_init(&c->classic);
-    GLint vao = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
     adv_result r = adv_gl_mesh_init_square(&c->square, 1.0f);
-    glBindVertexArray((GLuint)vao);
     if (r != ADV_OK)
         adv_capping_deinit(c);
     return r;
@@ -402,13 +326,14 @@ adv_result adv_capping_draw(adv_capping* c, const adv_capping_desc* desc)
     adv_result r = check_framebuffer(!desc->no_caps, &bits);
     if (r != ADV_OK)
         return r;
-    saved_state saved = save_state();
-    draw_ctx x = { .c = c, .desc = desc };
+    adv__gl_state saved;
+    adv__gl_state_save(&saved);
+    draw_ctx x = { .c = c, .desc = desc, .caller = &saved };
     memcpy(x.view, desc->view, sizeof x.view);
     base_state(&x);
     r = draw_solids(&x);
     if (r == ADV_OK && !desc->no_caps)
-        r = draw_caps(&x, n, d, bits, saved.color_mask);
-    restore_state(&saved);
+        r = draw_caps(&x, n, d, bits);
+    adv__gl_state_restore(&saved);
     return r;
 }

@@ -348,16 +348,15 @@ static void bind_stipple(adv_classic* c, const uint8_t pattern[128])
     if (fresh || memcmp(c->stipple_uploaded, pattern, sizeof c->stipple_uploaded) != 0) {
         uint8_t texels[32 * 32];
         expand_stipple(texels, pattern);
-        GLint alignment = 4;
-        glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        adv__gl_unpack saved;
+        adv__gl_unpack_begin(&saved, NULL);
         if (fresh)
             glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, 32, 32, 0, GL_RED_INTEGER,
                          GL_UNSIGNED_BYTE, texels);
         else
             glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 32, 32, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
                             texels);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+        adv__gl_unpack_set(&saved);
         memcpy(c->stipple_uploaded, pattern, sizeof c->stipple_uploaded);
     }
     c->stipple_bound = true;
@@ -467,10 +466,13 @@ void adv_classic_end(adv_classic* c)
 adv_result adv_classic_draw(adv_classic* c, const adv_classic_state* state, const adv_gl_mesh* m)
 {
     ADV_ASSERT(m);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_CLASSIC_GROUPS);
     adv_result r = adv_classic_begin(c, state);
-    if (r != ADV_OK)
-        return r;
-    adv_gl_mesh_draw(m);
-    adv_classic_end(c);
-    return ADV_OK;
+    if (r == ADV_OK) {
+        adv_gl_mesh_draw(m);
+        adv_classic_end(c);
+    }
+    adv__gl_state_restore(&saved);
+    return r;
 }

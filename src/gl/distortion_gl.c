@@ -49,20 +49,25 @@ adv_result adv_distortion_grid_upload(adv_gl_mesh* dst, const adv_mesh* grid)
     return adv_gl_mesh_init_from_mesh(dst, grid, NULL);
 }
 
+/* What a pass changes: program, unit 0, per-fragment tests, blending and rasterisation. */
+#define PASS_GROUPS                                                                             \
+    (ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL |   \
+     ADV__GL_BLEND | ADV__GL_RASTER)
+
 /* Save the state, switch off what would interfere with a plain textured pass, bind the
  * program and the texture on unit 0, and set the sampler and the outside colour. */
 static void pass_begin(adv__gl_state* saved, const adv_program* p, GLuint texture,
                        const float outside[4], bool keep_depth)
 {
-    adv__gl_state_save(saved);
+    adv__gl_state_save_only(saved, PASS_GROUPS); /* leaves unit 0 active */
+    adv__gl_pass_raster();
     if (!keep_depth)
         glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
+    glDisable(GL_COLOR_LOGIC_OP);
     glDisable(GL_STENCIL_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glUseProgram(p->id);
-    glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture);
     glBindSampler(0, 0);
     glUniform1i(adv_program_uniform(p, "image"), 0);

@@ -14,21 +14,6 @@ char* adv__glsl_rewrite_log(const char* name, const char* source, const char* lo
 /* True when the current context has KHR_debug (GL 4.3 or the extension). */
 bool adv__gl_has_khr_debug(void);
 
-/* The GL state library passes change (bindings, viewport, scissor, per-fragment tests and
- * masks, blending, culling, polygon offset, depth clamp), saved before a pass and restored
- * after it. Saving leaves texture unit 0 active until the restore. */
-typedef struct adv__gl_state {
-    GLint draw_fbo, read_fbo, viewport[4], scissor_box[4], program, vao, active_texture, texture, sampler;
-    GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
-    GLint blend_eq_rgb, blend_eq_alpha, polygon_mode[2], depth_func, cull_face_mode;
-    GLint stencil_writemask, stencil_func, stencil_ref, stencil_value_mask;
-    GLint stencil_fail, stencil_zfail, stencil_zpass;
-    GLfloat offset_factor, offset_units;
-    GLboolean color_mask[4], depth_mask;
-    GLboolean blend, depth_test, stencil_test, cull_face, logic_op, scissor_test, depth_clamp,
-        polygon_offset_fill;
-} adv__gl_state;
-
 /* A w x h GL_TEXTURE_2D level 0 without data, CLAMP_TO_EDGE, with `filter` for min and mag.
  * Leaves it bound to GL_TEXTURE_2D of the active unit. */
 GLuint adv__gl_texture_2d(GLenum internal, GLenum format, GLenum type, GLint filter, int w, int h);
@@ -42,22 +27,175 @@ typedef struct adv__gl_upload_format {
 } adv__gl_upload_format;
 adv__gl_upload_format adv__gl_image_format(const adv_image* img);
 
-/* The pixel-unpack state an upload reads: GL_UNPACK_* and the unpack buffer binding. */
-typedef struct adv__gl_unpack {
-    GLint alignment, row_length, skip_pixels, skip_rows, buffer;
-    GLboolean swap_bytes;
-} adv__gl_unpack;
-/* Save the current unpack state into *saved, then set `with`; NULL sets tightly packed rows
- * from client memory (alignment 1, no row length, skips or swapping, no unpack buffer). Undo
- * with adv__gl_unpack_set(saved). */
-void adv__gl_unpack_begin(adv__gl_unpack* saved, const adv__gl_unpack* with);
-void adv__gl_unpack_set(const adv__gl_unpack* u);
+/* ---- the GL state contract -------------------------------------------------------------------
+ *
+ * One mechanism saves and restores every piece of context state a library pass may change, so
+ * each entry point can keep the Requires / Changes / Leaves promise of its header (the rules:
+ * docs/design-notes.md, "Adding a GL entry point"; the proof: tests/gl/test_state_contract.c,
+ * whose own snapshot shares no code with this one).
+ *
+ *     adv__gl_state saved;
+ *     adv__gl_state_save(&saved);        // everything; texture unit 0 is active afterwards
+ *     ... set what the pass needs, draw ...
+ *     adv__gl_state_restore(&saved);     // everything saved is as it was
+ *
+ * A hot path (a draw per polygon, per mesh) saves only the groups it changes:
+ *     adv__gl_state_save_only(&saved, ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(2));
+ *
+ * The groups, and what each holds:
+ *   FRAMEBUFFERS  draw and read framebuffer bindings, the renderbuffer binding
+ *   DRAW_BUFFERS  the draw buffers of the bound draw framebuffer and the read buffer of the
+ *                 bound read framebuffer (implies FRAMEBUFFERS; set again only where they
+ *                 differ, so a default framebuffer without those buffers raises no error)
+ *   VIEWPORT      viewport, depth range, scissor box and GL_SCISSOR_TEST
+ *   PROGRAM       the current program
+ *   VERTEX        the VAO binding, the element buffer of that VAO, GL_ARRAY_BUFFER's binding,
+ *                 GL_PRIMITIVE_RESTART and its index
+ *   ATTRIBS       the current values of generic vertex attributes (as floats: an attribute set
+ *                 with glVertexAttribI* comes back as float) 0 .. ADV__GL_MAX_ATTRIBS - 1
+ *   TEXTURES      the active unit; for each unit (all, or the first n with ADV__GL_UNITS(n)),
+ *                 the binding of every GL 3.3 target (1D, 2D, 3D, 1D and 2D arrays, rectangle,
+ *                 cube map, buffer, 2D multisample and its array) and the sampler binding.
+ *                 Saving leaves unit 0 active until the restore.
+ *   DEPTH         GL_DEPTH_TEST, the depth function and write mask, GL_DEPTH_CLAMP
+ *   STENCIL       GL_STENCIL_TEST; function, reference, value mask, write mask and the three
+ *                 operations of the front and of the back face
+ *   BLEND         GL_BLEND and the colour write mask of every draw buffer, the blend equations
+ *                 and factors (RGB and alpha), the blend colour, GL_COLOR_LOGIC_OP and the
+ *                 logic op, GL_FRAMEBUFFER_SRGB, GL_DITHER
+ *   RASTER        the polygon mode (core: one mode for both faces), GL_CULL_FACE, the cull face
+ *                 and front face, polygon offset (factor, units, fill, line and point enables),
+ *                 line width, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, point size, fade threshold and
+ *                 sprite origin, GL_PROGRAM_POINT_SIZE, GL_CLIP_DISTANCE0 .. max - 1,
+ *                 GL_RASTERIZER_DISCARD, GL_MULTISAMPLE, alpha to coverage and to one, sample
+ *                 coverage (enable, value, invert), sample mask (enable, word 0), the provoking
+ *                 vertex, GL_TEXTURE_CUBE_MAP_SEAMLESS, the four hints
+ *   PIXEL_STORE   every GL_PACK_* and GL_UNPACK_* parameter, the pixel pack and unpack buffer
+ *                 bindings, GL_CLAMP_READ_COLOR
+ *   CLEAR         clear colour, depth and stencil values
+ * Not covered, because no advgl entry point changes it (the test would tell if one did):
+ * uniform buffer, copy and transform feedback buffer bindings, queries, conditional rendering,
+ * the attribute arrays of the caller's VAO (passes bind a VAO of their own first), and object
+ * state (a texture's or sampler's parameters: a module that changes a caller's texture
+ * restores those itself, as mipmap_gl.c does its base and max level).
+ *
+ * Cost (bench/bench_gl_state.c, llvmpipe): everything, 192 units, about 30 us per save and
+ * restore; everything with units 0-1, about 2 us; a classic draw's groups about 1 us.
+ *
+ * Storage is capped: ADV__GL_MAX_TEXTURE_UNITS units (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS is
+ * 192 on llvmpipe, 48 at least in GL 3.3; units above the cap are not saved; about 8 KiB of
+ * the struct), ADV__GL_MAX_DRAW_BUFFERS draw buffers, ADV__GL_MAX_CLIP_DISTANCES clip distances
+ * (GL 3.3's minimum, what drivers report), ADV__GL_MAX_ATTRIBS attributes. Each save asks the
+ * context for its own counts (no global cache). */
+#define ADV__GL_MAX_TEXTURE_UNITS 192
+#define ADV__GL_TEXTURE_TARGETS 10
+#define ADV__GL_MAX_DRAW_BUFFERS 8
+#define ADV__GL_MAX_CLIP_DISTANCES 8
+#define ADV__GL_MAX_ATTRIBS 16
 
-/* GL_TEXTURE_BINDING_* of a texture target (1D, 2D, 3D, cube map; anything else: 2D's). */
-GLenum adv__gl_texture_binding(GLenum target);
+enum {
+    ADV__GL_FRAMEBUFFERS = 1u << 0,
+    ADV__GL_DRAW_BUFFERS = 1u << 1,
+    ADV__GL_VIEWPORT = 1u << 2,
+    ADV__GL_PROGRAM = 1u << 3,
+    ADV__GL_VERTEX = 1u << 4,
+    ADV__GL_ATTRIBS = 1u << 5,
+    ADV__GL_TEXTURES = 1u << 6,
+    ADV__GL_DEPTH = 1u << 7,
+    ADV__GL_STENCIL = 1u << 8,
+    ADV__GL_BLEND = 1u << 9,
+    ADV__GL_RASTER = 1u << 10,
+    ADV__GL_PIXEL_STORE = 1u << 11,
+    ADV__GL_CLEAR = 1u << 12,
+    ADV__GL_ALL = (1u << 13) - 1u
+};
+/* With ADV__GL_TEXTURES: only units 0 .. n - 1 (1 <= n <= 255); without it, every unit. */
+#define ADV__GL_UNITS(n) ((unsigned)(n) << 24)
 
+/* The pixel-store state one direction (pack or unpack) of transfers reads. A zeroed struct is
+ * GL's default except the alignment (GL: 4). */
+typedef struct adv__gl_pixel_store {
+    GLint alignment, row_length, image_height, skip_pixels, skip_rows, skip_images, buffer;
+    GLboolean swap_bytes, lsb_first;
+} adv__gl_pixel_store;
+typedef adv__gl_pixel_store adv__gl_unpack;
+
+typedef struct adv__gl_stencil_face {
+    GLint func, ref, value_mask, write_mask, fail, zfail, zpass;
+} adv__gl_stencil_face;
+
+/* Saved state; the fields of a group are valid when `groups` has it. */
+typedef struct adv__gl_state {
+    unsigned groups;
+    /* FRAMEBUFFERS, DRAW_BUFFERS */
+    GLint draw_fbo, read_fbo, renderbuffer;
+    GLint draw_buffers[ADV__GL_MAX_DRAW_BUFFERS], read_buffer;
+    /* VIEWPORT */
+    GLint viewport[4], scissor_box[4];
+    GLdouble depth_range[2];
+    /* PROGRAM, VERTEX, ATTRIBS */
+    GLint program, vao, element_buffer, array_buffer, restart_index;
+    GLint attrib_count;
+    GLfloat attribs[ADV__GL_MAX_ATTRIBS][4];
+    /* TEXTURES */
+    GLint active_texture, unit_count;
+    GLint textures[ADV__GL_MAX_TEXTURE_UNITS][ADV__GL_TEXTURE_TARGETS];
+    GLint samplers[ADV__GL_MAX_TEXTURE_UNITS];
+    /* DEPTH, STENCIL */
+    GLint depth_func;
+    GLboolean depth_mask;
+    adv__gl_stencil_face stencil[2]; /* front, back */
+    /* BLEND */
+    GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
+    GLint blend_eq_rgb, blend_eq_alpha, logic_op_mode, draw_buffer_count;
+    GLfloat blend_color[4];
+    GLboolean blend[ADV__GL_MAX_DRAW_BUFFERS], color_mask[ADV__GL_MAX_DRAW_BUFFERS][4];
+    /* RASTER */
+    GLint polygon_mode[2], cull_face_mode, front_face, provoking_vertex, sprite_origin;
+    GLint sample_mask, hints[4], clip_count;
+    GLfloat offset_factor, offset_units, line_width, point_size, fade_threshold;
+    GLfloat coverage_value;
+    GLboolean coverage_invert, clip[ADV__GL_MAX_CLIP_DISTANCES];
+    /* PIXEL_STORE */
+    adv__gl_pixel_store pack, unpack;
+    GLint clamp_read_color;
+    /* CLEAR */
+    GLfloat clear_color[4];
+    GLdouble clear_depth;
+    GLint clear_stencil;
+    /* the glEnable capabilities of the saved groups (gl_state.c's table) */
+    GLboolean enabled[32];
+} adv__gl_state;
+
+/* Save everything (ADV__GL_ALL, every texture unit). */
 void adv__gl_state_save(adv__gl_state* s);
+/* Save the groups named (ADV__GL_* bits, ADV__GL_UNITS(n) to limit the texture units). */
+void adv__gl_state_save_only(adv__gl_state* s, unsigned groups);
+/* Put back everything s saved; leaves the rest of the state as it is. */
 void adv__gl_state_restore(const adv__gl_state* s);
+
 void adv__gl_set_enabled(GLenum cap, GLboolean on);
+
+/* What adv_classic_begin changes (program, current attributes, clip distances, units 0 and 1):
+ * the groups a caller of begin saves to give the caller's state back. */
+#define ADV__GL_CLASSIC_GROUPS \
+    (ADV__GL_PROGRAM | ADV__GL_ATTRIBS | ADV__GL_RASTER | ADV__GL_TEXTURES | ADV__GL_UNITS(2))
+
+/* The rasterisation a library pass of its own (a full-screen triangle, a copy, a label) needs,
+ * whatever the caller left: polygons filled, no culling, no clip distance, no rasterizer
+ * discard, no polygon offset. Per-fragment state (depth, stencil, blending, masks, scissor) is
+ * each pass's own choice. Save ADV__GL_RASTER around it. */
+void adv__gl_pass_raster(void);
+
+/* The narrow pixel-unpack helper of every upload from client memory: save the unpack state
+ * (the mechanism's PIXEL_STORE, unpack half) into *saved, then set `with`; NULL sets tightly
+ * packed rows from client memory (alignment 1, no row length, skips, image height or byte
+ * swapping, no unpack buffer). Undo with adv__gl_unpack_set(saved). */
+void adv__gl_unpack_begin(adv__gl_unpack* saved, const adv__gl_unpack* with);
+/* Set u (NULL: tightly packed rows from client memory). */
+void adv__gl_unpack_set(const adv__gl_unpack* u);
+/* The same for pack (glReadPixels): NULL sets tight rows into client memory. */
+void adv__gl_pack_begin(adv__gl_pixel_store* saved, const adv__gl_pixel_store* with);
+void adv__gl_pack_set(const adv__gl_pixel_store* p); /* NULL: tight rows */
 
 #endif /* ADVGL_GL_INTERNAL_H */

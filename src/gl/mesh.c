@@ -9,10 +9,13 @@
 adv_result adv_fullscreen_init(adv_fullscreen* f)
 {
     ADV_ASSERT(f);
-    /* Core profile draws need a VAO bound even with no attributes. */
+    /* Core profile draws need a VAO bound even with no attributes; binding it once makes it
+     * a VAO (and labelable). */
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_VERTEX);
     glGenVertexArrays(1, &f->vao);
     glBindVertexArray(f->vao);
-    glBindVertexArray(0);
+    adv__gl_state_restore(&saved);
     adv_gl_label(GL_VERTEX_ARRAY, f->vao, "adv_fullscreen");
     return ADV_OK;
 }
@@ -20,9 +23,11 @@ adv_result adv_fullscreen_init(adv_fullscreen* f)
 void adv_fullscreen_draw(const adv_fullscreen* f)
 {
     ADV_ASSERT(f && f->vao);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_VERTEX);
     glBindVertexArray(f->vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
+    adv__gl_state_restore(&saved);
 }
 
 void adv_fullscreen_deinit(adv_fullscreen* f)
@@ -119,6 +124,8 @@ adv_result adv_gl_mesh_init(adv_gl_mesh* m, const adv_gl_mesh_desc* desc)
             return r;
     }
 
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_VERTEX);
     glGenVertexArrays(1, &m->vao);
     glBindVertexArray(m->vao);
     glGenBuffers(1, &m->vbo);
@@ -143,8 +150,7 @@ adv_result adv_gl_mesh_init(adv_gl_mesh* m, const adv_gl_mesh_desc* desc)
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)index_bytes, desc->indices,
                      GL_STATIC_DRAW);
     }
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    adv__gl_state_restore(&saved);
     if (desc->label)
         adv_gl_label(GL_VERTEX_ARRAY, m->vao, desc->label);
     label_part(GL_BUFFER, m->vbo, desc->label, "vertices");
@@ -158,6 +164,8 @@ adv_result adv_gl_mesh_init(adv_gl_mesh* m, const adv_gl_mesh_desc* desc)
 void adv_gl_mesh_draw(const adv_gl_mesh* m)
 {
     ADV_ASSERT(m && m->vao);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_VERTEX);
     glBindVertexArray(m->vao);
     if (m->ibo) {
         glEnable(GL_PRIMITIVE_RESTART);
@@ -166,7 +174,7 @@ void adv_gl_mesh_draw(const adv_gl_mesh* m)
     } else {
         glDrawArrays(m->mode, 0, m->count);
     }
-    glBindVertexArray(0);
+    adv__gl_state_restore(&saved);
 }
 
 void adv_gl_mesh_deinit(adv_gl_mesh* m)

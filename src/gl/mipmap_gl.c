@@ -79,34 +79,26 @@ static uint32_t define_levels(const level0_info* l)
     return count;
 }
 
-/* ---- state the draws change beyond adv__gl_state ----------------------------------------- */
+/* ---- the texture's own parameters the draws change ----------------------------------------- */
 
-typedef struct extra_state {
-    GLint base_level, max_level, swizzle[4], unpack_buffer;
-    GLboolean dither, discard, framebuffer_srgb;
-} extra_state;
+/* Object state of the texture (the context state is the mechanism's). */
+typedef struct texture_params {
+    GLint base_level, max_level, swizzle[4];
+} texture_params;
 
-static void extra_save(extra_state* s)
+/* Requires the texture bound to GL_TEXTURE_2D of the active unit. */
+static void params_save(texture_params* p)
 {
-    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &s->base_level);
-    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &s->max_level);
-    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, s->swizzle);
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &s->unpack_buffer);
-    s->dither = glIsEnabled(GL_DITHER);
-    s->discard = glIsEnabled(GL_RASTERIZER_DISCARD);
-    s->framebuffer_srgb = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &p->base_level);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &p->max_level);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, p->swizzle);
 }
 
-/* Requires the texture still bound. */
-static void extra_restore(const extra_state* s)
+static void params_restore(const texture_params* p)
 {
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, s->base_level);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, s->max_level);
-    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, s->swizzle);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, (GLuint)s->unpack_buffer);
-    adv__gl_set_enabled(GL_DITHER, s->dither);
-    adv__gl_set_enabled(GL_RASTERIZER_DISCARD, s->discard);
-    adv__gl_set_enabled(GL_FRAMEBUFFER_SRGB, s->framebuffer_srgb);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, p->base_level);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, p->max_level);
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, p->swizzle);
 }
 
 /* Everything a draw needs set, whatever the caller left: one opaque write per pixel. */
@@ -115,16 +107,14 @@ static void set_pass_state(const adv_gpu_mipmap* g)
     static const GLint identity[4] = { GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA };
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, identity);
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    adv__gl_pass_raster();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_STENCIL_TEST);
-    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDisable(GL_COLOR_LOGIC_OP);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DITHER);
-    glDisable(GL_RASTERIZER_DISCARD);
     glEnable(GL_FRAMEBUFFER_SRGB); /* sRGB levels: filter in linear light */
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g->fbo);
     glUseProgram(g->program.id);
@@ -159,22 +149,20 @@ adv_result adv_gpu_mipmap_init(adv_gpu_mipmap* g)
 {
     ADV_ASSERT(g);
     *g = (adv_gpu_mipmap){ 0 };
-    GLint vao = 0, program = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
     adv_result r = adv_program_init(&g->program, &(adv_program_desc){
         .vs = &adv_glsl_fullscreen_vert, .fs = &adv_glsl_gpu_mipmap_frag,
         .label = "adv_gpu_mipmap" });
     if (r == ADV_OK)
         r = adv_fullscreen_init(&g->triangle);
-    glBindVertexArray((GLuint)vao); /* adv_fullscreen_init leaves 0 bound */
     if (r != ADV_OK) {
         adv_gpu_mipmap_deinit(g);
         return r;
     }
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_PROGRAM);
     glUseProgram(g->program.id);
     glUniform1i(adv_program_uniform(&g->program, "u_src"), 0);
-    glUseProgram((GLuint)program);
+    adv__gl_state_restore(&saved);
     glGenSamplers(1, &g->sampler);
     glSamplerParameteri(g->sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glSamplerParameteri(g->sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -203,14 +191,14 @@ static adv_result draw_levels(const adv_gpu_mipmap* g, GLuint texture, uint32_t*
     adv_result r = check_level0(texture, "adv_gpu_mipmap_draw", true, &l);
     if (r != ADV_OK)
         return r;
-    extra_state extra;
-    extra_save(&extra);
+    texture_params params;
+    params_save(&params);
     set_pass_state(g);
     uint32_t count = define_levels(&l);
     for (uint32_t k = 1; k < count && r == ADV_OK; k++)
         r = draw_level(texture, &l, k);
     glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
-    extra_restore(&extra);
+    params_restore(&params);
     *made = r == ADV_OK ? count : 0;
     return r;
 }
@@ -257,16 +245,13 @@ adv_result adv_gl_generate_mipmap(GLuint texture)
                  (unsigned)texture);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    GLint active = 0, bound = 0;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1)); /* unit 0 active */
     glBindTexture(GL_TEXTURE_2D, texture);
     level0_info l;
     adv_result r = check_level0(texture, "adv_gl_generate_mipmap", false, &l);
     if (r == ADV_OK)
         glGenerateMipmap(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)bound);
-    glActiveTexture((GLenum)active);
+    adv__gl_state_restore(&saved);
     return r;
 }

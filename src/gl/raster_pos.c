@@ -119,11 +119,11 @@ adv_result adv_pixels_init(adv_pixels* p)
     p->u_zoom = adv_program_uniform(&p->program, "u_zoom");
     p->u_first = adv_program_uniform(&p->program, "u_first");
     p->u_depth = adv_program_uniform(&p->program, "u_depth");
-    GLint bound = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_PIXEL_STORE);
     p->texture = adv__gl_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_NEAREST, 1, 1);
+    adv__gl_state_restore(&saved);
     adv_gl_label(GL_TEXTURE, p->texture, "adv_draw_pixels image");
-    glBindTexture(GL_TEXTURE_2D, (GLuint)bound);
     return ADV_OK;
 }
 
@@ -144,15 +144,13 @@ static void upload_texels(const adv_pixels* p, const adv_image* img, const adv_p
 {
     adv__gl_upload_format u = adv__gl_image_format(img);
     uint32_t top_row = img->height - f->texels[1] - f->texels[3];
-    adv__gl_unpack saved, cut = { .alignment = 1, .row_length = (GLint)img->width,
-                                  .skip_pixels = (GLint)f->texels[0],
-                                  .skip_rows = (GLint)top_row };
-    adv__gl_unpack_begin(&saved, &cut);
+    adv__gl_unpack_set(&(adv__gl_unpack){ .alignment = 1, .row_length = (GLint)img->width,
+                                          .skip_pixels = (GLint)f->texels[0],
+                                          .skip_rows = (GLint)top_row });
     glBindTexture(GL_TEXTURE_2D, p->texture);
     glTexImage2D(GL_TEXTURE_2D, 0, u.internal, (GLsizei)f->texels[2], (GLsizei)f->texels[3], 0,
                  u.format, u.type, img->pixels);
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, u.swizzle);
-    adv__gl_unpack_set(&saved);
 }
 
 /* The clip rectangle: the viewport, cut by the scissor box when the test is on. */
@@ -181,13 +179,18 @@ static adv_result check_texture_size(const adv_pixel_footprint* f)
     return ADV_ERR_LIMIT;
 }
 
+/* What a draw changes: viewport, program, VAO, unit 0, rasterisation and the unpack state;
+ * the per-fragment state is the caller's. */
+#define PIXELS_GROUPS                                                                           \
+    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | \
+     ADV__GL_RASTER | ADV__GL_PIXEL_STORE)
+
 /* One pass: the viewport is the visible pixels, covered by the full-screen triangle. */
 static void draw_footprint(const adv_pixels* p, const adv_raster* r, const adv_pixel_footprint* f,
                            float zoom_x, float zoom_y)
 {
     glViewport(f->window[0], f->window[1], f->window[2], f->window[3]);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_CULL_FACE);
+    adv__gl_pass_raster(); /* clip planes and culling never applied to pixel rectangles */
     glBindSampler(0, 0);
     glUseProgram(p->program.id);
     glUniform1i(p->u_image, 0);
@@ -212,8 +215,8 @@ adv_result adv_draw_pixels(adv_pixels* p, const adv_raster* r, const adv_image* 
     adv_result res = check_texture_size(&f);
     if (res != ADV_OK)
         return res;
-    adv__gl_state saved;
-    adv__gl_state_save(&saved);
+    adv__gl_state saved; /* leaves unit 0 active: the texels go there */
+    adv__gl_state_save_only(&saved, PIXELS_GROUPS);
     upload_texels(p, img, &f);
     draw_footprint(p, r, &f, zoom_or_one(d.zoom_x), zoom_or_one(d.zoom_y));
     adv__gl_state_restore(&saved);

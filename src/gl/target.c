@@ -19,29 +19,6 @@ static color_format_info color_info(adv_color_format f)
     }
 }
 
-/* Bindings adv_target_init changes and puts back. */
-typedef struct saved_bindings {
-    GLint texture, renderbuffer, draw_fbo, read_fbo;
-} saved_bindings;
-
-static saved_bindings save_bindings(void)
-{
-    saved_bindings s;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
-    glGetIntegerv(GL_RENDERBUFFER_BINDING, &s.renderbuffer);
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw_fbo);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.read_fbo);
-    return s;
-}
-
-static void restore_bindings(const saved_bindings* s)
-{
-    glBindTexture(GL_TEXTURE_2D, (GLuint)s->texture);
-    glBindRenderbuffer(GL_RENDERBUFFER, (GLuint)s->renderbuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)s->draw_fbo);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)s->read_fbo);
-}
-
 GLuint adv__gl_texture_2d(GLenum internal, GLenum format, GLenum type, GLint filter, int w, int h)
 {
     GLuint tex = 0;
@@ -158,9 +135,12 @@ adv_result adv_target_init(adv_target* t, const adv_target_desc* desc)
     t->samples = samples;
     t->color = desc->color;
     t->depth = desc->depth;
-    saved_bindings saved = save_bindings();
+    adv__gl_state saved; /* leaves unit 0 active: the textures are made there */
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS | ADV__GL_TEXTURES | ADV__GL_UNITS(1) |
+                                        ADV__GL_PIXEL_STORE);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0); /* the NULL images are no offsets */
     r = build(t);
-    restore_bindings(&saved);
+    adv__gl_state_restore(&saved);
     if (r != ADV_OK)
         adv_target_deinit(t);
     return r;
@@ -200,9 +180,9 @@ void adv_target_resolve(const adv_target* t)
     if (!t->msaa_fbo)
         return;
     /* Blits obey the scissor test; a resolve must cover the whole target. */
-    GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
-    if (scissor)
-        glDisable(GL_SCISSOR_TEST);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_VIEWPORT);
+    glDisable(GL_SCISSOR_TEST);
     GLbitfield mask = (t->color_tex ? GL_COLOR_BUFFER_BIT : 0) |
                       (t->depth_tex ? GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT : 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t->msaa_fbo);
@@ -211,8 +191,7 @@ void adv_target_resolve(const adv_target* t)
      * samples whatever the filter. */
     glBlitFramebuffer(0, 0, t->width, t->height, 0, 0, t->width, t->height, mask, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, t->fbo);
-    if (scissor)
-        glEnable(GL_SCISSOR_TEST);
+    adv__gl_state_restore(&saved);
 }
 
 adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type type)
@@ -225,36 +204,6 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
     }
     adv_target_resolve(t);
     return adv_gl_read_pixels(t->fbo, 0, 0, t->width, t->height, type, img);
-}
-
-/* Pixel-pack state glReadPixels depends on, saved so a caller's PBO or row length survives. */
-typedef struct pack_state {
-    GLint alignment, row_length, skip_rows, skip_pixels, buffer;
-} pack_state;
-
-static pack_state set_pack_state(void)
-{
-    pack_state s;
-    glGetIntegerv(GL_PACK_ALIGNMENT, &s.alignment);
-    glGetIntegerv(GL_PACK_ROW_LENGTH, &s.row_length);
-    glGetIntegerv(GL_PACK_SKIP_ROWS, &s.skip_rows);
-    glGetIntegerv(GL_PACK_SKIP_PIXELS, &s.skip_pixels);
-    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &s.buffer);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    return s;
-}
-
-static void restore_pack_state(const pack_state* s)
-{
-    glPixelStorei(GL_PACK_ALIGNMENT, s->alignment);
-    glPixelStorei(GL_PACK_ROW_LENGTH, s->row_length);
-    glPixelStorei(GL_PACK_SKIP_ROWS, s->skip_rows);
-    glPixelStorei(GL_PACK_SKIP_PIXELS, s->skip_pixels);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, (GLuint)s->buffer);
 }
 
 adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
@@ -277,11 +226,13 @@ adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
     adv_result r = adv_image_init(img, (uint32_t)width, (uint32_t)height, 4, type, NULL);
     if (r != ADV_OK)
         return r;
-    pack_state saved = set_pack_state();
+    /* Tight rows into client memory, whatever the caller's row length or pack buffer. */
+    adv__gl_pixel_store saved;
+    adv__gl_pack_begin(&saved, NULL);
     /* Floats as GL_FLOAT: reading a float buffer as bytes is slow and clamps. */
     glReadPixels(x, y, width, height, GL_RGBA, type == ADV_PIXEL_F32 ? GL_FLOAT : GL_UNSIGNED_BYTE,
                  img->pixels);
-    restore_pack_state(&saved);
+    adv__gl_pack_set(&saved);
     adv_image_flip_rows(img); /* GL's rows are bottom-up, adv_image's top-down */
     return ADV_OK;
 }

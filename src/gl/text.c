@@ -10,13 +10,10 @@ adv_result adv_text_init(adv_text* t)
 {
     ADV_ASSERT(t);
     *t = (adv_text){ 0 };
-    GLint vao = 0;
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
     adv_result r = adv_program_init(&t->program, &(adv_program_desc){
         .vs = &adv_glsl_fullscreen_vert, .fs = &adv_glsl_text_frag, .label = "adv_text" });
     if (r == ADV_OK)
         r = adv_fullscreen_init(&t->triangle);
-    glBindVertexArray((GLuint)vao); /* adv_fullscreen_init leaves 0 bound */
     if (r != ADV_OK)
         adv_text_deinit(t);
     return r;
@@ -93,12 +90,15 @@ static void upload(adv_text* t, const adv_image* img)
         adv_gl_label(GL_TEXTURE, t->texture, "adv_text label");
     }
     glBindTexture(GL_TEXTURE_2D, t->texture);
-    adv__gl_unpack saved;
-    adv__gl_unpack_begin(&saved, NULL);
+    adv__gl_unpack_set(NULL);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)img->width, (GLsizei)img->height, 0,
                  GL_RGBA, GL_UNSIGNED_BYTE, img->pixels);
-    adv__gl_unpack_set(&saved);
 }
+
+/* What a label changes: no framebuffer, clear value, attribute, and of the units only 0. */
+#define LABEL_GROUPS                                                                            \
+    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | \
+     ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND | ADV__GL_RASTER | ADV__GL_PIXEL_STORE)
 
 adv_result adv_text_draw(adv_text* t, int x, int y, const char* text, const adv_text_style* style)
 {
@@ -109,14 +109,17 @@ adv_result adv_text_draw(adv_text* t, int x, int y, const char* text, const adv_
     if (r != ADV_OK)
         return r;
     adv__gl_state saved;
-    adv__gl_state_save(&saved);
+    adv__gl_state_save_only(&saved, LABEL_GROUPS); /* unit 0 active */
     upload(t, &img);
     /* The label's pixels: viewport y counts up from the bottom, the label's rows down from the
      * top of the caller's viewport. */
     const int* vp = saved.viewport;
     int h = (int)img.height;
     glViewport(vp[0] + x, vp[1] + vp[3] - y - h, (GLsizei)img.width, (GLsizei)h);
+    adv__gl_pass_raster();
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBlendEquation(GL_FUNC_ADD);

@@ -92,10 +92,9 @@ adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_t
     if (r != ADV_OK)
         return r;
 
-    GLint old_binding = 0;
-    glGetIntegerv(adv__gl_texture_binding(target), &old_binding);
-    adv__gl_unpack saved;
-    adv__gl_unpack_begin(&saved, NULL);
+    adv__gl_state saved; /* leaves unit 0 active */
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_PIXEL_STORE);
+    adv__gl_unpack_set(NULL);
     glGenTextures(1, &t->id);
     glBindTexture(target, t->id);
     adv__gl_upload_format u = adv__gl_image_format(&images[0]);
@@ -113,8 +112,7 @@ adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_t
         glGenerateMipmap(target);
     if (d.label)
         adv_gl_label(GL_TEXTURE, t->id, d.label);
-    adv__gl_unpack_set(&saved);
-    glBindTexture(target, (GLuint)old_binding);
+    adv__gl_state_restore(&saved);
     t->target = target;
     t->width = images[0].width;
     t->height = images[0].height;

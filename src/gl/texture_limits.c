@@ -1,4 +1,6 @@
 /* advgl_gl: proxy-texture queries (see advgl/texture_limits.h). */
+#include "internal.h"
+
 #include <advgl/texture_limits.h>
 
 #include <advgl/mipmap.h>
@@ -130,13 +132,10 @@ static adv_result check_target_and_format(GLenum target, GLenum internal_format,
 static bool fits_unbound(GLenum target, const adv_tex_format* f, int w, int h, int d,
                          bool mipmapped)
 {
-    GLint pbo = 0;
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &pbo);
-    if (pbo)
-        glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    adv__gl_unpack saved;
+    adv__gl_unpack_begin(&saved, NULL);
     bool fits = fits_checked(target, f, w, h, d, mipmapped);
-    if (pbo)
-        glBindBuffer(GL_PIXEL_UNPACK_BUFFER, (GLuint)pbo);
+    adv__gl_unpack_set(&saved);
     return fits;
 }
 

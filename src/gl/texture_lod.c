@@ -14,13 +14,11 @@ static bool known_target(GLenum target)
            target == GL_TEXTURE_CUBE_MAP;
 }
 
-/* Bind texture to target on the active unit; returns the previous binding. */
-static GLuint bind(GLenum target, GLuint texture)
+/* Bind texture to target on unit 0, having saved that unit into *saved (restore it). */
+static void bind(adv__gl_state* saved, GLenum target, GLuint texture)
 {
-    GLint old = 0;
-    glGetIntegerv(adv__gl_texture_binding(target), &old);
+    adv__gl_state_save_only(saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     glBindTexture(target, texture);
-    return (GLuint)old;
 }
 
 typedef struct level_info {
@@ -151,11 +149,12 @@ adv_result adv_texture_lod_set(GLenum target, GLuint texture, const adv_texture_
         r = check_numbers(lod);
     if (r != ADV_OK)
         return r;
-    GLuint old = bind(target, texture);
+    adv__gl_state saved;
+    bind(&saved, target, texture);
     r = check_levels(target, texture, lod);
     if (r == ADV_OK)
         apply(target, lod);
-    glBindTexture(target, old);
+    adv__gl_state_restore(&saved);
     return r;
 }
 
@@ -166,7 +165,8 @@ adv_result adv_texture_lod_get(GLenum target, GLuint texture, adv_texture_lod* l
     adv_result r = check_texture("adv_texture_lod_get", target, texture);
     if (r != ADV_OK)
         return r;
-    GLuint old = bind(target, texture);
+    adv__gl_state saved;
+    bind(&saved, target, texture);
     GLint base = 0, max = 0;
     glGetTexParameteriv(target, GL_TEXTURE_BASE_LEVEL, &base);
     glGetTexParameteriv(target, GL_TEXTURE_MAX_LEVEL, &max);
@@ -175,31 +175,19 @@ adv_result adv_texture_lod_get(GLenum target, GLuint texture, adv_texture_lod* l
     glGetTexParameterfv(target, GL_TEXTURE_MIN_LOD, &lod->min_lod);
     glGetTexParameterfv(target, GL_TEXTURE_MAX_LOD, &lod->max_lod);
     glGetTexParameterfv(target, GL_TEXTURE_LOD_BIAS, &lod->lod_bias);
-    glBindTexture(target, old);
+    adv__gl_state_restore(&saved);
     return ADV_OK;
 }
 
 /* ---- the loader: unpack state ------------------------------------------------------------- */
 
-/* GL_TEXTURE_2D's binding and the unpack state the uploads set, saved and restored. */
-typedef struct upload_state {
-    GLint texture;
-    adv__gl_unpack unpack;
-} upload_state;
-
-static upload_state upload_begin(GLuint texture)
+/* Unit 0's GL_TEXTURE_2D binding and the unpack state the uploads set, saved into *saved
+ * (restore it); the texture bound, rows tightly packed. */
+static void upload_begin(adv__gl_state* saved, GLuint texture)
 {
-    upload_state s;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &s.texture);
-    adv__gl_unpack_begin(&s.unpack, NULL);
+    adv__gl_state_save_only(saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_PIXEL_STORE);
+    adv__gl_unpack_set(NULL);
     glBindTexture(GL_TEXTURE_2D, texture);
-    return s;
-}
-
-static void upload_end(const upload_state* s)
-{
-    glBindTexture(GL_TEXTURE_2D, (GLuint)s->texture);
-    adv__gl_unpack_set(&s->unpack);
 }
 
 /* ---- the loader: chain checks ------------------------------------------------------------- */
@@ -372,12 +360,13 @@ adv_result adv_texture_loader_init(adv_texture_loader* l, const adv_mip_chain* c
     l->texture = (adv_texture){ .target = GL_TEXTURE_2D, .width = l0->width,
                                 .height = l0->height, .depth = 1 };
     glGenTextures(1, &l->texture.id);
-    upload_state s = upload_begin(l->texture.id);
+    adv__gl_state s;
+    upload_begin(&s, l->texture.id);
     define_texture(l, &u, &d);
     upload_budget(l, 1); /* the 1x1 level: complete from the start */
     l->shown_level = (float)(l->level_count - 1);
     update_lod(l, true);
-    upload_end(&s);
+    adv__gl_state_restore(&s);
     return ADV_OK;
 }
 
@@ -387,20 +376,22 @@ size_t adv_texture_loader_step(adv_texture_loader* l)
     size_t budget = l->texels_per_step;
     if (budget == 0 && l->levels_loaded < l->level_count)
         budget = level_texels(l, next_level(l)) - l->partial_texels;
-    upload_state s = upload_begin(l->texture.id);
+    adv__gl_state s;
+    upload_begin(&s, l->texture.id);
     size_t done = upload_budget(l, budget);
     update_lod(l, false);
-    upload_end(&s);
+    adv__gl_state_restore(&s);
     return done;
 }
 
 void adv_texture_loader_finish(adv_texture_loader* l)
 {
     ADV_ASSERT(l && l->texture.id);
-    upload_state s = upload_begin(l->texture.id);
+    adv__gl_state s;
+    upload_begin(&s, l->texture.id);
     upload_budget(l, l->texels_total - l->texels_uploaded);
     update_lod(l, true);
-    upload_end(&s);
+    adv__gl_state_restore(&s);
 }
 
 uint32_t adv_texture_loader_finest_level(const adv_texture_loader* l)

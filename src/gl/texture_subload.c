@@ -59,16 +59,16 @@ adv_result adv_texture_subload_level(const adv_texture* t, uint32_t level, uint3
     size_t pixel = (size_t)src->channels * adv_pixel_type_size(src->type);
     adv__gl_upload_format f = adv__gl_image_format(src);
     /* Rows are stride bytes apart: the row length in pixels, with byte alignment. */
-    adv__gl_unpack saved, cut = { .alignment = 1, .row_length = (GLint)(src->stride / pixel),
-                                  .skip_pixels = (GLint)src_x, .skip_rows = (GLint)src_y };
-    adv__gl_unpack_begin(&saved, &cut);
-    GLint binding = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &binding);
+    adv__gl_state saved; /* leaves unit 0 active */
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_PIXEL_STORE);
+    adv__gl_unpack_set(&(adv__gl_unpack){ .alignment = 1,
+                                          .row_length = (GLint)(src->stride / pixel),
+                                          .skip_pixels = (GLint)src_x,
+                                          .skip_rows = (GLint)src_y });
     glBindTexture(GL_TEXTURE_2D, t->id);
     glTexSubImage2D(GL_TEXTURE_2D, (GLint)level, (GLint)dst_x, (GLint)dst_y, (GLsizei)width,
                     (GLsizei)height, f.format, f.type, src->pixels);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)binding);
-    adv__gl_unpack_set(&saved);
+    adv__gl_state_restore(&saved);
     if (stats) {
         stats->calls++;
         stats->texels += (uint64_t)width * height;

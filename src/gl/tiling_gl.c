@@ -191,15 +191,12 @@ adv_result adv_tile_render(const adv_tile_render_desc* desc)
         return r;
     adv__gl_state saved;
     adv__gl_state_save(&saved);
-    GLfloat clear[4];
-    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
     tile_run run = { 0 };
     r = run_init(&run, desc);
     /* Rows from the top: the band order of an image stored top row first. */
     for (uint32_t row = run.grid.rows; r == ADV_OK && row-- > 0;)
         r = render_row(&run, row);
     run_deinit(&run);
-    glClearColor(clear[0], clear[1], clear[2], clear[3]);
     adv__gl_state_restore(&saved);
     return r;
 }

@@ -56,10 +56,8 @@ void adv_gl_label(GLenum identifier, GLuint name, const char* label)
 /* Depth and stencil bits of a scratch depth24-stencil8 renderbuffer attachment. */
 static void depth_stencil_bits(int* depth, int* stencil)
 {
-    GLint draw = 0, read = 0, rb_binding = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-    glGetIntegerv(GL_RENDERBUFFER_BINDING, &rb_binding);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS);
     GLuint fbo = 0, rb = 0;
     glGenFramebuffers(1, &fbo);
     glGenRenderbuffers(1, &rb);
@@ -72,9 +70,7 @@ static void depth_stencil_bits(int* depth, int* stencil)
                                           GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &d);
     glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
                                           GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &s);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)draw);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)read);
-    glBindRenderbuffer(GL_RENDERBUFFER, (GLuint)rb_binding);
+    adv__gl_state_restore(&saved);
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &rb);
     *depth = d;
