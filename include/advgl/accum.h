@@ -46,17 +46,19 @@
  * mask does not apply to the accumulation buffer (GL has no accumulation write mask: all
  * four channels always change) and does apply to RETURN's destination, as in GL.
  *
- * State contract of every operation here:
- *   Requires: no user clip distance enabled (GL_CLIP_DISTANCEi) and GL_RASTERIZER_DISCARD
- *             off -- the passes draw one full-screen triangle.
+ * State contract of every operation here (the form: advgl/gl.h):
+ *   Requires: nothing.
  *   Changes, for the duration of the call, and restores: the draw framebuffer binding, the
  *             viewport (set to the whole buffer), the current program, the VAO binding, the
- *             active texture unit and unit 0's GL_TEXTURE_2D and sampler bindings, GL_BLEND
- *             (enable of draw buffer 0, restored with glEnable/glDisable), the blend
- *             equations and factors, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE,
- *             GL_COLOR_LOGIC_OP, the polygon mode, and (except in RETURN) the colour mask.
- *   Leaves: everything else, including the read framebuffer binding, the scissor test and
- *           box, the clear colour and the depth and stencil buffers of every framebuffer.
+ *             active texture unit and unit 0's bindings and sampler, blending (the enable of
+ *             every draw buffer, the equations and factors), GL_DEPTH_TEST, GL_STENCIL_TEST,
+ *             GL_COLOR_LOGIC_OP, the rasterisation (polygons filled, no culling, no clip
+ *             distance, no rasterizer discard or polygon offset), and (except in RETURN) the
+ *             colour mask.
+ *   Leaves: nothing changed but the accumulation buffer (RETURN: its destination's pixels).
+ *           The scissor test and box apply as the caller set them, and RETURN's destination
+ *           gets the caller's colour mask and sRGB encoding, as glAccum's did; the depth and
+ *           stencil buffers of every framebuffer are untouched.
  *
  * Typical use: antialiasing by jittered passes (adv_accum_jitter below is this loop):
  *     adv_accum_load(&a, frame.color_tex, 1.0f / n);         // pass 0
@@ -93,7 +95,7 @@ typedef struct adv_accum {
 
 /* Create the buffer (contents undefined until a clear or LOAD) and the two programs.
  * Errors: those of adv_target_init (size) and adv_program_init; *a is zeroed on failure.
- * Changes: nothing visible (bindings used while creating are restored). */
+ * Changes, and restores: the bindings used while creating. Leaves: nothing. */
 adv_result adv_accum_init(adv_accum* a, const adv_accum_desc* desc);
 /* Safe on a zeroed struct and after a failed init; leaves *a zeroed. */
 void adv_accum_deinit(adv_accum* a);
@@ -106,8 +108,9 @@ void adv_accum_deinit(adv_accum* a);
 adv_result adv_accum_fit(adv_accum* a, adv_target* scene, int width, int height);
 
 /* acc = value (glClearAccum(value) then glClear(GL_ACCUM_BUFFER_BIT)), inside the scissor box
- * when the scissor test is on. value: R, G, B, A. Changes and restores: the draw framebuffer
- * binding and the colour mask; the clear colour is not touched. */
+ * when the scissor test is on. value: R, G, B, A. Changes, and restores: the draw framebuffer
+ * binding, the colour mask and GL_RASTERIZER_DISCARD (which would drop the clear); the clear
+ * colour is not touched. */
 void adv_accum_clear(adv_accum* a, const float value[4]);
 
 /* acc = value * src (GL_LOAD) and acc = acc + value * src (GL_ACCUM). src: a GL_TEXTURE_2D of
@@ -191,7 +194,8 @@ typedef struct adv_accum_jitter_desc {
  * the buffer; errors of adv_accum_load otherwise (frame smaller than the buffer).
  * Changes, for the duration of the call, and restores: the draw and read framebuffer
  * bindings, the viewport, the scissor test (on during the passes) and box (desc->viewport),
- * plus whatever draw changes and does not restore. */
+ * and whatever draw changes: the whole state advgl's mechanism saves (src/gl/internal.h's
+ * groups) is given back. Leaves: nothing but the accumulation buffer and the frame's pixels. */
 adv_result adv_accum_jitter(adv_accum* a, const adv_accum_jitter_desc* desc);
 
 #ifdef __cplusplus

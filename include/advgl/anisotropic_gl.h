@@ -31,8 +31,8 @@ typedef struct adv_aniso_gl {
     uint32_t count_s, count_t;
 } adv_aniso_gl;
 
-/* Upload rm->atlas. Errors: those of adv_texture_init. On failure *a is zeroed. Changes: as
- * adv_texture_init (nothing left bound). */
+/* Upload rm->atlas. Errors: those of adv_texture_init. On failure *a is zeroed. Changes, and
+ * restores: as adv_texture_init. Leaves: nothing. */
 adv_result adv_aniso_gl_init(adv_aniso_gl* a, const adv_ripmap* rm);
 /* Safe on a zeroed struct; leaves it zeroed. */
 void adv_aniso_gl_deinit(adv_aniso_gl* a);
@@ -53,7 +53,7 @@ typedef struct adv_aniso_mesh {
  * of the texture, [s0, s0 + 1] x [t0, t0 + 1] with s0 = floor(min s), t0 = floor(min t):
  * ADV_ERR_INVALID_ARGUMENT (logged, naming the polygon and its range) otherwise, or for
  * vertices_per_polygon outside 3..64 or polygon_count 0. ADV_ERR_OUT_OF_MEMORY; the errors of
- * adv_gl_mesh_init. On failure *m is zeroed. Changes: as adv_gl_mesh_init. */
+ * adv_gl_mesh_init. On failure *m is zeroed. Changes, and restores: as adv_gl_mesh_init. */
 adv_result adv_aniso_mesh_init(adv_aniso_mesh* m, const float* positions, const float* texcoords,
                                size_t polygon_count, uint32_t vertices_per_polygon);
 void adv_aniso_mesh_deinit(adv_aniso_mesh* m);
@@ -63,9 +63,11 @@ void adv_aniso_mesh_deinit(adv_aniso_mesh* m);
  * from a's atlas through the texture matrix of adv_ripmap_texture_matrix (which replaces
  * state->texture_matrix) with state's other settings (texture environment, colour, fog...).
  * desc may be NULL. Records the choices in m->choices.
- * Requires: the framebuffer and viewport to draw into bound; depth test, blending and culling
- * are the caller's, as with adv_classic_draw. Errors: those of adv_classic_begin.
- * Changes: what adv_classic_draw changes, restored by adv_classic_end as there. */
+ * Requires: the framebuffer and viewport to draw into bound, and what adv_classic_draw
+ * requires; depth test, blending and culling are the caller's, as with adv_classic_draw.
+ * Errors: those of adv_classic_begin.
+ * Changes, and restores: what adv_classic_draw changes (program, units 0 and 1 and the
+ * active unit, current attributes, clip distances, the VAO). Leaves: nothing. */
 adv_result adv_aniso_draw(const adv_aniso_gl* a, adv_classic* c, const adv_classic_state* state,
                           adv_aniso_mesh* m, const adv_aniso_desc* desc);
 
@@ -82,7 +84,8 @@ float adv_aniso_ext_max(void);
  * (adv_texture_desc.mipmaps) for the extension to have levels to probe. ADV_ERR_UNSUPPORTED
  * (logged, naming the GL version and renderer) when the extension is absent;
  * ADV_ERR_INVALID_ARGUMENT (logged) for anisotropy below 1 or not a number. Changes: t's
- * GL_TEXTURE_MAX_ANISOTROPY; the GL_TEXTURE_2D binding of the active unit (restored). */
+ * GL_TEXTURE_MAX_ANISOTROPY (object state). Changes, and restores: unit 0's GL_TEXTURE_2D
+ * binding and the active unit. Leaves: nothing of the context's state. */
 adv_result adv_aniso_ext_apply(const adv_texture* t, float anisotropy);
 
 #ifdef __cplusplus

@@ -98,7 +98,8 @@ typedef struct adv_capping {
 } adv_capping;
 
 /* Create the cap polygon's mesh. The classic shaders compile on first draw.
- * Changes: what adv_gl_mesh_init changes (restored). *c is zeroed on failure. */
+ * Changes, and restores: what adv_gl_mesh_init changes. Leaves: nothing. *c is zeroed on
+ * failure. */
 adv_result adv_capping_init(adv_capping* c);
 /* Safe on a zeroed struct and after a failed init; leaves *c zeroed. */
 void adv_capping_deinit(adv_capping* c);
@@ -110,17 +111,18 @@ void adv_capping_deinit(adv_capping* c);
  * non-finite normal, or a draw framebuffer without a depth buffer or (unless no_caps)
  * without stencil bits; ADV_ERR_GL for an incomplete draw framebuffer. ADV_ERR_SHADER when a
  * classic variant fails to compile (a bug in advgl; what was drawn before it stays).
- * Requires: glFrontFace(GL_CCW), glPolygonMode GL_FILL, and the caller's blend state as it
- *   should apply (it applies to steps 1 and 3).
- * Changes, and restores: the current program, VAO binding and active texture unit;
- *   GL_DEPTH_TEST, the depth function and write mask; GL_STENCIL_TEST, the stencil
- *   functions, operations and write masks of both faces; the colour write mask; GL_CULL_FACE;
- *   GL_CLIP_DISTANCE0-7.
+ * Requires: glFrontFace(GL_CCW), glPolygonMode GL_FILL, GL_RASTERIZER_DISCARD off, and the
+ *   caller's blend state, polygon offset and depth range as they should apply (they apply to
+ *   steps 1 and 3, as to any draw).
+ * Changes, and restores (the whole state advgl's mechanism saves, src/gl/internal.h): the
+ *   current program, VAO binding, texture units 0 and 1 and the active unit, the current
+ *   generic attributes (adv_classic_draw); GL_DEPTH_TEST, the depth function and write mask;
+ *   GL_STENCIL_TEST, the stencil functions, operations and write masks of both faces; the
+ *   colour write masks; GL_CULL_FACE; GL_CLIP_DISTANCE0-7.
  * Leaves: the depth buffer with the visible solids and caps; the lowest k bits of the
  *   stencil buffer undefined, k = min(number of solids, stencil bits) where entries joined
- *   by joins_previous count as one solid (the other bits keep their values);
- *   GL_PRIMITIVE_RESTART enabled and generic attributes 1-3 at (0, 0, 0, 1) (what
- *   adv_classic_draw leaves); everything else as it was. */
+ *   by joins_previous count as one solid (the other bits keep their values); the GL state
+ *   as it was. */
 adv_result adv_capping_draw(adv_capping* c, const adv_capping_desc* desc);
 
 #ifdef __cplusplus

@@ -296,25 +296,28 @@ void adv_classic_deinit(adv_classic* c);
  * evicts its least recently used variant. Misuse (a light or plane index out of range, sphere
  * map on r or q, reflection or normal map on q, an enum out of range) is ADV_ASSERT.
  * Requires: a current GL context; for flat shading, glProvokingVertex at its default
- * (GL_LAST_VERTEX_CONVENTION).
- * Changes: the current program; the current values of generic attributes 1, 2, 3 (normal
- * (0,0,1), texcoord (0,0,0,1), colour state->color: what a mesh without those arrays
- * reads); texture unit 0's binding for state->texture_target (when not NONE) and, with
- * stipple on, unit 1's GL_TEXTURE_2D binding and the GL_UNPACK_ALIGNMENT (restored) when the
- * pattern is uploaded; the active texture unit (left at 0); GL_CLIP_DISTANCEi enabled for
- * the enabled planes, the others of the eight disabled.
- * Leaves all of those set for the draw calls that follow; call adv_classic_end to restore the
- * defaults. Depth test, blending, culling and polygon offset are the caller's, as in GL. On
- * failure the current program is 0 and nothing else is changed. */
+ * (GL_LAST_VERTEX_CONVENTION); no sampler object on units 0 and 1 where the texture's own
+ * filters should apply (a sampler overrides them, as in GL).
+ * Changes, and restores: with stipple on, the pixel-unpack state when the pattern is uploaded.
+ * Leaves, for the draw calls that follow: the current program; the current values of
+ * generic attributes 1, 2, 3 (normal (0,0,1), texcoord (0,0,0,1), colour state->color: what
+ * a mesh without those arrays reads); texture unit 0's binding for state->texture_target
+ * (when not NONE) and, with stipple on, unit 1's GL_TEXTURE_2D binding; the active texture
+ * unit at 0; GL_CLIP_DISTANCEi enabled for the enabled planes, the others of the eight
+ * disabled. adv_classic_end sets GL's defaults back; adv_classic_draw gives the caller's
+ * values back. Depth test, blending, culling and polygon offset are the caller's, as in GL.
+ * On failure the current program is 0 and nothing else is changed. */
 adv_result adv_classic_begin(adv_classic* c, const adv_classic_state* state);
 
-/* adv_classic_begin + adv_gl_mesh_draw + adv_classic_end: what stays changed is only what
- * adv_gl_mesh_draw leaves (GL_PRIMITIVE_RESTART for an indexed mesh). */
+/* adv_classic_begin + adv_gl_mesh_draw + adv_classic_end, the caller's state saved around
+ * them. Requires: what adv_classic_begin requires. Changes, and restores: what
+ * adv_classic_begin leaves and adv_gl_mesh_draw changes. Leaves: nothing. */
 adv_result adv_classic_draw(adv_classic* c, const adv_classic_state* state, const adv_gl_mesh* m);
 
-/* Unbind the program (0) and the textures adv_classic_begin bound (0 on units 0 and 1, active
- * unit left at 0), disable the clip distances it enabled and set generic attributes 1-3
- * back to GL's (0,0,0,1). */
+/* Leaves GL's defaults where adv_classic_begin left its state: the program 0, the textures
+ * it bound unbound (0 on units 0 and 1), the active unit at 0, the clip distances it enabled
+ * disabled and generic attributes 1-3 at GL's (0,0,0,1). (To get the caller's values back
+ * instead, save them around begin .. end, as adv_classic_draw does.) */
 void adv_classic_end(adv_classic* c);
 
 #ifdef __cplusplus

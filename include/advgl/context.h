@@ -33,6 +33,16 @@
  * is kept loaded from then on, so its process-lifetime allocations stay attributable to it.
  *
  * The context is made current on the calling thread by create; contexts are not shared.
+ *
+ * GL state contract (the form: advgl/gl.h):
+ *   adv_context_create: the new context becomes current, with GL's initial state except
+ *     GL_DEBUG_OUTPUT and GL_DEBUG_OUTPUT_SYNCHRONOUS on and the debug callback installed (with
+ *     KHR_debug). The context current before is current no longer; its state is untouched.
+ *   adv_context_destroy: the context and its state are gone (a current one is released).
+ *   adv_context_make_current: which context is current, nothing else.
+ *   adv_context_check_errors: drains glGetError (GL's error flags), nothing else.
+ *   adv_context_swap: presents a window's back buffer (no state change).
+ *   The rest make no GL call.
  */
 #ifndef ADVGL_CONTEXT_H
 #define ADVGL_CONTEXT_H

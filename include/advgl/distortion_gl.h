@@ -21,14 +21,18 @@
  *      the projector's image as a projective texture, from any camera: what the observer
  *      would see on the real screen.
  *
- * Every draw function requires a current context, a framebuffer bound with its viewport set
- * (it draws into the whole viewport), and the texture given complete (level 0 with a
- * non-mipmap filter or full mipmaps). It changes, while drawing, the program, texture unit 0's
- * GL_TEXTURE_2D binding, the VAO, depth test, blending, culling and the stencil test (all
- * off), and restores them (advgl's GL state helper) before returning: it leaves only the
- * pixels it drew. Depth is neither tested nor written, except by draw_projected, which
- * tests and writes depth when the bound framebuffer has a depth buffer and
- * GL_DEPTH_TEST was enabled by the caller.
+ * State contract of every draw function (the form: advgl/gl.h):
+ *   Requires: a framebuffer bound with its viewport set (it draws into the whole viewport),
+ *             and the texture given complete (level 0 with a non-mipmap filter or full
+ *             mipmaps).
+ *   Changes, and restores: the program, texture unit 0's GL_TEXTURE_2D binding and sampler
+ *             and the active unit, the VAO, the depth test (off; draw_projected keeps the
+ *             caller's), blending, the logic op and the stencil test (off), the colour mask
+ *             (all on), the rasterisation (polygons filled, no culling, no clip distance,
+ *             rasterizer discard or polygon offset).
+ *   Leaves: only the pixels it drew. Depth is neither tested nor written, except by
+ *           draw_projected, which tests and writes depth when the bound framebuffer has a
+ *           depth buffer and GL_DEPTH_TEST was enabled by the caller.
  */
 #ifndef ADVGL_DISTORTION_WARP_H
 #define ADVGL_DISTORTION_WARP_H
@@ -48,14 +52,14 @@ typedef struct adv_distortion_warp {
     adv_fullscreen triangle;
 } adv_distortion_warp;
 
-/* Compile the three programs. ADV_ERR_SHADER (logged) on failure. Changes: the VAO binding
- * (left at 0). */
+/* Compile the three programs. ADV_ERR_SHADER (logged) on failure. Changes, and restores: the
+ * VAO binding. Leaves: nothing. */
 adv_result adv_distortion_warp_init(adv_distortion_warp* w);
 void adv_distortion_warp_deinit(adv_distortion_warp* w);
 
 /* Upload a triangle mesh with positions and texcoords (a warp grid, a curved screen mesh)
  * into *dst. ADV_ERR_INVALID_ARGUMENT (logged) when it has no texcoords or fails
- * adv_mesh_validate. Changes what adv_gl_mesh_init changes. */
+ * adv_mesh_validate. Changes, and restores: what adv_gl_mesh_init changes. */
 adv_result adv_distortion_grid_upload(adv_gl_mesh* dst, const adv_mesh* grid);
 
 /* The grid warp: each grid vertex at its projector NDC, textured by `observer_texture` at its

@@ -5,6 +5,16 @@
  * Layer: advgl_gl (core, geom, image; libepoxy). Requires a current GL 3.3 core context
  * (advgl/context.h) for every function here.
  *
+ * GL state contract. Every header of this layer says, for each entry point:
+ *   Requires: the GL state that must be set before the call (nothing when it says none);
+ *   Changes, and restores: what the call sets while it runs; the caller gets it back;
+ *   Leaves: what stays changed afterwards. Everything not listed is as the caller had it:
+ *           bindings of every texture unit and sampler, both stencil faces, clip distances,
+ *           pixel-store state, and so on (tests/gl/test_state_contract.c checks each entry
+ *           point against its header, with every value set away from GL's default first).
+ * Here: every function Requires nothing and Leaves nothing, except as its comment says (the
+ * target and readback functions leave a framebuffer bound; the draws need a program).
+ *
  * Objects are plain structs in caller storage holding readable GL names; _deinit is safe on
  * a zeroed struct and on one whose _init failed, and leaves it zeroed.
  *
@@ -62,12 +72,12 @@ typedef struct adv_program {
  * defines -- is compiled after "#line k*100000+1 k", so that both its source-string number
  * and its line number name it; Mesa reports some errors with string 0.) On a link error:
  * ADV_ERR_SHADER with the link log and the label. The program gets the label through KHR_debug.
- * Changes: nothing bound (the program is not made current); p->id is 0 on failure. */
+ * Leaves: nothing (the program is not made current); p->id is 0 on failure. */
 adv_result adv_program_init(adv_program* p, const adv_program_desc* desc);
 void adv_program_deinit(adv_program* p);
 
 /* glGetUniformLocation, logging once per missing name at ADV_LOG_DEBUG. -1 when absent.
- * Changes nothing; p need not be the current program. */
+ * A query: changes nothing; p need not be the current program. */
 GLint adv_program_uniform(const adv_program* p, const char* name);
 
 /* ---- render targets --------------------------------------------------------------------- */
@@ -107,8 +117,9 @@ typedef struct adv_target {
  * of GL_MAX_RENDERBUFFER_SIZE and GL_MAX_TEXTURE_SIZE), samples beyond GL_MAX_SAMPLES, or
  * neither colour nor depth; ADV_ERR_GL (status logged by name) when the framebuffer is
  * incomplete. Textures are LINEAR (depth NEAREST), CLAMP_TO_EDGE, without mipmaps.
- * Changes: the GL_TEXTURE_2D binding of the active unit, the renderbuffer binding and the
- * draw and read framebuffer bindings, all restored: leaves the previous framebuffer bound. */
+ * Changes, and restores: the draw and read framebuffer and the renderbuffer bindings, texture
+ * unit 0's GL_TEXTURE_2D binding and the active unit, GL_PIXEL_UNPACK_BUFFER (unbound: the
+ * textures are made without data). Leaves: nothing (the previous framebuffer stays bound). */
 adv_result adv_target_init(adv_target* t, const adv_target_desc* desc);
 void adv_target_deinit(adv_target* t);
 
@@ -116,28 +127,33 @@ void adv_target_deinit(adv_target* t);
 GLuint adv_target_draw_fbo(const adv_target* t);
 
 /* Bind adv_target_draw_fbo as GL_FRAMEBUFFER (draw and read) and set the viewport to the
- * whole target. Changes: those bindings and the viewport, left so. */
+ * whole target. Leaves: those bindings and the viewport, so set. */
 void adv_target_bind(const adv_target* t);
 
 /* Multisampled targets: blit colour (and depth and stencil when present) into the
- * single-sampled textures. No-op otherwise. Changes: GL_READ/DRAW_FRAMEBUFFER bindings (left
- * on t->fbo); the scissor test, which would clip the blit, is disabled during it and
- * restored. Other per-fragment state (colour mask, on some drivers) may affect the blit. */
+ * single-sampled textures. No-op otherwise.
+ * Requires: nothing, but per-fragment state (the colour mask, on some drivers) may affect
+ * the blit.
+ * Changes, and restores: the scissor test, which would clip the blit (off during it).
+ * Leaves: t->fbo bound to GL_READ_FRAMEBUFFER and GL_DRAW_FRAMEBUFFER (multisampled only). */
 void adv_target_resolve(const adv_target* t);
 
 /* Resolve if needed and read the whole colour buffer into *img (initialised here), an RGBA
  * image of pixel type `type`, top row first: F32 reads GL_FLOAT (float targets exactly, RGBA8
  * as k/255), U8 reads GL_UNSIGNED_BYTE (float targets clamped to 0..1). ADV_ERR_INVALID_ARGUMENT
- * for a target without colour. Leaves t->fbo bound to GL_READ_FRAMEBUFFER (and, after a
- * resolve, GL_DRAW_FRAMEBUFFER); pixel-pack state as adv_gl_read_pixels. */
+ * for a target without colour. Changes, and restores: as adv_target_resolve and
+ * adv_gl_read_pixels. Leaves: t->fbo bound to GL_READ_FRAMEBUFFER (and, after a resolve,
+ * GL_DRAW_FRAMEBUFFER). */
 adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type type);
 
 /* Read a rectangle of the colour buffer of framebuffer fbo (0 = default) into *img
  * (initialised here, RGBA, top row first; zeroed on failure). x, y: its lower-left corner in
  * GL window coordinates (y up). ADV_ERR_GL (status logged)
  * when fbo is incomplete, e.g. the default framebuffer of a headless context.
- * Changes: the pixel-pack state (alignment, row length, skips, GL_PIXEL_PACK_BUFFER), restored.
- * Leaves fbo bound to GL_READ_FRAMEBUFFER. Reads fbo's current read buffer. */
+ * Reads fbo's current read buffer; the caller's GL_CLAMP_READ_COLOR applies to F32 reads.
+ * Changes, and restores: the pixel-pack state (every GL_PACK_* parameter and
+ * GL_PIXEL_PACK_BUFFER: tight rows into client memory, whatever the caller set).
+ * Leaves: fbo bound to GL_READ_FRAMEBUFFER. */
 adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
                               adv_pixel_type type, adv_image* img);
 
@@ -151,9 +167,9 @@ typedef struct adv_fullscreen {
 
 extern const adv_shader_source adv_glsl_fullscreen_vert;
 
-/* Changes: the VAO binding (left at 0). */
+/* Changes, and restores: the VAO binding. */
 adv_result adv_fullscreen_init(adv_fullscreen* f);
-/* Requires: a program bound. Changes: the VAO binding (restored to 0). */
+/* Requires: a program bound. Changes, and restores: the VAO binding. */
 void adv_fullscreen_draw(const adv_fullscreen* f);
 void adv_fullscreen_deinit(adv_fullscreen* f);
 
@@ -195,12 +211,12 @@ typedef struct adv_gl_mesh {
  * given, an index buffer. An index >= vertex_count (other than the restart index) is
  * ADV_ERR_INVALID_ARGUMENT, logged with its position. Absent attributes read the GL default
  * (normal 0,0,0; colour 0,0,0,1) -- set them with glVertexAttrib*f if a shader needs them.
- * Changes: VAO and buffer bindings (restored to 0). */
+ * Changes, and restores: the VAO and GL_ARRAY_BUFFER bindings. */
 adv_result adv_gl_mesh_init(adv_gl_mesh* m, const adv_gl_mesh_desc* desc);
 
-/* Draw it. Requires: a program bound. Enables GL_PRIMITIVE_RESTART with index
- * ADV_PRIMITIVE_RESTART for indexed meshes, and leaves it enabled (it is harmless for
- * indices that never use 0xFFFFFFFF). Changes: the VAO binding (restored to 0). */
+/* Draw it. Requires: a program bound. Changes, and restores: the VAO binding and, for an
+ * indexed mesh, GL_PRIMITIVE_RESTART and its index (on, ADV_PRIMITIVE_RESTART, for the
+ * draw). */
 void adv_gl_mesh_draw(const adv_gl_mesh* m);
 void adv_gl_mesh_deinit(adv_gl_mesh* m);
 
@@ -223,9 +239,9 @@ typedef struct adv_gl_limits {
     float point_size[2];         /* GL_POINT_SIZE_RANGE */
 } adv_gl_limits;
 
-/* Query the current context. Changes nothing visible (a scratch framebuffer and
- * renderbuffer are created to measure the stencil and depth bits, then deleted; the
- * framebuffer and renderbuffer bindings are restored). */
+/* Query the current context. Changes, and restores: the framebuffer and renderbuffer
+ * bindings (a scratch framebuffer and renderbuffer, deleted afterwards, measure the stencil
+ * and depth bits). */
 void adv_gl_limits_query(adv_gl_limits* out);
 
 /* ---- small utilities -------------------------------------------------------------------- */
@@ -236,7 +252,7 @@ const char* adv_gl_enum_name(GLenum e);
 
 /* Attach a KHR_debug label to a GL object when the extension is present (no-op otherwise,
  * or for a NULL label or name 0). Labels beyond GL_MAX_LABEL_LENGTH are truncated. The object
- * must exist (been bound once). Changes no binding. */
+ * must exist (been bound once). Changes the object's label only. */
 void adv_gl_label(GLenum identifier, GLuint name, const char* label);
 
 #ifdef __cplusplus

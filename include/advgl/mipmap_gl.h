@@ -51,12 +51,16 @@
  * already of that size and format (a second build draws over the first); for an immutable
  * texture (glTexStorage) the levels it has are drawn into.
  *
- * GL state: everything in the library's saved state (framebuffer bindings, viewport, program,
- * VAO, unit 0's 2D texture and sampler, per-fragment tests, masks, blending), the active
- * texture unit, GL_DITHER, GL_RASTERIZER_DISCARD, GL_FRAMEBUFFER_SRGB, the unpack buffer
- * binding, and the texture's GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL and swizzle are
- * restored. The texture's filters and wrap modes are not touched (set a mipmap minification
- * filter to use the levels).
+ * State contract of adv_gpu_mipmap_draw (the form: advgl/gl.h):
+ *   Requires: nothing.
+ *   Changes, and restores: the framebuffer bindings, viewport, program, VAO, unit 0's 2D
+ *             texture and sampler and the active unit, the per-fragment tests, masks and
+ *             blending, GL_DITHER, GL_FRAMEBUFFER_SRGB, the rasterisation (polygons filled, no
+ *             culling, clip distance, rasterizer discard or polygon offset), the unpack buffer
+ *             binding (the whole state advgl's mechanism saves), and the texture's
+ *             GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL and swizzle.
+ *   Leaves: levels 1..N of the texture. Its filters and wrap modes are not touched (set a
+ *           mipmap minification filter to use the levels).
  */
 #ifndef ADVGL_GPU_MIPMAP_H
 #define ADVGL_GPU_MIPMAP_H
@@ -77,8 +81,8 @@ typedef struct adv_gpu_mipmap {
     GLuint fbo;
 } adv_gpu_mipmap;
 
-/* Errors: ADV_ERR_SHADER (logged). On failure *g is zeroed. Changes: nothing bound (the VAO
- * binding is restored). */
+/* Errors: ADV_ERR_SHADER (logged). On failure *g is zeroed. Changes, and restores: the VAO
+ * binding and the current program. Leaves: nothing. */
 adv_result adv_gpu_mipmap_init(adv_gpu_mipmap* g);
 /* Safe on a zeroed struct; leaves it zeroed. */
 void adv_gpu_mipmap_deinit(adv_gpu_mipmap* g);
@@ -95,8 +99,8 @@ adv_result adv_gpu_mipmap_draw_texture(adv_gpu_mipmap* g, const adv_texture* t,
                                        uint32_t* levels_made);
 
 /* glGenerateMipmap on 2D texture `texture` (the driver's filter). Errors as
- * adv_gpu_mipmap_draw for a missing texture or level 0. Changes: nothing (unit 0's 2D binding
- * and the active unit are restored). */
+ * adv_gpu_mipmap_draw for a missing texture or level 0. Changes, and restores: unit 0's 2D
+ * binding and the active unit. Leaves: the texture's levels. */
 adv_result adv_gl_generate_mipmap(GLuint texture);
 
 #ifdef __cplusplus

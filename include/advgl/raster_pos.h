@@ -122,10 +122,12 @@ void adv_pixels_deinit(adv_pixels* p);
  * as they did to glDrawPixels' fragments.
  * Errors: ADV_ERR_LIMIT (logged) when the visible texels exceed GL_MAX_TEXTURE_SIZE (a zoom
  * far below 1; nothing drawn).
- * Requires: a framebuffer bound for drawing. Changes: the contents of p->texture.
- * Restores everything else it sets (adv__gl_state: viewport, program, VAO, texture unit 0's
- * binding and sampler, polygon mode and culling; the pixel-unpack state: alignment, row
- * length, skips, byte swapping, GL_PIXEL_UNPACK_BUFFER). */
+ * Requires: a framebuffer bound for drawing.
+ * Changes, and restores: the viewport, program, VAO, texture unit 0's binding and sampler and
+ * the active unit, the rasterisation (polygons filled, no culling; clip planes and rasterizer
+ * discard never applied to pixel rectangles, nor polygon offset), the pixel-unpack state
+ * (every GL_UNPACK_* parameter, GL_PIXEL_UNPACK_BUFFER).
+ * Leaves: the pixels drawn and the contents of p->texture. */
 adv_result adv_draw_pixels(adv_pixels* p, const adv_raster* r, const adv_image* img,
                            const adv_draw_pixels_desc* desc);
 
@@ -149,9 +151,11 @@ typedef struct adv_wide_guard {
  * ADV_ERR_LIMIT (logged, nothing changed, *guarded = projection) when the enlarged viewport
  * exceeds GL_MAX_VIEWPORT_DIMS.
  * Requires: the viewport (and scissor) of the visible region set.
- * Changes: viewport, scissor box, GL_SCISSOR_TEST; adv_wide_guard_end restores them. */
+ * Leaves: the viewport, scissor box and GL_SCISSOR_TEST so set, until adv_wide_guard_end
+ * (on ADV_ERR_LIMIT, nothing). */
 adv_result adv_wide_guard_begin(adv_wide_guard* g, float widest, mat4 projection,
                                 mat4 guarded);
+/* Leaves: the viewport, scissor box and GL_SCISSOR_TEST adv_wide_guard_begin found. */
 void adv_wide_guard_end(const adv_wide_guard* g);
 
 #ifdef __cplusplus

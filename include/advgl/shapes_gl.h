@@ -2,7 +2,9 @@
  * advgl/shapes_gl.h -- the shapes of advgl/shapes.h built and uploaded as adv_gl_mesh in one
  * call, with positions, normals and texture coordinates.
  *
- * Layer: advgl_gl. Requires a current GL context; changes what adv_gl_mesh_init changes.
+ * Layer: advgl_gl. Requires a current GL context. State contract (the form: advgl/gl.h) of
+ * every function here: Requires nothing; Changes, and restores, what adv_gl_mesh_init changes
+ * (the VAO and GL_ARRAY_BUFFER bindings); Leaves nothing.
  */
 #ifndef ADVGL_SHAPE_MESH_H
 #define ADVGL_SHAPE_MESH_H

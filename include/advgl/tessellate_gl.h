@@ -4,6 +4,9 @@
  * Layer: advgl_gl (GLU). Needs no GL context: GLU's tessellator is pure CPU code, but it is
  * GLU, so it lives in the GL layer. The quad splitting, convexity test and options it shares
  * are advgl/tessellate.h's.
+ *
+ * State contract (the form: advgl/gl.h): no GL call is made, so it Requires, Changes and
+ * Leaves nothing of any context's state, and needs none current.
  */
 #ifndef ADVGL_TESSELLATE_GL_H
 #define ADVGL_TESSELLATE_GL_H

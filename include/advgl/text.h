@@ -20,7 +20,8 @@ typedef struct adv_text {
     GLuint texture;
 } adv_text;
 
-/* ADV_ERR_SHADER as adv_program_init. On failure *t is zeroed. */
+/* ADV_ERR_SHADER as adv_program_init. On failure *t is zeroed. Changes, and restores: the VAO
+ * binding. Leaves: nothing. */
 adv_result adv_text_init(adv_text* t);
 /* Safe on a zeroed struct; leaves it zeroed. */
 void adv_text_deinit(adv_text* t);
@@ -39,8 +40,12 @@ typedef struct adv_text_style {
  * style may be NULL for the defaults (white on translucent black, scale 2); the box is
  * adv_plot_text_width(text, scale) + 2 * scale pixels wide. ADV_ERR_OUT_OF_MEMORY for the CPU
  * image.
- * Changes nothing visible to the caller: viewport, program, texture and sampler of unit 0,
- * VAO, blending and depth test are restored. */
+ * Requires: nothing (the colour mask and GL_FRAMEBUFFER_SRGB apply as the caller set them).
+ * Changes, and restores: the viewport, program, VAO, texture unit 0's binding and sampler and
+ * the active unit, the pixel-unpack state, the depth and stencil tests (off), blending
+ * (premultiplied over), the logic op (off), the rasterisation (polygons filled, no culling,
+ * clip distance, rasterizer discard or polygon offset).
+ * Leaves: only the label's pixels. */
 adv_result adv_text_draw(adv_text* t, int x, int y, const char* text, const adv_text_style* style);
 
 #ifdef __cplusplus

@@ -37,9 +37,10 @@ typedef struct adv_texture {
  * Images are U8 or F32, 1-4 channels: grey becomes GL_RED swizzled to
  * luminance (r=g=b), grey+alpha luminance-alpha, as GL 1.x's formats were; U8 gives 8-bit
  * normalised storage, F32 gives 32-bit float). All images must have the same shape
- * (ADV_ERR_INVALID_ARGUMENT otherwise; logged). Changes: the binding of desc->target on the
- * active unit (restored), the pixel-unpack state (set to tightly packed rows from client
- * memory for the upload, whatever the caller had, and restored). */
+ * (ADV_ERR_INVALID_ARGUMENT otherwise; logged). Changes, and restores: texture unit 0's
+ * binding of desc->target and the active unit, the pixel-unpack state (every GL_UNPACK_*
+ * parameter and GL_PIXEL_UNPACK_BUFFER: tightly packed rows from client memory for the
+ * upload, whatever the caller had). Leaves: nothing. */
 adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_texture_desc* desc);
 /* Delete the texture; safe on a zeroed struct; leaves it zeroed. */
 void adv_texture_deinit(adv_texture* t);

@@ -30,10 +30,11 @@
  * lets an implementation raise GL_INVALID_VALUE for them even on a proxy). Depth and
  * depth-stencil formats have no 3D textures in GL: "does not fit", again without a GL call.
  *
- * GL state: the queries bind nothing (proxy targets have no binding) and unbind a
- * GL_PIXEL_UNPACK_BUFFER while they run (a bound one would turn the NULL image into an
- * offset), restoring it. The proxy levels they specify are cleared afterwards (width 0, as a
- * fresh context has them). No GL error is raised for any valid argument.
+ * State contract of every query here (the form: advgl/gl.h): Requires nothing. Changes, and
+ * restores: the pixel-unpack state (GL_PIXEL_UNPACK_BUFFER unbound while they run: a bound
+ * one would turn the NULL image into an offset). Leaves: nothing; they bind nothing (proxy
+ * targets have no binding), and the proxy levels they specify are cleared afterwards (width
+ * 0, as a fresh context has them). No GL error is raised for any valid argument.
  */
 #ifndef ADVGL_TEXTURE_LIMITS_H
 #define ADVGL_TEXTURE_LIMITS_H

@@ -66,12 +66,13 @@ adv_texture_lod adv_texture_lod_default(void);
  *   - with a mipmap minification filter: a level from base_level to min(max_level, the
  *     chain's end) missing, or of the wrong size or internal format, which would leave the
  *     texture incomplete (sampling it gives black); the message names the level.
- * Changes: the texture's five parameters. The binding of target on the active unit is
- * restored. */
+ * Changes: the texture's five parameters (object state). Changes, and restores: unit 0's
+ * binding of target and the active unit. Leaves: nothing of the context's state. */
 adv_result adv_texture_lod_set(GLenum target, GLuint texture, const adv_texture_lod* lod);
 
 /* Read the five back into *lod. ADV_ERR_INVALID_ARGUMENT (logged; *lod is the default) for
- * a target or texture name as adv_texture_lod_set refuses. Changes nothing (binding restored). */
+ * a target or texture name as adv_texture_lod_set refuses. Changes, and restores: unit 0's
+ * binding of target and the active unit. Leaves: nothing. */
 adv_result adv_texture_lod_get(GLenum target, GLuint texture, adv_texture_lod* lod);
 
 /* ---- progressive loader -------------------------------------------------------------------- */
@@ -110,19 +111,19 @@ typedef struct adv_texture_loader {
  * Errors (logged; *l zeroed): ADV_ERR_INVALID_ARGUMENT for a chain that is empty, short,
  * has a level of the wrong size, channels or type, or is larger than GL_MAX_TEXTURE_SIZE; srgb
  * on a chain that is not U8 RGB or RGBA; a lod_ramp outside [0, 1] or not a number.
- * Changes: GL_TEXTURE_2D's binding on the active unit, the unpack state (alignment, row
- * length, skips, unpack buffer): all restored. */
+ * Changes, and restores: unit 0's GL_TEXTURE_2D binding and the active unit, the
+ * pixel-unpack state (every GL_UNPACK_* parameter, the unpack buffer). Leaves: nothing. */
 adv_result adv_texture_loader_init(adv_texture_loader* l, const adv_mip_chain* chain,
                                    const adv_texture_loader_desc* desc);
 
 /* One step: upload up to texels_per_step texels (a whole level when 0) of the levels not yet
  * loaded, coarsest first, then set BASE_LEVEL to the finest complete level and ease MIN_LOD
  * (lod_ramp) or set it to 0. Returns the texels uploaded by this step (0 once everything is
- * loaded; the ramp still advances). Changes: as init, all restored. */
+ * loaded; the ramp still advances). Changes, and restores: as init. Leaves: nothing. */
 size_t adv_texture_loader_step(adv_texture_loader* l);
 
 /* Upload everything left and end the ramp: BASE_LEVEL 0, MIN_LOD 0. The chain may be freed
- * afterwards. */
+ * afterwards. Changes, and restores: as init. Leaves: nothing. */
 void adv_texture_loader_finish(adv_texture_loader* l);
 
 /* The finest level loaded completely (BASE_LEVEL). */

@@ -48,23 +48,24 @@ typedef struct adv_roaming_texture {
 /* Create the texture and load the window whose top-left image texel is (x, y). The window
  * must fit in the image: 0 <= x <= image width - W, likewise y (ADV_ERR_INVALID_ARGUMENT,
  * logged); ADV_ERR_LIMIT (logged) beyond GL_MAX_TEXTURE_SIZE; the source's errors. On failure
- * *rt is zeroed. Changes: what adv_texture_init and adv_texture_subload change (restored). */
+ * *rt is zeroed. Changes, and restores: what adv_texture_init, adv_gl_mesh_init and
+ * adv_texture_subload change. Leaves: nothing. */
 adv_result adv_roaming_texture_init(adv_roaming_texture* rt, const adv_roam_source* source,
                                     int64_t x, int64_t y, const adv_roaming_texture_desc* desc);
 void adv_roaming_texture_deinit(adv_roaming_texture* rt);
 
 /* Move the window's origin to (x, y) (same bounds as init), loading only what is exposed.
  * On an error the window keeps its old origin, but the texels of a failed strip may be
- * partly replaced: the texture is then reloaded whole on the next move. Changes: what
- * adv_texture_subload changes (restored). */
+ * partly replaced: the texture is then reloaded whole on the next move. Changes, and
+ * restores: what adv_texture_subload changes. Leaves: nothing. */
 adv_result adv_roaming_texture_move(adv_roaming_texture* rt, int64_t x, int64_t y);
 
 /* Draw the image region [x, x + w) x [y, y + h) (inside the window; see
  * adv_roam_texture_matrix) as a quad filling the viewport, its top row at the top, with the
  * texture replacing the colour (texenv REPLACE, base RGB(A)). c is the caller's classic
- * pipeline. Requires and changes what adv_classic_draw does (depth test and blending are the
- * caller's: disable depth testing to draw over everything). ADV_ERR_SHADER as
- * adv_classic_begin. */
+ * pipeline. Requires what adv_classic_draw requires (depth test and blending are the
+ * caller's: disable depth testing to draw over everything); changes and restores what it
+ * changes; leaves nothing. ADV_ERR_SHADER as adv_classic_begin. */
 adv_result adv_roaming_texture_draw(const adv_roaming_texture* rt, adv_classic* c, double x,
                                     double y, double w, double h);
 

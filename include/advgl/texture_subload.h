@@ -38,8 +38,9 @@ typedef struct adv_subload_stats {
  * width or height 0 sends nothing and succeeds. ADV_ERR_INVALID_ARGUMENT (logged: which
  * rectangle, its bounds and the image's or texture's size) when the rectangle leaves src or
  * the texture, or src's stride is not a whole number of pixels. stats may be NULL.
- * Changes: the GL_TEXTURE_2D binding of the active unit, GL_PIXEL_UNPACK_BUFFER (0 during the
- * call), GL_UNPACK_ALIGNMENT, ROW_LENGTH, SKIP_PIXELS and SKIP_ROWS: all restored. */
+ * Changes, and restores: unit 0's GL_TEXTURE_2D binding and the active unit, the pixel-unpack
+ * state (every GL_UNPACK_* parameter; GL_PIXEL_UNPACK_BUFFER 0 during the call).
+ * Leaves: nothing. */
 adv_result adv_texture_subload(const adv_texture* t, uint32_t dst_x, uint32_t dst_y,
                                const adv_image* src, uint32_t src_x, uint32_t src_y,
                                uint32_t width, uint32_t height, adv_subload_stats* stats);

@@ -49,7 +49,7 @@ typedef struct adv_tiled_texture {
 /* Cut and upload. ADV_ERR_INVALID_ARGUMENT (logged) for a bad tile size or image;
  * ADV_ERR_LIMIT (logged) when a tile with its border exceeds GL_MAX_TEXTURE_SIZE;
  * ADV_ERR_OUT_OF_MEMORY. On failure *t is zeroed and nothing is left allocated.
- * Changes: what adv_texture_init changes (restored). */
+ * Changes, and restores: what adv_texture_init changes. Leaves: nothing. */
 adv_result adv_tiled_texture_init(adv_tiled_texture* t, const adv_image* image,
                                   const adv_tiled_texture_desc* desc);
 /* Delete the tiles; safe on a zeroed struct; leaves it zeroed. */
@@ -73,7 +73,7 @@ typedef struct adv_tiled_mesh {
 /* Clip the mesh against t's tiles and upload the pieces. ADV_ERR_INVALID_ARGUMENT (logged) for
  * a count that is not a multiple of 3 or an index out of range; ADV_ERR_OUT_OF_MEMORY.
  * The mesh belongs to t's grid: draw it only with t. On failure *m is zeroed.
- * Changes: VAO and buffer bindings (restored to 0). */
+ * Changes, and restores: the VAO and GL_ARRAY_BUFFER bindings. */
 adv_result adv_tiled_mesh_init(adv_tiled_mesh* m, const adv_tiled_texture* t,
                                const adv_tiled_mesh_desc* desc);
 void adv_tiled_mesh_deinit(adv_tiled_mesh* m);
@@ -82,7 +82,8 @@ void adv_tiled_mesh_deinit(adv_tiled_mesh* m);
  * texture fields are the tile's (target 2D, the tile texture, texture_matrix = the tile's
  * matrix; texgen must be off, ADV_ASSERT, since the clipping used the mesh's coordinates).
  * state->texenv and texture_base apply as usual. ADV_ERR_SHADER as adv_classic_begin.
- * Requires and changes what adv_classic_draw does (depth test, blending: the caller's). */
+ * Requires what adv_classic_draw requires (depth test, blending: the caller's); changes and
+ * restores what it changes; leaves nothing. */
 adv_result adv_tiled_texture_draw(const adv_tiled_texture* t, const adv_tiled_mesh* m,
                                   adv_classic* c, const adv_classic_state* state);
 

@@ -97,9 +97,12 @@ adv_result adv_tile_default_size(const adv_tile_render_desc* desc, uint32_t* w, 
  * ADV_ERR_OUT_OF_MEMORY for the band; a target or readback failure; or the first error draw()
  * or band() returned. Tiles are drawn one after another: the band calls come in order,
  * and after an error no more calls are made.
- * Requires: a current GL 3.3 core context. Changes: creates and deletes its target; leaves
- * the framebuffer binding, viewport and scissor as they were (scissor test disabled if it
- * was), and the clear colour restored. */
+ * Requires: a current GL 3.3 core context; GL_RASTERIZER_DISCARD off (which would drop the
+ * clears and draws).
+ * Changes, and restores: the whole state advgl's mechanism saves (src/gl/internal.h), which
+ * includes the framebuffer bindings, viewport, scissor test and box, the clear colour, depth
+ * and stencil values, the pixel-pack state of the readbacks, and whatever draw() changes.
+ * Leaves: nothing (its target is created and deleted). */
 adv_result adv_tile_render(const adv_tile_render_desc* desc);
 
 #ifdef __cplusplus
