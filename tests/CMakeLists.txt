@@ -15,7 +15,8 @@ set(ADVGL_TEST_ENV
 add_library(advgl_test_cpu STATIC common/advgl_test.c common/csg_raycast.c)
 target_include_directories(advgl_test_cpu PUBLIC common)
 target_link_libraries(advgl_test_cpu PUBLIC advgl_nogl PkgConfig::CMOCKA)
-add_library(advgl_test_gl STATIC common/advgl_test.c common/advgl_test_gl.c common/csg_raycast.c)
+add_library(advgl_test_gl STATIC common/advgl_test.c common/advgl_test_gl.c common/csg_raycast.c
+            common/gl_snapshot.c)
 target_include_directories(advgl_test_gl PUBLIC common)
 target_link_libraries(advgl_test_gl PUBLIC advgl_demos advgl PkgConfig::CMOCKA)
 
@@ -42,6 +43,9 @@ set_tests_properties(locale.de_DE PROPERTIES FIXTURES_SETUP comma_locale LABELS 
 set_tests_properties(cpu.mesh_io PROPERTIES FIXTURES_REQUIRED comma_locale
                      ENVIRONMENT "${ADVGL_TEST_ENV};LOCPATH=${CMAKE_BINARY_DIR}/locale")
 advgl_add_tests(gl)
+# gl.state_contract parses the headers for the entry points its table must cover.
+target_compile_definitions(gl_test_state_contract PRIVATE
+                           ADVGL_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include/advgl")
 
 # Every registered demo, headless: no GL error, and a picture that is not uniform.
 add_executable(test_demo demo/test_demo.c)
