@@ -67,7 +67,7 @@ void adv__gl_set_enabled(GLenum cap, GLboolean on)
         glDisable(cap);
 }
 
-static GLint get_int(GLenum name)
+GLint adv__gl_int(GLenum name)
 {
     GLint v = 0;
     glGetIntegerv(name, &v);
@@ -76,7 +76,7 @@ static GLint get_int(GLenum name)
 
 static GLint capped(GLenum limit, GLint cap)
 {
-    GLint n = get_int(limit);
+    GLint n = adv__gl_int(limit);
     return n < cap ? n : cap;
 }
 
@@ -101,13 +101,13 @@ static const store_names unpack_names = {
 
 static void store_get(const store_names* n, adv__gl_pixel_store* p)
 {
-    p->alignment = get_int(n->alignment);
-    p->row_length = get_int(n->row_length);
-    p->image_height = get_int(n->image_height);
-    p->skip_pixels = get_int(n->skip_pixels);
-    p->skip_rows = get_int(n->skip_rows);
-    p->skip_images = get_int(n->skip_images);
-    p->buffer = get_int(n->buffer_binding);
+    p->alignment = adv__gl_int(n->alignment);
+    p->row_length = adv__gl_int(n->row_length);
+    p->image_height = adv__gl_int(n->image_height);
+    p->skip_pixels = adv__gl_int(n->skip_pixels);
+    p->skip_rows = adv__gl_int(n->skip_rows);
+    p->skip_images = adv__gl_int(n->skip_images);
+    p->buffer = adv__gl_int(n->buffer_binding);
     glGetBooleanv(n->swap_bytes, &p->swap_bytes);
     glGetBooleanv(n->lsb_first, &p->lsb_first);
 }
@@ -153,26 +153,26 @@ void adv__gl_pack_begin(adv__gl_pixel_store* saved, const adv__gl_pixel_store* w
 
 static void save_framebuffers(adv__gl_state* s)
 {
-    s->draw_fbo = get_int(GL_DRAW_FRAMEBUFFER_BINDING);
-    s->read_fbo = get_int(GL_READ_FRAMEBUFFER_BINDING);
-    s->renderbuffer = get_int(GL_RENDERBUFFER_BINDING);
+    s->draw_fbo = adv__gl_int(GL_DRAW_FRAMEBUFFER_BINDING);
+    s->read_fbo = adv__gl_int(GL_READ_FRAMEBUFFER_BINDING);
+    s->renderbuffer = adv__gl_int(GL_RENDERBUFFER_BINDING);
     if (!(s->groups & ADV__GL_DRAW_BUFFERS))
         return;
     s->draw_buffer_count = capped(GL_MAX_DRAW_BUFFERS, ADV__GL_MAX_DRAW_BUFFERS);
     for (GLint i = 0; i < s->draw_buffer_count; i++)
-        s->draw_buffers[i] = get_int((GLenum)(GL_DRAW_BUFFER0 + i));
-    s->read_buffer = get_int(GL_READ_BUFFER);
+        s->draw_buffers[i] = adv__gl_int((GLenum)(GL_DRAW_BUFFER0 + i));
+    s->read_buffer = adv__gl_int(GL_READ_BUFFER);
 }
 
 static void save_vertex(adv__gl_state* s)
 {
     if (s->groups & ADV__GL_PROGRAM)
-        s->program = get_int(GL_CURRENT_PROGRAM);
+        s->program = adv__gl_int(GL_CURRENT_PROGRAM);
     if (s->groups & ADV__GL_VERTEX) {
-        s->vao = get_int(GL_VERTEX_ARRAY_BINDING);
-        s->element_buffer = get_int(GL_ELEMENT_ARRAY_BUFFER_BINDING);
-        s->array_buffer = get_int(GL_ARRAY_BUFFER_BINDING);
-        s->restart_index = get_int(GL_PRIMITIVE_RESTART_INDEX);
+        s->vao = adv__gl_int(GL_VERTEX_ARRAY_BINDING);
+        s->element_buffer = adv__gl_int(GL_ELEMENT_ARRAY_BUFFER_BINDING);
+        s->array_buffer = adv__gl_int(GL_ARRAY_BUFFER_BINDING);
+        s->restart_index = adv__gl_int(GL_PRIMITIVE_RESTART_INDEX);
     }
     if (s->groups & ADV__GL_ATTRIBS) {
         s->attrib_count = capped(GL_MAX_VERTEX_ATTRIBS, ADV__GL_MAX_ATTRIBS);
@@ -183,33 +183,33 @@ static void save_vertex(adv__gl_state* s)
 
 static void save_textures(adv__gl_state* s, unsigned units)
 {
-    s->active_texture = get_int(GL_ACTIVE_TEXTURE);
+    s->active_texture = adv__gl_int(GL_ACTIVE_TEXTURE);
     s->unit_count = capped(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, ADV__GL_MAX_TEXTURE_UNITS);
     if (units != 0 && (GLint)units < s->unit_count)
         s->unit_count = (GLint)units;
     for (GLint u = s->unit_count; u-- > 0;) { /* ends on unit 0 */
         glActiveTexture((GLenum)(GL_TEXTURE0 + u));
         for (int t = 0; t < ADV__GL_TEXTURE_TARGETS; t++)
-            s->textures[u][t] = get_int(targets[t][1]);
-        s->samplers[u] = get_int(GL_SAMPLER_BINDING);
+            s->textures[u][t] = adv__gl_int(targets[t][1]);
+        s->samplers[u] = adv__gl_int(GL_SAMPLER_BINDING);
     }
 }
 
 static void save_stencil_face(adv__gl_stencil_face* f, bool back)
 {
-    f->func = get_int(back ? GL_STENCIL_BACK_FUNC : GL_STENCIL_FUNC);
-    f->ref = get_int(back ? GL_STENCIL_BACK_REF : GL_STENCIL_REF);
-    f->value_mask = get_int(back ? GL_STENCIL_BACK_VALUE_MASK : GL_STENCIL_VALUE_MASK);
-    f->write_mask = get_int(back ? GL_STENCIL_BACK_WRITEMASK : GL_STENCIL_WRITEMASK);
-    f->fail = get_int(back ? GL_STENCIL_BACK_FAIL : GL_STENCIL_FAIL);
-    f->zfail = get_int(back ? GL_STENCIL_BACK_PASS_DEPTH_FAIL : GL_STENCIL_PASS_DEPTH_FAIL);
-    f->zpass = get_int(back ? GL_STENCIL_BACK_PASS_DEPTH_PASS : GL_STENCIL_PASS_DEPTH_PASS);
+    f->func = adv__gl_int(back ? GL_STENCIL_BACK_FUNC : GL_STENCIL_FUNC);
+    f->ref = adv__gl_int(back ? GL_STENCIL_BACK_REF : GL_STENCIL_REF);
+    f->value_mask = adv__gl_int(back ? GL_STENCIL_BACK_VALUE_MASK : GL_STENCIL_VALUE_MASK);
+    f->write_mask = adv__gl_int(back ? GL_STENCIL_BACK_WRITEMASK : GL_STENCIL_WRITEMASK);
+    f->fail = adv__gl_int(back ? GL_STENCIL_BACK_FAIL : GL_STENCIL_FAIL);
+    f->zfail = adv__gl_int(back ? GL_STENCIL_BACK_PASS_DEPTH_FAIL : GL_STENCIL_PASS_DEPTH_FAIL);
+    f->zpass = adv__gl_int(back ? GL_STENCIL_BACK_PASS_DEPTH_PASS : GL_STENCIL_PASS_DEPTH_PASS);
 }
 
 static void save_fragment(adv__gl_state* s)
 {
     if (s->groups & ADV__GL_DEPTH) {
-        s->depth_func = get_int(GL_DEPTH_FUNC);
+        s->depth_func = adv__gl_int(GL_DEPTH_FUNC);
         glGetBooleanv(GL_DEPTH_WRITEMASK, &s->depth_mask);
     }
     if (s->groups & ADV__GL_STENCIL) {
@@ -218,13 +218,13 @@ static void save_fragment(adv__gl_state* s)
     }
     if (!(s->groups & ADV__GL_BLEND))
         return;
-    s->blend_src_rgb = get_int(GL_BLEND_SRC_RGB);
-    s->blend_dst_rgb = get_int(GL_BLEND_DST_RGB);
-    s->blend_src_alpha = get_int(GL_BLEND_SRC_ALPHA);
-    s->blend_dst_alpha = get_int(GL_BLEND_DST_ALPHA);
-    s->blend_eq_rgb = get_int(GL_BLEND_EQUATION_RGB);
-    s->blend_eq_alpha = get_int(GL_BLEND_EQUATION_ALPHA);
-    s->logic_op_mode = get_int(GL_LOGIC_OP_MODE);
+    s->blend_src_rgb = adv__gl_int(GL_BLEND_SRC_RGB);
+    s->blend_dst_rgb = adv__gl_int(GL_BLEND_DST_RGB);
+    s->blend_src_alpha = adv__gl_int(GL_BLEND_SRC_ALPHA);
+    s->blend_dst_alpha = adv__gl_int(GL_BLEND_DST_ALPHA);
+    s->blend_eq_rgb = adv__gl_int(GL_BLEND_EQUATION_RGB);
+    s->blend_eq_alpha = adv__gl_int(GL_BLEND_EQUATION_ALPHA);
+    s->logic_op_mode = adv__gl_int(GL_LOGIC_OP_MODE);
     glGetFloatv(GL_BLEND_COLOR, s->blend_color);
     s->draw_buffer_count = capped(GL_MAX_DRAW_BUFFERS, ADV__GL_MAX_DRAW_BUFFERS);
     for (GLint i = 0; i < s->draw_buffer_count; i++) {
@@ -236,13 +236,13 @@ static void save_fragment(adv__gl_state* s)
 static void save_raster(adv__gl_state* s)
 {
     glGetIntegerv(GL_POLYGON_MODE, s->polygon_mode);
-    s->cull_face_mode = get_int(GL_CULL_FACE_MODE);
-    s->front_face = get_int(GL_FRONT_FACE);
-    s->provoking_vertex = get_int(GL_PROVOKING_VERTEX);
-    s->sprite_origin = get_int(GL_POINT_SPRITE_COORD_ORIGIN);
+    s->cull_face_mode = adv__gl_int(GL_CULL_FACE_MODE);
+    s->front_face = adv__gl_int(GL_FRONT_FACE);
+    s->provoking_vertex = adv__gl_int(GL_PROVOKING_VERTEX);
+    s->sprite_origin = adv__gl_int(GL_POINT_SPRITE_COORD_ORIGIN);
     glGetIntegeri_v(GL_SAMPLE_MASK_VALUE, 0, &s->sample_mask);
     for (int i = 0; i < 4; i++)
-        s->hints[i] = get_int(hints[i]);
+        s->hints[i] = adv__gl_int(hints[i]);
     glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &s->offset_factor);
     glGetFloatv(GL_POLYGON_OFFSET_UNITS, &s->offset_units);
     glGetFloatv(GL_LINE_WIDTH, &s->line_width);
@@ -275,12 +275,12 @@ void adv__gl_state_save_only(adv__gl_state* s, unsigned groups)
     if (s->groups & ADV__GL_PIXEL_STORE) {
         store_get(&pack_names, &s->pack);
         store_get(&unpack_names, &s->unpack);
-        s->clamp_read_color = get_int(GL_CLAMP_READ_COLOR);
+        s->clamp_read_color = adv__gl_int(GL_CLAMP_READ_COLOR);
     }
     if (s->groups & ADV__GL_CLEAR) {
         glGetFloatv(GL_COLOR_CLEAR_VALUE, s->clear_color);
         glGetDoublev(GL_DEPTH_CLEAR_VALUE, &s->clear_depth);
-        s->clear_stencil = get_int(GL_STENCIL_CLEAR_VALUE);
+        s->clear_stencil = adv__gl_int(GL_STENCIL_CLEAR_VALUE);
     }
     for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++)
         if (s->groups & caps[i].group)
@@ -303,14 +303,14 @@ static void restore_draw_buffers(const adv__gl_state* s)
 {
     bool differs = false;
     for (GLint i = 0; i < s->draw_buffer_count; i++)
-        differs |= get_int((GLenum)(GL_DRAW_BUFFER0 + i)) != s->draw_buffers[i];
+        differs |= adv__gl_int((GLenum)(GL_DRAW_BUFFER0 + i)) != s->draw_buffers[i];
     if (differs) {
         GLenum buffers[ADV__GL_MAX_DRAW_BUFFERS];
         for (GLint i = 0; i < s->draw_buffer_count; i++)
             buffers[i] = (GLenum)s->draw_buffers[i];
         glDrawBuffers(s->draw_fbo == 0 ? 1 : s->draw_buffer_count, buffers);
     }
-    if (get_int(GL_READ_BUFFER) != s->read_buffer)
+    if (adv__gl_int(GL_READ_BUFFER) != s->read_buffer)
         glReadBuffer((GLenum)s->read_buffer);
 }
 
@@ -330,7 +330,7 @@ static void restore_vertex(const adv__gl_state* s)
     if (s->groups & ADV__GL_VERTEX) {
         glBindVertexArray((GLuint)s->vao);
         /* VAO state: a pass that bound one while the caller's VAO was bound changed it. */
-        if (s->vao != 0 && get_int(GL_ELEMENT_ARRAY_BUFFER_BINDING) != s->element_buffer)
+        if (s->vao != 0 && adv__gl_int(GL_ELEMENT_ARRAY_BUFFER_BINDING) != s->element_buffer)
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, (GLuint)s->element_buffer);
         glBindBuffer(GL_ARRAY_BUFFER, (GLuint)s->array_buffer);
         glPrimitiveRestartIndex((GLuint)s->restart_index);

@@ -175,6 +175,8 @@ void adv__gl_state_save_only(adv__gl_state* s, unsigned groups);
 void adv__gl_state_restore(const adv__gl_state* s);
 
 void adv__gl_set_enabled(GLenum cap, GLboolean on);
+/* glGetIntegerv of a single value. */
+GLint adv__gl_int(GLenum name);
 
 /* What adv_classic_begin changes (program, current attributes, clip distances, units 0 and 1):
  * the groups a caller of begin saves to give the caller's state back. */

@@ -77,25 +77,18 @@ static void depth_stencil_bits(int* depth, int* stencil)
     *stencil = s;
 }
 
-static int get_int(GLenum name)
-{
-    GLint v = 0;
-    glGetIntegerv(name, &v);
-    return v;
-}
-
 void adv_gl_limits_query(adv_gl_limits* out)
 {
     ADV_ASSERT(out);
     *out = (adv_gl_limits){ 0 };
-    out->max_texture_size = get_int(GL_MAX_TEXTURE_SIZE);
-    out->max_3d_texture_size = get_int(GL_MAX_3D_TEXTURE_SIZE);
-    out->max_cube_map_size = get_int(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
-    out->max_renderbuffer_size = get_int(GL_MAX_RENDERBUFFER_SIZE);
-    out->max_samples = get_int(GL_MAX_SAMPLES);
-    out->max_clip_distances = get_int(GL_MAX_CLIP_DISTANCES);
-    out->max_color_attachments = get_int(GL_MAX_COLOR_ATTACHMENTS);
-    out->max_texture_units = get_int(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+    out->max_texture_size = adv__gl_int(GL_MAX_TEXTURE_SIZE);
+    out->max_3d_texture_size = adv__gl_int(GL_MAX_3D_TEXTURE_SIZE);
+    out->max_cube_map_size = adv__gl_int(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
+    out->max_renderbuffer_size = adv__gl_int(GL_MAX_RENDERBUFFER_SIZE);
+    out->max_samples = adv__gl_int(GL_MAX_SAMPLES);
+    out->max_clip_distances = adv__gl_int(GL_MAX_CLIP_DISTANCES);
+    out->max_color_attachments = adv__gl_int(GL_MAX_COLOR_ATTACHMENTS);
+    out->max_texture_units = adv__gl_int(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
     GLint viewport[2] = { 0, 0 };
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
     out->max_viewport[0] = viewport[0];
