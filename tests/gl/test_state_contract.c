@@ -330,11 +330,18 @@ static void apply_caller_state(void)
 
 /* ---- values a header Requires ------------------------------------------------------------------ */
 
-/* adv_capping_draw: glFrontFace(GL_CCW) and polygon mode GL_FILL. */
+/* adv_capping_draw: glFrontFace(GL_CCW), polygon mode GL_FILL, GL_RASTERIZER_DISCARD off. */
 static void require_capping(void)
 {
     glFrontFace(GL_CCW);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_RASTERIZER_DISCARD);
+}
+
+/* adv_tile_render: GL_RASTERIZER_DISCARD off. */
+static void require_no_discard(void)
+{
+    glDisable(GL_RASTERIZER_DISCARD);
 }
 
 /* adv_fullscreen_draw, adv_gl_mesh_draw: a program bound (the caller's is). */
@@ -624,10 +631,23 @@ static adv_result call_accum_add_pass(void)
 {
     return adv_accum_add_pass(&fx.accum, fx.target.color_tex, 1, 4);
 }
+/* What a scene callback may do: change state and not restore it (adv_accum_jitter and
+ * adv_tile_render give it back). */
+static void scribble(void)
+{
+    glStencilOpSeparate(GL_BACK, GL_ZERO, GL_INVERT, GL_KEEP);
+    glActiveTexture(GL_TEXTURE7);
+    glBindTexture(GL_TEXTURE_2D, fx.texture.id);
+    glEnable(GL_CLIP_DISTANCE0);
+    glLineWidth(4.0f);
+    glUseProgram(0);
+}
+
 static void jitter_draw(const adv_accum_pass* pass, void* user)
 {
     (void)pass, (void)user;
     glClear(GL_COLOR_BUFFER_BIT);
+    scribble();
 }
 static adv_result call_accum_jitter(void)
 {
@@ -890,6 +910,7 @@ static adv_result call_tiled_draw(void)
 static adv_result tile_draw(void* user, const adv_tile_view* v)
 {
     (void)user, (void)v;
+    scribble();
     return ADV_OK;
 }
 static adv_result tile_band(void* user, const adv_image* band)
@@ -1054,7 +1075,7 @@ static const row rows[] = {
     { .name = "adv_tiled_texture_draw", .call = call_tiled_draw },
     /* tiling_gl.h */
     { .name = "adv_tile_default_size", .call = call_tile_default_size },
-    { .name = "adv_tile_render", .call = call_tile_render },
+    { .name = "adv_tile_render", .call = call_tile_render, .require = require_no_discard },
     /* context.h */
     { .name = "adv_context_create + adv_context_destroy (a second context, then this one current)", .call = call_context_create },
     { .name = "adv_context_make_current", .call = call_make_current },
