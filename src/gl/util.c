@@ -56,10 +56,8 @@ void adv_gl_label(GLenum identifier, GLuint name, const char* label)
 /* Depth and stencil bits of a scratch depth24-stencil8 renderbuffer attachment. */
 static void depth_stencil_bits(int* depth, int* stencil)
 {
-    GLint draw = 0, read = 0, rb_binding = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-    glGetIntegerv(GL_RENDERBUFFER_BINDING, &rb_binding);
+    adv__gl_state saved;
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS);
     GLuint fbo = 0, rb = 0;
     glGenFramebuffers(1, &fbo);
     glGenRenderbuffers(1, &rb);
@@ -72,34 +70,25 @@ static void depth_stencil_bits(int* depth, int* stencil)
                                           GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &d);
     glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
                                           GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &s);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (GLuint)draw);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, (GLuint)read);
-    glBindRenderbuffer(GL_RENDERBUFFER, (GLuint)rb_binding);
+    adv__gl_state_restore(&saved);
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &rb);
     *depth = d;
     *stencil = s;
 }
 
-static int get_int(GLenum name)
-{
-    GLint v = 0;
-    glGetIntegerv(name, &v);
-    return v;
-}
-
 void adv_gl_limits_query(adv_gl_limits* out)
 {
     ADV_ASSERT(out);
     *out = (adv_gl_limits){ 0 };
-    out->max_texture_size = get_int(GL_MAX_TEXTURE_SIZE);
-    out->max_3d_texture_size = get_int(GL_MAX_3D_TEXTURE_SIZE);
-    out->max_cube_map_size = get_int(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
-    out->max_renderbuffer_size = get_int(GL_MAX_RENDERBUFFER_SIZE);
-    out->max_samples = get_int(GL_MAX_SAMPLES);
-    out->max_clip_distances = get_int(GL_MAX_CLIP_DISTANCES);
-    out->max_color_attachments = get_int(GL_MAX_COLOR_ATTACHMENTS);
-    out->max_texture_units = get_int(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+    out->max_texture_size = adv__gl_int(GL_MAX_TEXTURE_SIZE);
+    out->max_3d_texture_size = adv__gl_int(GL_MAX_3D_TEXTURE_SIZE);
+    out->max_cube_map_size = adv__gl_int(GL_MAX_CUBE_MAP_TEXTURE_SIZE);
+    out->max_renderbuffer_size = adv__gl_int(GL_MAX_RENDERBUFFER_SIZE);
+    out->max_samples = adv__gl_int(GL_MAX_SAMPLES);
+    out->max_clip_distances = adv__gl_int(GL_MAX_CLIP_DISTANCES);
+    out->max_color_attachments = adv__gl_int(GL_MAX_COLOR_ATTACHMENTS);
+    out->max_texture_units = adv__gl_int(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
     GLint viewport[2] = { 0, 0 };
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
     out->max_viewport[0] = viewport[0];
