@@ -1,6 +1,7 @@
 /*
  * advgl/csg.h -- CSG trees for stencil CSG (course 3.6): parse, normalize, prune, sum of
- * products, partial products, and the convexity of a mesh.
+ * products, partial products, the convexity of a mesh, and the geometry the renderer culls
+ * with (convex planes, boxes inside them, screen rectangles of boxes).
  *
  * Layer: advgl_geom (core, libm; no GL).
  *
@@ -183,6 +184,79 @@ void adv_csg_partials_deinit(adv_csg_partials* p);
  * corner diagonals) and 38 more spread over the sphere. 0 for an empty mesh.
  */
 uint32_t adv_mesh_convexity(const adv_mesh* m);
+
+/* ---- culling: convex primitives and screen rectangles -----------------------------------
+ * What a stencil CSG renderer culls with (advgl/csg_gl.h applies them every frame): the face
+ * planes of an exactly convex primitive, whether a box lies wholly inside such a primitive
+ * (then intersecting with it trims nothing in the box, and subtracting it leaves nothing),
+ * and the pixels a box can cover on the screen (partials whose rectangles are disjoint can
+ * share one round through the stencil buffer). Implemented in src/geom/csg_culling.c.
+ */
+
+/* A plane with unit normal `normal` pointing out of the solid: the points p with
+ * dot(normal, p) <= offset are inside (on its side of the plane). */
+typedef struct adv_csg_plane {
+    float normal[3];
+    float offset;
+} adv_csg_plane;
+
+/*
+ * The face planes of m when m is exactly convex: every vertex on or behind every face's
+ * plane (the plane of the face's first three corners), within 1e-5 of the mesh size
+ * (adv_mesh_size). Then writes one plane per face that has one (degenerate faces, whose
+ * first three corners are collinear, bound nothing and are skipped) into dst, which holds
+ * m->face_count planes, sets *count and returns true; a mesh without faces gives none. Else
+ * false, with *count = 0 and dst undefined. O(faces x vertices), no allocation; for large
+ * meshes decide with adv_mesh_convexity (O(n log n)) first.
+ */
+bool adv_csg_convex_planes(adv_csg_plane* dst, size_t* count, const adv_mesh* m);
+
+/* Whether every point of the box lies inside the convex solid bounded by planes[0 .. count)
+ * (the intersection of their inside half-spaces), allowing up to tol outside each plane
+ * (tol < 0: at least -tol inside). Per plane, the box's corner farthest along the normal
+ * decides. True for an empty box and for no planes (the whole space). */
+bool adv_csg_box_inside(const adv_box3* box, const adv_csg_plane* planes, size_t count, float tol);
+
+/* A rectangle of pixels, half-open: [x0, x1) x [y0, y1) in GL window coordinates (origin at
+ * the lower left). Empty when x0 >= x1 or y0 >= y1. */
+typedef struct adv_csg_rect {
+    int x0, y0, x1, y1;
+} adv_csg_rect;
+
+static inline bool adv_csg_rect_is_empty(adv_csg_rect r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
+/* The pixels in both (possibly empty). */
+static inline adv_csg_rect adv_csg_rect_intersect(adv_csg_rect a, adv_csg_rect b)
+{
+    adv_csg_rect r = { a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
+                       a.y1 < b.y1 ? a.y1 : b.y1 };
+    return r;
+}
+/* The smallest rectangle holding both; an empty one adds nothing. */
+static inline adv_csg_rect adv_csg_rect_union(adv_csg_rect a, adv_csg_rect b)
+{
+    if (adv_csg_rect_is_empty(a))
+        return b;
+    if (adv_csg_rect_is_empty(b))
+        return a;
+    adv_csg_rect r = { a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0, a.x1 > b.x1 ? a.x1 : b.x1,
+                       a.y1 > b.y1 ? a.y1 : b.y1 };
+    return r;
+}
+/* Whether they share a pixel (touching rectangles do not). */
+static inline bool adv_csg_rect_overlap(adv_csg_rect a, adv_csg_rect b)
+{
+    return !adv_csg_rect_is_empty(adv_csg_rect_intersect(a, b));
+}
+
+/*
+ * The pixels of a width x height viewport that the box can cover under view_proj (column-
+ * major, world to clip space): the bounding rectangle of its eight projected corners (NDC
+ * limited to -2 .. 2), padded by one pixel, clipped to the viewport. Conservative: the whole
+ * viewport when a corner is at or behind the eye plane (clip w <= 1e-6). With cull_far,
+ * empty when every corner lies beyond the far plane (clip z > w). Empty for an empty box.
+ */
+adv_csg_rect adv_csg_box_rect(const adv_box3* box, const float view_proj[16], int width, int height,
+                              bool cull_far);
 
 #ifdef __cplusplus
 }
