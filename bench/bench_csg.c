@@ -344,7 +344,7 @@ static adv_result advgl_setup(advgl_run* a, const csg_case* c, int size)
     memcpy(a->view.proj, c->proj, sizeof a->view.proj);
     memcpy(a->view.light, s->light, sizeof a->view.light);
     memcpy(a->view.background, s->background, sizeof a->view.background);
-    adv_result r = adv_csg_renderer_create(&a->renderer);
+    adv_result r = adv_csg_renderer_create(&a->renderer, NULL);
     if (r == ADV_OK)
         r = adv_csg_renderer_set_meshes(a->renderer, c->prepared.meshes, c->prepared.colors,
                                         c->prepared.shape_count);

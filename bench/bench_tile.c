@@ -138,7 +138,7 @@ static int setup(bench* b, const char* scene)
 {
     if (adv_scene_load(scene, &b->scene, NULL) != ADV_OK ||
         adv_scene_csg_build(&b->prepared, &b->scene, NULL, NULL, NULL) != ADV_OK ||
-        adv_csg_renderer_create(&b->renderer) != ADV_OK)
+        adv_csg_renderer_create(&b->renderer, NULL) != ADV_OK)
         return 1;
     size_t n = b->prepared.shape_count;
     adv_csg_shape* shapes = calloc(n, sizeof *shapes);

@@ -87,7 +87,7 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = prepare((int)ctx->params[P_EXPR]);
     if (r == ADV_OK)
-        r = adv_csg_renderer_create(&s.renderer);
+        r = adv_csg_renderer_create(&s.renderer, NULL);
     if (r == ADV_OK)
         r = upload();
     if (r == ADV_OK)

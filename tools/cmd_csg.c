@@ -194,7 +194,7 @@ static int setup(csg_run* run, const csg_options* o)
         return cli_runtime_error(&cmd_csg, "no OpenGL 3.3 context: %s", adv_result_string(r));
     r = adv_target_init(&run->target, &(adv_target_desc){ .width = o->width, .height = o->height });
     if (r == ADV_OK)
-        r = adv_csg_renderer_create(&run->renderer);
+        r = adv_csg_renderer_create(&run->renderer, NULL);
     if (r == ADV_OK)
         r = adv_csg_renderer_set_meshes(run->renderer, run->prepared.meshes, run->prepared.colors,
                                         run->prepared.shape_count);

@@ -114,7 +114,7 @@ static void tile_run_deinit(tile_run* run)
 
 static adv_result upload_csg(tile_run* run)
 {
-    adv_result r = adv_csg_renderer_create(&run->renderer);
+    adv_result r = adv_csg_renderer_create(&run->renderer, NULL);
     if (r == ADV_OK)
         r = adv_csg_renderer_set_meshes(run->renderer, run->prepared.meshes, run->prepared.colors,
                                         run->prepared.shape_count);

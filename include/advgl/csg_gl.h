@@ -17,11 +17,36 @@
  * expression with adv_solid_halfspace (advgl/solids.h); the cap is that primitive's plane face,
  * trimmed like every other surface, so concave and shelled results get correct caps.
  *
- * Needs a current GL 3.3 core context; every call leaves GL state as the driver expects
- * (default state except the bound framebuffer and viewport, which are restored).
+ * Sources: src/gl/csg_gl.c (entry points and the frame), csg_gl_passes.c (the GL passes),
+ * csg_gl_resources.c (buffers, programs, shapes); the culling geometry is advgl/csg.h's.
+ *
+ * State contract of every function here (the creating context current for all of them):
+ *   Requires: glFrontFace(GL_CCW) (the shapes' outward faces turn counter-clockwise),
+ *             glDepthRange(0, 1) and GL_RASTERIZER_DISCARD off; adv_csg_draw and
+ *             adv_csg_shade also want the bound framebuffer and viewport described there.
+ *   Changes, for the duration of the call, and restores: the draw and read framebuffer
+ *             bindings, the viewport, the scissor test and box, the current program, the
+ *             VAO and GL_ARRAY_BUFFER bindings, the active texture unit and the GL_TEXTURE_2D
+ *             and sampler bindings of units 0 and 1, GL_DEPTH_TEST, the depth function and
+ *             write mask, GL_DEPTH_CLAMP, GL_STENCIL_TEST and both faces' stencil functions,
+ *             operations and write masks, GL_CULL_FACE and the culled face, the polygon
+ *             mode, GL_POLYGON_OFFSET_FILL and its factor and units, GL_BLEND,
+ *             GL_COLOR_LOGIC_OP, the colour mask (GL_BLEND and the colour mask as draw
+ *             buffer 0 had them, restored with glEnable/glDisable and glColorMask),
+ *             GL_CLIP_DISTANCE0-7, GL_PRIMITIVE_RESTART and its index, the pixel-pack state
+ *             (readbacks: alignment, row length, skips, GL_PIXEL_PACK_BUFFER) and the
+ *             pixel-unpack state (making the buffers). The passes set each of these as they
+ *             need it, so none of the caller's values leaks into the picture.
+ *   Leaves: the contents of the bound framebuffer as each function says (only adv_csg_draw
+ *           and adv_csg_shade write into it); everything else as it was, including the clear
+ *           colour, depth and stencil values, the blend equations and factors, texture units
+ *           2 and up and the other texture targets of units 0 and 1. GL_FRAMEBUFFER_SRGB and
+ *           the multisample coverage state apply, as set, to what adv_csg_draw and
+ *           adv_csg_shade write. tests/gl/test_csg.c (test_state_contract) holds every
+ *           function to this from a state unlike GL's defaults.
  */
-#ifndef ADVGL_CSG_RENDER_H
-#define ADVGL_CSG_RENDER_H
+#ifndef ADVGL_CSG_GL_H
+#define ADVGL_CSG_GL_H
 
 #include <advgl/csg.h>
 #include <advgl/gl.h>
@@ -58,7 +83,18 @@ typedef struct adv_csg_stats {
     size_t extra_layers;   /* layers found beyond the declared convexity */
 } adv_csg_stats;
 
-adv_result adv_csg_renderer_create(adv_csg_renderer** out);
+typedef struct adv_csg_renderer_desc {
+    const adv_allocator* allocator; /* every host allocation of the renderer: the object, its
+                                       shape tables and convex planes, the per-frame arrays,
+                                       the readback scratch and the images adv_csg_read_ids
+                                       and adv_csg_read_depth make (adv_image_deinit frees
+                                       them through it). Must outlive them. NULL: malloc */
+} adv_csg_renderer_desc;
+
+/* A renderer without shapes into *out (NULL on failure). desc may be NULL (defaults).
+ * ADV_ERR_OUT_OF_MEMORY, or adv_program_init's error (ADV_ERR_SHADER, logged). */
+adv_result adv_csg_renderer_create(adv_csg_renderer** out, const adv_csg_renderer_desc* desc);
+/* Frees everything, GL objects included; r may be NULL. */
 void adv_csg_renderer_destroy(adv_csg_renderer* r);
 
 /* Upload the primitives (copied to GL buffers; the meshes may be freed afterwards).
@@ -68,7 +104,9 @@ adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape*
 adv_result adv_csg_renderer_set_meshes(adv_csg_renderer* r, const adv_mesh* const* meshes,
                                        const float (*colors)[4], size_t count);
 
-/* Compute the CSG solid of `partials` (indices into the shapes) for the view. */
+/* Compute the CSG solid of `partials` (indices into the shapes) for the view into the
+ * renderer's result buffers (made, or remade at another size, here); the bound framebuffer
+ * is not touched. */
 adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
                           adv_csg_stats* stats);
 
@@ -85,7 +123,9 @@ adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* partials, c
 /* Copy the result (lit with per-primitive colours and the view's light; the view's
  * background where nothing is, depth 1 there) with its depth into the bound framebuffer at
  * its viewport's origin; the viewport must be v->width x v->height. A blit when the
- * framebuffer has a depth24-stencil8 single-sampled attachment, else a full-screen pass. */
+ * framebuffer has a depth24-stencil8 single-sampled attachment, else a full-screen pass
+ * (reading R on texture units 0 and 1, whose bindings are restored). The framebuffer's
+ * stencil is untouched. */
 void adv_csg_shade(adv_csg_renderer* r);
 
 /* The result as one-channel F32 images, top row first. ids (only after a render with
@@ -98,4 +138,4 @@ adv_result adv_csg_read_depth(adv_csg_renderer* r, adv_image* out);
 #ifdef __cplusplus
 }
 #endif
-#endif /* ADVGL_CSG_RENDER_H */
+#endif /* ADVGL_CSG_GL_H */

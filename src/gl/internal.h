@@ -53,6 +53,16 @@ typedef struct adv__gl_unpack {
 void adv__gl_unpack_begin(adv__gl_unpack* saved, const adv__gl_unpack* with);
 void adv__gl_unpack_set(const adv__gl_unpack* u);
 
+/* The pixel-pack state a readback depends on: GL_PACK_* and the pack buffer binding (a
+ * caller's pack buffer or row length would send glReadPixels elsewhere). adv__gl_pack_begin
+ * saves it into *saved and sets tightly packed rows into client memory (alignment 1, no row
+ * length or skips, no pack buffer); adv__gl_pack_end(saved) gives it back. In target.c. */
+typedef struct adv__gl_pack {
+    GLint alignment, row_length, skip_rows, skip_pixels, buffer;
+} adv__gl_pack;
+void adv__gl_pack_begin(adv__gl_pack* saved);
+void adv__gl_pack_end(const adv__gl_pack* saved);
+
 /* GL_TEXTURE_BINDING_* of a texture target (1D, 2D, 3D, cube map; anything else: 2D's). */
 GLenum adv__gl_texture_binding(GLenum target);
 

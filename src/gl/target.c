@@ -227,34 +227,27 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
     return adv_gl_read_pixels(t->fbo, 0, 0, t->width, t->height, type, img);
 }
 
-/* Pixel-pack state glReadPixels depends on, saved so a caller's PBO or row length survives. */
-typedef struct pack_state {
-    GLint alignment, row_length, skip_rows, skip_pixels, buffer;
-} pack_state;
-
-static pack_state set_pack_state(void)
+void adv__gl_pack_begin(adv__gl_pack* saved)
 {
-    pack_state s;
-    glGetIntegerv(GL_PACK_ALIGNMENT, &s.alignment);
-    glGetIntegerv(GL_PACK_ROW_LENGTH, &s.row_length);
-    glGetIntegerv(GL_PACK_SKIP_ROWS, &s.skip_rows);
-    glGetIntegerv(GL_PACK_SKIP_PIXELS, &s.skip_pixels);
-    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &s.buffer);
+    glGetIntegerv(GL_PACK_ALIGNMENT, &saved->alignment);
+    glGetIntegerv(GL_PACK_ROW_LENGTH, &saved->row_length);
+    glGetIntegerv(GL_PACK_SKIP_ROWS, &saved->skip_rows);
+    glGetIntegerv(GL_PACK_SKIP_PIXELS, &saved->skip_pixels);
+    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &saved->buffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glPixelStorei(GL_PACK_SKIP_ROWS, 0);
     glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    return s;
 }
 
-static void restore_pack_state(const pack_state* s)
+void adv__gl_pack_end(const adv__gl_pack* saved)
 {
-    glPixelStorei(GL_PACK_ALIGNMENT, s->alignment);
-    glPixelStorei(GL_PACK_ROW_LENGTH, s->row_length);
-    glPixelStorei(GL_PACK_SKIP_ROWS, s->skip_rows);
-    glPixelStorei(GL_PACK_SKIP_PIXELS, s->skip_pixels);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, (GLuint)s->buffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, saved->alignment);
+    glPixelStorei(GL_PACK_ROW_LENGTH, saved->row_length);
+    glPixelStorei(GL_PACK_SKIP_ROWS, saved->skip_rows);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, saved->skip_pixels);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, (GLuint)saved->buffer);
 }
 
 adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
@@ -277,11 +270,12 @@ adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
     adv_result r = adv_image_init(img, (uint32_t)width, (uint32_t)height, 4, type, NULL);
     if (r != ADV_OK)
         return r;
-    pack_state saved = set_pack_state();
+    adv__gl_pack saved;
+    adv__gl_pack_begin(&saved);
     /* Floats as GL_FLOAT: reading a float buffer as bytes is slow and clamps. */
     glReadPixels(x, y, width, height, GL_RGBA, type == ADV_PIXEL_F32 ? GL_FLOAT : GL_UNSIGNED_BYTE,
                  img->pixels);
-    restore_pack_state(&saved);
+    adv__gl_pack_end(&saved);
     adv_image_flip_rows(img); /* GL's rows are bottom-up, adv_image's top-down */
     return ADV_OK;
 }

@@ -1,7 +1,7 @@
 /* Stencil CSG (course 3.6) against an independent CPU ray caster over the same analytic CSG
  * (tests/common/csg_raycast.c): at 256x256, at least 99.5% of the pixels away from
  * silhouettes see the same primitive, and their depth agrees. Plus capping by a clip plane,
- * an underestimated convexity, and the GL state contract. */
+ * an underestimated convexity, the allocator, and the GL state contract. */
 #include "advgl_test.h"
 #include "csg_raycast.h"
 
@@ -35,7 +35,7 @@ static void render_scene(const adv_scene* s, const float* clip, adv_image* ids, 
     adv_scene_csg prepared;
     assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, clip, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
-    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
     assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
                      ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .ids = true };
@@ -217,36 +217,467 @@ static void test_clip_cap_area(void** state)
     adv_scene_deinit(&s);
 }
 
-/* adv_csg_render and adv_csg_shade leave the caller's state as it was. */
-static void test_state_restored(void** state)
+/* One render with readbacks through a renderer using allocator a; the first failure's result. */
+static adv_result render_with(const adv_allocator* a, const adv_scene_csg* prepared, const adv_scene* s,
+                              adv_image* ids, adv_image* depth)
+{
+    *ids = *depth = (adv_image){ 0 };
+    adv_csg_renderer* r = NULL;
+    adv_result res = adv_csg_renderer_create(&r, &(adv_csg_renderer_desc){ .allocator = a });
+    if (res != ADV_OK) {
+        assert_null(r);
+        return res;
+    }
+    res = adv_csg_renderer_set_meshes(r, prepared->meshes, prepared->colors, prepared->shape_count);
+    adv_csg_view v = { .width = 64, .height = 64, .ids = true };
+    adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s->light, sizeof v.light);
+    if (res == ADV_OK)
+        res = adv_csg_render(r, &prepared->partials, &v, NULL);
+    if (res == ADV_OK)
+        res = adv_csg_read_ids(r, ids);
+    if (res == ADV_OK)
+        res = adv_csg_read_depth(r, depth);
+    if (res != ADV_OK) { /* nothing half-made is left */
+        adv_image_deinit(ids);
+        adv_image_deinit(depth);
+    }
+    adv_csg_renderer_destroy(r);
+    return res;
+}
+
+/* Every host allocation of the renderer, readback images included, goes through the desc's
+ * allocator and comes back; each one failing in turn gives ADV_ERR_OUT_OF_MEMORY (or, for
+ * the convex planes, only loses an optimisation) and leaks nothing. */
+static void test_allocator(void** state)
+{
+    (void)state;
+    adv_scene s;
+    assert_int_equal(adv_scene_load(scene_path("cube_minus_sphere.json"), &s, NULL), ADV_OK);
+    adv_scene_csg prepared;
+    assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
+    adv_test_counting n = { 0 };
+    adv_allocator counting = adv_test_counting_allocator(&n);
+    adv_image ids, depth, ref_ids, ref_depth;
+    assert_int_equal(render_with(&counting, &prepared, &s, &ids, &depth), ADV_OK);
+    assert_ptr_equal(ids.allocator, &counting);
+    adv_image_deinit(&ids);
+    adv_image_deinit(&depth);
+    printf("# %d allocations, %d frees\n", n.allocs, n.frees);
+    assert_true(n.allocs >= 10);
+    assert_int_equal(n.allocs, n.frees);
+    assert_int_equal(render_with(NULL, &prepared, &s, &ref_ids, &ref_depth), ADV_OK);
+    int budget = 0;
+    for (;; budget++) {
+        adv_test_failing f = { .budget = budget };
+        adv_allocator failing = adv_test_failing_allocator(&f);
+        adv_result res = render_with(&failing, &prepared, &s, &ids, &depth);
+        if (res == ADV_OK) {
+            adv_test_assert_images_close("csg_alloc_ids", &ids, &ref_ids, 0.0);
+            adv_image_deinit(&ids);
+            adv_image_deinit(&depth);
+        } else {
+            assert_int_equal(res, ADV_ERR_OUT_OF_MEMORY);
+        }
+        assert_int_equal(f.live, 0);
+        if (res == ADV_OK && f.budget >= 0)
+            break; /* succeeded with allocations to spare: every one has failed once */
+    }
+    assert_true(budget >= 10);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg allocation failures");
+    adv_image_deinit(&ref_ids);
+    adv_image_deinit(&ref_depth);
+    adv_scene_csg_deinit(&prepared);
+    adv_scene_deinit(&s);
+}
+
+/* ---- the state contract (advgl/csg_gl.h: Requires / Changes / Leaves) ---------------------
+ * Every entry point is called with a caller's state that differs from GL's defaults wherever
+ * the renderer could touch it (textures and samplers on units 0-2, both stencil faces, clip
+ * distances, primitive restart, pixel pack and unpack with buffers bound, clear values,
+ * polygon mode LINE, logic op XOR...). The state must be exactly as it was after each call,
+ * and the pictures must be those of a run from GL's default state: the renderer sets what
+ * it needs instead of relying on defaults. */
+
+enum { STATE_SIZE = 96, MAX_STATE = 128 };
+
+typedef struct state_value {
+    char name[56];
+    GLint value;
+} state_value;
+
+typedef struct snapshot {
+    state_value v[MAX_STATE];
+    int count;
+} snapshot;
+
+static void put(snapshot* s, const char* name, int index, GLint value)
+{
+    assert_true(s->count < MAX_STATE);
+    state_value* v = &s->v[s->count++];
+    if (index >= 0)
+        snprintf(v->name, sizeof v->name, "%s[%d]", name, index);
+    else
+        snprintf(v->name, sizeof v->name, "%s", name);
+    v->value = value;
+}
+
+static void put_ints(snapshot* s, const char* name, GLenum pname, int n)
+{
+    GLint v[4] = { 0 };
+    glGetIntegerv(pname, v);
+    for (int i = 0; i < n; i++)
+        put(s, name, n > 1 ? i : -1, v[i]);
+}
+
+static void put_float(snapshot* s, const char* name, GLenum pname)
+{
+    GLfloat f = 0;
+    glGetFloatv(pname, &f);
+    GLint bits;
+    memcpy(&bits, &f, sizeof bits);
+    put(s, name, -1, bits);
+}
+
+#define INTS(s, pname, n) put_ints(s, #pname, pname, n)
+#define ENABLED(s, cap) put(s, #cap, -1, glIsEnabled(cap))
+
+static void take_snapshot(snapshot* s)
+{
+    s->count = 0;
+    INTS(s, GL_DRAW_FRAMEBUFFER_BINDING, 1);
+    INTS(s, GL_READ_FRAMEBUFFER_BINDING, 1);
+    INTS(s, GL_VIEWPORT, 4);
+    INTS(s, GL_SCISSOR_BOX, 4);
+    INTS(s, GL_CURRENT_PROGRAM, 1);
+    INTS(s, GL_VERTEX_ARRAY_BINDING, 1);
+    INTS(s, GL_ARRAY_BUFFER_BINDING, 1);
+    INTS(s, GL_PIXEL_PACK_BUFFER_BINDING, 1);
+    INTS(s, GL_PIXEL_UNPACK_BUFFER_BINDING, 1);
+    INTS(s, GL_PACK_ALIGNMENT, 1);
+    INTS(s, GL_PACK_ROW_LENGTH, 1);
+    INTS(s, GL_PACK_SKIP_ROWS, 1);
+    INTS(s, GL_PACK_SKIP_PIXELS, 1);
+    INTS(s, GL_UNPACK_ALIGNMENT, 1);
+    INTS(s, GL_UNPACK_ROW_LENGTH, 1);
+    GLint active;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    put(s, "GL_ACTIVE_TEXTURE", -1, active);
+    for (int u = 0; u < 3; u++) {
+        glActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        GLint texture, sampler;
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
+        glGetIntegerv(GL_SAMPLER_BINDING, &sampler);
+        put(s, "GL_TEXTURE_BINDING_2D of unit", u, texture);
+        put(s, "GL_SAMPLER_BINDING of unit", u, sampler);
+    }
+    glActiveTexture((GLenum)active);
+    INTS(s, GL_STENCIL_FUNC, 1);
+    INTS(s, GL_STENCIL_REF, 1);
+    INTS(s, GL_STENCIL_VALUE_MASK, 1);
+    INTS(s, GL_STENCIL_FAIL, 1);
+    INTS(s, GL_STENCIL_PASS_DEPTH_FAIL, 1);
+    INTS(s, GL_STENCIL_PASS_DEPTH_PASS, 1);
+    INTS(s, GL_STENCIL_WRITEMASK, 1);
+    INTS(s, GL_STENCIL_BACK_FUNC, 1);
+    INTS(s, GL_STENCIL_BACK_REF, 1);
+    INTS(s, GL_STENCIL_BACK_VALUE_MASK, 1);
+    INTS(s, GL_STENCIL_BACK_FAIL, 1);
+    INTS(s, GL_STENCIL_BACK_PASS_DEPTH_FAIL, 1);
+    INTS(s, GL_STENCIL_BACK_PASS_DEPTH_PASS, 1);
+    INTS(s, GL_STENCIL_BACK_WRITEMASK, 1);
+    INTS(s, GL_STENCIL_CLEAR_VALUE, 1);
+    put_float(s, "GL_DEPTH_CLEAR_VALUE", GL_DEPTH_CLEAR_VALUE);
+    INTS(s, GL_DEPTH_FUNC, 1);
+    INTS(s, GL_DEPTH_WRITEMASK, 1);
+    INTS(s, GL_COLOR_WRITEMASK, 4);
+    INTS(s, GL_CULL_FACE_MODE, 1);
+    INTS(s, GL_FRONT_FACE, 1);
+    INTS(s, GL_POLYGON_MODE, 1);
+    INTS(s, GL_BLEND_SRC_RGB, 1);
+    INTS(s, GL_BLEND_DST_RGB, 1);
+    INTS(s, GL_BLEND_SRC_ALPHA, 1);
+    INTS(s, GL_BLEND_DST_ALPHA, 1);
+    INTS(s, GL_BLEND_EQUATION_RGB, 1);
+    INTS(s, GL_BLEND_EQUATION_ALPHA, 1);
+    INTS(s, GL_LOGIC_OP_MODE, 1);
+    put_float(s, "GL_POLYGON_OFFSET_FACTOR", GL_POLYGON_OFFSET_FACTOR);
+    put_float(s, "GL_POLYGON_OFFSET_UNITS", GL_POLYGON_OFFSET_UNITS);
+    INTS(s, GL_PRIMITIVE_RESTART_INDEX, 1);
+    ENABLED(s, GL_BLEND);
+    ENABLED(s, GL_DEPTH_TEST);
+    ENABLED(s, GL_STENCIL_TEST);
+    ENABLED(s, GL_CULL_FACE);
+    ENABLED(s, GL_SCISSOR_TEST);
+    ENABLED(s, GL_DEPTH_CLAMP);
+    ENABLED(s, GL_POLYGON_OFFSET_FILL);
+    ENABLED(s, GL_COLOR_LOGIC_OP);
+    ENABLED(s, GL_PRIMITIVE_RESTART);
+    for (int i = 0; i < 8; i++)
+        put(s, "GL_CLIP_DISTANCE", i, glIsEnabled(GL_CLIP_DISTANCE0 + (GLenum)i));
+}
+
+/* Objects the caller's state binds: textures on units 0-2, samplers on 0-1, a VAO, an array
+ * buffer and pack and unpack buffers (too small for any read or upload of the renderer). */
+typedef struct caller_objects {
+    GLuint textures[3], samplers[2], vao, buffers[3];
+} caller_objects;
+
+static void caller_objects_init(caller_objects* o)
+{
+    glGenTextures(3, o->textures);
+    for (int u = 0; u < 3; u++) {
+        glBindTexture(GL_TEXTURE_2D, o->textures[u]);
+        const uint8_t texel[4] = { 10, 20, 30, 40 };
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenSamplers(2, o->samplers);
+    glGenVertexArrays(1, &o->vao);
+    glGenBuffers(3, o->buffers);
+    for (int i = 0; i < 3; i++) {
+        glBindBuffer(GL_COPY_WRITE_BUFFER, o->buffers[i]);
+        glBufferData(GL_COPY_WRITE_BUFFER, 16, NULL, GL_STATIC_DRAW);
+    }
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+}
+
+static void caller_objects_deinit(caller_objects* o)
+{
+    glDeleteTextures(3, o->textures);
+    glDeleteSamplers(2, o->samplers);
+    glDeleteVertexArrays(1, &o->vao);
+    glDeleteBuffers(3, o->buffers);
+}
+
+/* GL's initial state (for the stencil masks: all ones), with fbo bound at a STATE_SIZE
+ * viewport. */
+static void default_state(GLuint fbo)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, STATE_SIZE, STATE_SIZE);
+    glScissor(0, 0, STATE_SIZE, STATE_SIZE);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    for (int u = 2; u >= 0; u--) {
+        glActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindSampler((GLuint)u, 0);
+    }
+    glStencilFunc(GL_ALWAYS, 0, 0xFFFFFFFFu);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilMask(0xFFFFFFFFu);
+    glClearStencil(0);
+    glClearDepth(1.0);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glCullFace(GL_BACK);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glBlendEquation(GL_FUNC_ADD);
+    glLogicOp(GL_COPY);
+    glPolygonOffset(0, 0);
+    glPrimitiveRestartIndex(0);
+    const GLenum caps[] = { GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
+                            GL_DEPTH_CLAMP, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP, GL_PRIMITIVE_RESTART };
+    for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++)
+        glDisable(caps[i]);
+    for (GLenum i = 0; i < 8; i++)
+        glDisable(GL_CLIP_DISTANCE0 + i);
+}
+
+/* A caller's state unlike GL's defaults wherever the renderer could depend on it or change
+ * it. What the header Requires stays as required: glFrontFace(GL_CCW), depth range 0..1. */
+static void caller_state(GLuint fbo, const caller_objects* o)
+{
+    default_state(fbo);
+    glScissor(3, 5, 7, 11);
+    glBindVertexArray(o->vao);
+    glBindBuffer(GL_ARRAY_BUFFER, o->buffers[0]);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, o->buffers[1]);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, o->buffers[2]);
+    glPixelStorei(GL_PACK_ALIGNMENT, 8);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 300);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 2);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 3);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 200);
+    for (int u = 0; u < 3; u++) {
+        glActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        glBindTexture(GL_TEXTURE_2D, o->textures[u]);
+        if (u < 2)
+            glBindSampler((GLuint)u, o->samplers[u]);
+    }
+    glActiveTexture(GL_TEXTURE2);
+    glStencilFuncSeparate(GL_FRONT, GL_LEQUAL, 3, 0x0F);
+    glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_INCR, GL_DECR);
+    glStencilMaskSeparate(GL_FRONT, 0x3C);
+    glStencilFuncSeparate(GL_BACK, GL_GREATER, 5, 0xF0);
+    glStencilOpSeparate(GL_BACK, GL_INVERT, GL_ZERO, GL_REPLACE);
+    glStencilMaskSeparate(GL_BACK, 0xC3);
+    glClearStencil(9);
+    glClearDepth(0.25);
+    glDepthFunc(GL_GEQUAL);
+    glDepthMask(GL_FALSE);
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    glCullFace(GL_FRONT);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
+    glBlendEquationSeparate(GL_FUNC_REVERSE_SUBTRACT, GL_MAX);
+    glLogicOp(GL_XOR);
+    glPolygonOffset(1.5f, 2.5f);
+    glPrimitiveRestartIndex(7);
+    const GLenum caps[] = { GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
+                            GL_DEPTH_CLAMP, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP };
+    for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++)
+        glEnable(caps[i]);
+    glEnable(GL_CLIP_DISTANCE0);
+    glEnable(GL_CLIP_DISTANCE7);
+}
+
+typedef struct contract_run {
+    bool messy; /* caller_state, else default_state */
+    const caller_objects* objects;
+    snapshot before;
+    int changed; /* values found changed, over all calls */
+} contract_run;
+
+static void enter(contract_run* c, GLuint fbo)
+{
+    if (c->messy)
+        caller_state(fbo, c->objects);
+    else
+        default_state(fbo);
+    take_snapshot(&c->before);
+}
+
+static void leave(contract_run* c, const char* call)
+{
+    snapshot after;
+    take_snapshot(&after);
+    assert_int_equal(after.count, c->before.count);
+    for (int i = 0; i < after.count; i++)
+        if (after.v[i].value != c->before.v[i].value) {
+            printf("# %s changed %s: %d (0x%x) -> %d (0x%x)\n", call, after.v[i].name, c->before.v[i].value,
+                   (unsigned)c->before.v[i].value, after.v[i].value, (unsigned)after.v[i].value);
+            c->changed++;
+        }
+    default_state(0);
+}
+
+typedef struct csg_pictures {
+    adv_image ids, depth, blit, copy, draw;
+} csg_pictures;
+
+static void clear_target(const adv_target* t)
+{
+    default_state(adv_target_draw_fbo(t));
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+/* Every entry point once, each from the run's state: the pictures, and how much changed. */
+static void render_contract(contract_run* c, const adv_scene* s, csg_pictures* out)
+{
+    adv_scene_csg prepared;
+    assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, NULL, NULL), ADV_OK);
+    adv_csg_view v = { .width = STATE_SIZE, .height = STATE_SIZE, .ids = true,
+                       .background = { 0.1f, 0.2f, 0.3f, 1 } };
+    adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s->light, sizeof v.light);
+    adv_target single, msaa, direct;
+    const adv_target_desc td = { .width = STATE_SIZE, .height = STATE_SIZE };
+    default_state(0);
+    assert_int_equal(adv_target_init(&single, &td), ADV_OK);
+    assert_int_equal(adv_target_init(&msaa, &(adv_target_desc){ .width = STATE_SIZE, .height = STATE_SIZE,
+                                                                 .samples = 4 }), ADV_OK);
+    assert_int_equal(adv_target_init(&direct, &td), ADV_OK);
+    clear_target(&single);
+    clear_target(&msaa);
+    clear_target(&direct);
+
+    adv_csg_renderer* r = NULL;
+    enter(c, single.fbo);
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
+    leave(c, "adv_csg_renderer_create");
+    enter(c, single.fbo);
+    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+                     ADV_OK);
+    leave(c, "adv_csg_renderer_set_meshes");
+    enter(c, single.fbo);
+    assert_int_equal(adv_csg_render(r, &prepared.partials, &v, NULL), ADV_OK);
+    leave(c, "adv_csg_render");
+    enter(c, single.fbo);
+    assert_int_equal(adv_csg_read_ids(r, &out->ids), ADV_OK);
+    leave(c, "adv_csg_read_ids");
+    enter(c, single.fbo);
+    assert_int_equal(adv_csg_read_depth(r, &out->depth), ADV_OK);
+    leave(c, "adv_csg_read_depth");
+    enter(c, single.fbo);
+    adv_csg_shade(r); /* a blit */
+    leave(c, "adv_csg_shade (blit)");
+    enter(c, adv_target_draw_fbo(&msaa));
+    adv_csg_shade(r); /* the full-screen copy pass: a blit cannot reach a multisampled buffer */
+    leave(c, "adv_csg_shade (copy pass)");
+    enter(c, direct.fbo);
+    assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, NULL), ADV_OK);
+    leave(c, "adv_csg_draw");
+    adv_test_assert_no_gl_errors(adv_test_ctx(), c->messy ? "csg from a caller's state" : "csg from defaults");
+
+    assert_int_equal(adv_target_read(&single, &out->blit, ADV_PIXEL_U8), ADV_OK);
+    assert_int_equal(adv_target_read(&msaa, &out->copy, ADV_PIXEL_U8), ADV_OK);
+    assert_int_equal(adv_target_read(&direct, &out->draw, ADV_PIXEL_U8), ADV_OK);
+    default_state(0);
+    adv_csg_renderer_destroy(r);
+    adv_target_deinit(&single);
+    adv_target_deinit(&msaa);
+    adv_target_deinit(&direct);
+    adv_scene_csg_deinit(&prepared);
+}
+
+static void pictures_deinit(csg_pictures* p)
+{
+    adv_image_deinit(&p->ids);
+    adv_image_deinit(&p->depth);
+    adv_image_deinit(&p->blit);
+    adv_image_deinit(&p->copy);
+    adv_image_deinit(&p->draw);
+}
+
+static void test_state_contract(void** state)
 {
     (void)state;
     adv_scene s;
     assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
-    adv_target out;
-    assert_int_equal(adv_target_init(&out, &(adv_target_desc){ .width = 64, .height = 64 }), ADV_OK);
-    adv_target_bind(&out);
-    glEnable(GL_CULL_FACE);
-    glDepthFunc(GL_LEQUAL);
-    glViewport(0, 0, 64, 64);
-    adv_image ids, depth;
-    render_scene(&s, NULL, &ids, &depth, NULL);
-    GLint fbo, func, viewport[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
-    glGetIntegerv(GL_DEPTH_FUNC, &func);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    assert_int_equal(fbo, (GLint)out.fbo);
-    assert_int_equal(func, GL_LEQUAL);
-    assert_true(glIsEnabled(GL_CULL_FACE));
-    assert_false(glIsEnabled(GL_STENCIL_TEST));
-    assert_false(glIsEnabled(GL_SCISSOR_TEST));
-    assert_false(glIsEnabled(GL_DEPTH_CLAMP));
-    assert_int_equal(viewport[2], 64);
-    glDisable(GL_CULL_FACE);
-    glDepthFunc(GL_LESS);
-    adv_target_deinit(&out);
-    adv_image_deinit(&ids);
-    adv_image_deinit(&depth);
+    caller_objects objects;
+    caller_objects_init(&objects);
+    contract_run from_defaults = { .messy = false, .objects = &objects };
+    contract_run from_caller = { .messy = true, .objects = &objects };
+    csg_pictures expected, got;
+    render_contract(&from_defaults, &s, &expected);
+    render_contract(&from_caller, &s, &got);
+    assert_false(adv_image_is_uniform(&expected.blit));
+    adv_test_assert_images_close("csg_contract_ids", &got.ids, &expected.ids, 0.0);
+    adv_test_assert_images_close("csg_contract_depth", &got.depth, &expected.depth, 0.0);
+    adv_test_assert_images_close("csg_contract_blit", &got.blit, &expected.blit, 0.0);
+    adv_test_assert_images_close("csg_contract_copy", &got.copy, &expected.copy, 0.0);
+    adv_test_assert_images_close("csg_contract_draw", &got.draw, &expected.draw, 0.0);
+    /* The copy pass and the blit give the same picture. */
+    adv_test_assert_images_close("csg_contract_copy_vs_blit", &got.copy, &got.blit, 0.0);
+    assert_int_equal(from_defaults.changed, 0);
+    assert_int_equal(from_caller.changed, 0);
+    pictures_deinit(&expected);
+    pictures_deinit(&got);
+    caller_objects_deinit(&objects);
     adv_scene_deinit(&s);
 }
 
@@ -261,7 +692,7 @@ static void test_draw_into_framebuffer(void** state)
     adv_scene_csg prepared;
     assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
-    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
     assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
                      ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .background = { 0.1f, 0.2f, 0.3f, 1 } };
@@ -341,7 +772,7 @@ static void test_rejects_polygons(void** state)
         quad.positions[3 * i + 1] = (float)(i >> 1);
     }
     adv_csg_renderer* r = NULL;
-    assert_int_equal(adv_csg_renderer_create(&r), ADV_OK);
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
     adv_test_log_clear();
     adv_csg_shape shape = { .mesh = &quad, .color = { 1, 1, 1, 1 } };
     assert_int_equal(adv_csg_renderer_set_shapes(r, &shape, 1), ADV_ERR_INVALID_ARGUMENT);
@@ -366,9 +797,10 @@ int main(void)
         cmocka_unit_test(test_union_of_products),
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
-        cmocka_unit_test(test_state_restored),
-        cmocka_unit_test(test_draw_into_framebuffer),
+                cmocka_unit_test(test_draw_into_framebuffer),
         cmocka_unit_test(test_rejects_polygons),
+        cmocka_unit_test(test_allocator),
+        cmocka_unit_test(test_state_contract),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
 }

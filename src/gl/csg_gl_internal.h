@@ -1,0 +1,154 @@
+/*
+ * The stencil CSG renderer's parts (advgl/csg_gl.h), private to its three files. Never
+ * installed.
+ *
+ *   csg_gl.c            the public entry points, the caller's state around them, and the
+ *                       frame: which partials and layers to draw, batched into rounds
+ *   csg_gl_passes.c     the GL passes of one round (target depth, classification, discard,
+ *                       lit output), the result's clear and the copy into the caller's
+ *                       framebuffer
+ *   csg_gl_resources.c  what the passes draw with: the scratch and result buffers, the
+ *                       programs, the shapes' GL meshes and convex planes, the frame arrays
+ *
+ * The geometry they cull with (convex planes, boxes inside them, screen rectangles) is
+ * advgl_geom's, in advgl/csg.h (src/geom/csg_culling.c).
+ */
+#ifndef ADVGL_GL_CSG_GL_INTERNAL_H
+#define ADVGL_GL_CSG_GL_INTERNAL_H
+
+#include "internal.h"
+
+#include <advgl/csg_gl.h>
+
+#include <cglm/cglm.h>
+
+/* Push target depths away from the eye by this much (factor, units): see csg_gl.c. */
+#define ADV__CSG_TARGET_OFFSET_FACTOR 0.05f
+#define ADV__CSG_TARGET_OFFSET_UNITS 4.0f
+#define ADV__CSG_STENCIL_BITS 8
+#define ADV__CSG_MAX_LAYERS 255 /* the stencil counter saturates at 255 */
+#define ADV__CSG_MAX_BATCH 64
+#define ADV__CSG_MAX_SHAPES 65534 /* ids are 16-bit, 0 means none */
+/* With stencil texturing, a single-layer target with at most this many trimming terms keeps
+ * its classification in the stencil: bit 7 marks the drawn pixels, bits 0..6 the parities. */
+#define ADV__CSG_DRAWN_BIT 0x80u
+#define ADV__CSG_STENCIL_ROUND_BITS 7
+
+/* A framebuffer of the renderer: S (scratch: depth-stencil only) or R (result: adds the
+ * colour and the 16-bit ids). */
+typedef struct adv__csg_buffer {
+    GLuint fbo, depth, color, id;
+} adv__csg_buffer;
+
+/* Where a partial's target passes are clipped: its bounds grown by a hair (clip false: not at
+ * all, for a partial without finite bounds). */
+typedef struct adv__csg_clip {
+    bool clip;
+    adv_box3 box;
+} adv__csg_clip;
+
+/* One target layer of one partial product, to classify and draw. */
+typedef struct adv__csg_item {
+    const adv_csg_partial* partial;
+    size_t partial_index;
+    uint32_t layer;
+    bool counted;      /* layer selected by the stencil counter (else: nearest fragment) */
+    bool by_stencil;   /* survival read from S's stencil bits (no discard pass) */
+    bool count_layers; /* the last declared layer of a counted target: read the counter */
+    adv_csg_rect r;
+    GLuint plain_mask, comp_mask; /* by_stencil: the round's parity bits */
+    adv__csg_clip clip;
+} adv__csg_item;
+
+/* Per partial, for the frame being drawn. */
+typedef struct adv__csg_extra {
+    uint32_t count;     /* fragments per pixel at most: the layers that exist */
+    adv_csg_rect r;     /* where there are more than the declared layers */
+    adv__csg_clip clip; /* the partial's target passes are clipped to its box */
+} adv__csg_extra;
+
+/* The output pass's program: survival by depth, or by stencil bits. */
+typedef struct adv__csg_target_program {
+    adv_program program;
+    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want, clip_min, clip_max;
+} adv__csg_target_program;
+
+struct adv_csg_renderer {
+    const adv_allocator* allocator; /* every host allocation (NULL: malloc) */
+
+    /* programs (csg_gl_resources.c) */
+    adv__csg_target_program target[2]; /* [by_stencil] */
+    bool stencil_texturing;             /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
+    adv_program trim, fill, copy;
+    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth;
+    adv_fullscreen triangle;
+
+    /* shapes (csg_gl_resources.c) */
+    adv_gl_mesh* meshes;
+    adv_box3* bounds;
+    bool* convex;           /* exactly convex: one layer, nothing counted */
+    adv_csg_plane** planes; /* convex shapes: one per face, else NULL */
+    size_t* plane_count;
+    float (*colors)[4];
+    adv_csg_rect* shape_rects; /* per shape, for the frame being drawn */
+    size_t shape_count;
+
+    /* buffers, made at the first call that needs them (csg_gl_resources.c) */
+    int width, height;
+    adv__csg_buffer scratch, result;
+    uint8_t* counts; /* stencil read back, width * height */
+
+    /* frame arrays, grown as needed (csg_gl_resources.c) */
+    adv__csg_item* items;
+    size_t item_capacity;
+    adv__csg_extra* extra; /* per partial */
+    size_t extra_capacity;
+    bool* skip; /* per trimming term: a plain term containing the partial's clip box */
+    size_t skip_capacity;
+
+    /* the frame being drawn (csg_gl.c) */
+    bool ids;
+    GLuint out_fbo;           /* where targets are drawn lit: result.fbo, or the caller's */
+    int out_x, out_y;         /* the output's viewport origin */
+    int scissor_x, scissor_y; /* origin of the bound framebuffer's rectangles */
+    bool have_result;         /* the last call was a successful adv_csg_render */
+    mat4 view_proj;
+    float eye[3], light[4], background[4];
+    adv_csg_stats stats;
+};
+
+/* ---- resources (csg_gl_resources.c) ----------------------------------------------------- */
+
+/* The programs and the full-screen triangle. Changes: program and VAO bindings (not restored). */
+adv_result adv__csg_programs_init(adv_csg_renderer* r);
+void adv__csg_programs_deinit(adv_csg_renderer* r);
+
+/* S, and R when `result` (adv_csg_render), at w x h: kept when they exist at that size.
+ * Changes: the framebuffer binding and unit 0's GL_TEXTURE_2D binding (not restored). */
+adv_result adv__csg_buffers_ensure(adv_csg_renderer* r, int w, int h, bool result);
+void adv__csg_buffers_deinit(adv_csg_renderer* r);
+
+/* Check and upload the shapes (their meshes, bounds, colours and convex planes), replacing
+ * the previous ones; on failure none are left. Changes: VAO and array buffer bindings. */
+adv_result adv__csg_shapes_set(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count);
+void adv__csg_shapes_free(adv_csg_renderer* r);
+
+/* Room for `items` items and for the partials and trimming terms of ps; extra zeroed. */
+adv_result adv__csg_frame_reserve(adv_csg_renderer* r, const adv_csg_partials* ps, size_t items);
+void adv__csg_frame_free(adv_csg_renderer* r);
+
+/* ---- passes (csg_gl_passes.c) ----------------------------------------------------------- */
+
+/* R cleared: the background colour, no id, depth 1; draw buffers for the ids only when asked. */
+void adv__csg_clear_result(adv_csg_renderer* r);
+/* The frame's uniforms, S bound on unit 0, the output bound and the state every pass shares. */
+void adv__csg_begin_frame(adv_csg_renderer* r);
+/* Step 3 alone: the item's target layer lit into the output (check: where it survived in S). */
+void adv__csg_draw_target_color(adv_csg_renderer* r, const adv__csg_item* it, bool check);
+/* Steps 1 to 3 for items with pairwise disjoint rectangles, sharing one round through S. */
+void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch, size_t n);
+/* R's colour and depth into the bound framebuffer at vp: a blit when `blit`, else a
+ * full-screen pass reading them on units 0 and 1. */
+void adv__csg_copy_result(adv_csg_renderer* r, const GLint vp[4], bool blit);
+
+#endif /* ADVGL_GL_CSG_GL_INTERNAL_H */
