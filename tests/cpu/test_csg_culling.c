@@ -28,6 +28,18 @@ static double rnd01(void)
 
 static float rnd_range(float lo, float hi) { return lo + (hi - lo) * (float)rnd01(); }
 
+/* A box with its centre in [-c, c]^3 and half sizes in [h0, h1]. */
+static adv_box3 random_box(float c, float h0, float h1)
+{
+    adv_box3 b;
+    for (int k = 0; k < 3; k++) {
+        float centre = rnd_range(-c, c), half = rnd_range(h0, h1);
+        b.min[k] = centre - half;
+        b.max[k] = centre + half;
+    }
+    return b;
+}
+
 /* ---- reference: point in a closed triangle mesh by ray parity ------------------------------ */
 
 /* Whether the ray from o along d crosses triangle (a, b, c) at t > 0 (Moller-Trumbore, double). */
@@ -223,12 +235,7 @@ static void test_box_inside_matches_corners(void** state)
     assert_true(adv_csg_convex_planes(planes, &count, &sphere));
     int yes = 0, no = 0;
     for (int s = 0; s < 4000; s++) {
-        adv_box3 b;
-        for (int k = 0; k < 3; k++) {
-            float c = rnd_range(-0.8f, 0.8f), h = rnd_range(0.0f, 0.6f);
-            b.min[k] = c - h;
-            b.max[k] = c + h;
-        }
+        adv_box3 b = random_box(0.8f, 0.0f, 0.6f);
         float tol = (s % 3 == 0) ? -0.05f : (s % 3 == 1) ? 0.0f : 0.05f;
         bool got = adv_csg_box_inside(&b, planes, count, tol);
         bool ref = corners_inside(&b, planes, count, tol);
@@ -320,12 +327,7 @@ static void test_box_rect_covers_the_projection(void** state)
 {
     (void)state;
     for (int s = 0; s < 200; s++) {
-        adv_box3 b;
-        for (int k = 0; k < 3; k++) {
-            float c = rnd_range(-2.0f, 2.0f), half = rnd_range(0.01f, 1.0f);
-            b.min[k] = c - half;
-            b.max[k] = c + half;
-        }
+        adv_box3 b = random_box(2.0f, 0.01f, 1.0f);
         check_rect(&b, 160, 120, false);
     }
     /* A box in the middle: tight, and inside the viewport. */
