@@ -51,10 +51,13 @@
  * enables it) and the array buffer binding (adv_gl_mesh_init unbinds it). */
 typedef struct csg_state {
     adv__gl_state gl;
-    GLint unit1_texture, unit1_sampler;
-    GLint back_func, back_ref, back_value_mask, back_fail, back_zfail, back_zpass, back_writemask;
-    GLboolean clip[8], restart;
-    GLint restart_index, array_buffer;
+    GLint unit1_texture, unit1_sampler; /* until adv__gl_state covers texture unit 1 */
+    GLint back_func, back_ref, back_value_mask, back_fail, back_zfail, back_zpass,
+        back_writemask;                 /* until adv__gl_state covers the back stencil face */
+    GLboolean clip[8];                  /* until adv__gl_state covers the clip distances */
+    GLboolean restart;                  /* until adv__gl_state covers primitive restart */
+    GLint restart_index;                /* until adv__gl_state covers primitive restart */
+    GLint array_buffer;                 /* until adv__gl_state covers GL_ARRAY_BUFFER */
 } csg_state;
 
 static void state_save(csg_state* s)
