@@ -346,32 +346,10 @@ static void require_no_discard(void)
 
 /* adv_fullscreen_draw, adv_gl_mesh_draw: a program bound (the caller's is). */
 
-/* Not in csg_gl.h, but the current csg_gl.c needs it: it makes its buffers (glTexImage with
- * NULL) and reads back (glReadPixels) under the caller's pixel-store state, so a bound pixel
- * unpack buffer fails adv_csg_render and adv_csg_draw (GL_INVALID_OPERATION, incomplete
- * scratch framebuffer) and a pack row length or skip scrambles adv_csg_read_*. GL's default
- * pixel-store state, until the CSG split handles it (then this goes). */
-static void require_csg_pixel_store(void)
-{
-    static const GLenum pack[] = { GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_PACK_ROW_LENGTH,
-                                   GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS,
-                                   GL_PACK_SKIP_IMAGES, GL_UNPACK_SWAP_BYTES,
-                                   GL_UNPACK_LSB_FIRST, GL_UNPACK_ROW_LENGTH,
-                                   GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_ROWS,
-                                   GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_IMAGES };
-    for (size_t i = 0; i < sizeof pack / sizeof pack[0]; i++)
-        glPixelStorei(pack[i], 0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-}
-
 /* adv_csg_shade into a framebuffer without depth: its copy pass (textures on units 0 and 1)
  * instead of the blit. */
 static void require_csg_copy_pass(void)
 {
-    require_csg_pixel_store();
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, caller.read_fbo);
 }
 
@@ -469,7 +447,7 @@ static void make_csg(void)
     snprintf(path, sizeof path, "%s/cube_minus_sphere.json", dir ? dir : "scenes");
     ok(adv_scene_load(path, &fx.scene, NULL), path);
     ok(adv_scene_csg_build(&fx.csg_scene, &fx.scene, NULL, NULL, NULL), "csg scene");
-    ok(adv_csg_renderer_create(&fx.csg), "csg renderer");
+    ok(adv_csg_renderer_create(&fx.csg, NULL), "csg renderer");
     ok(adv_csg_renderer_set_meshes(fx.csg, fx.csg_scene.meshes, fx.csg_scene.colors,
                                    fx.csg_scene.shape_count),
        "csg meshes");
@@ -692,14 +670,14 @@ static void begin_classic(void) { ok(adv_classic_begin(&fx.classic, &fx.lit), "c
 static adv_result call_classic_end(void) { adv_classic_end(&fx.classic); return ADV_OK; }
 static adv_result call_classic_draw(void) { return adv_classic_draw(&fx.classic, &fx.lit, &fx.mesh); }
 
-/* csg_gl.h (the current API; the CSG split adapts these rows) */
-static adv_result call_csg_create(void) { return adv_csg_renderer_create(&fx.tmp_csg); }
+/* csg_gl.h */
+static adv_result call_csg_create(void) { return adv_csg_renderer_create(&fx.tmp_csg, NULL); }
 static void free_csg(void)
 {
     adv_csg_renderer_destroy(fx.tmp_csg);
     fx.tmp_csg = NULL;
 }
-static void make_tmp_csg(void) { ok(adv_csg_renderer_create(&fx.tmp_csg), "csg renderer"); }
+static void make_tmp_csg(void) { ok(adv_csg_renderer_create(&fx.tmp_csg, NULL), "csg renderer"); }
 static adv_result call_csg_set_shapes(void)
 {
     adv_csg_shape shapes[2] = { { .mesh = fx.csg_scene.meshes[0], .color = { 1, 0, 0, 1 } },
@@ -1005,19 +983,19 @@ static const row rows[] = {
                   "GL_ACTIVE_TEXTURE", "GL_CLIP_DISTANCE0" } },
     { .name = "adv_classic_draw", .call = call_classic_draw },
     /* csg_gl.h, the current API */
-    { .name = "adv_csg_renderer_create", .call = call_csg_create, .require = require_csg_pixel_store, .teardown = free_csg },
-    { .name = "adv_csg_renderer_set_shapes", .call = call_csg_set_shapes, .require = require_csg_pixel_store, .setup = make_tmp_csg,
+    { .name = "adv_csg_renderer_create", .call = call_csg_create, .teardown = free_csg },
+    { .name = "adv_csg_renderer_set_shapes", .call = call_csg_set_shapes, .setup = make_tmp_csg,
       .teardown = free_csg },
-    { .name = "adv_csg_renderer_set_meshes", .call = call_csg_set_meshes, .require = require_csg_pixel_store, .setup = make_tmp_csg,
+    { .name = "adv_csg_renderer_set_meshes", .call = call_csg_set_meshes, .setup = make_tmp_csg,
       .teardown = free_csg },
-    { .name = "adv_csg_render", .call = call_csg_render, .require = require_csg_pixel_store },
-    { .name = "adv_csg_draw", .call = call_csg_draw, .require = require_csg_pixel_store },
-    { .name = "adv_csg_shade (blit)", .call = call_csg_shade, .require = require_csg_pixel_store,
+    { .name = "adv_csg_render", .call = call_csg_render },
+    { .name = "adv_csg_draw", .call = call_csg_draw },
+    { .name = "adv_csg_shade (blit)", .call = call_csg_shade,
       .setup = render_csg },
     { .name = "adv_csg_shade (copy pass: no depth buffer)", .call = call_csg_shade,
       .require = require_csg_copy_pass, .setup = render_csg },
-    { .name = "adv_csg_read_ids", .call = call_csg_read_ids, .require = require_csg_pixel_store, .setup = render_csg, .teardown = free_read },
-    { .name = "adv_csg_read_depth", .call = call_csg_read_depth, .require = require_csg_pixel_store, .setup = render_csg, .teardown = free_read },
+    { .name = "adv_csg_read_ids", .call = call_csg_read_ids, .setup = render_csg, .teardown = free_read },
+    { .name = "adv_csg_read_depth", .call = call_csg_read_depth, .setup = render_csg, .teardown = free_read },
     /* distortion_gl.h */
     { .name = "adv_distortion_warp_init", .call = call_warp_init, .teardown = free_warp },
     { .name = "adv_distortion_grid_upload", .call = call_grid_upload, .teardown = free_mesh },
