@@ -164,7 +164,7 @@ enum { NONE, ISOTROPIC, COURSE, EXTENSION, PANELS };
 
 static void draw_panel(adv_demo_ctx* ctx, int panel, int cols, int rows)
 {
-    float aspect = adv_demo_panel(ctx, panel % cols, panel / cols, cols, rows, 4);
+    float aspect = adv_demo_panel(ctx, panel % cols, panel / cols, cols, rows, 4).aspect;
     glClearColor(0.55f, 0.68f, 0.85f, 1.0f); /* sky */
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     adv_classic_state st;

@@ -192,7 +192,7 @@ static void frame(adv_demo_ctx* ctx)
     glDepthFunc(GL_LESS);
     for (int row = 0; row < 2; row++)
         for (int col = 0; col < 3; col++) {
-            float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4);
+            float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4).aspect;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
             glm_perspective(glm_rad(34.0f), aspect, 0.5f, 20.0f, s.st.projection);
             adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 0.8f, 1.0f, 0 },

@@ -340,13 +340,10 @@ static void show_observed(const frame_setup* f)
 /* Cell `col` of two side by side, narrowed to a centred square (both images are square). */
 static void square_panel(const adv_demo_ctx* ctx, int col)
 {
-    adv_demo_panel(ctx, col, 0, 2, 1, 6);
-    GLint vp[4];
-    glGetIntegerv(GL_VIEWPORT, vp);
-    GLint side = vp[2] < vp[3] ? vp[2] : vp[3];
-    GLint x = vp[0] + (vp[2] - side) / 2, y = vp[1] + (vp[3] - side) / 2;
-    glViewport(x, y, side, side);
-    glScissor(x, y, side, side);
+    adv_panel cell = adv_demo_panel(ctx, col, 0, 2, 1, 6);
+    int side = cell.width < cell.height ? cell.width : cell.height;
+    adv_demo_panel_set(&(adv_panel){ cell.x + (cell.width - side) / 2,
+                                     cell.y + (cell.height - side) / 2, side, side, 1.0f });
 }
 
 /* Above the two squares: what each shows, and the set-up. */

@@ -98,7 +98,7 @@ static void frame(adv_demo_ctx* ctx)
     static const adv_fog_mode modes[3] = { ADV_FOG_LINEAR, ADV_FOG_EXP, ADV_FOG_EXP2 };
     for (int row = 0; row < 2; row++) {
         for (int col = 0; col < 3; col++) {
-            float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4);
+            float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4).aspect;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             glm_perspective(glm_rad(45.0f), aspect, ctx->params[P_NEAR], far_plane,
                             s.st.projection);

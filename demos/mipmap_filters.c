@@ -270,7 +270,7 @@ static float shade(float c)
 
 static void draw_panel(adv_demo_ctx* ctx, int i, int cols, int rows)
 {
-    float aspect = adv_demo_panel(ctx, i % cols, i / cols, cols, rows, 4);
+    float aspect = adv_demo_panel(ctx, i % cols, i / cols, cols, rows, 4).aspect;
     glClearColor(shade(0.45f), shade(0.55f), shade(0.7f), 1.0f); /* sky */
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     set_view(ctx, aspect);

@@ -171,7 +171,7 @@ static adv_result make_plane(void)
 
 static void draw_panel(const adv_demo_ctx* ctx, int row, GLuint texture)
 {
-    float aspect = adv_demo_panel(ctx, 0, row, 1, 2, 4);
+    float aspect = adv_demo_panel(ctx, 0, row, 1, 2, 4).aspect;
     glClearColor(0.16f, 0.17f, 0.2f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glm_perspective(glm_rad(35.0f), aspect, 0.1f, 20.0f, s.st.projection);

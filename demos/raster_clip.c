@@ -173,14 +173,12 @@ static void draw_primitives(const adv_demo_ctx* ctx, const int vp[4], bool fixed
 static void draw_panel(const adv_demo_ctx* ctx, int col)
 {
     /* The panel inset by a border of backdrop, so that its edges show all round. */
-    adv_demo_panel(ctx, col, 0, 2, 1, 0);
-    int vp[4];
-    glGetIntegerv(GL_VIEWPORT, vp);
-    vp[0] += PANEL_BORDER, vp[1] += PANEL_BORDER;
-    vp[2] = vp[2] > 4 * PANEL_BORDER ? vp[2] - 2 * PANEL_BORDER : vp[2];
-    vp[3] = vp[3] > 4 * PANEL_BORDER ? vp[3] - 2 * PANEL_BORDER : vp[3];
-    glViewport(vp[0], vp[1], vp[2], vp[3]);
-    glScissor(vp[0], vp[1], vp[2], vp[3]);
+    adv_panel p = adv_demo_panel(ctx, col, 0, 2, 1, 0);
+    p.x += PANEL_BORDER, p.y += PANEL_BORDER;
+    p.width = p.width > 4 * PANEL_BORDER ? p.width - 2 * PANEL_BORDER : p.width;
+    p.height = p.height > 4 * PANEL_BORDER ? p.height - 2 * PANEL_BORDER : p.height;
+    adv_demo_panel_set(&p);
+    const int vp[4] = { p.x, p.y, p.width, p.height };
     glClearColor(panel_colour[0], panel_colour[1], panel_colour[2], panel_colour[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     bool fixed = col == 1 && ctx->params[P_GUARD] != 0;

@@ -77,7 +77,7 @@ static adv_result init(adv_demo_ctx* ctx)
  * wide outputs, else three by two. */
 static void draw_panel(adv_demo_ctx* ctx, int i, int cols)
 {
-    float aspect = adv_demo_panel(ctx, i % cols, i / cols, cols, 6 / cols, 6);
+    float aspect = adv_demo_panel(ctx, i % cols, i / cols, cols, 6 / cols, 6).aspect;
     float hx = aspect >= 1 ? 1.25f * aspect : 1.25f, hy = aspect >= 1 ? 1.25f : 1.25f / aspect;
     glm_ortho(-hx, hx, -hy, hy, -10, 10, s.st.projection);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -167,13 +167,13 @@ static void frame(adv_demo_ctx* ctx)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
     bool wide = ctx->width >= 2 * ctx->height; /* else the movie above the sheet */
-    float a = adv_demo_panel(ctx, 0, 0, wide ? 2 : 1, wide ? 1 : 2, 8);
+    float a = adv_demo_panel(ctx, 0, 0, wide ? 2 : 1, wide ? 1 : 2, 8).aspect;
     draw_textured(s.movie.id, a > 1 ? 0.9f / a : 0.9f, a > 1 ? 0.9f : 0.9f * a, 0, 0);
     char line[160];
     snprintf(line, sizeof line, "one %dx%d texture: frame %d of %d", FRAME, FRAME, s.shown,
              s.frames);
     adv_text_draw(&s.text, 4, 4, line, &(adv_text_style){ .scale = 1 });
-    a = adv_demo_panel(ctx, wide ? 1 : 0, wide ? 0 : 1, wide ? 2 : 1, wide ? 1 : 2, 8);
+    a = adv_demo_panel(ctx, wide ? 1 : 0, wide ? 0 : 1, wide ? 2 : 1, wide ? 1 : 2, 8).aspect;
     draw_sheet(a, s.shown);
     snprintf(line, sizeof line, "the sheet in memory, %ux%u: glTexSubImage2D with\n"
              "ROW_LENGTH %u, SKIP_PIXELS %d, SKIP_ROWS %d", s.sheet.width, s.sheet.height,

@@ -142,7 +142,7 @@ static void draw_panel(adv_demo_ctx* ctx, int panel)
 {
     static const char* const labels[4] = { "one texture", "tiles, borders", "no borders: seams",
                                            "tile edges" };
-    float aspect = adv_demo_panel(ctx, panel % 2, panel / 2, 2, 2, 4);
+    float aspect = adv_demo_panel(ctx, panel % 2, panel / 2, 2, 2, 4).aspect;
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     adv_classic_state st;
     view_state(ctx, aspect, &st);

@@ -144,7 +144,7 @@ static void frame(adv_demo_ctx* ctx)
     glDepthFunc(GL_LESS);
     const float nears[2] = { reference_near, ctx->params[P_NEAR] };
     for (int row = 0; row < 2; row++) {
-        float aspect = adv_demo_panel(ctx, 0, row, 1, 2, 4);
+        float aspect = adv_demo_panel(ctx, 0, row, 1, 2, 4).aspect;
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         draw_scene(ctx, aspect, nears[row]);
     }

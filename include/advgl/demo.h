@@ -139,11 +139,24 @@ void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, 
 
 /* ---- panels: several views side by side in one output ---------------------------------- */
 
-/* Set the viewport and scissor box (scissor test enabled) to cell (col, row) of a cols x rows
- * grid over the output, row 0 at the top, with a gap of `gap` pixels between cells. Returns
- * the cell's aspect ratio (width / height) for its projection. Changes: viewport, scissor box,
- * GL_SCISSOR_TEST (enabled); adv_demo_panels_end restores the whole output. */
-float adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, int rows, int gap);
+/* A rectangle of the output in GL window coordinates (x, y: its lower-left pixel, y up), as
+ * glViewport takes it, and its aspect ratio for a projection. */
+typedef struct adv_panel {
+    int x, y, width, height;
+    float aspect;         /* width / height */
+} adv_panel;
+
+/* Cell (col, row) of a cols x rows grid over the output, row 0 at the top, with a gap of
+ * `gap` pixels between cells: returns the cell and sets the viewport and scissor box to it
+ * (scissor test enabled). A demo that draws into part of a cell (an inset, a centred square)
+ * derives that rectangle from the returned one and sets it with adv_demo_panel_set; no
+ * glGetIntegerv(GL_VIEWPORT) is needed. Changes: viewport, scissor box, GL_SCISSOR_TEST
+ * (enabled); adv_demo_panels_end restores the whole output. */
+adv_panel adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, int rows, int gap);
+/* Set the viewport and scissor box to *p (scissor test enabled); p->aspect is not used.
+ * Changes: as adv_demo_panel. */
+void adv_demo_panel_set(const adv_panel* p);
+/* Viewport and scissor box back to the whole output, scissor test disabled. */
 void adv_demo_panels_end(const adv_demo_ctx* ctx);
 
 /* ---- the driver ------------------------------------------------------------------------- */
