@@ -13,6 +13,7 @@
 
 enum { P_LAYOUT, P_PASSES, P_COUNT };
 
+enum { LAYOUT_PANELS, LAYOUT_SINGLE };
 static const char* const layouts[] = { "panels", "single", NULL };
 static const char* const pass_names[] = { "1", "2", "3", "4", "5", "6", "8", "9", "12", "16",
                                           NULL };
@@ -173,14 +174,14 @@ static void draw_labels(const adv_demo_ctx* ctx, int panels, const int* counts)
 static void frame(adv_demo_ctx* ctx)
 {
     adv_result r = adv_accum_fit(&s.accum, &s.frame, ctx->width, ctx->height);
-    bool single = ctx->params[P_LAYOUT] > 0.5f || ctx->width < 4;
+    bool single = adv_demo_param_choice(ctx, P_LAYOUT) == LAYOUT_SINGLE || ctx->width < 4;
     int panels = single ? 1 : 4;
     int counts[4];
     glm_mat4_copy(ctx->view, s.view);
     for (int p = 0; p < panels && r == ADV_OK; p++) {
         int v[4];
         panel_rect(ctx, p, panels, v);
-        counts[p] = single ? pass_counts[(int)ctx->params[P_PASSES]] : panel_passes[p];
+        counts[p] = single ? pass_counts[adv_demo_param_choice(ctx, P_PASSES)] : panel_passes[p];
         r = adv_accum_jitter(&s.accum, &(adv_accum_jitter_desc){
             .frame = &s.frame, .samples = counts[p], .viewport = { v[0], v[1], v[2], v[3] },
             .projection = ADV_ACCUM_PERSPECTIVE, .fovy_degrees = FOVY,

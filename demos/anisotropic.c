@@ -101,11 +101,11 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = make_textures();
     if (r == ADV_OK)
-        r = make_set((int)ctx->params[P_FILTER]);
+        r = make_set(adv_demo_param_choice(ctx, P_FILTER));
     if (r == ADV_OK)
-        r = make_runway((int)ctx->params[P_PER_REPEAT]);
+        r = make_runway(adv_demo_param_int(ctx, P_PER_REPEAT));
     if (r == ADV_OK)
-        set_max_anisotropy((int)ctx->params[P_MAX_ANISO]);
+        set_max_anisotropy(adv_demo_param_int(ctx, P_MAX_ANISO));
     return r;
 }
 
@@ -172,17 +172,17 @@ static void draw_panel(adv_demo_ctx* ctx, int panel, int cols, int rows)
     st.texenv = ADV_TEXENV_REPLACE;
     st.texture_target = ADV_TEXTURE_2D;
     glm_perspective(glm_rad(40.0f), aspect, 0.05f, 200.0f, st.projection);
-    float h = ctx->params[P_HEIGHT];
+    float h = adv_demo_param_float(ctx, P_HEIGHT);
     glm_lookat((vec3){ 0, h, 1.0f }, (vec3){ 0, 0, -6.0f }, (vec3){ 0, 1, 0 }, st.modelview);
     bool ext = panel == EXTENSION && s.ext_max > 0;
     st.texture = panel == ISOTROPIC || (panel == EXTENSION && !ext) ? s.mipmapped.id
                  : ext                                               ? s.extension.id
                                                                      : s.plain.id;
     if (panel == COURSE) {
-        uint32_t ratio = (uint32_t)ctx->params[P_RATIO];
+        uint32_t ratio = (uint32_t)adv_demo_param_int(ctx, P_RATIO);
         adv_aniso_draw(&s.set, &s.classic, &st, &s.runway,
                        &(adv_aniso_desc){ .max_ratio_log2 = ratio });
-        if (ctx->params[P_CHOICES] > 0.5f)
+        if (adv_demo_param_bool(ctx, P_CHOICES))
             draw_tint(&st);
     } else {
         adv_classic_draw(&s.classic, &st, &s.runway.gl);
@@ -194,7 +194,8 @@ static void draw_panel(adv_demo_ctx* ctx, int panel, int cols, int rows)
         snprintf(label, sizeof label, "isotropic: trilinear mipmaps");
     else if (panel == COURSE)
         snprintf(label, sizeof label, "course: rip-map image per polygon%s",
-                 ctx->params[P_CHOICES] > 0.5f ? "\n(hue: t:s ratio, dark: more along s)" : "");
+                 adv_demo_param_bool(ctx, P_CHOICES) ? "\n(hue: t:s ratio, dark: more along s)"
+                                                     : "");
     else if (ext)
         snprintf(label, sizeof label, "extension: max anisotropy %d", s.max_aniso);
     else
@@ -204,12 +205,12 @@ static void draw_panel(adv_demo_ctx* ctx, int panel, int cols, int rows)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_FILTER] != s.filter)
-        make_set((int)ctx->params[P_FILTER]);
-    if ((int)ctx->params[P_PER_REPEAT] != s.per_repeat)
-        make_runway((int)ctx->params[P_PER_REPEAT]);
-    if ((int)ctx->params[P_MAX_ANISO] != s.max_aniso)
-        set_max_anisotropy((int)ctx->params[P_MAX_ANISO]);
+    if (adv_demo_param_choice(ctx, P_FILTER) != s.filter)
+        make_set(adv_demo_param_choice(ctx, P_FILTER));
+    if (adv_demo_param_int(ctx, P_PER_REPEAT) != s.per_repeat)
+        make_runway(adv_demo_param_int(ctx, P_PER_REPEAT));
+    if (adv_demo_param_int(ctx, P_MAX_ANISO) != s.max_aniso)
+        set_max_anisotropy(adv_demo_param_int(ctx, P_MAX_ANISO));
     glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

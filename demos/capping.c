@@ -88,13 +88,13 @@ static adv_result init(adv_demo_ctx* ctx)
  * sliding along itself, so that it keeps cutting all three solids. */
 static void clip_plane(const adv_demo_ctx* ctx, float plane[4])
 {
-    float t = (float)ctx->time * ctx->params[P_SPEED];
-    float yaw = glm_rad(ctx->params[P_ANGLE]);
-    float pitch = glm_rad(ctx->params[P_TILT] + 25.0f * sinf(0.7f * t));
+    float t = (float)ctx->time * adv_demo_param_float(ctx, P_SPEED);
+    float yaw = glm_rad(adv_demo_param_float(ctx, P_ANGLE));
+    float pitch = glm_rad(adv_demo_param_float(ctx, P_TILT) + 25.0f * sinf(0.7f * t));
     plane[0] = -sinf(yaw) * cosf(pitch);
     plane[1] = sinf(pitch);
     plane[2] = -cosf(yaw) * cosf(pitch);
-    plane[3] = ctx->params[P_OFFSET] + 0.3f * sinf(1.1f * t);
+    plane[3] = adv_demo_param_float(ctx, P_OFFSET) + 0.3f * sinf(1.1f * t);
 }
 
 static adv_capping_solid solid(const adv_gl_mesh* mesh, vec3 at, float scale, bool joins)
@@ -108,7 +108,7 @@ static adv_capping_solid solid(const adv_gl_mesh* mesh, vec3 at, float scale, bo
 
 static const adv_material* cap_material(const adv_demo_ctx* ctx)
 {
-    int i = (int)ctx->params[P_CAP];
+    int i = adv_demo_param_choice(ctx, P_CAP);
     return i == 0 ? &s.red : adv_material_find(cap_names[i]);
 }
 
@@ -133,7 +133,8 @@ static void frame(adv_demo_ctx* ctx)
     glm_rotate_x(solids[3].model, glm_rad(25.0f), solids[3].model);
 
     adv_capping_desc desc = { .solids = solids, .solid_count = SOLIDS, .cap = cap_material(ctx),
-                              .lighting = &s.lighting, .no_caps = ctx->params[P_CAPS] < 0.5f };
+                              .lighting = &s.lighting,
+                              .no_caps = !adv_demo_param_bool(ctx, P_CAPS) };
     glm_mat4_copy(ctx->view, desc.view);
     glm_mat4_copy(ctx->proj, desc.proj);
     clip_plane(ctx, desc.plane);

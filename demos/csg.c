@@ -85,7 +85,7 @@ static adv_result init(adv_demo_ctx* ctx)
 {
     adv_result r = adv_scene_parse(scene_json, sizeof scene_json - 1, "csg demo", NULL, &s.scene, NULL);
     if (r == ADV_OK)
-        r = prepare((int)ctx->params[P_EXPR]);
+        r = prepare(adv_demo_param_choice(ctx, P_EXPR));
     if (r == ADV_OK)
         r = adv_csg_renderer_create(&s.renderer);
     if (r == ADV_OK)
@@ -120,7 +120,8 @@ static void draw_wires(adv_demo_ctx* ctx)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_EXPR] != s.expr && prepare((int)ctx->params[P_EXPR]) != ADV_OK)
+    int expr = adv_demo_param_choice(ctx, P_EXPR);
+    if (expr != s.expr && prepare(expr) != ADV_OK)
         return; /* logged; the previous picture stays */
     adv_csg_view v = { .width = ctx->width, .height = ctx->height };
     memcpy(v.view, ctx->view, sizeof v.view);
@@ -130,7 +131,7 @@ static void frame(adv_demo_ctx* ctx)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     if (adv_csg_draw(s.renderer, &s.prepared.partials, &v, NULL) != ADV_OK)
         return;
-    if (ctx->params[P_WIRE] != 0.0f)
+    if (adv_demo_param_bool(ctx, P_WIRE))
         draw_wires(ctx);
 }
 

@@ -173,9 +173,9 @@ static void draw_outline_panel(adv_demo_ctx* ctx, offset_method method)
     glm_scale_uni(model, 0.62f);
     glm_mat4_mul(ctx->view, model, s.st.modelview);
     if (method != OFFSET_NONE) {
-        float factor = method == OFFSET_SLOPE ? ctx->params[P_FACTOR] : 0.0f;
+        float factor = method == OFFSET_SLOPE ? adv_demo_param_float(ctx, P_FACTOR) : 0.0f;
         glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(factor, ctx->params[P_UNITS]);
+        glPolygonOffset(factor, adv_demo_param_float(ctx, P_UNITS));
     }
     draw_lit(&s.torus, (float[3]){ 0.9f, 0.88f, 0.8f });
     glDisable(GL_POLYGON_OFFSET_FILL);

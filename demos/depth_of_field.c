@@ -100,11 +100,11 @@ static void draw_sample(const adv_demo_ctx* ctx, adv_dof_sample* smp)
 static void frame(adv_demo_ctx* ctx)
 {
     adv_result r = adv_accum_fit(&s.accum, &s.frame, ctx->width, ctx->height);
-    size_t n = (size_t)ctx->params[P_SAMPLES];
+    size_t n = (size_t)adv_demo_param_int(ctx, P_SAMPLES);
     adv_dof_disc_compute(s.lens, MAX_SAMPLES, n);
     adv_dof_desc lens = { .fovy_degrees = FOVY, .aspect = (double)ctx->width / ctx->height,
-                          .znear = ZNEAR, .zfar = ZFAR, .focus = ctx->params[P_FOCUS],
-                          .aperture = ctx->params[P_APERTURE], .width = ctx->width,
+                          .znear = ZNEAR, .zfar = ZFAR, .focus = adv_demo_param_float(ctx, P_FOCUS),
+                          .aperture = adv_demo_param_float(ctx, P_APERTURE), .width = ctx->width,
                           .height = ctx->height };
     for (size_t i = 0; i < n && r == ADV_OK; i++) {
         adv_dof_sample smp;

@@ -164,14 +164,15 @@ static void render_picture(mat4 view, mat4 projection)
 
 static double viewer_x(const adv_demo_ctx* ctx)
 {
-    return ctx->params[P_VIEWER];
+    return adv_demo_param_float(ctx, P_VIEWER);
 }
 
 /* A projector at projector_y above the viewer's start, tilted down by `tilt` from the
  * horizontal, at distance `back` behind it. */
 static adv_distortion_camera projector_camera(const adv_demo_ctx* ctx, double back, double fovy)
 {
-    double y = ctx->params[P_PROJ_Y], tilt = ctx->params[P_TILT] * GLM_PI / 180.0;
+    double y = adv_demo_param_float(ctx, P_PROJ_Y);
+    double tilt = adv_demo_param_float(ctx, P_TILT) * GLM_PI / 180.0;
     return (adv_distortion_camera){ .position = { 0, y, back },
                                     .target = { 0, y - tan(tilt) * 3, back - 3 },
                                     .fovy_degrees = fovy };
@@ -179,7 +180,7 @@ static adv_distortion_camera projector_camera(const adv_demo_ctx* ctx, double ba
 
 static adv_curved_screen curved_screen(const adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_SCREEN] == SCREEN_DOME)
+    if (adv_demo_param_choice(ctx, P_SCREEN) == SCREEN_DOME)
         return (adv_curved_screen){ .shape = ADV_SCREEN_DOME, .radius = 2.5,
                                     .azimuth_degrees = 180, .elevation_min_degrees = -40,
                                     .elevation_max_degrees = 75 };
@@ -224,7 +225,7 @@ static void observer_vp(const double eye[3], const double target[3], double fovy
 static bool setup_flat(const adv_demo_ctx* ctx, frame_setup* f)
 {
     double eye[3] = { viewer_x(ctx), 0.1, 0 };
-    bool warp_on = ctx->params[P_WARP] > 0.5f;
+    bool warp_on = adv_demo_param_bool(ctx, P_WARP);
     adv_offaxis_view v;
     adv_offaxis_desc d = { .screen = wall, .eye = { eye[0], eye[1], eye[2] } };
     if (!warp_on)
@@ -261,7 +262,7 @@ static bool setup_keystone(const adv_demo_ctx* ctx, frame_setup* f)
         adv_distortion_camera_matrices(&kd.projector, &pm) != ADV_OK)
         return false;
     render_picture(v.view, v.projection);
-    emit(ctx->params[P_WARP] > 0.5f, NULL, k.texture_matrix);
+    emit(adv_demo_param_bool(ctx, P_WARP), NULL, k.texture_matrix);
     glm_mat4_copy(pm.view_projection, f->projector_vp);
     observer_vp(eye, (double[3]){ 0, 0, -3 }, 42, f->observer_vp);
     f->surface = &s.wall_quad;
@@ -272,8 +273,9 @@ static bool setup_keystone(const adv_demo_ctx* ctx, frame_setup* f)
  * depend on changed (not every frame). */
 static adv_result build_curved_meshes(const adv_demo_ctx* ctx, const adv_warp_grid_desc* d)
 {
-    const float key[4] = { ctx->params[P_SCREEN], ctx->params[P_VIEWER], ctx->params[P_PROJ_Y],
-                           ctx->params[P_TILT] };
+    const float key[4] = { (float)adv_demo_param_choice(ctx, P_SCREEN),
+                           adv_demo_param_float(ctx, P_VIEWER),
+                           adv_demo_param_float(ctx, P_PROJ_Y), adv_demo_param_float(ctx, P_TILT) };
     if (s.grid_built && memcmp(key, s.grid_key, sizeof key) == 0)
         return ADV_OK;
     s.grid_built = false;
@@ -311,7 +313,7 @@ static bool setup_curved(const adv_demo_ctx* ctx, frame_setup* f)
         build_curved_meshes(ctx, &d) != ADV_OK)
         return false;
     render_picture(om.view, om.projection);
-    emit(ctx->params[P_WARP] > 0.5f, &s.grid, NULL);
+    emit(adv_demo_param_bool(ctx, P_WARP), &s.grid, NULL);
     glm_mat4_copy(pm.view_projection, f->projector_vp);
     observer_vp(d.observer.position, d.observer.target, 75, f->observer_vp);
     f->surface = &s.surface;
@@ -351,10 +353,10 @@ static void label_panels(const adv_demo_ctx* ctx)
 {
     static const char* const screens[] = { "flat screen, viewer off centre", "keystone",
                                            "dome", "cylinder" };
-    bool warp = ctx->params[P_WARP] > 0.5f;
+    bool warp = adv_demo_param_bool(ctx, P_WARP);
     char left[64];
     snprintf(left, sizeof left, "projector: %s\n%s", warp ? "corrected" : "not corrected",
-             screens[(int)ctx->params[P_SCREEN]]);
+             screens[adv_demo_param_choice(ctx, P_SCREEN)]);
     adv_demo_panel(ctx, 0, 0, 2, 1, 6);
     adv_text_draw(&s.text, 6, 6, left, NULL);
     adv_demo_panel(ctx, 1, 0, 2, 1, 6);
@@ -364,7 +366,7 @@ static void label_panels(const adv_demo_ctx* ctx)
 static void frame(adv_demo_ctx* ctx)
 {
     frame_setup f;
-    int screen = (int)ctx->params[P_SCREEN];
+    int screen = adv_demo_param_choice(ctx, P_SCREEN);
     bool ok = screen == SCREEN_FLAT       ? setup_flat(ctx, &f)
               : screen == SCREEN_KEYSTONE ? setup_keystone(ctx, &f)
                                           : setup_curved(ctx, &f);
@@ -374,7 +376,7 @@ static void frame(adv_demo_ctx* ctx)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!ok)
         return; /* logged; the parameter ranges keep the set-ups valid */
-    int view = (int)ctx->params[P_VIEW];
+    int view = adv_demo_param_choice(ctx, P_VIEW);
     if (view == VIEW_SIDE_BY_SIDE) {
         /* Two square cells in the middle of the output: emitted left, observed right. */
         square_panel(ctx, 0);

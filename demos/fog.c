@@ -100,10 +100,10 @@ static void frame(adv_demo_ctx* ctx)
         for (int col = 0; col < 3; col++) {
             float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4).aspect;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            glm_perspective(glm_rad(45.0f), aspect, ctx->params[P_NEAR], far_plane,
+            glm_perspective(glm_rad(45.0f), aspect, adv_demo_param_float(ctx, P_NEAR), far_plane,
                             s.st.projection);
             set_fog(modes[col], row == 0 ? ADV_FOG_COORD_EYE_Z : ADV_FOG_COORD_WINDOW_Z,
-                    ctx->params[P_DENSITY]);
+                    adv_demo_param_float(ctx, P_DENSITY));
             draw_scene(ctx);
         }
     }

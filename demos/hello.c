@@ -42,13 +42,14 @@ static void frame(adv_demo_ctx* ctx)
     glClearColor(0.10f, 0.11f, 0.14f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    glPolygonMode(GL_FRONT_AND_BACK, ctx->params[P_WIREFRAME] > 0.5f ? GL_LINE : GL_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, adv_demo_param_bool(ctx, P_WIREFRAME) ? GL_LINE : GL_FILL);
 
     /* Tilted so the hole shows, then turned about the vertical at `speed` turns per minute
      * (spinning about its own axis would not show: the torus is symmetric). */
     mat4 model, modelview;
     glm_mat4_identity(model);
-    glm_rotate_y(model, (float)(ctx->time * ctx->params[P_SPEED] / 60.0 * 2.0 * GLM_PI), model);
+    double turns = ctx->time * adv_demo_param_float(ctx, P_SPEED) / 60.0;
+    glm_rotate_y(model, (float)(turns * 2.0 * GLM_PI), model);
     glm_rotate_x(model, glm_rad(50.0f), model);
     glm_mat4_mul(ctx->view, model, modelview);
     mat3 normal_matrix;
@@ -64,7 +65,7 @@ static void frame(adv_demo_ctx* ctx)
     glUniformMatrix3fv(s.u_normal_matrix, 1, GL_FALSE, &normal_matrix[0][0]);
     glUniform3fv(s.u_light_dir, 1, light);
     glUniform3f(s.u_diffuse, 0.80f, 0.55f, 0.18f);
-    glUniform1f(s.u_shininess, ctx->params[P_SHININESS]);
+    glUniform1f(s.u_shininess, adv_demo_param_float(ctx, P_SHININESS));
     adv_gl_mesh_draw(&s.torus);
     glUseProgram(0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -8,6 +8,7 @@
 
 enum { P_EVAL, P_SLICES, P_SPOT, P_SPOT_X, P_SPOT_Y, P_CUTOFF, P_EXPONENT, P_COUNT };
 
+enum { EVAL_PER_VERTEX, EVAL_PER_FRAGMENT };
 static const char* const eval_names[] = { "per_vertex", "per_fragment", NULL };
 
 static const adv_param params[P_COUNT] = {
@@ -51,7 +52,7 @@ static adv_result init(adv_demo_ctx* ctx)
     const float warm[4] = { 1.0f, 0.7f, 0.3f, 1.0f };
     for (int k = 0; k < 4; k++)
         spot->diffuse[k] = spot->specular[k] = warm[k];
-    return make_sphere((int)ctx->params[P_SLICES]);
+    return make_sphere(adv_demo_param_int(ctx, P_SLICES));
 }
 
 static void place_lights(adv_demo_ctx* ctx)
@@ -59,10 +60,10 @@ static void place_lights(adv_demo_ctx* ctx)
     /* Positions are in world coordinates, transformed by the view now, as glLight does. */
     adv_classic_set_light_position(&s.st, 0, (float[4]){ -0.4f, 0.6f, 1.0f, 0.0f }, ctx->view);
     adv_classic_light* spot = &s.st.lights[1];
-    spot->enabled = ctx->params[P_SPOT] > 0.5f;
-    spot->spot_cutoff = ctx->params[P_CUTOFF];
-    spot->spot_exponent = ctx->params[P_EXPONENT];
-    float px = ctx->params[P_SPOT_X], py = ctx->params[P_SPOT_Y];
+    spot->enabled = adv_demo_param_bool(ctx, P_SPOT);
+    spot->spot_cutoff = adv_demo_param_float(ctx, P_CUTOFF);
+    spot->spot_exponent = adv_demo_param_float(ctx, P_EXPONENT);
+    float px = adv_demo_param_float(ctx, P_SPOT_X), py = adv_demo_param_float(ctx, P_SPOT_Y);
     adv_classic_set_light_position(&s.st, 1, (float[4]){ px, py, 3.0f, 1.0f }, ctx->view);
     adv_classic_set_spot_direction(&s.st, 1, (float[3]){ -px * 0.25f, -py * 0.25f, -1.0f },
                                    ctx->view);
@@ -70,14 +71,15 @@ static void place_lights(adv_demo_ctx* ctx)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_SLICES] != s.slices)
-        make_sphere((int)ctx->params[P_SLICES]);
+    if (adv_demo_param_int(ctx, P_SLICES) != s.slices)
+        make_sphere(adv_demo_param_int(ctx, P_SLICES));
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
 
-    s.st.eval = ctx->params[P_EVAL] > 0.5f ? ADV_LIGHTING_PER_FRAGMENT : ADV_LIGHTING_PER_VERTEX;
+    s.st.eval = adv_demo_param_choice(ctx, P_EVAL) == EVAL_PER_FRAGMENT ? ADV_LIGHTING_PER_FRAGMENT
+                                                                : ADV_LIGHTING_PER_VERTEX;
     glm_mat4_copy(ctx->proj, s.st.projection);
     place_lights(ctx);
 

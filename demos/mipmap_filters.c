@@ -207,7 +207,8 @@ static adv_result make_plane(void)
 /* The eye 0.5 above the plane, looking down by `angle` degrees. */
 static void set_view(adv_demo_ctx* ctx, float aspect)
 {
-    float angle = ctx->params[P_ANGLE], repeat = ctx->params[P_REPEAT];
+    float angle = adv_demo_param_float(ctx, P_ANGLE);
+    float repeat = (float)adv_demo_param_int(ctx, P_REPEAT);
     glm_perspective(glm_rad(40.0f), aspect, 0.05f, 200.0f, s.st.projection);
     glm_mat4_identity(s.st.modelview);
     glm_rotate_x(s.st.modelview, glm_rad(angle), s.st.modelview);
@@ -276,7 +277,7 @@ static void draw_panel(adv_demo_ctx* ctx, int i, int cols, int rows)
     set_view(ctx, aspect);
     s.st.texture = s.textures[i];
     adv_classic_draw(&s.classic, &s.st, &s.plane);
-    int inset = (int)ctx->params[P_INSET];
+    int inset = adv_demo_param_int(ctx, P_INSET);
     if (inset > 0 && i > 0) /* "no mipmaps" has level 0 only */
         draw_inset(i, inset);
 }
@@ -289,7 +290,7 @@ static void draw_labels(adv_demo_ctx* ctx, int cols, int rows)
     }
     /* The set-up, in the sky of the first panel: the only one without an inset. */
     char buf[128];
-    int level = (int)ctx->params[P_INSET];
+    int level = adv_demo_param_int(ctx, P_INSET);
     int n = snprintf(buf, sizeof buf, "1-texel lines every %d\n%s", s.spacing,
                      s.srgb ? "sRGB (linear light)" : "linear values");
     if (level > 0)
@@ -301,8 +302,8 @@ static void draw_labels(adv_demo_ctx* ctx, int cols, int rows)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    int spacing = (int)ctx->params[P_SPACING];
-    bool srgb = ctx->params[P_SRGB] != 0;
+    int spacing = adv_demo_param_int(ctx, P_SPACING);
+    bool srgb = adv_demo_param_bool(ctx, P_SRGB);
     if (spacing != s.spacing || srgb != s.srgb)
         make_textures(spacing, srgb);
     int cols = ctx->width >= ctx->height ? 3 : 2, rows = WAYS / cols;
@@ -341,7 +342,7 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = adv_gpu_mipmap_init(&s.gpu);
     if (r == ADV_OK)
-        r = make_textures((int)ctx->params[P_SPACING], ctx->params[P_SRGB] != 0);
+        r = make_textures(adv_demo_param_int(ctx, P_SPACING), adv_demo_param_bool(ctx, P_SRGB));
     return r;
 }
 

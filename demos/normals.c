@@ -105,13 +105,15 @@ static adv_result init(adv_demo_ctx* ctx)
     s.st.lights[0].enabled = true;
     adv_material m = *adv_material_find("pewter");
     adv_classic_set_material(&s.st, 2, &m);
-    return make_models((int)ctx->params[P_SIDES], ctx->params[P_CREASE]);
+    return make_models(adv_demo_param_int(ctx, P_SIDES), adv_demo_param_float(ctx, P_CREASE));
 }
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_SIDES] != s.sides || ctx->params[P_CREASE] != s.crease)
-        make_models((int)ctx->params[P_SIDES], ctx->params[P_CREASE]);
+    int sides = adv_demo_param_int(ctx, P_SIDES);
+    float crease = adv_demo_param_float(ctx, P_CREASE);
+    if (sides != s.sides || crease != s.crease)
+        make_models(sides, crease);
     glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -121,7 +123,8 @@ static void frame(adv_demo_ctx* ctx)
     for (int i = 0; i < 3; i++) {
         mat4 model;
         glm_translate_make(model, (vec3){ (float)(i - 1) * 2.1f, 0, 0 });
-        glm_rotate_y(model, (float)(ctx->time * ctx->params[P_SPEED] / 60.0 * 2.0 * GLM_PI), model);
+        double turns = ctx->time * adv_demo_param_float(ctx, P_SPEED) / 60.0;
+        glm_rotate_y(model, (float)(turns * 2.0 * GLM_PI), model);
         glm_rotate_x(model, glm_rad(25.0f), model);
         glm_mat4_mul(ctx->view, model, s.st.modelview);
         adv_classic_draw(&s.classic, &s.st, &s.models[i]);

@@ -135,8 +135,8 @@ static uint64_t cycle_steps(void)
  * when the loader could not be made (logged). */
 static bool sync_loader(const adv_demo_ctx* ctx)
 {
-    bool animated = ctx->params[P_ANIMATE] != 0;
-    float rate = ctx->params[P_RATE], ramp = ctx->params[P_RAMP];
+    bool animated = adv_demo_param_bool(ctx, P_ANIMATE);
+    float rate = (float)adv_demo_param_int(ctx, P_RATE), ramp = adv_demo_param_float(ctx, P_RAMP);
     bool changed = animated != s.animated || (animated && (rate != s.rate || ramp != s.ramp));
     if ((changed || !s.loading.texture.id) && restart(animated, rate, ramp) != ADV_OK)
         return false;
@@ -148,7 +148,7 @@ static bool sync_loader(const adv_demo_ctx* ctx)
             adv_texture_loader_step(&s.loading);
         return true;
     }
-    uint32_t want = (uint32_t)ctx->params[P_LOADED];
+    uint32_t want = (uint32_t)adv_demo_param_int(ctx, P_LOADED);
     if (s.loading.levels_loaded > want && restart(false, rate, ramp) != ADV_OK)
         return false;
     while (s.loading.levels_loaded < want)
@@ -176,7 +176,7 @@ static void draw_panel(const adv_demo_ctx* ctx, int row, GLuint texture)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glm_perspective(glm_rad(35.0f), aspect, 0.1f, 20.0f, s.st.projection);
     glm_translate_make(s.st.modelview, (vec3){ 0.0f, 0.0f, -2.5f });
-    glm_rotate_x(s.st.modelview, glm_rad(-ctx->params[P_TILT]), s.st.modelview);
+    glm_rotate_x(s.st.modelview, glm_rad(-adv_demo_param_float(ctx, P_TILT)), s.st.modelview);
     glm_scale(s.st.modelview, (vec3){ 1.6f, 1.6f, 1.0f });
     s.st.texture = texture;
     adv_classic_draw(&s.classic, &s.st, &s.plane);

@@ -152,8 +152,8 @@ static void draw_mesh(const float* pos, size_t count, adv_primitive prim, const 
 
 static void draw_primitives(const adv_demo_ctx* ctx, const int vp[4], bool fixed)
 {
-    float size = fminf((float)ctx->params[P_POINT], s.max_point);
-    float width = fminf((float)ctx->params[P_LINE], s.max_line);
+    float size = fminf((float)adv_demo_param_int(ctx, P_POINT), s.max_point);
+    float width = fminf((float)adv_demo_param_int(ctx, P_LINE), s.max_line);
     float points[3 * POINTS], lines[6 * LINES];
     build_primitives(vp, points, lines);
     adv_matrix_ortho(s.st.projection, 0, vp[2], 0, vp[3], -1, 1);
@@ -181,9 +181,9 @@ static void draw_panel(const adv_demo_ctx* ctx, int col)
     const int vp[4] = { p.x, p.y, p.width, p.height };
     glClearColor(panel_colour[0], panel_colour[1], panel_colour[2], panel_colour[3]);
     glClear(GL_COLOR_BUFFER_BIT);
-    bool fixed = col == 1 && ctx->params[P_GUARD] != 0;
+    bool fixed = col == 1 && adv_demo_param_bool(ctx, P_GUARD);
     /* In a window the picture drifts across the corner; headless frame 0 is at `offset`. */
-    float offset = ctx->params[P_OFFSET] + 60.0f * sinf(0.5f * (float)ctx->time);
+    float offset = adv_demo_param_float(ctx, P_OFFSET) + 60.0f * sinf(0.5f * (float)ctx->time);
     draw_picture(vp, offset, fixed);
     draw_primitives(ctx, vp, fixed);
     adv_raster label;

@@ -106,9 +106,10 @@ static adv_stereo_desc rig_for_viewport(const adv_demo_ctx* ctx)
     double pitch = monitor_width / ctx->width;
     return (adv_stereo_desc){ .screen_width = vp[2] * pitch, .screen_height = vp[3] * pitch,
                               .viewer_distance = viewer_distance,
-                              .iod = ctx->params[P_IOD],
-                              .fusion_distance = ctx->params[P_FUSION], .znear = znear,
-                              .zfar = zfar, .method = (adv_stereo_method)ctx->params[P_METHOD] };
+                              .iod = adv_demo_param_float(ctx, P_IOD),
+                              .fusion_distance = adv_demo_param_float(ctx, P_FUSION),
+                              .znear = znear, .zfar = zfar,
+                              .method = (adv_stereo_method)adv_demo_param_choice(ctx, P_METHOD) };
 }
 
 /* One eye's image into the current viewport: modelview = eye view * viewing * modeling. */
@@ -170,7 +171,7 @@ static void draw_quad_buffered(adv_demo_ctx* ctx)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    int layout = (int)ctx->params[P_LAYOUT];
+    int layout = adv_demo_param_choice(ctx, P_LAYOUT);
     if (layout == LAYOUT_AUTO && ctx->fbo_right) {
         glClearColor(background[0], background[1], background[2], 1);
         glEnable(GL_DEPTH_TEST);

@@ -111,16 +111,16 @@ static adv_result init(adv_demo_ctx* ctx)
     s.st.lighting = true;
     s.st.color_material = true;
     s.st.lights[0].enabled = true;
-    return make_mesh((int)ctx->params[P_MODEL], (int)ctx->params[P_DETAIL],
-                     (int)ctx->params[P_SWAPS]);
+    return make_mesh(adv_demo_param_choice(ctx, P_MODEL), adv_demo_param_int(ctx, P_DETAIL),
+                     adv_demo_param_bool(ctx, P_SWAPS));
 }
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_MODEL] != s.model || (int)ctx->params[P_DETAIL] != s.detail ||
-        (int)ctx->params[P_SWAPS] != s.swaps)
-        make_mesh((int)ctx->params[P_MODEL], (int)ctx->params[P_DETAIL],
-                  (int)ctx->params[P_SWAPS]);
+    int kind = adv_demo_param_choice(ctx, P_MODEL), detail = adv_demo_param_int(ctx, P_DETAIL);
+    bool swaps = adv_demo_param_bool(ctx, P_SWAPS);
+    if (kind != s.model || detail != s.detail || swaps != s.swaps)
+        make_mesh(kind, detail, swaps);
     glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -128,8 +128,8 @@ static void frame(adv_demo_ctx* ctx)
     glm_mat4_copy(ctx->proj, s.st.projection);
     adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.3f, 0.6f, 1.0f, 0 }, ctx->view);
     mat4 model;
-    glm_rotate_make(model, (float)(ctx->time * ctx->params[P_SPEED] / 60.0 * 2.0 * GLM_PI),
-                    (vec3){ 0, 1, 0 });
+    double turns = ctx->time * adv_demo_param_float(ctx, P_SPEED) / 60.0;
+    glm_rotate_make(model, (float)(turns * 2.0 * GLM_PI), (vec3){ 0, 1, 0 });
     glm_rotate_x(model, glm_rad(30.0f), model);
     glm_mat4_mul(ctx->view, model, s.st.modelview);
     adv_classic_draw(&s.classic, &s.st, &s.mesh);

@@ -91,13 +91,13 @@ static adv_result init(adv_demo_ctx* ctx)
     s.st.lighting = true;
     s.st.color_material = true; /* the face colours are the material */
     s.st.lights[0].enabled = true;
-    return make_spheres((int)ctx->params[P_FREQ]);
+    return make_spheres(adv_demo_param_int(ctx, P_FREQ));
 }
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_FREQ] != s.freq)
-        make_spheres((int)ctx->params[P_FREQ]);
+    if (adv_demo_param_int(ctx, P_FREQ) != s.freq)
+        make_spheres(adv_demo_param_int(ctx, P_FREQ));
     glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -107,7 +107,8 @@ static void frame(adv_demo_ctx* ctx)
     for (int i = 0; i < 3; i++) {
         mat4 model;
         glm_translate_make(model, (vec3){ (float)(i - 1) * 2.3f, 0, 0 });
-        glm_rotate_y(model, (float)(ctx->time * ctx->params[P_SPEED] / 60.0 * 2.0 * GLM_PI), model);
+        double turns = ctx->time * adv_demo_param_float(ctx, P_SPEED) / 60.0;
+        glm_rotate_y(model, (float)(turns * 2.0 * GLM_PI), model);
         glm_rotate_x(model, glm_rad(20.0f), model);
         glm_mat4_mul(ctx->view, model, s.st.modelview);
         adv_classic_draw(&s.classic, &s.st, &s.spheres[i]);

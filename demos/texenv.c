@@ -70,7 +70,7 @@ static adv_result init(adv_demo_ctx* ctx)
     for (int k = 0; k < 4; k++)
         s.st.texenv_color[k] = green[k];
     adv_result r = make_meshes();
-    return r == ADV_OK ? make_texture((int)ctx->params[P_CELLS]) : r;
+    return r == ADV_OK ? make_texture(adv_demo_param_int(ctx, P_CELLS)) : r;
 }
 
 /* Panel 0 shows the fragment colour alone; panels 1-5 the five environments. Six in a row on
@@ -90,7 +90,7 @@ static void draw_panel(adv_demo_ctx* ctx, int i, int cols)
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glm_mat4_identity(s.st.modelview);
-    glm_rotate_y(s.st.modelview, glm_rad(ctx->params[P_TILT]), s.st.modelview);
+    glm_rotate_y(s.st.modelview, glm_rad(adv_demo_param_float(ctx, P_TILT)), s.st.modelview);
     s.st.texture_target = i == 0 ? ADV_TEXTURE_NONE : ADV_TEXTURE_2D;
     s.st.texture = s.checker.id;
     s.st.texenv = modes[i > 0 ? i - 1 : 0];
@@ -100,8 +100,8 @@ static void draw_panel(adv_demo_ctx* ctx, int i, int cols)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_CELLS] != s.cells)
-        make_texture((int)ctx->params[P_CELLS]);
+    if (adv_demo_param_int(ctx, P_CELLS) != s.cells)
+        make_texture(adv_demo_param_int(ctx, P_CELLS));
     glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     int cols = ctx->width >= 2.5 * ctx->height ? 6 : 3;

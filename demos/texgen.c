@@ -88,11 +88,11 @@ static void frame(adv_demo_ctx* ctx)
 
     for (int i = 0; i < 3; i++) {
         mat4 model;
-        model_of(i, ctx->time, ctx->params[P_SPEED], model);
+        model_of(i, ctx->time, adv_demo_param_float(ctx, P_SPEED), model);
         glm_mat4_mul(ctx->view, model, s.st.modelview);
         if (i < 2) {
             set_stripes(i == 0 ? ADV_TEXGEN_OBJECT_LINEAR : ADV_TEXGEN_EYE_LINEAR,
-                        ctx->params[P_STRIPES], ctx->view);
+                        adv_demo_param_float(ctx, P_STRIPES), ctx->view);
         } else {
             s.st.texture_target = ADV_TEXTURE_2D;
             s.st.texture = s.sphere_map.id;

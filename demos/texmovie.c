@@ -109,7 +109,7 @@ static adv_result init(adv_demo_ctx* ctx)
     adv_image_deinit(&blank);
     if (r == ADV_OK)
         r = make_meshes();
-    return r == ADV_OK ? make_sheet((int)ctx->params[P_FRAMES]) : r;
+    return r == ADV_OK ? make_sheet(adv_demo_param_int(ctx, P_FRAMES)) : r;
 }
 
 /* Subload frame k out of the sheet into the one texture (only when it changes). */
@@ -159,9 +159,10 @@ static void draw_sheet(float aspect, int k)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_FRAMES] != s.frames && make_sheet((int)ctx->params[P_FRAMES]) != ADV_OK)
+    int frames = adv_demo_param_int(ctx, P_FRAMES);
+    if (frames != s.frames && make_sheet(frames) != ADV_OK)
         return;
-    int k = (int)fmod(floor(ctx->time * ctx->params[P_FPS]), (double)s.frames);
+    int k = (int)fmod(floor(ctx->time * adv_demo_param_float(ctx, P_FPS)), (double)s.frames);
     show_frame(k < 0 ? k + s.frames : k);
     glClearColor(0.1f, 0.1f, 0.11f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -61,11 +61,11 @@ static void path_at(double t, double speed, uint32_t window, int64_t* x, int64_t
 static adv_result make_roam(adv_demo_ctx* ctx)
 {
     adv_roaming_texture_deinit(&s.roam);
-    s.window_choice = (int)ctx->params[P_WINDOW];
+    s.window_choice = adv_demo_param_choice(ctx, P_WINDOW);
     uint32_t w = 256u << s.window_choice;
     int64_t x, y;
     /* Start a moment back along the path, so the first frame already shows a move's strips. */
-    path_at(ctx->time - START_BACK_SECONDS, ctx->params[P_SPEED], w, &x, &y);
+    path_at(ctx->time - START_BACK_SECONDS, adv_demo_param_float(ctx, P_SPEED), w, &x, &y);
     adv_roam_source src = adv_tiled_image_roam_source(s.map);
     for (int i = 0; i < HISTORY; i++)
         s.history[i].time = -1e30;
@@ -182,7 +182,7 @@ static void area(int x, int y, int w, int h)
 static void draw_view(adv_demo_ctx* ctx, int w, int h)
 {
     const adv_roam_window* win = &s.roam.window;
-    double tw = w * ctx->params[P_ZOOM], th = h * ctx->params[P_ZOOM];
+    double tw = w * adv_demo_param_float(ctx, P_ZOOM), th = h * adv_demo_param_float(ctx, P_ZOOM);
     double fit = fmin(1.0, fmin((win->width - 1.0) / tw, (win->height - 1.0) / th));
     tw *= fit, th *= fit;
     adv_roaming_texture_draw(&s.roam, &s.classic, (double)win->x + (win->width - tw) / 2,
@@ -216,10 +216,10 @@ static void legend(int x, int y, int w, int h)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_WINDOW] != s.window_choice && make_roam(ctx) != ADV_OK)
+    if (adv_demo_param_choice(ctx, P_WINDOW) != s.window_choice && make_roam(ctx) != ADV_OK)
         return;
     int64_t x, y;
-    path_at(ctx->time, ctx->params[P_SPEED], s.roam.window.width, &x, &y);
+    path_at(ctx->time, adv_demo_param_float(ctx, P_SPEED), s.roam.window.width, &x, &y);
     if (adv_roaming_texture_move(&s.roam, x, y) == ADV_OK && s.roam.last.strip_count)
         remember(ctx->time);
     glClearColor(0.08f, 0.08f, 0.09f, 1);

@@ -123,7 +123,7 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_gl_mesh_init(&s.quad, &(adv_gl_mesh_desc){
             .positions = quad_pos, .texcoords = quad_st, .vertex_count = 4, .indices = quad_idx,
             .index_count = 6, .label = "texture_tiles quad" });
-    return r == ADV_OK ? make_tiles((int)ctx->params[P_TILE]) : r;
+    return r == ADV_OK ? make_tiles(adv_demo_param_int(ctx, P_TILE)) : r;
 }
 
 static void view_state(adv_demo_ctx* ctx, float aspect, adv_classic_state* st)
@@ -132,7 +132,7 @@ static void view_state(adv_demo_ctx* ctx, float aspect, adv_classic_state* st)
     glm_perspective(glm_rad(40.0f), aspect, 0.1f, 20.0f, st->projection);
     glm_mat4_identity(st->modelview);
     glm_translate(st->modelview, (vec3){ 0, 0.05f, -5.3f });
-    glm_rotate(st->modelview, glm_rad(-ctx->params[P_TILT]), (vec3){ 1, 0, 0 });
+    glm_rotate(st->modelview, glm_rad(-adv_demo_param_float(ctx, P_TILT)), (vec3){ 1, 0, 0 });
     glm_rotate(st->modelview, glm_rad(12.0f), (vec3){ 0, 0, 1 });
     st->texenv = ADV_TEXENV_REPLACE;
     st->texture_target = ADV_TEXTURE_2D;
@@ -171,8 +171,8 @@ static void draw_panel(adv_demo_ctx* ctx, int panel)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_TILE] != s.tile)
-        make_tiles((int)ctx->params[P_TILE]);
+    if (adv_demo_param_int(ctx, P_TILE) != s.tile)
+        make_tiles(adv_demo_param_int(ctx, P_TILE));
     glClearColor(0.13f, 0.13f, 0.15f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

@@ -117,7 +117,8 @@ static void frame(adv_demo_ctx* ctx)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     for (int i = 0; i < 2; i++) {
-        ripple(i, ctx->time * ctx->params[P_SPEED], ctx->params[P_AMPLITUDE]);
+        ripple(i, ctx->time * adv_demo_param_float(ctx, P_SPEED),
+               adv_demo_param_float(ctx, P_AMPLITUDE));
         float aspect = adv_demo_panel(ctx, 0, i, 1, 2, 4).aspect;
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glm_perspective(glm_rad(35.0f), aspect, 0.5f, 50.0f, s.st.projection);

@@ -92,8 +92,8 @@ static double zfight_onset(double znear, double gap, double height)
 
 static void log_onsets(const adv_demo_ctx* ctx)
 {
-    double h = eye_height(ctx), gap = ctx->params[P_GAP];
-    const float nears[2] = { reference_near, ctx->params[P_NEAR] };
+    double h = eye_height(ctx), gap = adv_demo_param_float(ctx, P_GAP);
+    const float nears[2] = { reference_near, adv_demo_param_float(ctx, P_NEAR) };
     for (int i = 0; i < 2; i++) {
         double onset = zfight_onset(nears[i], gap, h);
         if (onset > 0)
@@ -131,7 +131,7 @@ static void draw_scene(adv_demo_ctx* ctx, float aspect, float znear)
         s.st.color[c] = floor_colour[c];
     adv_classic_draw(&s.classic, &s.st, &s.floor);
     mat4 lift;
-    glm_translate_make(lift, (vec3){ 0, ctx->params[P_GAP], 0 });
+    glm_translate_make(lift, (vec3){ 0, adv_demo_param_float(ctx, P_GAP), 0 });
     glm_mat4_mul(ctx->view, lift, s.st.modelview);
     adv_classic_draw(&s.classic, &s.st, &s.bands);
 }
@@ -142,7 +142,7 @@ static void frame(adv_demo_ctx* ctx)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    const float nears[2] = { reference_near, ctx->params[P_NEAR] };
+    const float nears[2] = { reference_near, adv_demo_param_float(ctx, P_NEAR) };
     for (int row = 0; row < 2; row++) {
         float aspect = adv_demo_panel(ctx, 0, row, 1, 2, 4).aspect;
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

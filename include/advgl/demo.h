@@ -62,13 +62,18 @@ typedef struct adv_orbit {
     float target[3];
 } adv_orbit;
 
+typedef struct adv_demo adv_demo;
+
 typedef struct adv_demo_ctx {
     int width, height;    /* output size in pixels */
     double time;          /* seconds */
     double dt;            /* since the previous frame (1/60 headless) */
     uint64_t frame;       /* 0-based */
     bool windowed;
-    const float* params;  /* current values, indexed like adv_demo.params */
+    const adv_demo* demo; /* the demo being run (the driver sets it); the typed parameter
+                             readers below check the declarations against it */
+    const float* params;  /* current values, indexed like adv_demo.params; read them with
+                             adv_demo_param_float/_int/_bool/_choice */
     GLuint fbo;           /* the output framebuffer, bound with the viewport set */
     GLuint fbo_right;     /* quad-buffered stereo (adv_demo.stereo, in a window whose visual
                              has it): the right eye's output, the same size; the driver shows
@@ -98,7 +103,7 @@ typedef struct adv_demo_camera {
     adv_orbit orbit;      /* initial pose; distance default 4 */
 } adv_demo_camera;
 
-typedef struct adv_demo {
+struct adv_demo {
     const char* name;     /* command-line name: lower case, digits, '_' */
     const char* section;  /* course section, "3.4.1"; "-" for infrastructure demos */
     const char* title;    /* the course section's title */
@@ -116,7 +121,7 @@ typedef struct adv_demo {
     bool (*event)(adv_demo_ctx* ctx, const adv_event* ev);
     /* Release GL objects; called after a successful init. */
     void (*cleanup)(adv_demo_ctx* ctx);
-} adv_demo;
+};
 
 /* ---- registry --------------------------------------------------------------------------- */
 
@@ -136,6 +141,18 @@ adv_result adv_demo_params_set(const adv_demo* demo, float* values, const char* 
 
 /* Write "key=value" for parameter i into buf (CHOICE as its name, BOOL as on/off). */
 void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, size_t size);
+
+/* The current value of parameter i (an index into adv_demo.params: the demo's P_ enum) of
+ * the demo ctx->demo, read as the type it is declared with. Each reader checks that i is a
+ * parameter of ctx->demo and that its declared type is the reader's; otherwise (a demo
+ * reading an INT as a float, a choice as a bool) it reports the demo, the key and both types
+ * and aborts, as ADV_ASSERT does, in every build type. INT and CHOICE values are rounded to
+ * the nearest integer; BOOL is value > 0.5. */
+float adv_demo_param_float(const adv_demo_ctx* ctx, int i);  /* ADV_PARAM_FLOAT */
+int adv_demo_param_int(const adv_demo_ctx* ctx, int i);      /* ADV_PARAM_INT */
+bool adv_demo_param_bool(const adv_demo_ctx* ctx, int i);    /* ADV_PARAM_BOOL */
+int adv_demo_param_choice(const adv_demo_ctx* ctx, int i);   /* ADV_PARAM_CHOICE: index into
+                                                                 choices */
 
 /* ---- panels: several views side by side in one output ---------------------------------- */
 

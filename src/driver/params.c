@@ -151,3 +151,54 @@ void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, 
         break;
     }
 }
+
+static const char* type_name(adv_param_type t)
+{
+    switch (t) {
+    case ADV_PARAM_FLOAT: return "ADV_PARAM_FLOAT";
+    case ADV_PARAM_INT: return "ADV_PARAM_INT";
+    case ADV_PARAM_BOOL: return "ADV_PARAM_BOOL";
+    case ADV_PARAM_CHOICE: return "ADV_PARAM_CHOICE";
+    }
+    return "an unknown type";
+}
+
+/* Parameter i's value, after checking that it exists and is declared as `type`. */
+static float checked_value(const adv_demo_ctx* ctx, int i, adv_param_type type, const char* reader)
+{
+    ADV_ASSERT(ctx && ctx->demo && ctx->params);
+    const adv_demo* d = ctx->demo;
+    char why[256];
+    if (i < 0 || i >= d->param_count) {
+        snprintf(why, sizeof why, "%s(ctx, %d): demo '%s' has %d parameters", reader, i, d->name,
+                 d->param_count);
+        adv_assert_fail(why, __FILE__, __LINE__);
+    }
+    if (d->params[i].type != type) {
+        snprintf(why, sizeof why, "%s(ctx, %d): parameter '%s' of demo '%s' is declared %s, not %s",
+                 reader, i, d->params[i].key, d->name, type_name(d->params[i].type),
+                 type_name(type));
+        adv_assert_fail(why, __FILE__, __LINE__);
+    }
+    return ctx->params[i];
+}
+
+float adv_demo_param_float(const adv_demo_ctx* ctx, int i)
+{
+    return checked_value(ctx, i, ADV_PARAM_FLOAT, __func__);
+}
+
+int adv_demo_param_int(const adv_demo_ctx* ctx, int i)
+{
+    return (int)lroundf(checked_value(ctx, i, ADV_PARAM_INT, __func__));
+}
+
+bool adv_demo_param_bool(const adv_demo_ctx* ctx, int i)
+{
+    return checked_value(ctx, i, ADV_PARAM_BOOL, __func__) > 0.5f;
+}
+
+int adv_demo_param_choice(const adv_demo_ctx* ctx, int i)
+{
+    return (int)lroundf(checked_value(ctx, i, ADV_PARAM_CHOICE, __func__));
+}

@@ -116,7 +116,7 @@ adv_result adv_demo_run(const adv_run_desc* desc)
     else
         adv_demo_params_default(demo, run.params);
     run.ctx = (adv_demo_ctx){ .width = w, .height = h, .time = desc->time, .dt = 1.0 / 60.0,
-                              .windowed = desc->window, .params = run.params,
+                              .windowed = desc->window, .demo = demo, .params = run.params,
                               .orbit = adv__orbit_initial(demo) };
 
     char title[256];

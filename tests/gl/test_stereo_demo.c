@@ -25,7 +25,7 @@ static void run_frame(const adv_demo* d, const char* layout, bool quad, outputs*
     char kv[64];
     snprintf(kv, sizeof kv, "layout=%s", layout);
     assert_int_equal(adv_demo_params_set(d, params, kv), ADV_OK);
-    adv_demo_ctx ctx = { .width = W, .height = H, .dt = 1.0 / 60, .params = params,
+    adv_demo_ctx ctx = { .width = W, .height = H, .dt = 1.0 / 60, .demo = d, .params = params,
                          .fbo = o->left.fbo, .fbo_right = quad ? o->right.fbo : 0,
                          .orbit = d->camera.orbit, .context = adv_test_ctx() };
     glm_lookat((vec3){ 0, 0.04f, 0.6f }, (vec3){ 0, 0, 0 }, (vec3){ 0, 1, 0 }, ctx.view);
