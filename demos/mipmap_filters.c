@@ -45,13 +45,15 @@ static struct state {
     adv_gl_mesh plane, square;
     adv_text text;
     adv_gpu_mipmap gpu;
-    GLuint textures[WAYS];
-    adv_texture_loader cpu[3];
+    const adv_texture* ways[WAYS]; /* the texture of each way, in way_names' order */
+    adv_texture level0_only, gpu_drawn, generated; /* ways 0, 4 and 5 */
+    adv_texture_loader cpu[3];     /* ways 1-3 */
     int spacing;
     bool srgb;
-    GLuint srgb_fbo, srgb_color, srgb_depth; /* the sRGB panel framebuffer (srgb on) */
-    int srgb_width, srgb_height;
+    adv_target srgb_target;        /* the sRGB panel framebuffer (srgb on) */
 } s;
+
+static const adv_texture_filter trilinear = { GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR };
 
 /* ---- the texture --------------------------------------------------------------------------- */
 
@@ -66,30 +68,6 @@ static adv_result make_lines(adv_image* img, int spacing)
             p[0] = line ? 255 : 20, p[1] = line ? 255 : 30, p[2] = line ? 255 : 70, p[3] = 255;
         }
     return r;
-}
-
-/* Level 0 alone, in the linear or sRGB format the GPU ways then build on. */
-static GLuint level0_texture(const adv_image* img, bool srgb)
-{
-    GLuint tex = 0;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, TEX_SIZE, TEX_SIZE, 0,
-                 GL_RGBA, GL_UNSIGNED_BYTE, img->pixels);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    return tex;
-}
-
-static void use_all_levels(GLuint tex)
-{
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);
-    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 /* A CPU-filtered chain, loaded whole through the LOD loader. */
@@ -110,11 +88,17 @@ static void release_textures(void)
 {
     for (int i = 0; i < 3; i++)
         adv_texture_loader_deinit(&s.cpu[i]);
-    glDeleteTextures(1, &s.textures[0]);
-    glDeleteTextures(1, &s.textures[4]);
-    glDeleteTextures(1, &s.textures[5]);
+    adv_texture_deinit(&s.level0_only);
+    adv_texture_deinit(&s.gpu_drawn);
+    adv_texture_deinit(&s.generated);
     for (int i = 0; i < WAYS; i++)
-        s.textures[i] = 0;
+        s.ways[i] = NULL;
+}
+
+/* Level 0 alone (GL_LINEAR), linear or sRGB as the CPU chains are; the GPU ways build on it. */
+static adv_result level0_texture(adv_texture* t, const adv_image* img, bool srgb)
+{
+    return adv_texture_init(t, img, &(adv_texture_desc){ .srgb = srgb, .label = "level 0" });
 }
 
 static adv_result make_textures(int spacing, bool srgb)
@@ -128,59 +112,40 @@ static adv_result make_textures(int spacing, bool srgb)
                                         ADV_MIP_FILTER_CUBIC };
     for (int i = 0; i < 3 && r == ADV_OK; i++) {
         r = cpu_texture(&s.cpu[i], &img, filters[i], srgb);
-        s.textures[1 + i] = s.cpu[i].texture.id;
-    }
-    if (r == ADV_OK) {
-        s.textures[0] = level0_texture(&img, srgb);
-        s.textures[4] = level0_texture(&img, srgb);
-        s.textures[5] = level0_texture(&img, srgb);
-        r = adv_gpu_mipmap_draw(&s.gpu, s.textures[4], NULL);
+        s.ways[1 + i] = &s.cpu[i].texture;
     }
     if (r == ADV_OK)
-        r = adv_gl_generate_mipmap(s.textures[5]);
-    use_all_levels(s.textures[4]);
-    use_all_levels(s.textures[5]);
+        r = level0_texture(&s.level0_only, &img, srgb);
+    if (r == ADV_OK)
+        r = level0_texture(&s.gpu_drawn, &img, srgb);
+    if (r == ADV_OK)
+        r = level0_texture(&s.generated, &img, srgb);
+    if (r == ADV_OK)
+        r = adv_gpu_mipmap_draw_texture(&s.gpu, &s.gpu_drawn, NULL);
+    if (r == ADV_OK)
+        r = adv_gl_generate_mipmap(s.generated.id);
+    if (r == ADV_OK) {
+        adv_texture_filter_set(&s.gpu_drawn, trilinear);
+        adv_texture_filter_set(&s.generated, trilinear);
+    }
+    s.ways[0] = &s.level0_only, s.ways[4] = &s.gpu_drawn, s.ways[5] = &s.generated;
     adv_image_deinit(&img);
     return r;
 }
 
 /* ---- the sRGB framebuffer ------------------------------------------------------------------ */
 
-static void release_srgb_target(void)
+/* An sRGB target the size of the output, so that linear results are encoded on the write as
+ * a display expects (adv_target_bind turns GL_FRAMEBUFFER_SRGB on for it). */
+static adv_result ensure_srgb_target(const adv_demo_ctx* ctx)
 {
-    if (s.srgb_fbo)
-        glDeleteFramebuffers(1, &s.srgb_fbo);
-    if (s.srgb_color)
-        glDeleteTextures(1, &s.srgb_color);
-    if (s.srgb_depth)
-        glDeleteRenderbuffers(1, &s.srgb_depth);
-    s.srgb_fbo = s.srgb_color = s.srgb_depth = 0;
-}
-
-/* An SRGB8_ALPHA8 colour buffer the size of the output, so that linear results are encoded
- * on the write (GL_FRAMEBUFFER_SRGB) as a display expects. */
-static void ensure_srgb_target(const adv_demo_ctx* ctx)
-{
-    if (s.srgb_fbo && s.srgb_width == ctx->width && s.srgb_height == ctx->height)
-        return;
-    release_srgb_target();
-    s.srgb_width = ctx->width, s.srgb_height = ctx->height;
-    glGenTextures(1, &s.srgb_color);
-    glBindTexture(GL_TEXTURE_2D, s.srgb_color);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, ctx->width, ctx->height, 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, NULL);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glGenRenderbuffers(1, &s.srgb_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, s.srgb_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, ctx->width, ctx->height);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glGenFramebuffers(1, &s.srgb_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, s.srgb_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.srgb_color, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              s.srgb_depth);
-    glBindFramebuffer(GL_FRAMEBUFFER, ctx->fbo);
+    if (s.srgb_target.fbo && s.srgb_target.width == ctx->width &&
+        s.srgb_target.height == ctx->height)
+        return ADV_OK;
+    adv_target_deinit(&s.srgb_target);
+    return adv_target_init(&s.srgb_target, &(adv_target_desc){ .width = ctx->width,
+                                                               .height = ctx->height,
+                                                               .srgb = true });
 }
 
 /* ---- drawing ------------------------------------------------------------------------------- */
@@ -216,51 +181,42 @@ static void set_view(adv_demo_ctx* ctx, float aspect)
     glm_scale_make(s.st.texture_matrix, (vec3){ repeat, repeat, 1.0f });
 }
 
-/* Level `level` of texture i alone (BASE_LEVEL = MAX_LEVEL = level, nearest filters), its
+/* Level `level` of way i alone (BASE_LEVEL = MAX_LEVEL = level, nearest filters), its
  * corner of 16 x 16 texels filling a square; the texture's own settings are put back. */
 static void draw_level(int i, int level, float aspect)
 {
-    GLuint tex = s.textures[i];
+    const adv_texture* tex = s.ways[i];
     adv_texture_lod saved, only;
-    adv_texture_lod_get(GL_TEXTURE_2D, tex, &saved);
+    adv_texture_lod_get(GL_TEXTURE_2D, tex->id, &saved);
     only = saved;
     only.base_level = only.max_level = level;
-    adv_texture_lod_set(GL_TEXTURE_2D, tex, &only);
-    GLint min = 0, mag = 0;
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &min);
-    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &mag);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    adv_texture_lod_set(GL_TEXTURE_2D, tex->id, &only);
+    adv_texture_filter filter = adv_texture_filter_get(tex);
+    adv_texture_filter_set(tex, (adv_texture_filter){ GL_NEAREST, GL_NEAREST });
     float size = (float)(TEX_SIZE >> level), window = size < 16 ? 1.0f : 16.0f / size;
     float hx = aspect > 1 ? aspect : 1, hy = aspect > 1 ? 1 : 1 / aspect;
     glm_ortho(-hx, hx, -hy, hy, -1, 1, s.st.projection);
     glm_mat4_identity(s.st.modelview);
     glm_scale_make(s.st.texture_matrix, (vec3){ window, window, 1.0f });
-    s.st.texture = tex;
+    s.st.texture = tex->id;
     adv_classic_draw(&s.classic, &s.st, &s.square);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    adv_texture_lod_set(GL_TEXTURE_2D, tex, &saved);
+    adv_texture_filter_set(tex, filter);
+    adv_texture_lod_set(GL_TEXTURE_2D, tex->id, &saved);
 }
 
-/* Level `level` of way i in a framed square at the top right of the current panel. */
-static void draw_inset(int i, int level)
+/* Level `level` of way i in a framed square at the top right of panel p. */
+static void draw_inset(const adv_panel* p, int i, int level)
 {
-    GLint vp[4];
-    glGetIntegerv(GL_VIEWPORT, vp);
-    int side = (int)fminf(0.45f * (float)vp[2], 0.4f * (float)vp[3]);
-    int x = vp[0] + vp[2] - side - 4, y = vp[1] + vp[3] - side - 4;
-    glViewport(x - 1, y - 1, side + 2, side + 2);
-    glScissor(x - 1, y - 1, side + 2, side + 2);
+    int side = (int)fminf(0.45f * (float)p->width, 0.4f * (float)p->height);
+    if (side < 1)
+        return;
+    int x = p->x + p->width - side - 4, y = p->y + p->height - side - 4;
+    adv_demo_panel_set(&(adv_panel){ x - 1, y - 1, side + 2, side + 2, 1.0f });
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    glViewport(x, y, side, side);
-    glScissor(x, y, side, side);
+    adv_demo_panel_set(&(adv_panel){ x, y, side, side, 1.0f });
     draw_level(i, level, 1.0f);
-    glViewport(vp[0], vp[1], vp[2], vp[3]);
-    glScissor(vp[0], vp[1], vp[2], vp[3]);
+    adv_demo_panel_set(p);
 }
 
 /* A display colour as the framebuffer wants it: decoded to linear when it encodes (srgb). */
@@ -271,15 +227,15 @@ static float shade(float c)
 
 static void draw_panel(adv_demo_ctx* ctx, int i, int cols, int rows)
 {
-    float aspect = adv_demo_panel(ctx, i % cols, i / cols, cols, rows, 4).aspect;
+    adv_panel p = adv_demo_panel(ctx, i % cols, i / cols, cols, rows, 4);
     glClearColor(shade(0.45f), shade(0.55f), shade(0.7f), 1.0f); /* sky */
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    set_view(ctx, aspect);
-    s.st.texture = s.textures[i];
+    set_view(ctx, p.aspect);
+    s.st.texture = s.ways[i]->id;
     adv_classic_draw(&s.classic, &s.st, &s.plane);
     int inset = adv_demo_param_int(ctx, P_INSET);
     if (inset > 0 && i > 0) /* "no mipmaps" has level 0 only */
-        draw_inset(i, inset);
+        draw_inset(&p, i, inset);
 }
 
 static void draw_labels(adv_demo_ctx* ctx, int cols, int rows)
@@ -307,25 +263,16 @@ static void frame(adv_demo_ctx* ctx)
     if (spacing != s.spacing || srgb != s.srgb)
         make_textures(spacing, srgb);
     int cols = ctx->width >= ctx->height ? 3 : 2, rows = WAYS / cols;
-    if (srgb) {
-        ensure_srgb_target(ctx);
-        glBindFramebuffer(GL_FRAMEBUFFER, s.srgb_fbo);
-        glEnable(GL_FRAMEBUFFER_SRGB);
-    }
+    bool encode = srgb && ensure_srgb_target(ctx) == ADV_OK;
+    if (encode)
+        adv_target_bind(&s.srgb_target);
     glClearColor(shade(0.1f), shade(0.1f), shade(0.11f), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int i = 0; i < WAYS; i++)
         draw_panel(ctx, i, cols, rows);
     adv_demo_panels_end(ctx);
-    if (srgb) {
-        /* Copy the encoded bytes as they are (no conversion with GL_FRAMEBUFFER_SRGB off). */
-        glDisable(GL_FRAMEBUFFER_SRGB);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, s.srgb_fbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx->fbo);
-        glBlitFramebuffer(0, 0, ctx->width, ctx->height, 0, 0, ctx->width, ctx->height,
-                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, ctx->fbo);
-    }
+    if (encode) /* the encoded bytes as they are, into the output; it stays bound */
+        adv_target_blit(ctx->fbo, &s.srgb_target);
     draw_labels(ctx, cols, rows);
 }
 
@@ -350,7 +297,7 @@ static void cleanup(adv_demo_ctx* ctx)
 {
     (void)ctx;
     release_textures();
-    release_srgb_target();
+    adv_target_deinit(&s.srgb_target);
     adv_gpu_mipmap_deinit(&s.gpu);
     adv_text_deinit(&s.text);
     adv_gl_mesh_deinit(&s.plane);

@@ -90,12 +90,19 @@ typedef struct adv_target_desc {
     adv_depth_format depth;   /* default depth24-stencil8 */
     int samples;              /* 0 or 1: single-sampled; 4: 4x MSAA, drawn into multisampled
                                  renderbuffers and resolved by adv_target_resolve */
+    bool srgb;                /* default false. true: the colour buffer is GL_SRGB8_ALPHA8 (colour
+                                 must be RGBA8): it stores sRGB-encoded R, G, B (alpha linear).
+                                 The encoding happens on writes only while GL_FRAMEBUFFER_SRGB
+                                 is enabled, which adv_target_bind does for such a target; blending
+                                 then works in linear light. adv_target_read returns the stored,
+                                 encoded bytes; sampling color_tex decodes them to linear. */
 } adv_target_desc;
 
 typedef struct adv_target {
     int width, height, samples;
     adv_color_format color;
     adv_depth_format depth;
+    bool srgb;           /* the colour buffer is GL_SRGB8_ALPHA8 (adv_target_desc.srgb) */
     GLuint fbo;          /* single-sampled: colour and depth textures (sampleable) */
     GLuint color_tex;    /* GL_TEXTURE_2D, 0 for ADV_COLOR_NONE */
     GLuint depth_tex;    /* GL_TEXTURE_2D DEPTH24_STENCIL8, 0 for ADV_DEPTH_NONE */
@@ -104,8 +111,8 @@ typedef struct adv_target {
 } adv_target;
 
 /* Create the target. ADV_ERR_INVALID_ARGUMENT for a size beyond the GL limits (the smaller
- * of GL_MAX_RENDERBUFFER_SIZE and GL_MAX_TEXTURE_SIZE), samples beyond GL_MAX_SAMPLES, or
- * neither colour nor depth; ADV_ERR_GL (status logged by name) when the framebuffer is
+ * of GL_MAX_RENDERBUFFER_SIZE and GL_MAX_TEXTURE_SIZE), samples beyond GL_MAX_SAMPLES,
+ * neither colour nor depth, or srgb with a colour format other than RGBA8; ADV_ERR_GL (status logged by name) when the framebuffer is
  * incomplete. Textures are LINEAR (depth NEAREST), CLAMP_TO_EDGE, without mipmaps.
  * Changes: the GL_TEXTURE_2D binding of the active unit, the renderbuffer binding and the
  * draw and read framebuffer bindings, all restored: leaves the previous framebuffer bound. */
@@ -116,7 +123,9 @@ void adv_target_deinit(adv_target* t);
 GLuint adv_target_draw_fbo(const adv_target* t);
 
 /* Bind adv_target_draw_fbo as GL_FRAMEBUFFER (draw and read) and set the viewport to the
- * whole target. Changes: those bindings and the viewport, left so. */
+ * whole target. Changes: those bindings and the viewport, left so; GL_FRAMEBUFFER_SRGB, left
+ * enabled for an sRGB target (t->srgb: writes are encoded) and disabled for any other (where
+ * it has no effect on the target itself, and cannot leak into a later sRGB-capable buffer). */
 void adv_target_bind(const adv_target* t);
 
 /* Multisampled targets: blit colour (and depth and stencil when present) into the
@@ -124,6 +133,15 @@ void adv_target_bind(const adv_target* t);
  * on t->fbo); the scissor test, which would clip the blit, is disabled during it and
  * restored. Other per-fragment state (colour mask, on some drivers) may affect the blit. */
 void adv_target_resolve(const adv_target* t);
+
+/* Copy src's colour buffer (resolved first when multisampled) into the colour buffer of
+ * framebuffer dst_fbo (its current draw buffer), pixel for pixel from (0, 0), as stored: an
+ * sRGB src gives its encoded bytes, not decoded values -- the way to show an sRGB target's
+ * picture in an RGBA8 output. Changes: GL_READ_FRAMEBUFFER and GL_DRAW_FRAMEBUFFER, left
+ * with dst_fbo bound as GL_FRAMEBUFFER (draw and read); the scissor test and
+ * GL_FRAMEBUFFER_SRGB, which would clip or convert the copy, are disabled during it and
+ * restored. As adv_target_resolve, the colour mask may affect it on some drivers. */
+void adv_target_blit(GLuint dst_fbo, const adv_target* src);
 
 /* Resolve if needed and read the whole colour buffer into *img (initialised here), an RGBA
  * image of pixel type `type`, top row first: F32 reads GL_FLOAT (float targets exactly, RGBA8

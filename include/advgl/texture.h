@@ -23,6 +23,11 @@ typedef struct adv_texture_desc {
     bool nearest;      /* GL_NEAREST filters; default GL_LINEAR */
     GLenum wrap;       /* all wrap modes; default GL_REPEAT (GL_CLAMP_TO_EDGE for cube maps) */
     const char* label; /* optional KHR_debug label */
+    bool srgb;         /* default false: values are linear. true: the texels are sRGB-encoded
+                          colours, stored as GL_SRGB8 (3 channels) or GL_SRGB8_ALPHA8 (4), which
+                          sampling decodes to linear light before filtering (alpha stays
+                          linear). U8 RGB or RGBA images only (ADV_ERR_INVALID_ARGUMENT,
+                          logged, otherwise). */
 } adv_texture_desc;
 
 typedef struct adv_texture {
@@ -43,6 +48,20 @@ typedef struct adv_texture {
 adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_texture_desc* desc);
 /* Delete the texture; safe on a zeroed struct; leaves it zeroed. */
 void adv_texture_deinit(adv_texture* t);
+
+/* GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER of a texture. */
+typedef struct adv_texture_filter {
+    GLenum min; /* GL_NEAREST, GL_LINEAR or one of the four GL_*_MIPMAP_* filters */
+    GLenum mag; /* GL_NEAREST or GL_LINEAR */
+} adv_texture_filter;
+
+/* Read t's two filters. Changes nothing (the binding of t->target on the active unit is
+ * restored). */
+adv_texture_filter adv_texture_filter_get(const adv_texture* t);
+/* Set them (a value outside the lists above is ADV_ASSERT), e.g. a mipmapped minification
+ * filter once levels 1..N exist, or GL_NEAREST to show texels magnified. Changes: t's two
+ * filters; the binding of t->target on the active unit is restored. */
+void adv_texture_filter_set(const adv_texture* t, adv_texture_filter f);
 
 #ifdef __cplusplus
 }

@@ -188,9 +188,13 @@ static adv_result follow_framebuffer_size(GLFWwindow* win)
     return r;
 }
 
-/* Copy an output target to a back buffer of the window (the default framebuffer bound). */
+/* Copy an output target to a back buffer of the window (the default framebuffer bound), as
+ * stored: GL_FRAMEBUFFER_SRGB, which a demo may leave on after drawing into an sRGB target,
+ * would encode the copy again on an sRGB-capable window (adv__run_frame's adv_target_bind
+ * sets it for the next frame). */
 static void blit_to(const adv_target* t, GLenum back)
 {
+    glDisable(GL_FRAMEBUFFER_SRGB);
     adv_target_resolve(t);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

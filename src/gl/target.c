@@ -9,8 +9,10 @@ typedef struct color_format_info {
     const char* name;
 } color_format_info;
 
-static color_format_info color_info(adv_color_format f)
+static color_format_info color_info(adv_color_format f, bool srgb)
 {
+    if (srgb && f == ADV_COLOR_RGBA8)
+        return (color_format_info){ GL_SRGB8_ALPHA8, GL_UNSIGNED_BYTE, "SRGB8_ALPHA8" };
     switch (f) {
     case ADV_COLOR_RGBA16F: return (color_format_info){ GL_RGBA16F, GL_HALF_FLOAT, "RGBA16F" };
     case ADV_COLOR_RGBA32F: return (color_format_info){ GL_RGBA32F, GL_FLOAT, "RGBA32F" };
@@ -70,7 +72,7 @@ static adv_result check_complete(const adv_target* t, const char* which)
     if (status == GL_FRAMEBUFFER_COMPLETE)
         return ADV_OK;
     adv_logf(ADV_LOG_ERROR, "adv_target_init: %s framebuffer %dx%d %s%s, %d samples: %s", which,
-             t->width, t->height, color_info(t->color).name,
+             t->width, t->height, color_info(t->color, t->srgb).name,
              t->depth == ADV_DEPTH_NONE ? "" : " + DEPTH24_STENCIL8", t->samples,
              adv_gl_enum_name(status));
     return ADV_ERR_GL;
@@ -117,12 +119,17 @@ static adv_result validate(const adv_target_desc* d, int samples)
         adv_logf(ADV_LOG_ERROR, "adv_target_init: neither colour nor depth requested");
         return ADV_ERR_INVALID_ARGUMENT;
     }
+    if (d->srgb && d->color != ADV_COLOR_RGBA8) {
+        adv_logf(ADV_LOG_ERROR, "adv_target_init: srgb needs colour RGBA8, not %s",
+                 color_info(d->color, false).name);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
     return ADV_OK;
 }
 
 static adv_result build(adv_target* t)
 {
-    color_format_info ci = color_info(t->color);
+    color_format_info ci = color_info(t->color, t->srgb);
     if (t->color != ADV_COLOR_NONE)
         t->color_tex = adv__gl_texture_2d(ci.internal, GL_RGBA, ci.type, GL_LINEAR, t->width, t->height);
     if (t->depth != ADV_DEPTH_NONE)
@@ -158,6 +165,7 @@ adv_result adv_target_init(adv_target* t, const adv_target_desc* desc)
     t->samples = samples;
     t->color = desc->color;
     t->depth = desc->depth;
+    t->srgb = desc->srgb;
     saved_bindings saved = save_bindings();
     r = build(t);
     restore_bindings(&saved);
@@ -192,6 +200,7 @@ void adv_target_bind(const adv_target* t)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, adv_target_draw_fbo(t));
     glViewport(0, 0, t->width, t->height);
+    adv__gl_set_enabled(GL_FRAMEBUFFER_SRGB, t->srgb);
 }
 
 void adv_target_resolve(const adv_target* t)
@@ -213,6 +222,23 @@ void adv_target_resolve(const adv_target* t)
     glBindFramebuffer(GL_FRAMEBUFFER, t->fbo);
     if (scissor)
         glEnable(GL_SCISSOR_TEST);
+}
+
+void adv_target_blit(GLuint dst_fbo, const adv_target* src)
+{
+    ADV_ASSERT(src && src->fbo && src->color_tex);
+    adv_target_resolve(src);
+    GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    GLboolean srgb = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB); /* copy the stored values, encoded or not */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, src->fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, dst_fbo);
+    glBlitFramebuffer(0, 0, src->width, src->height, 0, 0, src->width, src->height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, dst_fbo);
+    adv__gl_set_enabled(GL_SCISSOR_TEST, scissor);
+    adv__gl_set_enabled(GL_FRAMEBUFFER_SRGB, srgb);
 }
 
 adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type type)

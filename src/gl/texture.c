@@ -55,8 +55,10 @@ static void upload(GLenum target, const adv_image* images, size_t n,
     }
 }
 
-static adv_result check_images(GLenum target, const adv_image* images, size_t n, const char* label)
+static adv_result check_images(GLenum target, const adv_image* images, size_t n,
+                               const adv_texture_desc* d)
 {
+    const char* label = d->label;
     const char* name = label ? label : "texture";
     size_t need = target == GL_TEXTURE_CUBE_MAP ? 6 : target == GL_TEXTURE_3D ? n : 1;
     if (n < need || n == 0 || (target == GL_TEXTURE_CUBE_MAP && n != 6)) {
@@ -78,6 +80,12 @@ static adv_result check_images(GLenum target, const adv_image* images, size_t n,
         adv_logf(ADV_LOG_ERROR, "%s: cube faces must be square", name);
         return ADV_ERR_INVALID_ARGUMENT;
     }
+    if (d->srgb && (images[0].type != ADV_PIXEL_U8 || images[0].channels < 3)) {
+        adv_logf(ADV_LOG_ERROR, "%s: srgb needs a U8 RGB or RGBA image, not %s with %u channels",
+                 name, images[0].type == ADV_PIXEL_U8 ? "U8" : "F32",
+                 (unsigned)images[0].channels);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
     return ADV_OK;
 }
 
@@ -88,7 +96,7 @@ adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_t
     GLenum target = d.target ? d.target : GL_TEXTURE_2D;
     size_t n = d.layer_count ? d.layer_count : 1;
     *t = (adv_texture){ 0 };
-    adv_result r = check_images(target, images, n, d.label);
+    adv_result r = check_images(target, images, n, &d);
     if (r != ADV_OK)
         return r;
 
@@ -99,6 +107,8 @@ adv_result adv_texture_init(adv_texture* t, const adv_image* images, const adv_t
     glGenTextures(1, &t->id);
     glBindTexture(target, t->id);
     adv__gl_upload_format u = adv__gl_image_format(&images[0]);
+    if (d.srgb)
+        u.internal = images[0].channels == 3 ? GL_SRGB8 : GL_SRGB8_ALPHA8;
     upload(target, images, n, &u);
     glTexParameteriv(target, GL_TEXTURE_SWIZZLE_RGBA, u.swizzle);
     GLenum wrap = d.wrap ? d.wrap : target == GL_TEXTURE_CUBE_MAP ? GL_CLAMP_TO_EDGE : GL_REPEAT;
@@ -128,4 +138,34 @@ void adv_texture_deinit(adv_texture* t)
         glDeleteTextures(1, &t->id);
     if (t)
         *t = (adv_texture){ 0 };
+}
+
+static bool valid_min_filter(GLenum f)
+{
+    return f == GL_NEAREST || f == GL_LINEAR || f == GL_NEAREST_MIPMAP_NEAREST ||
+           f == GL_LINEAR_MIPMAP_NEAREST || f == GL_NEAREST_MIPMAP_LINEAR ||
+           f == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+adv_texture_filter adv_texture_filter_get(const adv_texture* t)
+{
+    ADV_ASSERT(t && t->id);
+    GLint old = 0, min = 0, mag = 0;
+    glGetIntegerv(adv__gl_texture_binding(t->target), &old);
+    glBindTexture(t->target, t->id);
+    glGetTexParameteriv(t->target, GL_TEXTURE_MIN_FILTER, &min);
+    glGetTexParameteriv(t->target, GL_TEXTURE_MAG_FILTER, &mag);
+    glBindTexture(t->target, (GLuint)old);
+    return (adv_texture_filter){ (GLenum)min, (GLenum)mag };
+}
+
+void adv_texture_filter_set(const adv_texture* t, adv_texture_filter f)
+{
+    ADV_ASSERT(t && t->id && valid_min_filter(f.min) && (f.mag == GL_NEAREST || f.mag == GL_LINEAR));
+    GLint old = 0;
+    glGetIntegerv(adv__gl_texture_binding(t->target), &old);
+    glBindTexture(t->target, t->id);
+    glTexParameteri(t->target, GL_TEXTURE_MIN_FILTER, (GLint)f.min);
+    glTexParameteri(t->target, GL_TEXTURE_MAG_FILTER, (GLint)f.mag);
+    glBindTexture(t->target, (GLuint)old);
 }

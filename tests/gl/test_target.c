@@ -1,9 +1,12 @@
 /* Render targets: exact clears in every format, readback row order, MSAA resolve, size
- * validation, binding restoration, limits. */
+ * validation, binding restoration, limits; sRGB targets encode linear writes by the sRGB
+ * formula (computed here in double precision) and copy out as stored. */
 #include "advgl_test.h"
 
 #include <advgl/gl.h>
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const adv_shader_source flat_vert = {
@@ -407,6 +410,141 @@ static void test_enum_names(void** state)
     assert_string_equal(adv_gl_enum_name(0x1234), "GL enum 0x1234");
 }
 
+/* ---- sRGB ---------------------------------------------------------------------------------- */
+
+/* Column x of a 256-wide target gets the linear value x / 255 in R, G, B and A. */
+static const adv_shader_source ramp_frag = {
+    "ramp.frag",
+    "#version 330 core\n"
+    "out vec4 frag;\n"
+    "void main() { frag = vec4(floor(gl_FragCoord.x) / 255.0); }\n"
+};
+
+/* The sRGB encoding of a linear value (IEC 61966-2-1), in double precision. */
+static double srgb_encode(double v)
+{
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
+/* Draw the ramp into a 256 x 2 target (srgb or not) through adv_target_bind; read it. */
+static void draw_ramp(bool srgb, adv_image* img)
+{
+    adv_target t = { 0 };
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 256, .height = 2,
+                                                              .srgb = srgb }), ADV_OK);
+    assert_true(t.srgb == srgb);
+    adv_program p = { 0 };
+    assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                                 .fs = &ramp_frag }), ADV_OK);
+    adv_fullscreen fs = { 0 };
+    assert_int_equal(adv_fullscreen_init(&fs), ADV_OK);
+    adv_target_bind(&t);
+    assert_true(glIsEnabled(GL_FRAMEBUFFER_SRGB) == srgb); /* bind switches the encoding */
+    glUseProgram(p.id);
+    adv_fullscreen_draw(&fs);
+    glUseProgram(0);
+    assert_int_equal(adv_target_read(&t, img, ADV_PIXEL_U8), ADV_OK);
+    adv_fullscreen_deinit(&fs);
+    adv_program_deinit(&p);
+    adv_target_deinit(&t);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+}
+
+/* Values of the ramp whose stored R, G and B are within 1 of round(255 * encode(x / 255)),
+ * and whose alpha is x itself (alpha is never encoded). */
+static int count_encoded(const adv_image* img)
+{
+    int good = 0;
+    for (uint32_t x = 0; x < 256; x++) {
+        const uint8_t* px = adv_image_row_u8(img, 1) + 4 * x;
+        double want = 255.0 * srgb_encode(x / 255.0);
+        bool ok = px[3] == x;
+        for (int c = 0; c < 3; c++)
+            ok = ok && fabs(px[c] - want) <= 1.0;
+        good += ok;
+    }
+    return good;
+}
+
+static void test_srgb_target_encodes_writes(void** state)
+{
+    (void)state;
+    adv_image enc = { 0 }, lin = { 0 };
+    draw_ramp(true, &enc);
+    draw_ramp(false, &lin);
+    int max_error = 0;
+    for (uint32_t x = 0; x < 256; x++) {
+        int want = (int)lround(255.0 * srgb_encode(x / 255.0));
+        int err = abs(adv_image_row_u8(&enc, 0)[4 * x] - want);
+        max_error = err > max_error ? err : max_error;
+    }
+    print_message("sRGB target: stored bytes within %d of the double-precision encoding\n",
+                  max_error);
+    assert_int_equal(count_encoded(&enc), 256);
+    /* The control: a linear target stores x itself, far from the encoding for most x. */
+    int linear_match = count_encoded(&lin);
+    print_message("linear target: %d of 256 values pass as encoded\n", linear_match);
+    assert_true(linear_match < 32);
+    for (uint32_t x = 0; x < 256; x++)
+        assert_int_equal(adv_image_row_u8(&lin, 0)[4 * x], x);
+    adv_image_deinit(&enc);
+    adv_image_deinit(&lin);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "srgb ramp");
+}
+
+static void test_srgb_blit_copies_stored_bytes(void** state)
+{
+    (void)state;
+    adv_target src = { 0 }, dst = { 0 };
+    assert_int_equal(adv_target_init(&src, &(adv_target_desc){ .width = 9, .height = 5,
+                                                                .srgb = true }), ADV_OK);
+    assert_int_equal(adv_target_init(&dst, &(adv_target_desc){ .width = 9, .height = 5 }),
+                     ADV_OK);
+    adv_target_bind(&src); /* encodes: the clear colour 0.2 is stored as encode(0.2) */
+    glClearColor(0.2f, 0.5f, 0.8f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    adv_target_blit(dst.fbo, &src);
+    /* The copy ran unscissored and unconverted; both switches are back on, dst is bound. */
+    assert_true(glIsEnabled(GL_SCISSOR_TEST));
+    assert_true(glIsEnabled(GL_FRAMEBUFFER_SRGB));
+    GLint draw = 0, read = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    assert_int_equal(draw, dst.fbo);
+    assert_int_equal(read, dst.fbo);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    adv_image a = { 0 }, b = { 0 };
+    assert_int_equal(adv_target_read(&src, &a, ADV_PIXEL_U8), ADV_OK);
+    assert_int_equal(adv_target_read(&dst, &b, ADV_PIXEL_U8), ADV_OK);
+    assert_memory_equal(a.pixels, b.pixels, 9 * 5 * 4);
+    const uint8_t* px = adv_image_row_u8(&b, 0);
+    assert_true(fabs(px[0] - 255.0 * srgb_encode(0.2)) <= 1.0); /* 124, not 51 */
+    adv_image_deinit(&a);
+    adv_image_deinit(&b);
+    adv_target_deinit(&src);
+    adv_target_deinit(&dst);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "srgb blit");
+}
+
+static void test_srgb_needs_rgba8(void** state)
+{
+    (void)state;
+    adv_target t = { 0 };
+    adv_test_log_clear();
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4, .height = 4,
+                                                              .color = ADV_COLOR_RGBA16F,
+                                                              .srgb = true }),
+                     ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("srgb needs colour RGBA8, not RGBA16F"));
+    assert_int_equal(t.fbo, 0);
+    adv_test_log_clear();
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -422,6 +560,9 @@ int main(void)
         cmocka_unit_test(test_read_restores_pack_state),
         cmocka_unit_test(test_limits),
         cmocka_unit_test(test_enum_names),
+        cmocka_unit_test(test_srgb_target_encodes_writes),
+        cmocka_unit_test(test_srgb_blit_copies_stored_bytes),
+        cmocka_unit_test(test_srgb_needs_rgba8),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
 }

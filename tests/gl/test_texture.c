@@ -1,11 +1,13 @@
 /* Textures from images: 2D, 1D, 3D and cube uploads read back exactly through a sampling
  * pass, whatever unpack state the caller left; grey images act as GL 1.x luminance; shape
- * mismatches are reported. */
+ * mismatches are reported; sRGB texels sample to the linear values of the sRGB formula
+ * (computed here in double precision); filters are read and set on the texture itself. */
 #include "advgl_test.h"
 
 #include <advgl/gl.h>
 #include <advgl/texture.h>
 
+#include <math.h>
 #include <string.h>
 
 /* Draw the full-screen triangle sampling `sampler` at each pixel's centre (target pixels map
@@ -24,7 +26,8 @@ static const adv_shader_source sample_frag = {
     "void main() { frag = fetch(); }\n"
 };
 
-static void render(GLenum target, const adv_texture* t, int w, int h, float layer, adv_image* out)
+static void render_as(GLenum target, const adv_texture* t, int w, int h, float layer,
+                      adv_color_format format, adv_pixel_type type, adv_image* out)
 {
     const char* defines = target == GL_TEXTURE_1D   ? "#define T1D\n"
                           : target == GL_TEXTURE_3D ? "#define T3D\n"
@@ -35,6 +38,7 @@ static void render(GLenum target, const adv_texture* t, int w, int h, float laye
                                                                .defines = defines }), ADV_OK);
     adv_target rt = { 0 };
     assert_int_equal(adv_target_init(&rt, &(adv_target_desc){ .width = w, .height = h,
+                                                              .color = format,
                                                               .depth = ADV_DEPTH_NONE }), ADV_OK);
     adv_fullscreen fs = { 0 };
     assert_int_equal(adv_fullscreen_init(&fs), ADV_OK);
@@ -47,10 +51,15 @@ static void render(GLenum target, const adv_texture* t, int w, int h, float laye
     adv_fullscreen_draw(&fs);
     glBindTexture(target, 0);
     glUseProgram(0);
-    assert_int_equal(adv_target_read(&rt, out, ADV_PIXEL_U8), ADV_OK);
+    assert_int_equal(adv_target_read(&rt, out, type), ADV_OK);
     adv_fullscreen_deinit(&fs);
     adv_target_deinit(&rt);
     adv_program_deinit(&p);
+}
+
+static void render(GLenum target, const adv_texture* t, int w, int h, float layer, adv_image* out)
+{
+    render_as(target, t, w, h, layer, ADV_COLOR_RGBA8, ADV_PIXEL_U8, out);
 }
 
 /* A w x h RGBA8 image with distinct texels (row-major counter in r, g = row, b = column). */
@@ -233,6 +242,125 @@ static void test_mismatch_reported(void** st)
     adv_test_assert_no_gl_errors(adv_test_ctx(), "mismatch");
 }
 
+/* ---- sRGB ---------------------------------------------------------------------------------- */
+
+/* The sRGB decoding of an encoded value (IEC 61966-2-1), in double precision. */
+static double srgb_decode(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+/* Every byte value k in every colour channel (channel c of texel x is (x + 85 c) mod 256) and
+ * in alpha (k = x), sampled 1:1 into an RGBA32F target; the largest error against the
+ * double-precision decoding (alpha: against k / 255), and how many colour samples miss it by
+ * more than `tolerance`. */
+static void sample_ramp(uint32_t channels, bool srgb, double tolerance, double* max_error,
+                        int* misses)
+{
+    adv_image img = { 0 }, out = { 0 };
+    assert_int_equal(adv_image_init(&img, 256, 1, channels, ADV_PIXEL_U8, NULL), ADV_OK);
+    for (uint32_t x = 0; x < 256; x++)
+        for (uint32_t c = 0; c < channels; c++)
+            adv_image_row_u8(&img, 0)[channels * x + c] = (uint8_t)(c == 3 ? x : (x + 85 * c) % 256);
+    adv_texture t = { 0 };
+    assert_int_equal(adv_texture_init(&t, &img, &(adv_texture_desc){ .nearest = true,
+                                                                     .srgb = srgb }), ADV_OK);
+    render_as(GL_TEXTURE_2D, &t, 256, 1, 0, ADV_COLOR_RGBA32F, ADV_PIXEL_F32, &out);
+    *max_error = 0;
+    *misses = 0;
+    for (uint32_t x = 0; x < 256; x++) {
+        const float* px = adv_image_row_f32(&out, 0) + 4 * x;
+        for (uint32_t c = 0; c < 3; c++) {
+            double e = fabs(px[c] - srgb_decode(((x + 85 * c) % 256) / 255.0));
+            *max_error = e > *max_error ? e : *max_error;
+            *misses += e > tolerance;
+        }
+        if (channels == 4) /* alpha is linear either way */
+            assert_true(fabs(px[3] - x / 255.0) < 1e-6);
+    }
+    adv_texture_deinit(&t);
+    adv_image_deinit(&img);
+    adv_image_deinit(&out);
+}
+
+static void test_srgb_samples_decoded(void** st)
+{
+    (void)st;
+    const double tolerance = 0.5 / 255; /* half a step of an 8-bit linear value */
+    for (uint32_t channels = 3; channels <= 4; channels++) {
+        double err = 0;
+        int misses = 0;
+        sample_ramp(channels, true, tolerance, &err, &misses);
+        print_message("%u channels, srgb: max error %.3g (%.4f steps of 1/255)\n", channels, err,
+                      err * 255);
+        assert_int_equal(misses, 0);
+        /* The control: linear texels sample to k / 255, far from the decoding for most k. */
+        sample_ramp(channels, false, tolerance, &err, &misses);
+        print_message("%u channels, linear: %d of 768 samples miss the decoding\n", channels,
+                      misses);
+        assert_true(misses > 700);
+    }
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "srgb");
+}
+
+static void test_srgb_refused_for_other_images(void** st)
+{
+    (void)st;
+    adv_image grey = { 0 }, f32 = { 0 };
+    assert_int_equal(adv_image_init(&grey, 4, 4, 1, ADV_PIXEL_U8, NULL), ADV_OK);
+    assert_int_equal(adv_image_init(&f32, 4, 4, 4, ADV_PIXEL_F32, NULL), ADV_OK);
+    adv_texture t = { 0 };
+    adv_test_log_clear();
+    assert_int_equal(adv_texture_init(&t, &grey, &(adv_texture_desc){ .srgb = true,
+                                                                      .label = "grey" }),
+                     ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("grey: srgb needs a U8 RGB or RGBA image, not U8 with 1"));
+    assert_int_equal(adv_texture_init(&t, &f32, &(adv_texture_desc){ .srgb = true }),
+                     ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("not F32 with 4 channels"));
+    assert_int_equal(t.id, 0);
+    adv_test_log_clear();
+    adv_image_deinit(&grey);
+    adv_image_deinit(&f32);
+}
+
+/* The filters are set on the texture itself, whichever unit is active and whatever is bound
+ * there, and the binding is given back. */
+static void test_filter_set_and_get(void** st)
+{
+    (void)st;
+    adv_image img = { 0 };
+    make_image(&img, 4, 4, 4, 0);
+    adv_texture t = { 0 }, other = { 0 };
+    assert_int_equal(adv_texture_init(&t, &img, &(adv_texture_desc){ .mipmaps = true }), ADV_OK);
+    assert_int_equal(adv_texture_init(&other, &img, NULL), ADV_OK);
+    adv_texture_filter f = adv_texture_filter_get(&t);
+    assert_int_equal(f.min, GL_LINEAR_MIPMAP_LINEAR);
+    assert_int_equal(f.mag, GL_LINEAR);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, other.id);
+    adv_texture_filter_set(&t, (adv_texture_filter){ GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST });
+    GLint bound = 0, active = 0, min = 0, mag = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    assert_int_equal(bound, (GLint)other.id);
+    assert_int_equal(active, GL_TEXTURE3);
+    f = adv_texture_filter_get(&t);
+    assert_int_equal(f.min, GL_NEAREST_MIPMAP_LINEAR);
+    assert_int_equal(f.mag, GL_NEAREST);
+    /* The texture that was bound is untouched. */
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &min);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &mag);
+    assert_int_equal(min, GL_LINEAR);
+    assert_int_equal(mag, GL_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    adv_texture_deinit(&t);
+    adv_texture_deinit(&other);
+    adv_image_deinit(&img);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "filters");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -242,6 +370,9 @@ int main(void)
         cmocka_unit_test(test_1d_and_3d),
         cmocka_unit_test(test_cube_face),
         cmocka_unit_test(test_mismatch_reported),
+        cmocka_unit_test(test_srgb_samples_decoded),
+        cmocka_unit_test(test_srgb_refused_for_other_images),
+        cmocka_unit_test(test_filter_set_and_get),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
 }
