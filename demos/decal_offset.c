@@ -1,13 +1,14 @@
 /* decal_offset: coplanar drawing (course 4.3.1). Top row, decaling a yellow star onto a grey
- * tile that a red ball partly hides: drawn plainly with GL_LESS (the star z-fights with the
- * tile); by the course's painter's algorithm with depth-mask steps; and with the stencil
- * (course 14.2: where the tile is visible, the star is drawn without the depth test). Bottom
- * row, a torus outlined by its own triangle edges drawn as lines over the filled surface: no
- * offset (lines stipple), a constant offset glPolygonOffset(0, units) on the fill (clean on
- * polygons facing the eye, broken on the steep ones near the silhouette: the depth changes
- * by more than the bias within a pixel), and glPolygonOffset(factor, units), whose slope term
- * grows with the polygon's steepness. */
+ * tile that a red ball partly hides, by the methods of advgl/decal.h: plainly with GL_LESS
+ * (the star z-fights with the tile); by the course's painter's algorithm with depth-mask
+ * steps; and with the stencil (course 14.2: where the tile is visible, the star is drawn
+ * without the depth test). Bottom row, a torus outlined by its own triangle edges drawn as
+ * lines over the filled surface: no offset (lines stipple), a constant offset
+ * glPolygonOffset(0, units) on the fill (clean on polygons facing the eye, broken on the steep
+ * ones near the silhouette: the depth changes by more than the bias within a pixel), and
+ * glPolygonOffset(factor, units), whose slope term grows with the polygon's steepness. */
 #include <advgl/classic.h>
+#include <advgl/decal.h>
 #include <advgl/demo.h>
 #include <advgl/shapes_gl.h>
 
@@ -28,7 +29,9 @@ static const float tile_colour[4] = { 0.45f, 0.47f, 0.5f, 1 };
 static const float star_colour[4] = { 0.98f, 0.8f, 0.1f, 1 };
 static const float line_colour[4] = { 0.05f, 0.1f, 0.35f, 1 };
 
-typedef enum decal_method { DECAL_PLAIN, DECAL_PAINTER, DECAL_STENCIL } decal_method;
+/* The top row's panels, left to right. */
+static const adv_decal_method decal_methods[3] = { ADV_DECAL_PLAIN, ADV_DECAL_PAINTER,
+                                                   ADV_DECAL_STENCIL };
 typedef enum offset_method { OFFSET_NONE, OFFSET_UNITS, OFFSET_SLOPE } offset_method;
 
 static struct state {
@@ -117,50 +120,24 @@ static void draw_ball(adv_demo_ctx* ctx)
     tile_modelview(ctx);
 }
 
-/* Course 4.3.1, the painter's algorithm with masks: 1. the tile with the depth test on and
- * depth writes off; 2. the star the same way, over it; 3. the tile again into depth only
- * (colour writes off, depth writes on); 4. colour writes back on. */
-static void decal_painter(void)
+static void draw_tile(void* user)
 {
-    glDepthMask(GL_FALSE);
+    (void)user;
     draw_unlit(&s.tile, tile_colour);
-    draw_unlit(&s.star, star_colour);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    draw_unlit(&s.tile, tile_colour);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-/* Course 14.2, decaling with the stencil: 1. the tile, depth tested and written, sets the
- * stencil to 1 where it is visible; 2. the star with the depth test off (so no depth writes)
- * where the stencil is 1; 3. the tile's depth is already in the buffer, so only the stencil
- * is cleared for what follows. */
-static void decal_stencil(void)
+static void draw_star(void* user)
 {
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    draw_unlit(&s.tile, tile_colour);
-    glDisable(GL_DEPTH_TEST);
-    glStencilFunc(GL_EQUAL, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    (void)user;
     draw_unlit(&s.star, star_colour);
-    glEnable(GL_DEPTH_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glClear(GL_STENCIL_BUFFER_BIT);
 }
 
-static void draw_decal_panel(adv_demo_ctx* ctx, decal_method method)
+/* The star on the tile by one of advgl/decal.h's methods (plain: the z-fighting one). */
+static void draw_decal_panel(adv_demo_ctx* ctx, adv_decal_method method)
 {
     draw_ball(ctx);
-    if (method == DECAL_PAINTER) {
-        decal_painter();
-    } else if (method == DECAL_STENCIL) {
-        decal_stencil();
-    } else {
-        draw_unlit(&s.tile, tile_colour);
-        draw_unlit(&s.star, star_colour);
-    }
+    adv_decal_draw(&(adv_decal_desc){ .draw_base = draw_tile, .draw_decals = draw_star,
+                                      .method = method });
 }
 
 /* ---- bottom row: outlines ----------------------------------------------------------------- */
@@ -198,7 +175,7 @@ static void frame(adv_demo_ctx* ctx)
             adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 0.8f, 1.0f, 0 },
                                            ctx->view);
             if (row == 0)
-                draw_decal_panel(ctx, (decal_method)col);
+                draw_decal_panel(ctx, decal_methods[col]);
             else
                 draw_outline_panel(ctx, (offset_method)col);
         }

@@ -56,6 +56,10 @@ void adv__gl_unpack_set(const adv__gl_unpack* u);
 /* GL_TEXTURE_BINDING_* of a texture target (1D, 2D, 3D, cube map; anything else: 2D's). */
 GLenum adv__gl_texture_binding(GLenum target);
 
+/* Bits of the bound draw framebuffer's depth (stencil false) or stencil attachment; 0 when
+ * it has none. Works for framebuffer objects and the default framebuffer. */
+int adv__gl_draw_attachment_bits(bool stencil);
+
 void adv__gl_state_save(adv__gl_state* s);
 void adv__gl_state_restore(const adv__gl_state* s);
 void adv__gl_set_enabled(GLenum cap, GLboolean on);

@@ -112,3 +112,21 @@ void adv_gl_limits_query(adv_gl_limits* out)
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &out->max_anisotropy);
     depth_stencil_bits(&out->depth_bits, &out->stencil_bits);
 }
+
+int adv__gl_draw_attachment_bits(bool stencil)
+{
+    GLint fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    GLenum attachment = fbo ? (stencil ? GL_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT)
+                            : (stencil ? GL_STENCIL : GL_DEPTH);
+    GLint type = GL_NONE, bits = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_NONE)
+        return 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
+                                          stencil ? GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE
+                                                  : GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                                          &bits);
+    return bits;
+}
