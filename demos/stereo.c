@@ -17,7 +17,7 @@
 #include <advgl/demo.h>
 #include <advgl/pattern.h>
 #include <advgl/shapes_gl.h>
-#include <advgl/stereo.h>
+#include <advgl/stereo_gl.h>
 #include <advgl/texture.h>
 
 #include "props.h"
@@ -97,14 +97,12 @@ static adv_result init(adv_demo_ctx* ctx)
     return r;
 }
 
-/* The rig for the current viewport: its physical size is its pixels times the monitor's
- * pixel pitch, so each panel of a side-by-side pair is a viewing area of its own. */
-static adv_stereo_desc rig_for_viewport(const adv_demo_ctx* ctx)
+/* The rig for a viewport of width x height pixels: its physical size is its pixels times the
+ * monitor's pixel pitch, so each panel of a side-by-side pair is a viewing area of its own. */
+static adv_stereo_desc rig_for(const adv_demo_ctx* ctx, int width, int height)
 {
-    GLint vp[4];
-    glGetIntegerv(GL_VIEWPORT, vp);
     double pitch = monitor_width / ctx->width;
-    return (adv_stereo_desc){ .screen_width = vp[2] * pitch, .screen_height = vp[3] * pitch,
+    return (adv_stereo_desc){ .screen_width = width * pitch, .screen_height = height * pitch,
                               .viewer_distance = viewer_distance,
                               .iod = adv_demo_param_float(ctx, P_IOD),
                               .fusion_distance = adv_demo_param_float(ctx, P_FUSION),
@@ -113,15 +111,14 @@ static adv_stereo_desc rig_for_viewport(const adv_demo_ctx* ctx)
 }
 
 /* One eye's image into the current viewport: modelview = eye view * viewing * modeling. */
-static void draw_eye(adv_demo_ctx* ctx, adv_stereo_eye eye)
+static void draw_view(void* user, adv_stereo_eye eye, const adv_stereo_view* v)
 {
-    adv_stereo_desc rig = rig_for_viewport(ctx);
-    adv_stereo_view v;
-    if (adv_stereo_eye_compute(&rig, eye, &v) != ADV_OK)
-        return; /* logged; the parameter ranges keep the rig valid */
-    glm_mat4_copy(v.projection, s.st.projection);
+    (void)eye;
+    adv_demo_ctx* ctx = user;
+    adv_stereo_view eye_view = *v; /* cglm takes no const matrices */
+    glm_mat4_copy(eye_view.projection, s.st.projection);
     mat4 world_view;
-    glm_mat4_mul(v.view, ctx->view, world_view);
+    glm_mat4_mul(eye_view.view, ctx->view, world_view);
     adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 1.0f, 0.8f, 0 }, world_view);
     demo_draw_props(&s.classic, &s.st, objects, OBJECTS, &s.sphere, &s.torus, world_view,
                     (demo_prop_look){ .specular = 0.4f, .shininess = 30 });
@@ -130,29 +127,25 @@ static void draw_eye(adv_demo_ctx* ctx, adv_stereo_eye eye)
                     (const float[3]){ 0, floor_y, -1.2f }, 1.5f);
 }
 
-/* The course-era anaglyph: the left eye writes red only, the right eye green and blue, each
- * with its own depth buffer contents. */
-static void draw_anaglyph(adv_demo_ctx* ctx)
+/* One eye alone into the current viewport, width x height pixels. */
+static void draw_eye(adv_demo_ctx* ctx, adv_stereo_eye eye, int width, int height)
 {
-    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
-    draw_eye(ctx, ADV_STEREO_LEFT);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);
-    draw_eye(ctx, ADV_STEREO_RIGHT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    adv_stereo_desc rig = rig_for(ctx, width, height);
+    adv_stereo_view v;
+    if (adv_stereo_eye_compute(&rig, eye, &v) == ADV_OK) /* else logged; the parameter ranges
+                                                            keep the rig valid */
+        draw_view(ctx, eye, &v);
 }
 
 /* Left eye in the first panel (left or top), right eye in the second. */
 static void draw_panels(adv_demo_ctx* ctx, bool side_by_side)
 {
     for (int eye = 0; eye < 2; eye++) {
-        if (side_by_side)
-            adv_demo_panel(ctx, eye, 0, 2, 1, 4);
-        else
-            adv_demo_panel(ctx, 0, eye, 1, 2, 4);
+        adv_panel p = side_by_side ? adv_demo_panel(ctx, eye, 0, 2, 1, 4)
+                                   : adv_demo_panel(ctx, 0, eye, 1, 2, 4);
         glClearColor(background[0], background[1], background[2], 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        draw_eye(ctx, (adv_stereo_eye)eye);
+        draw_eye(ctx, (adv_stereo_eye)eye, p.width, p.height);
     }
     adv_demo_panels_end(ctx);
 }
@@ -164,7 +157,7 @@ static void draw_quad_buffered(adv_demo_ctx* ctx)
     for (int eye = 0; eye < 2; eye++) {
         glBindFramebuffer(GL_FRAMEBUFFER, outputs[eye]);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        draw_eye(ctx, (adv_stereo_eye)eye);
+        draw_eye(ctx, (adv_stereo_eye)eye, ctx->width, ctx->height);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, ctx->fbo);
 }
@@ -184,10 +177,12 @@ static void frame(adv_demo_ctx* ctx)
     glClearColor(background[0] * shade, background[1] * shade, background[2] * shade, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    if (anaglyph)
-        draw_anaglyph(ctx);
-    else
+    if (anaglyph) {
+        adv_stereo_desc rig = rig_for(ctx, ctx->width, ctx->height);
+        adv_stereo_anaglyph_draw(&rig, &(adv_anaglyph_desc){ .draw = draw_view, .user = ctx });
+    } else {
         draw_panels(ctx, layout == LAYOUT_SIDE_BY_SIDE);
+    }
     glDisable(GL_DEPTH_TEST);
 }
 
