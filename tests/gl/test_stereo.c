@@ -3,14 +3,18 @@
  * GL_BACK_LEFT and GL_BACK_RIGHT). Proof: the anaglyph's red channel equals the left eye's
  * and its green and blue the right eye's, at every pixel, exactly -- and the two eyes differ,
  * so the comparison can fail: with the eyes swapped it does, at thousands of pixels (the
- * negative control). An invalid rig draws nothing, and the caller's masks come back. */
+ * negative control). An invalid rig draws nothing, and the caller's masks come back. Last,
+ * the stereo demo's quad-buffered layout, which no headless run reaches (no stereo visual),
+ * driven by hand: its two outputs relate to its anaglyph the same way. */
 #include "advgl_test.h"
 
 #include <advgl/classic.h>
+#include <advgl/demo.h>
 #include <advgl/shapes_gl.h>
 #include <advgl/stereo_gl.h>
 
 #include <cglm/cglm.h>
+#include <stdio.h>
 
 enum { W = 160, H = 120 };
 
@@ -166,6 +170,60 @@ static void test_invalid_rig_draws_nothing(void** st)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+/* One frame of the stereo demo with layout `layout`, into left (and right when quad). */
+static void run_demo_frame(const adv_demo* d, const char* layout, adv_target* left,
+                           adv_target* right)
+{
+    float params[ADV_MAX_PARAMS];
+    adv_demo_params_default(d, params);
+    char kv[64];
+    snprintf(kv, sizeof kv, "layout=%s", layout);
+    assert_int_equal(adv_demo_params_set(d, params, kv), ADV_OK);
+    adv_demo_ctx ctx = { .width = W, .height = H, .dt = 1.0 / 60, .demo = d, .params = params,
+                         .fbo = left->fbo, .fbo_right = right ? right->fbo : 0,
+                         .orbit = d->camera.orbit, .context = adv_test_ctx() };
+    glm_lookat((vec3){ 0, 0.04f, 0.6f }, (vec3){ 0, 0, 0 }, (vec3){ 0, 1, 0 }, ctx.view);
+    glm_perspective(glm_rad(40.0f), (float)W / H, 0.05f, 10.0f, ctx.proj);
+    adv_target_bind(left);
+    assert_int_equal(d->init(&ctx), ADV_OK);
+    adv_target_bind(left);
+    d->frame(&ctx);
+    d->cleanup(&ctx);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), layout);
+}
+
+static void test_demo_quad_buffer_matches_its_anaglyph(void** st)
+{
+    (void)st;
+    const adv_demo* d = adv_demo_find("stereo");
+    assert_non_null(d);
+    assert_true(d->stereo);
+    adv_target quad[2] = { { 0 } }, ana = { 0 };
+    const adv_target_desc size = { .width = W, .height = H };
+    assert_int_equal(adv_target_init(&quad[0], &size), ADV_OK);
+    assert_int_equal(adv_target_init(&quad[1], &size), ADV_OK);
+    assert_int_equal(adv_target_init(&ana, &size), ADV_OK);
+    run_demo_frame(d, "auto", &quad[0], &quad[1]);
+    run_demo_frame(d, "anaglyph", &ana, NULL);
+    adv_image left = { 0 }, right = { 0 }, anaglyph = { 0 };
+    read(&quad[0], &left);
+    read(&quad[1], &right);
+    read(&ana, &anaglyph);
+    size_t wrong = mismatches(&anaglyph, &left, &right);
+    size_t swapped = mismatches(&anaglyph, &right, &left);
+    print_message("stereo demo: quad outputs vs its anaglyph %zu mismatches, swapped %zu\n",
+                  wrong, swapped);
+    assert_int_equal(wrong, 0);
+    assert_true(swapped > W * H / 50);
+    adv_image_deinit(&left);
+    adv_image_deinit(&right);
+    adv_image_deinit(&anaglyph);
+    adv_target_deinit(&quad[0]);
+    adv_target_deinit(&quad[1]);
+    adv_target_deinit(&ana);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 static int setup(void** state)
 {
     int r = adv_test_gl_setup(state);
@@ -190,6 +248,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_anaglyph_channels_are_the_two_eyes),
         cmocka_unit_test(test_invalid_rig_draws_nothing),
+        cmocka_unit_test(test_demo_quad_buffer_matches_its_anaglyph),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
