@@ -2,6 +2,8 @@
 #include <advgl/capping.h>
 #include <advgl/shapes_gl.h>
 
+#include "internal.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -85,23 +87,6 @@ static void restore_state(const saved_state* s)
 
 /* ---- checks ------------------------------------------------------------------------------- */
 
-/* Bits of the draw framebuffer's depth or stencil attachment (0 when there is none). */
-static int attachment_bits(GLint fbo, bool stencil)
-{
-    GLenum attachment = fbo ? (stencil ? GL_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT)
-                            : (stencil ? GL_STENCIL : GL_DEPTH);
-    GLint type = GL_NONE, bits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
-                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-    if (type == GL_NONE)
-        return 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment,
-                                          stencil ? GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE
-                                                  : GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
-                                          &bits);
-    return bits;
-}
-
 /* The stencil bits to use (at most 8), or an error for a framebuffer the passes cannot use. */
 static adv_result check_framebuffer(bool need_stencil, int* stencil_bits)
 {
@@ -113,12 +98,12 @@ static adv_result check_framebuffer(bool need_stencil, int* stencil_bits)
                  adv_gl_enum_name(status));
         return ADV_ERR_GL;
     }
-    if (attachment_bits(fbo, false) == 0) {
+    if (adv__gl_draw_attachment_bits(false) == 0) {
         adv_logf(ADV_LOG_ERROR, "adv_capping_draw: draw framebuffer %d has no depth buffer",
                  (int)fbo);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    int bits = attachment_bits(fbo, true);
+    int bits = adv__gl_draw_attachment_bits(true);
     *stencil_bits = bits > 8 ? 8 : bits;
     if (need_stencil && bits == 0) {
         adv_logf(ADV_LOG_ERROR, "adv_capping_draw: draw framebuffer %d has no stencil buffer "
