@@ -109,7 +109,7 @@ static adv_result init(adv_demo_ctx* ctx)
     adv_image_deinit(&blank);
     if (r == ADV_OK)
         r = make_meshes();
-    return r == ADV_OK ? make_sheet((int)ctx->params[P_FRAMES]) : r;
+    return r == ADV_OK ? make_sheet(adv_demo_param_int(ctx, P_FRAMES)) : r;
 }
 
 /* Subload frame k out of the sheet into the one texture (only when it changes). */
@@ -159,21 +159,22 @@ static void draw_sheet(float aspect, int k)
 
 static void frame(adv_demo_ctx* ctx)
 {
-    if ((int)ctx->params[P_FRAMES] != s.frames && make_sheet((int)ctx->params[P_FRAMES]) != ADV_OK)
+    int frames = adv_demo_param_int(ctx, P_FRAMES);
+    if (frames != s.frames && make_sheet(frames) != ADV_OK)
         return;
-    int k = (int)fmod(floor(ctx->time * ctx->params[P_FPS]), (double)s.frames);
+    int k = (int)fmod(floor(ctx->time * adv_demo_param_float(ctx, P_FPS)), (double)s.frames);
     show_frame(k < 0 ? k + s.frames : k);
     glClearColor(0.1f, 0.1f, 0.11f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
     bool wide = ctx->width >= 2 * ctx->height; /* else the movie above the sheet */
-    float a = adv_demo_panel(ctx, 0, 0, wide ? 2 : 1, wide ? 1 : 2, 8);
+    float a = adv_demo_panel(ctx, 0, 0, wide ? 2 : 1, wide ? 1 : 2, 8).aspect;
     draw_textured(s.movie.id, a > 1 ? 0.9f / a : 0.9f, a > 1 ? 0.9f : 0.9f * a, 0, 0);
     char line[160];
     snprintf(line, sizeof line, "one %dx%d texture: frame %d of %d", FRAME, FRAME, s.shown,
              s.frames);
     adv_text_draw(&s.text, 4, 4, line, &(adv_text_style){ .scale = 1 });
-    a = adv_demo_panel(ctx, wide ? 1 : 0, wide ? 0 : 1, wide ? 2 : 1, wide ? 1 : 2, 8);
+    a = adv_demo_panel(ctx, wide ? 1 : 0, wide ? 0 : 1, wide ? 2 : 1, wide ? 1 : 2, 8).aspect;
     draw_sheet(a, s.shown);
     snprintf(line, sizeof line, "the sheet in memory, %ux%u: glTexSubImage2D with\n"
              "ROW_LENGTH %u, SKIP_PIXELS %d, SKIP_ROWS %d", s.sheet.width, s.sheet.height,

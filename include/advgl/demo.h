@@ -62,13 +62,18 @@ typedef struct adv_orbit {
     float target[3];
 } adv_orbit;
 
+typedef struct adv_demo adv_demo;
+
 typedef struct adv_demo_ctx {
     int width, height;    /* output size in pixels */
     double time;          /* seconds */
     double dt;            /* since the previous frame (1/60 headless) */
     uint64_t frame;       /* 0-based */
     bool windowed;
-    const float* params;  /* current values, indexed like adv_demo.params */
+    const adv_demo* demo; /* the demo being run (the driver sets it); the typed parameter
+                             readers below check the declarations against it */
+    const float* params;  /* current values, indexed like adv_demo.params; read them with
+                             adv_demo_param_float/_int/_bool/_choice */
     GLuint fbo;           /* the output framebuffer, bound with the viewport set */
     GLuint fbo_right;     /* quad-buffered stereo (adv_demo.stereo, in a window whose visual
                              has it): the right eye's output, the same size; the driver shows
@@ -98,7 +103,7 @@ typedef struct adv_demo_camera {
     adv_orbit orbit;      /* initial pose; distance default 4 */
 } adv_demo_camera;
 
-typedef struct adv_demo {
+struct adv_demo {
     const char* name;     /* command-line name: lower case, digits, '_' */
     const char* section;  /* course section, "3.4.1"; "-" for infrastructure demos */
     const char* title;    /* the course section's title */
@@ -116,7 +121,7 @@ typedef struct adv_demo {
     bool (*event)(adv_demo_ctx* ctx, const adv_event* ev);
     /* Release GL objects; called after a successful init. */
     void (*cleanup)(adv_demo_ctx* ctx);
-} adv_demo;
+};
 
 /* ---- registry --------------------------------------------------------------------------- */
 
@@ -137,13 +142,38 @@ adv_result adv_demo_params_set(const adv_demo* demo, float* values, const char* 
 /* Write "key=value" for parameter i into buf (CHOICE as its name, BOOL as on/off). */
 void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, size_t size);
 
+/* The current value of parameter i (an index into adv_demo.params: the demo's P_ enum) of
+ * the demo ctx->demo, read as the type it is declared with. Each reader checks that i is a
+ * parameter of ctx->demo and that its declared type is the reader's; otherwise (a demo
+ * reading an INT as a float, a choice as a bool) it reports the demo, the key and both types
+ * and aborts, as ADV_ASSERT does, in every build type. INT and CHOICE values are rounded to
+ * the nearest integer; BOOL is value > 0.5. */
+float adv_demo_param_float(const adv_demo_ctx* ctx, int i);  /* ADV_PARAM_FLOAT */
+int adv_demo_param_int(const adv_demo_ctx* ctx, int i);      /* ADV_PARAM_INT */
+bool adv_demo_param_bool(const adv_demo_ctx* ctx, int i);    /* ADV_PARAM_BOOL */
+int adv_demo_param_choice(const adv_demo_ctx* ctx, int i);   /* ADV_PARAM_CHOICE: index into
+                                                                 choices */
+
 /* ---- panels: several views side by side in one output ---------------------------------- */
 
-/* Set the viewport and scissor box (scissor test enabled) to cell (col, row) of a cols x rows
- * grid over the output, row 0 at the top, with a gap of `gap` pixels between cells. Returns
- * the cell's aspect ratio (width / height) for its projection. Changes: viewport, scissor box,
- * GL_SCISSOR_TEST (enabled); adv_demo_panels_end restores the whole output. */
-float adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, int rows, int gap);
+/* A rectangle of the output in GL window coordinates (x, y: its lower-left pixel, y up), as
+ * glViewport takes it, and its aspect ratio for a projection. */
+typedef struct adv_panel {
+    int x, y, width, height;
+    float aspect;         /* width / height */
+} adv_panel;
+
+/* Cell (col, row) of a cols x rows grid over the output, row 0 at the top, with a gap of
+ * `gap` pixels between cells: returns the cell and sets the viewport and scissor box to it
+ * (scissor test enabled). A demo that draws into part of a cell (an inset, a centred square)
+ * derives that rectangle from the returned one and sets it with adv_demo_panel_set; no
+ * glGetIntegerv(GL_VIEWPORT) is needed. Changes: viewport, scissor box, GL_SCISSOR_TEST
+ * (enabled); adv_demo_panels_end restores the whole output. */
+adv_panel adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, int rows, int gap);
+/* Set the viewport and scissor box to *p (scissor test enabled); p->aspect is not used.
+ * Changes: as adv_demo_panel. */
+void adv_demo_panel_set(const adv_panel* p);
+/* Viewport and scissor box back to the whole output, scissor test disabled. */
 void adv_demo_panels_end(const adv_demo_ctx* ctx);
 
 /* ---- the driver ------------------------------------------------------------------------- */

@@ -27,12 +27,14 @@
 #include <advgl/capping.h>
 #include <advgl/classic.h>
 #include <advgl/csg_gl.h>
+#include <advgl/decal.h>
 #include <advgl/distortion_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
 #include <advgl/raster_pos.h>
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
+#include <advgl/stereo_gl.h>
 #include <advgl/shapes_gl.h>
 #include <advgl/solids.h>
 #include <advgl/text.h>
@@ -923,6 +925,59 @@ static adv_result call_make_current(void) { adv_context_make_current(fx.ctx); re
 static adv_result call_check_errors(void) { return adv_context_check_errors(fx.ctx, "row"); }
 static adv_result call_swap(void) { adv_context_swap(fx.ctx); return ADV_OK; }
 
+
+/* decal.h: callbacks that draw with the fullscreen triangle and leave state behind. */
+static void decal_draw_part(void* user)
+{
+    (void)user;
+    adv_fullscreen_draw(&fx.triangle);
+    scribble();
+}
+static adv_result call_decal_draw(adv_decal_method method)
+{
+    return adv_decal_draw(&(adv_decal_desc){ .draw_base = decal_draw_part,
+                                             .draw_decals = decal_draw_part, .method = method });
+}
+static adv_result call_decal_stencil(void) { return call_decal_draw(ADV_DECAL_STENCIL); }
+static adv_result call_decal_painter(void) { return call_decal_draw(ADV_DECAL_PAINTER); }
+/* The stencil bit clear over the base (adv_decal_draw Requires it). */
+static void require_decal_bit_clear(void)
+{
+    glStencilMask(0xFF);
+    glClear(GL_STENCIL_BUFFER_BIT); /* the caller's clear value, 9: bit 0x80 clear */
+}
+
+/* stereo_gl.h */
+static void anaglyph_eye(void* user, adv_stereo_eye eye, const adv_stereo_view* view)
+{
+    (void)user, (void)eye, (void)view;
+    adv_fullscreen_draw(&fx.triangle);
+    scribble();
+}
+static adv_result call_anaglyph_draw(void)
+{
+    adv_stereo_desc rig = { .screen_width = 0.4, .screen_height = 0.3, .viewer_distance = 0.6,
+                            .iod = 0.065, .fusion_distance = 0.6, .znear = 0.1, .zfar = 10 };
+    return adv_stereo_anaglyph_draw(&rig, &(adv_anaglyph_desc){ .draw = anaglyph_eye });
+}
+
+/* gl.h, added with sRGB */
+static adv_result call_target_blit(void)
+{
+    adv_target_blit(fx.target.fbo, &fx.msaa);
+    return ADV_OK;
+}
+static adv_result call_texture_filter_get(void)
+{
+    adv_texture_filter f = adv_texture_filter_get(&fx.texture);
+    return f.min != 0 && f.mag != 0 ? ADV_OK : ADV_ERR_GL;
+}
+static adv_result call_texture_filter_set(void)
+{
+    adv_texture_filter_set(&fx.texture, (adv_texture_filter){ GL_NEAREST, GL_LINEAR });
+    return ADV_OK;
+}
+
 /* ---- the table --------------------------------------------------------------------------------- */
 
 typedef struct row {
@@ -940,7 +995,9 @@ static const row rows[] = {
     /* gl.h */
     { .name = "adv_program_init", .call = call_program_init, .teardown = free_program },
     { .name = "adv_target_init", .call = call_target_init, .teardown = free_target },
-    { .name = "adv_target_bind", .call = call_target_bind, .leaves = { FRAMEBUFFERS, "GL_VIEWPORT" } },
+    { .name = "adv_target_bind", .call = call_target_bind,
+      .leaves = { FRAMEBUFFERS, "GL_VIEWPORT", "GL_FRAMEBUFFER_SRGB" } },
+    { .name = "adv_target_blit", .call = call_target_blit, .leaves = { FRAMEBUFFERS } },
     { .name = "adv_target_resolve", .call = call_target_resolve, .leaves = { FRAMEBUFFERS } },
     { .name = "adv_target_read", .call = call_target_read, .teardown = free_read, .leaves = { FRAMEBUFFERS } },
     { .name = "adv_gl_read_pixels", .call = call_read_pixels, .teardown = free_read,
@@ -970,6 +1027,11 @@ static const row rows[] = {
     /* capping.h */
     { .name = "adv_capping_init", .call = call_capping_init, .teardown = free_capping },
     { .name = "adv_capping_draw", .call = call_capping_draw, .require = require_capping },
+    /* decal.h */
+    { .name = "adv_decal_draw (stencil)", .call = call_decal_stencil, .require = require_decal_bit_clear },
+    { .name = "adv_decal_draw (painter)", .call = call_decal_painter },
+    /* stereo_gl.h */
+    { .name = "adv_stereo_anaglyph_draw", .call = call_anaglyph_draw },
     /* classic.h */
     { .name = "adv_classic_begin", .call = call_classic_begin, .teardown = end_classic,
       .leaves = { "GL_CURRENT_PROGRAM", "attrib 1 GL_CURRENT_VERTEX_ATTRIB",
@@ -1028,6 +1090,8 @@ static const row rows[] = {
     { .name = "adv_texture_init (2D, mipmaps)", .call = call_texture_2d, .teardown = free_texture },
     { .name = "adv_texture_init (3D)", .call = call_texture_3d, .teardown = free_texture },
     { .name = "adv_texture_init (cube map)", .call = call_texture_cube, .teardown = free_texture },
+    { .name = "adv_texture_filter_get", .call = call_texture_filter_get },
+    { .name = "adv_texture_filter_set", .call = call_texture_filter_set },
     /* texture_limits.h */
     { .name = "adv_tex_proxy_fits", .call = call_proxy_fits },
     { .name = "adv_tex_largest_fit", .call = call_largest_fit },
