@@ -2,12 +2,14 @@
  * alone and after meshopt_optimizeVertexCacheStrip (its best pipeline), all three with the
  * restart index 0xFFFFFFFF, on the same inputs in one run: the Stanford bunny (npm package
  * `bunny`, fetched by bench/fetch_bunny.sh; skipped when absent), a 256 x 256 quad grid split
- * into 131,072 triangles, an icosphere of 81,920 triangles (an icosahedron subdivided 6 times),
- * and each of them with its triangles shuffled (fixed seed). Prints indices per triangle,
- * strip counts and the median time of 11 runs for each (the pipelines' runs interleaved, so
- * a busy machine slows all alike), and the ratios advgl / best meshoptimizer pipeline (below
- * 1: advgl is better). Every output is decoded and checked to
- * draw exactly the input triangles. Not a test: nothing is asserted about time.
+ * into 131,072 triangles, 64 x 64 and 256 x 256 grids with a lattice of 2 x 2 holes every 32
+ * quads split along either diagonal (strips need no parity fix along rows for one, along
+ * columns for the other), an icosphere of 81,920 triangles (an icosahedron subdivided 6
+ * times), and each of them with its triangles shuffled (fixed seed). Prints indices per
+ * triangle, strip counts and the median time of 11 runs for each (the pipelines' runs
+ * interleaved, so a busy machine slows all alike), and the ratios advgl / best meshoptimizer
+ * pipeline (below 1: advgl is better). Every output is decoded and checked to draw exactly
+ * the input triangles. Not a test: nothing is asserted about time.
  *
  * Usage: bench_strips [DATA_DIR]   (default: the build's bench-data directory) */
 #include <advgl/strips.h>
@@ -25,7 +27,7 @@
 #define ADV_BENCH_DATA_DIR "build/bench-data"
 #endif
 
-enum { RUNS = 11, GRID = 256, ICO_LEVELS = 6 };
+enum { RUNS = 11, GRID = 256, HOLE = 2, HOLE_PERIOD = 32, ICO_LEVELS = 6 };
 
 typedef struct tri_mesh {
     const char* name;
@@ -120,12 +122,19 @@ static bool load_bunny(const char* dir, tri_mesh* m)
     return ok;
 }
 
-/* n x n quads, each split along the same diagonal, counter-clockwise seen from +z. */
-static tri_mesh make_grid(uint32_t n)
+/* n x n quads in rows (the natural order), counter-clockwise seen from +z, each split
+ * along the same diagonal: from its first corner a = (x, y) to d = (x + 1, y + 1) (slash),
+ * or from b = (x + 1, y) to c = (x, y + 1) (backslash). With `hole` > 0, a lattice of
+ * square holes: of every period x period block of quads the middle hole x hole are left
+ * out. The name is written to name[0 .. 32). */
+static tri_mesh make_grid(uint32_t n, bool slash, uint32_t hole, uint32_t period, char* name)
 {
-    uint32_t w = n + 1;
-    tri_mesh m = { "grid 256x256", (size_t)w * w, (size_t)n * n * 2,
-                   xmalloc((size_t)w * w * 3 * sizeof(float)),
+    uint32_t w = n + 1, lo = (period - hole) / 2;
+    if (hole)
+        snprintf(name, 32, "holed %u %s", (unsigned)n, slash ? "/" : "\\");
+    else
+        snprintf(name, 32, "grid %ux%u", (unsigned)n, (unsigned)n);
+    tri_mesh m = { name, (size_t)w * w, 0, xmalloc((size_t)w * w * 3 * sizeof(float)),
                    xmalloc((size_t)n * n * 6 * sizeof(uint32_t)) };
     for (uint32_t y = 0; y < w; y++)
         for (uint32_t x = 0; x < w; x++) {
@@ -135,10 +144,15 @@ static tri_mesh make_grid(uint32_t n)
     uint32_t* o = m.indices;
     for (uint32_t y = 0; y < n; y++)
         for (uint32_t x = 0; x < n; x++) {
+            if (hole && x % period - lo < hole && y % period - lo < hole)
+                continue; /* unsigned: below lo wraps round */
             uint32_t a = y * w + x, b = a + 1, c = a + w, d = c + 1;
-            *o++ = a, *o++ = b, *o++ = d;
-            *o++ = a, *o++ = d, *o++ = c;
+            if (slash)
+                *o++ = a, *o++ = b, *o++ = d, *o++ = a, *o++ = d, *o++ = c;
+            else
+                *o++ = a, *o++ = b, *o++ = c, *o++ = b, *o++ = d, *o++ = c;
         }
+    m.triangle_count = (size_t)(o - m.indices) / 3;
     return m;
 }
 
@@ -422,13 +436,17 @@ int main(int argc, char** argv)
 #ifdef ADV_BENCH_NO_MESHOPT
     printf("(meshoptimizer was not found at configure time: advgl alone)\n");
 #endif
-    tri_mesh inputs[3];
+    tri_mesh inputs[7];
+    char names[7][32];
     int n = 0;
     if (load_bunny(dir, &inputs[n]))
         n++;
     else
         printf("(no bunny in %s/bunny: npm or the network was unavailable; skipped)\n", dir);
-    inputs[n++] = make_grid(GRID);
+    inputs[n] = make_grid(GRID, true, 0, 0, names[n]);
+    n++;
+    for (int i = 0; i < 4; i++, n++) /* 64 and 256, each diagonal */
+        inputs[n] = make_grid(i < 2 ? 64 : 256, i % 2 == 0, HOLE, HOLE_PERIOD, names[n]);
     inputs[n] = make_icosphere(ICO_LEVELS);
     inputs[n++].name = "icosphere 6";
     bool ok = true;
