@@ -36,8 +36,15 @@
  *   5. Join the strips with the primitive-restart index, or with degenerate triangles (the
  *      last index of one strip and the first of the next repeated, plus one more repeat when
  *      the next strip would start on an odd position and so flip its winding).
- *   With swaps, 2 to 5 also run once without them and the shorter result is kept: on a
- *   regular grid the rows side by side of figure 10 beat any swapping strip.
+ *   2 to 5 run once with swaps (unless NONE), then twice without them, and the shortest
+ *   result is kept: on a regular grid the rows side by side of figure 10 beat any swapping
+ *   strip. The second sequential run keeps, in 4, a walk that needs no parity fix, then the
+ *   one with most sides against used faces or the boundary, then the one that saves most:
+ *   a grid has one direction (rows or columns, as its diagonals go) in which strips start
+ *   on the right parity, and on a grid with holes that keeps the strips parallel, split
+ *   only at the holes, where the longest walks turned from rows to columns and back around
+ *   every hole; the first keeps the longest walk, which is better where holes leave only
+ *   bars (bars across that direction want strips along them).
  *   Every triangle of the input except the dropped degenerates is drawn exactly once, with
  *   its winding, whatever order the faces come in.
  *
@@ -89,9 +96,10 @@ typedef enum adv_strips_join {
 typedef enum adv_strips_swaps {
     ADV_STRIPS_SWAPS_DEFAULT = 0, /* ADV_STRIPS_SWAPS_ALLOW */
     ADV_STRIPS_SWAPS_ALLOW,       /* strips may turn the same way twice (one repeated index
-                                     each); the better of this and NONE is kept */
+                                     each); the best of this and NONE's two runs is kept */
     ADV_STRIPS_SWAPS_NONE         /* sequential strips (alternate turns) only; one repeated
-                                     index at most, at a start of the wrong parity. Faster */
+                                     index at most, at a start of the wrong parity. Faster
+                                     (two runs instead of three) */
 } adv_strips_swaps;
 
 typedef struct adv_strips_desc {

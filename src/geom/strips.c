@@ -180,6 +180,13 @@ static adv_result check_limit(size_t triangles, const char* what)
 
 enum { USED = 1, WALKED = 2 }; /* strip_state.state bits */
 
+/* How a pass walks and which of the walks through a start it keeps (step 3). */
+typedef enum walk_rule {
+    RULE_SWAPS,    /* swaps allowed; the walk that saves most */
+    RULE_LONGEST,  /* sequential; the walk that saves most */
+    RULE_PARALLEL  /* sequential; no parity fix, then beside what is sealed (rank_walk) */
+} walk_rule;
+
 typedef struct strip_state {
     const uint32_t* v;
     const uint32_t* nbr;
@@ -191,7 +198,8 @@ typedef struct strip_state {
     uint32_t* cur;          /* the walk being built, in strip order */
     uint32_t* best;         /* the best walk so far for this start */
     size_t count;
-    bool swaps;
+    walk_rule rule;
+    bool swaps;             /* rule == RULE_SWAPS */
     bool degenerate_join;
     uint32_t ends[2];       /* the previous strip's end triangles, or NONE */
 } strip_state;
@@ -291,6 +299,21 @@ static void unmark(strip_state* s, const uint32_t* path, size_t len)
         s->state[el_tri(path[i])] &= (uint8_t)~WALKED;
 }
 
+/* The sides of a walk that are already sealed: edges of its triangles (strip edges aside)
+ * that face a used triangle or the boundary. A walk that runs beside the previous strip
+ * seals about one side per two triangles; one that runs away from it, almost none. Call
+ * before unmark() (WALKED tells the walk's own triangles apart). */
+static size_t sealed_sides(const strip_state* s, const uint32_t* path, size_t len)
+{
+    size_t sealed = 0;
+    for (size_t i = 0; i < len; i++) {
+        const uint32_t* tn = s->nbr + 3 * (size_t)el_tri(path[i]);
+        for (int k = 0; k < 3; k++)
+            sealed += tn[k] == NONE || s->state[nb_tri(tn[k])] == USED;
+    }
+    return sealed;
+}
+
 /* Step 4: the indices of path[0 .. len) read forward or reversed, its first triangle on an
  * even or odd position of the strip, written to dst (or only counted when dst is NULL).
  * The first triangle is ordered so that its last two indices are the edge into the second;
@@ -349,21 +372,98 @@ static size_t join_cost(const strip_state* s, size_t written, bool odd)
     return (written ? 2 : 0) + ((at & 1) != (size_t)odd);
 }
 
-/* The cheapest way to send a path after `written` indices of output. */
+/* Whether encode() repeats an index at the second triangle of a path sent that way (the
+ * parity of its start). */
+static bool parity_swap(const strip_state* s, const uint32_t* path, size_t len, bool reversed,
+                        bool odd)
+{
+    if (len < 3)
+        return false; /* the last triangle never needs one */
+    uint32_t e = path[reversed ? len - 1 : 0];
+    const uint32_t* tv = s->v + 3 * (size_t)el_tri(e);
+    uint32_t x = reversed ? el_in(e) : el_out(e);
+    uint32_t q = tv[odd ? x : mod3(x + 1)];
+    e = path[reversed ? len - 2 : 1];
+    tv = s->v + 3 * (size_t)el_tri(e);
+    uint32_t ex = reversed ? el_in(e) : el_out(e);
+    return tv[ex] != q && tv[mod3(ex + 1)] != q;
+}
+
+/* The cheapest way to send a path after `written` indices of output. A swap after the
+ * second triangle comes where the walk turns the same way twice running, at the same
+ * places whichever end it is read from; only the second triangle's (the parity of the
+ * start) depends on the end and the position. So a path is counted once, forward (not at
+ * all when sequential: no two turns alike), and each way of sending it costs that, its
+ * parity and its join (the ADV_ASSERT after the written encode checks the one kept). */
 static strip_plan plan_strip(const strip_state* s, const uint32_t* path, size_t len,
                              size_t written)
 {
+    size_t inner = len + 2; /* the indices without a parity swap */
+    if (s->swaps && len > 2) {
+        size_t sw = 0;
+        inner = encode(s, path, len, false, false, NULL, &sw) -
+                parity_swap(s, path, len, false, false);
+    }
     strip_plan best = { SIZE_MAX, false, false };
     for (int r = 0; r < (len > 1 ? 2 : 1); r++)
         for (int odd = 0; odd < 2; odd++) {
             if (odd && !s->degenerate_join)
                 break; /* with restarts an odd start is a swap at the second triangle */
-            size_t sw = 0;
-            size_t c = encode(s, path, len, r, odd, NULL, &sw) + join_cost(s, written, odd);
+            size_t c = inner + parity_swap(s, path, len, r, odd) + join_cost(s, written, odd);
             if (c < best.cost)
                 best = (strip_plan){ c, r, odd };
         }
     return best;
+}
+
+/* Step 3's choice between the walks through a start, compared field by field (larger is
+ * better). RULE_SWAPS and RULE_LONGEST keep the walk that saves most indices against
+ * sending its triangles alone (4 each).
+ *
+ * RULE_PARALLEL is for grids with holes: first no parity fix, then the most sealed sides,
+ * then the saving. The longest walk is the wrong rule there. A grid has one direction in
+ * which strips of whole quads start on the wrong parity (columns when every quad is split
+ * from (x, y) to (x + 1, y + 1), rows with the other diagonal): one repeated index per
+ * strip, which against a walk a few triangles longer weighs nothing. Holes make the
+ * lengths vary, and the strips of RULE_LONGEST turned from the good direction to the other
+ * and back around every hole: each strip of the wrong direction paid the parity index, and
+ * where directions met the rows (or columns) of the next region were cut into pieces, one
+ * restart and two indices each. On bench_strips' 256 x 256 grid with 2 x 2 holes every 32
+ * quads that gave 534 strips, 314 rows and 220 columns with 220 parity fixes, 1.0139
+ * indices per triangle, where rows side by side split only at the holes need 384 strips
+ * and no fix: 1.0088. With the other diagonal (the same, rows and columns exchanged)
+ * meshopt_stripify of the natural row order gave 1.012, less than the old 1.0139 (its
+ * vertex cache order first: 1.020; on the first diagonal 1.017 and 2.42). Over 64 x 64
+ * grids with a lattice of h x h holes
+ * every p quads (h 1 to 16, p 4 to 32, both diagonals, natural and shuffled order) the two
+ * old passes gave up to 3.1% more than those rows and up to 1.2% more than meshoptimizer;
+ * with RULE_PARALLEL the result is never above the rows. Where the holes leave only bars
+ * (a window frame), bars across the good direction want strips along them whatever their
+ * parity, and RULE_LONGEST does better (by up to 5% there): adv_strips_build keeps both. */
+typedef struct walk_rank {
+    long first, second, third;
+} walk_rank;
+
+static bool rank_better(walk_rank a, walk_rank b)
+{
+    if (a.first != b.first)
+        return a.first > b.first;
+    if (a.second != b.second)
+        return a.second > b.second;
+    return a.third > b.third;
+}
+
+/* The rank of a walk, its sealed sides left for the caller to fill in (they need the
+ * walk's WALKED marks, and only matter against a walk with the same parity). */
+static walk_rank rank_walk(const strip_state* s, size_t len, strip_plan plan, size_t written)
+{
+    long saving = 4 * (long)len - (long)plan.cost;
+    if (s->rule != RULE_PARALLEL)
+        return (walk_rank){ saving, 0, 0 };
+    /* what the strip costs beyond its triangles, two indices and the join: a parity fix */
+    size_t join = written ? (s->degenerate_join ? 2 : 1) : 0;
+    long extra = (long)plan.cost - (long)(len + 2 + join);
+    return (walk_rank){ -extra, 0, saving };
 }
 
 /* Step 2: the next strip's start: an unused triangle with the fewest unused neighbours,
@@ -419,9 +519,10 @@ static uint32_t first_index(const strip_state* s, const uint32_t* path, size_t l
 }
 
 /* Everything but the adjacency back to the start. */
-static void strips_reset(strip_state* s, bool swaps)
+static void strips_reset(strip_state* s, walk_rule rule)
 {
-    s->swaps = swaps;
+    s->rule = rule;
+    s->swaps = rule == RULE_SWAPS;
     s->head[0] = s->head[1] = s->head[2] = s->head[3] = NONE;
     s->ends[0] = s->ends[1] = NONE;
     memset(s->state, 0, s->count);
@@ -434,10 +535,10 @@ static void strips_reset(strip_state* s, bool swaps)
 
 /* Steps 2 to 5 once, over all triangles, into dst[0 .. cap): the index count, or SIZE_MAX
  * as soon as the strips would not fit. Counts strips, singletons and swaps into st. */
-static size_t strips_pass(strip_state* s, bool swaps, uint32_t* dst, size_t cap,
+static size_t strips_pass(strip_state* s, walk_rule rule, uint32_t* dst, size_t cap,
                           adv_strips_stats* st)
 {
-    strips_reset(s, swaps);
+    strips_reset(s, rule);
     st->strips = st->singletons = st->swaps = 0;
     size_t written = 0;
     for (size_t left = s->count; left > 0;) {
@@ -448,23 +549,24 @@ static size_t strips_pass(strip_state* s, bool swaps, uint32_t* dst, size_t cap,
         uint32_t t0 = pick_start(s);
         size_t len = 0;
         strip_plan plan = { 0, false, false };
-        long score = 0;
-        /* step 3: the three ways through t0 (edge pairs 0-1, 1-2, 2-0); keep the walk that
-         * saves most indices against sending its triangles alone */
+        walk_rank rank = { 0, 0, 0 };
+        /* step 3: the three ways through t0 (edge pairs 0-1, 1-2, 2-0); keep the best */
         for (uint32_t k = 0; k < 3; k++) {
             uint32_t in0 = k, out0 = mod3(k + 1);
             if (len && !available(s, s->nbr[3 * t0 + in0]) &&
                 !available(s, s->nbr[3 * t0 + out0]))
                 continue;
             size_t n = walk(s, t0, in0, out0);
-            unmark(s, s->cur, n);
             strip_plan p = plan_strip(s, s->cur, n, written);
-            long sc = 4 * (long)n - (long)p.cost;
-            if (!len || sc > score) {
+            walk_rank rk = rank_walk(s, n, p, written);
+            if (rule == RULE_PARALLEL && (!len || rk.first >= rank.first))
+                rk.second = (long)sealed_sides(s, s->cur, n); /* only where it can decide */
+            unmark(s, s->cur, n);
+            if (!len || rank_better(rk, rank)) {
                 uint32_t* tmp = s->best;
                 s->best = s->cur;
                 s->cur = tmp;
-                len = n, plan = p, score = sc;
+                len = n, plan = p, rank = rk;
             }
         }
         if (plan.cost > cap - written)
@@ -586,30 +688,36 @@ adv_result adv_strips_build(uint32_t* dst, size_t dst_capacity, const adv_mesh* 
             .bprev = (uint32_t*)(void*)(block + o_bprev),
             .head = { NONE, NONE, NONE, NONE },
             .cur = (uint32_t*)(void*)(block + o_cur), .best = (uint32_t*)(void*)(block + o_best),
-            .count = count, .swaps = d.swaps != ADV_STRIPS_SWAPS_NONE,
-            .degenerate_join = d.join == ADV_STRIPS_JOIN_DEGENERATE, .ends = { NONE, NONE },
+            .count = count, .degenerate_join = d.join == ADV_STRIPS_JOIN_DEGENERATE,
+            .ends = { NONE, NONE },
         };
+        /* steps 2 to 5 once per rule, keeping the shortest result: with swaps for meshes
+         * in general, and twice without them, where the mesh is a regular grid, for the
+         * rows side by side of figure 10 (RULE_PARALLEL; see rank_walk) and for grids cut
+         * into bars (RULE_LONGEST). A later pass gives up as soon as it cannot be shorter. */
+        static const walk_rule with_swaps[] = { RULE_SWAPS, RULE_LONGEST, RULE_PARALLEL };
+        static const walk_rule sequential[] = { RULE_LONGEST, RULE_PARALLEL };
+        bool swaps = d.swaps != ADV_STRIPS_SWAPS_NONE;
+        const walk_rule* rules = swaps ? with_swaps : sequential;
+        size_t rule_count = swaps ? 3 : 2;
         st.triangles = count;
-        st.indices = strips_pass(&s, s.swaps, dst, dst_capacity, &st);
-        if (s.swaps && st.indices > 1) {
-            /* step 4 again without swaps: where the mesh is a regular grid, sequential
-             * strips side by side are better than swapping ones; keep whichever is shorter */
-            adv_strips_stats seq = st;
-            uint32_t* alt = adv_alloc(d.allocator, (st.indices - 1) * sizeof *alt);
-            if (!alt) {
-                adv_logf(ADV_LOG_ERROR, "%s: out of memory for %zu indices of scratch", what,
-                         st.indices - 1);
-                r = ADV_ERR_OUT_OF_MEMORY;
-            } else {
-                size_t n = strips_pass(&s, false, alt, st.indices - 1, &seq);
-                if (n != SIZE_MAX) {
-                    memcpy(dst, alt, n * sizeof *dst);
-                    seq.indices = n;
-                    st = seq;
-                }
-                adv_free(d.allocator, alt);
+        st.indices = strips_pass(&s, rules[0], dst, dst_capacity, &st);
+        uint32_t* alt = NULL;
+        if (st.indices > 1 && !(alt = adv_alloc(d.allocator, (st.indices - 1) * sizeof *alt))) {
+            adv_logf(ADV_LOG_ERROR, "%s: out of memory for %zu indices of scratch", what,
+                     st.indices - 1);
+            r = ADV_ERR_OUT_OF_MEMORY;
+        }
+        for (size_t i = 1; alt && i < rule_count; i++) {
+            adv_strips_stats other = st;
+            size_t n = strips_pass(&s, rules[i], alt, st.indices - 1, &other);
+            if (n != SIZE_MAX) {
+                memcpy(dst, alt, n * sizeof *dst);
+                other.indices = n;
+                st = other;
             }
         }
+        adv_free(d.allocator, alt);
     }
     if (r == ADV_OK) {
         set_ratio(&st.indices_per_triangle, st.indices, st.triangles);

@@ -659,6 +659,108 @@ static void test_quality(void** st)
     free_list(&ico);
 }
 
+/* A grid of n x n quads split along one diagonal, a = (x, y) to d = (x + 1, y + 1) (slash,
+ * as grid()) or b = (x + 1, y) to c = (x, y + 1), with a lattice of square holes: the middle
+ * h x h quads of every p x p block left out. */
+static bool in_hole(uint32_t x, uint32_t y, uint32_t h, uint32_t p)
+{
+    uint32_t lo = (p - h) / 2;
+    return x % p >= lo && x % p < lo + h && y % p >= lo && y % p < lo + h;
+}
+
+static tri_list holed_grid(uint32_t n, uint32_t h, uint32_t p, bool slash)
+{
+    tri_list l = { 0 };
+    uint32_t w = n + 1;
+    for (uint32_t y = 0; y < n; y++)
+        for (uint32_t x = 0; x < n; x++) {
+            uint32_t a = y * w + x, b = a + 1, c = a + w, d = c + 1;
+            if (in_hole(x, y, h, p))
+                continue;
+            if (slash) {
+                push_tri(&l, a, b, d);
+                push_tri(&l, a, d, c);
+            } else {
+                push_tri(&l, a, b, c);
+                push_tri(&l, b, d, c);
+            }
+        }
+    l.vertices = (size_t)w * w;
+    return l;
+}
+
+/* The strips of figure 10 for that grid, written here: one per run of quads between holes,
+ * along the rows for the slash diagonal (c a, then d b for each quad) and along the columns
+ * for the other (a b, then c d for each quad), restart-separated. Those are the directions
+ * in which a strip of whole quads starts on an even triangle, so each run costs its
+ * triangles and two indices, and the stream T + 3 * runs - 1. Returns its length. */
+static size_t holed_grid_rows(uint32_t* out, uint32_t n, uint32_t h, uint32_t p, bool slash)
+{
+    uint32_t w = n + 1;
+    size_t k = 0;
+    for (uint32_t i = 0; i < n; i++) /* a row (slash) or a column */
+        for (uint32_t j = 0; j < n;) {
+            uint32_t x = slash ? j : i, y = slash ? i : j;
+            if (in_hole(x, y, h, p)) {
+                j++;
+                continue;
+            }
+            if (k)
+                out[k++] = RESTART;
+            uint32_t a = y * w + x;
+            out[k++] = slash ? a + w : a; /* c or a */
+            out[k++] = slash ? a : a + 1; /* a or b */
+            for (; j < n && !in_hole(slash ? j : i, slash ? i : j, h, p); j++) {
+                a = slash ? i * w + j : j * w + i;
+                out[k++] = slash ? a + w + 1 : a + w; /* d or c */
+                out[k++] = slash ? a + 1 : a + w + 1; /* b or d */
+            }
+        }
+    return k;
+}
+
+/* Grids with holes, where sequential strips used to turn from rows to columns and back
+ * around the holes (each turn a restart, each column a parity fix): every mode draws the
+ * grid exactly, and with restarts the stream is never longer than the rows above, which the
+ * test's own decoder checks draw the grid exactly too (the 40 x 40 grid is one where swaps
+ * beat them by an index). The version before this test sent 8473 indices for the 64 x 64
+ * grids, 98 more than the rows' 8375, and 2333 for the 33 x 33 ones, 41 more than 2292. */
+static void test_holed_grids(void** st)
+{
+    (void)st;
+    static const uint32_t cases[][3] = { { 64, 2, 32 }, { 40, 3, 10 }, { 33, 1, 8 } };
+    char what[96];
+    for (size_t c = 0; c < sizeof cases / sizeof *cases; c++)
+        for (int slash = 1; slash >= 0; slash--) {
+            uint32_t n = cases[c][0], h = cases[c][1], p = cases[c][2];
+            snprintf(what, sizeof what, "holed grid %u, %ux%u holes every %u, %s", n, h, h, p,
+                     slash ? "slash" : "backslash");
+            tri_list g = holed_grid(n, h, p, slash);
+            uint32_t* rows = malloc(4 * g.tris * sizeof *rows);
+            assert_non_null(rows);
+            size_t nr = holed_grid_rows(rows, n, h, p, slash);
+            decoded d = decode(rows, nr, false, g.vertices);
+            assert_int_equal(d.degenerate, 0);
+            assert_same_triangles(&g, &d, "the rows of figure 10");
+            assert_int_equal(nr, g.tris + 3 * d.segments - 1);
+            free(d.tris);
+            check_strips(&g, what); /* every mode, shuffled too: exactly the grid */
+            for (int m = 0; m < 2; m++) { /* restarts, with and without swaps */
+                adv_strips_stats s = check_strips_mode(&g, &strip_modes[m], what);
+                if (s.indices > nr)
+                    fprintf(stderr, "%s, mode %d: %zu indices, the rows %zu\n", what, m,
+                            s.indices, nr);
+                assert_true(s.indices <= nr);
+                tri_list sh = shuffled(&g, 99);
+                s = check_strips_mode(&sh, &strip_modes[m], what);
+                assert_true(s.indices <= nr);
+                free_list(&sh);
+            }
+            free(rows);
+            free_list(&g);
+        }
+}
+
 /* ---- fans ------------------------------------------------------------------------------ */
 
 /* A mesh of polygons: faces listed with their sizes. */
@@ -918,6 +1020,7 @@ int main(void)
         cmocka_unit_test(test_isolated_triangles),
         cmocka_unit_test(test_random_soups),
         cmocka_unit_test(test_quality),
+        cmocka_unit_test(test_holed_grids),
         cmocka_unit_test(test_fans_cone_and_polygon),
         cmocka_unit_test(test_fans_polygons),
         cmocka_unit_test(test_fans_meshes),
