@@ -3,7 +3,7 @@
  * Figure 24): the GL-free half. The GL half, which uploads and draws, is advgl/texture_tiles_gl.h.
  *
  * Layer: advgl_image (src/image/texture_tiles.c: the grid, the tile images and the texture
- * matrices; src/image/texture_clip.c: the clipper, on plain arrays). No GL; the header
+ * matrices; src/image/texture_tiles_clip.c: the clipper, on plain arrays). No GL; the header
  * includes only core and image.
  *
  * The technique (course 5.1, "texture border"): an image too large for one texture (or larger

@@ -1,6 +1,7 @@
 /*
- * Private to advgl_geom's mesh modelling files (weld.c, mesh_check.c, tjunction.c, orient.c;
- * implemented in mesh_topology.c unless noted). Not installed.
+ * Private to advgl_geom's mesh modelling files (mesh_repair_weld.c, mesh_repair_check.c,
+ * mesh_repair_tjunction.c, mesh_orient.c; implemented in mesh_topology.c unless noted).
+ * Not installed.
  *
  *   adv__edges       the undirected edge table of a mesh: every face corner's half-edge
  *                    (corner -> next corner of its face) names one edge, and every edge lists
@@ -11,8 +12,8 @@
  *                    winding consistent (course 3.3.1).
  *   adv__grid        a sparse uniform grid (hashed cells, items listed per cell) with a 3D DDA
  *                    walk along a segment; finds T-vertices and accelerates rays.
- *   adv__weld_classes  (weld.c) the welding clusters: rep[v] = the vertex v merges into.
- *   adv__tjunctions_find (tjunction.c) every (vertex, edge) T-junction.
+ *   adv__weld_classes  (mesh_repair_weld.c) the welding clusters: rep[v] = the vertex v merges into.
+ *   adv__tjunctions_find (mesh_repair_tjunction.c) every (vertex, edge) T-junction.
  */
 #ifndef ADVGL_GEOM_MESH_INTERNAL_H
 #define ADVGL_GEOM_MESH_INTERNAL_H
@@ -120,7 +121,7 @@ void adv__grid_segment(const adv__grid* g, const double p0[3], const double p1[3
 /* Newell's normal of face f (twice its area vector), in double. */
 void adv__face_normal(const adv_mesh* m, size_t f, double n[3]);
 
-/* ---- weld.c ----------------------------------------------------------------------------- */
+/* ---- mesh_repair_weld.c ----------------------------------------------------------------- */
 
 /* rep[v] (vertex_count entries): the lowest-index earlier vertex within eps (absolute) of v
  * whose attributes agree within attr_tol (ignored when positions_only), else v itself. */
@@ -128,7 +129,7 @@ void adv__face_normal(const adv_mesh* m, size_t f, double n[3]);
 adv_result adv__weld_classes(const adv_mesh* m, double eps, bool positions_only, float attr_tol,
                              uint32_t* rep, const adv_allocator* a);
 
-/* ---- tjunction.c ------------------------------------------------------------------------ */
+/* ---- mesh_repair_tjunction.c ------------------------------------------------------------ */
 
 typedef struct adv__tjunction_list {
     adv_mesh_tjunction* items; /* sorted by edge, then t */

@@ -1,5 +1,5 @@
 /* advgl_image: images in memory (allocation, access, conversion, row flipping).
- * Comparison lives in compare.c. */
+ * Comparison lives in image_compare.c. */
 #include <advgl/image.h>
 
 #include <math.h>
