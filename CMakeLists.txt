@@ -42,7 +42,11 @@ pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)  # mesh import/export (advgl_io)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)        # the polygon tessellator (advgl_gl)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson) # scene files (advgl_io)
-pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)       # tiled image files (advgl_io)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)       # deflate tiles read (advgl_io)
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)  # tiled (Big)TIFF files (advgl_io)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate) # deflating TIFF tiles (advgl_io)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)                              # the TIFF writer's threads
 find_library(MATH_LIBRARY m REQUIRED)
 
 set(ADVGL_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
@@ -85,7 +89,8 @@ advgl_layer(advgl_core     core     GL_FREE)
 advgl_layer(advgl_geom     geom     GL_FREE USES advgl_core PkgConfig::CGLM ${MATH_LIBRARY})
 advgl_layer(advgl_image    image    GL_FREE USES advgl_core ${MATH_LIBRARY})
 advgl_layer(advgl_io       io       GL_FREE USES advgl_geom advgl_image PkgConfig::SPNG PkgConfig::ASSIMP
-                                   PkgConfig::JANSSON PkgConfig::ZLIB)
+                                   PkgConfig::JANSSON PkgConfig::ZLIB PkgConfig::TIFF PkgConfig::DEFLATE
+                                   Threads::Threads)
 advgl_layer(advgl_gl       gl       USES advgl_geom advgl_image PkgConfig::EPOXY PkgConfig::GLU)
 advgl_layer(advgl_platform platform USES advgl_gl PkgConfig::EPOXY PkgConfig::GLFW)
 advgl_layer(advgl_driver   driver   USES advgl_gl advgl_platform advgl_io)
@@ -103,7 +108,7 @@ add_library(advgl_nogl STATIC $<TARGET_OBJECTS:advgl_core> $<TARGET_OBJECTS:advg
             $<TARGET_OBJECTS:advgl_image> $<TARGET_OBJECTS:advgl_io>)
 target_include_directories(advgl_nogl PUBLIC ${PROJECT_SOURCE_DIR}/include ${CGLM_INCLUDE_DIRS})
 target_link_libraries(advgl_nogl PUBLIC ${SPNG_LIBRARIES} ${ASSIMP_LIBRARIES} ${JANSSON_LIBRARIES}
-                      ${ZLIB_LIBRARIES} m)
+                      ${ZLIB_LIBRARIES} ${TIFF_LIBRARIES} ${DEFLATE_LIBRARIES} pthread m)
 
 # The installed libraries: every layer in one static and one shared library.
 add_library(advgl STATIC ${ADVGL_OBJECTS})
@@ -115,7 +120,7 @@ foreach(t advgl advgl_shared)
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${t} PUBLIC ${EPOXY_LIBRARIES} ${GLFW_LIBRARIES}
                         ${SPNG_LIBRARIES} ${ASSIMP_LIBRARIES} ${JANSSON_LIBRARIES} ${GLU_LIBRARIES}
-                        ${ZLIB_LIBRARIES} m)
+                        ${ZLIB_LIBRARIES} ${TIFF_LIBRARIES} ${DEFLATE_LIBRARIES} pthread m)
   target_include_directories(${t} PUBLIC ${CGLM_INCLUDE_DIRS} ${EPOXY_INCLUDE_DIRS})
 endforeach()
 

@@ -14,6 +14,7 @@
 #define GRID_LABEL 1024u
 #define SECTOR 4096u
 #define FILE_VERSION 1       /* bump when the picture changes: it names the cache file */
+#define CACHE_EXTENSION "tif" /* the format; an older cache (.advtile) is not looked at */
 
 typedef struct rgb {
     uint8_t r, g, b;
@@ -207,6 +208,12 @@ static adv_roamgen_desc defaults(const adv_roamgen_desc* desc)
     return d;
 }
 
+static adv_result fill_tile(void* user, adv_image* tile, uint32_t x, uint32_t y)
+{
+    adv_roamgen_fill(tile, x, y, user);
+    return ADV_OK;
+}
+
 adv_result adv_roamgen_write(const char* path, const adv_roamgen_desc* desc)
 {
     ADV_ASSERT(path);
@@ -218,26 +225,13 @@ adv_result adv_roamgen_write(const char* path, const adv_roamgen_desc* desc)
     }
     adv_tiled_image_writer* w;
     adv_result r = adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-        .width = d.size, .height = d.size, .channels = 3, .tile_size = d.tile_size });
+        .width = d.size, .height = d.size, .channels = 3, .tile_size = d.tile_size,
+        .level = 1, .threads = d.threads, .progress = d.progress,
+        .progress_user = d.progress_user });
     if (r != ADV_OK)
         return r;
-    adv_image tile;
-    if ((r = adv_image_init(&tile, d.tile_size, d.tile_size, 3, ADV_PIXEL_U8, NULL)) != ADV_OK) {
-        adv_tiled_image_writer_abort(w);
-        return r;
-    }
-    uint32_t n = (d.size + d.tile_size - 1) / d.tile_size;
-    for (uint32_t row = 0; row < n && r == ADV_OK; row++)
-        for (uint32_t col = 0; col < n && r == ADV_OK; col++) {
-            uint32_t x, y;
-            adv_image view = tile; /* the edge tiles are narrower: a view of the scratch */
-            adv_tiled_image_writer_tile_span(w, col, row, &x, &y, &view.width, &view.height);
-            view.stride = (size_t)view.width * 3;
-            adv_roamgen_fill(&view, x, y, &d);
-            r = adv_tiled_image_writer_put(w, &view);
-        }
-    adv_image_deinit(&tile);
-    if (r != ADV_OK) {
+    /* The tiles are made on the writer's threads: adv_roamgen_fill is a pure function. */
+    if ((r = adv_tiled_image_writer_fill(w, fill_tile, &d)) != ADV_OK) {
         adv_tiled_image_writer_abort(w);
         return r;
     }
@@ -274,8 +268,8 @@ static bool cache_dir(char* dir, size_t capacity)
     return n > 0 && (size_t)n < capacity;
 }
 
-/* Whether path holds the picture desc asks for: header and table (checked by the reader),
- * the shape, and the last tile (the one written last) decodes. *present: whether there is a
+/* Whether path holds the picture desc asks for: header, directory and tile offsets (checked
+ * by the reader), the shape, and the last tile (the one written last) decodes. *present: whether there is a
  * file at all (missing is the normal first run; present and invalid is damage). */
 static bool cache_valid(const char* path, const adv_roamgen_desc* d, bool* present)
 {
@@ -310,8 +304,8 @@ adv_result adv_roamgen_cached(char* path, size_t capacity, const adv_roamgen_des
                  strerror(errno));
         return ADV_ERR_IO;
     }
-    int n = snprintf(path, capacity, "%s/roam-v%d-%u-%u.advtile", dir, FILE_VERSION, d.size,
-                     d.tile_size);
+    int n = snprintf(path, capacity, "%s/roam-v%d-%u-%u." CACHE_EXTENSION, dir, FILE_VERSION,
+                     d.size, d.tile_size);
     if (n < 0 || (size_t)n >= capacity) {
         adv_logf(ADV_LOG_ERROR, "roam map cache: path in %s too long", dir);
         return ADV_ERR_IO;

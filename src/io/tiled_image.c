@@ -1,6 +1,8 @@
-/* advgl_io: the tiled image file (see advgl/tiled_image.h, docs/tiled-image-format.md). */
-#include <advgl/atomic_file.h>
-#include <advgl/tiled_image.h>
+/* advgl_io: reading tiled TIFF files tile by tile (see advgl/tiled_image.h; what is accepted:
+ * README.md, "Tiled TIFF files"). libtiff parses the header and the first image directory
+ * and decodes the codecs other than deflate; the checks, the deflate tiles and the cache are
+ * here. */
+#include "tiled_image_internal.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -8,294 +10,71 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <tiffio.h>
 #include <unistd.h>
 #include <zlib.h>
 
-#define HEADER_SIZE 32u
-#define FOOTER_SIZE 8u
-#define ENTRY_SIZE 12u
-#define FORMAT_VERSION 1u
-#define COMPRESSION_ZLIB 1u
-/* Deflate cannot expand by more than about 1032:1; a tile claiming more texels than its
- * compressed bytes could hold is refused before its buffer is allocated. */
-#define MAX_INFLATE_RATIO 1040u
 #define DEFAULT_CACHE_TILES 16u
 #define DEFAULT_MAX_PIXELS ((uint64_t)1 << 32)
+/* The largest single allocation libtiff may make for one file: the tile offsets of 2^22 tiles
+ * as 64-bit values are 32 MiB; a crafted directory asking for more is refused by libtiff. */
+#define LIBTIFF_MAX_ALLOC ((tmsize_t)96 << 20)
 
-static const uint8_t magic[8] = { 'A', 'D', 'V', 'T', 'I', 'L', 'E', 0 };
+/* ==== shared with the writer ============================================================= */
 
-static void put32(uint8_t* p, uint32_t v)
-{
-    for (int i = 0; i < 4; i++)
-        p[i] = (uint8_t)(v >> (8 * i));
-}
-static void put64(uint8_t* p, uint64_t v)
-{
-    for (int i = 0; i < 8; i++)
-        p[i] = (uint8_t)(v >> (8 * i));
-}
-static uint32_t get32(const uint8_t* p)
-{
-    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
-}
-static uint64_t get64(const uint8_t* p)
-{
-    return (uint64_t)get32(p) | (uint64_t)get32(p + 4) << 32;
-}
-
-static uint32_t div_up(uint32_t a, uint32_t b)
-{
-    return a / b + (a % b != 0);
-}
-
-/* The shape checks shared by the writer's desc and the reader's header; logs one message
- * naming `name` and the field, at `level`. */
-static adv_result check_shape(const char* name, uint32_t width, uint32_t height,
-                              uint32_t channels, uint32_t tile, adv_result bad,
-                              adv_log_level level)
+adv_result adv__tiled_check_shape(const char* name, uint32_t width, uint32_t height,
+                                  uint32_t channels, uint32_t tile, adv_result bad,
+                                  adv_log_level level)
 {
     const char* field = NULL;
+    const char* range = NULL;
     uint32_t value = 0;
     if (width < 1 || width > ADV_TILED_IMAGE_MAX_DIMENSION)
-        field = "width", value = width;
+        field = "width (ImageWidth)", value = width, range = "1..1048576";
     else if (height < 1 || height > ADV_TILED_IMAGE_MAX_DIMENSION)
-        field = "height", value = height;
+        field = "height (ImageLength)", value = height, range = "1..1048576";
     else if (channels < 1 || channels > 4)
-        field = "channels", value = channels;
-    else if (tile < ADV_TILED_IMAGE_MIN_TILE || tile > ADV_TILED_IMAGE_MAX_TILE)
-        field = "tile size", value = tile;
+        field = "channels (SamplesPerPixel)", value = channels, range = "1..4";
+    else if (tile < ADV_TILED_IMAGE_MIN_TILE || tile > ADV_TILED_IMAGE_MAX_TILE || tile % 16)
+        field = "tile size (TileWidth)", value = tile, range = "16..4096, a multiple of 16";
     if (field) {
-        adv_logf(level, "%s: %s %u out of range (width and height 1..%u, channels 1..4, "
-                 "tile size %u..%u)", name, field, value, ADV_TILED_IMAGE_MAX_DIMENSION,
-                 ADV_TILED_IMAGE_MIN_TILE, ADV_TILED_IMAGE_MAX_TILE);
+        adv_logf(level, "%s: %s %u out of range %s", name, field, value, range);
         return bad;
     }
-    uint64_t tiles = (uint64_t)div_up(width, tile) * div_up(height, tile);
+    uint64_t tiles = (uint64_t)adv__div_up(width, tile) * adv__div_up(height, tile);
     if (tiles > ADV_TILED_IMAGE_MAX_TILES) {
-        adv_logf(level, "%s: %llu tiles exceed the limit of %u (tile size %u too small "
-                 "for %u x %u)", name, (unsigned long long)tiles, ADV_TILED_IMAGE_MAX_TILES, tile,
+        adv_logf(level, "%s: %llu tiles exceed the limit of %u (tile size %u too small for "
+                 "%u x %u)", name, (unsigned long long)tiles, ADV_TILED_IMAGE_MAX_TILES, tile,
                  width, height);
         return ADV_ERR_LIMIT;
     }
     return ADV_OK;
 }
 
-static adv_tiled_image_info make_info(uint32_t width, uint32_t height, uint32_t channels,
-                                      uint32_t tile)
+void adv__tiff_message(char* buf, size_t size, const char* name, const char* module,
+                       const char* fmt, va_list ap)
 {
-    return (adv_tiled_image_info){ .width = width, .height = height, .channels = channels,
-                                   .tile_size = tile, .columns = div_up(width, tile),
-                                   .rows = div_up(height, tile) };
+    bool own = module && *module && strcmp(module, name) != 0;
+    int n = own ? snprintf(buf, size, "%s: ", module) : 0;
+    if (n < 0 || (size_t)n >= size)
+        n = 0;
+    vsnprintf(buf + n, size - (size_t)n, fmt, ap);
+    /* libtiff often names the file itself; the caller's message already does. */
+    size_t name_len = strlen(name);
+    char* at = strstr(buf, name);
+    if (name_len && at && at[name_len] == ':' && at[name_len + 1] == ' ')
+        memmove(at, at + name_len + 2, strlen(at + name_len + 2) + 1);
+    size_t len = strlen(buf);
+    while (len > 0 && (buf[len - 1] == '\n' || buf[len - 1] == '.' || buf[len - 1] == ' '))
+        buf[--len] = 0;
 }
 
-/* Tile (column, row)'s first texel and size. */
-static void tile_span(const adv_tiled_image_info* info, uint32_t column, uint32_t row,
-                      uint32_t* x, uint32_t* y, uint32_t* w, uint32_t* h)
-{
-    *x = column * info->tile_size;
-    *y = row * info->tile_size;
-    *w = info->width - *x < info->tile_size ? info->width - *x : info->tile_size;
-    *h = info->height - *y < info->tile_size ? info->height - *y : info->tile_size;
-}
-
-static size_t tile_bytes(const adv_tiled_image_info* info, uint32_t index)
-{
-    uint32_t x, y, w, h;
-    tile_span(info, index % info->columns, index / info->columns, &x, &y, &w, &h);
-    return (size_t)w * h * info->channels;
-}
-
-/* ==== writing ============================================================================ */
-
-struct adv_tiled_image_writer {
-    adv_atomic_file file;
-    char* path;
-    adv_tiled_image_info info;
-    uint32_t tile_count, next;
-    uint64_t position;          /* bytes written so far */
-    uint8_t* table;             /* tile_count entries, encoded */
-    uint8_t* out;               /* compressed tile */
-    size_t out_capacity;
-    z_stream z;
-    bool z_ready;
-};
-
-static void writer_free(adv_tiled_image_writer* w)
-{
-    if (w->z_ready)
-        deflateEnd(&w->z);
-    free(w->table);
-    free(w->out);
-    free(w->path);
-    free(w);
-}
-
-static adv_result writer_bytes(adv_tiled_image_writer* w, const void* p, size_t n)
-{
-    if (fwrite(p, 1, n, w->file.fp) != n) {
-        adv_logf(ADV_LOG_ERROR, "%s: cannot write: %s", w->path, strerror(errno));
-        return ADV_ERR_IO;
-    }
-    w->position += n;
-    return ADV_OK;
-}
-
-static adv_result writer_header(adv_tiled_image_writer* w)
-{
-    uint8_t h[HEADER_SIZE] = { 0 };
-    memcpy(h, magic, sizeof magic);
-    put32(h + 8, FORMAT_VERSION);
-    put32(h + 12, w->info.width);
-    put32(h + 16, w->info.height);
-    put32(h + 20, w->info.channels);
-    put32(h + 24, w->info.tile_size);
-    put32(h + 28, COMPRESSION_ZLIB);
-    return writer_bytes(w, h, sizeof h);
-}
-
-static adv_result writer_setup(adv_tiled_image_writer* w, const adv_tiled_image_write_desc* d)
-{
-    size_t full = (size_t)d->tile_size * d->tile_size * d->channels;
-    w->tile_count = w->info.columns * w->info.rows;
-    w->out_capacity = deflateBound(NULL, (uLong)full) + 64;
-    w->table = calloc(w->tile_count, ENTRY_SIZE);
-    w->out = malloc(w->out_capacity);
-    if (!w->table || !w->out) {
-        adv_logf(ADV_LOG_ERROR, "%s: out of memory for the tile table", w->path);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
-    int level = d->level ? d->level : 1;
-    if (deflateInit(&w->z, level) != Z_OK) {
-        adv_logf(ADV_LOG_ERROR, "%s: cannot start zlib (level %d)", w->path, level);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
-    w->z_ready = true;
-    adv_result r = adv_atomic_file_open(&w->file, w->path);
-    return r == ADV_OK ? writer_header(w) : r;
-}
-
-adv_result adv_tiled_image_writer_open(adv_tiled_image_writer** out, const char* path,
-                                       const adv_tiled_image_write_desc* desc)
-{
-    ADV_ASSERT(out && path && desc);
-    *out = NULL;
-    adv_tiled_image_write_desc d = *desc;
-    d.tile_size = d.tile_size ? d.tile_size : 256;
-    adv_result r = check_shape(path, d.width, d.height, d.channels, d.tile_size,
-                               ADV_ERR_INVALID_ARGUMENT, ADV_LOG_ERROR);
-    if (r == ADV_OK && (d.level < 0 || d.level > 9)) {
-        adv_logf(ADV_LOG_ERROR, "%s: zlib level %d out of range 1..9", path, d.level);
-        r = ADV_ERR_INVALID_ARGUMENT;
-    }
-    if (r != ADV_OK)
-        return r;
-    adv_tiled_image_writer* w = calloc(1, sizeof *w);
-    if (!w || !(w->path = strdup(path))) {
-        free(w);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
-    w->info = make_info(d.width, d.height, d.channels, d.tile_size);
-    if ((r = writer_setup(w, &d)) != ADV_OK) {
-        adv_tiled_image_writer_abort(w);
-        return r;
-    }
-    *out = w;
-    return ADV_OK;
-}
-
-void adv_tiled_image_writer_tile_span(const adv_tiled_image_writer* w, uint32_t column,
-                                      uint32_t row, uint32_t* x, uint32_t* y, uint32_t* width,
-                                      uint32_t* height)
-{
-    ADV_ASSERT(w && column < w->info.columns && row < w->info.rows);
-    tile_span(&w->info, column, row, x, y, width, height);
-}
-
-/* Deflate the tile's rows (any stride) into w->out; returns the compressed size or 0. */
-static size_t deflate_tile(adv_tiled_image_writer* w, const adv_image* tile)
-{
-    size_t row_bytes = (size_t)tile->width * tile->channels;
-    deflateReset(&w->z);
-    w->z.next_out = w->out;
-    w->z.avail_out = (uInt)w->out_capacity;
-    for (uint32_t y = 0; y < tile->height; y++) {
-        w->z.next_in = adv_image_row_u8(tile, y);
-        w->z.avail_in = (uInt)row_bytes;
-        int ret = deflate(&w->z, y + 1 == tile->height ? Z_FINISH : Z_NO_FLUSH);
-        if (ret == Z_STREAM_ERROR || (y + 1 == tile->height && ret != Z_STREAM_END))
-            return 0;
-    }
-    return (size_t)w->z.total_out;
-}
-
-adv_result adv_tiled_image_writer_put(adv_tiled_image_writer* w, const adv_image* tile)
-{
-    ADV_ASSERT(w && tile);
-    if (w->next >= w->tile_count) {
-        adv_logf(ADV_LOG_ERROR, "%s: all %u tiles are written already", w->path, w->tile_count);
-        return ADV_ERR_INVALID_ARGUMENT;
-    }
-    uint32_t x, y, tw, th;
-    tile_span(&w->info, w->next % w->info.columns, w->next / w->info.columns, &x, &y, &tw, &th);
-    if (tile->type != ADV_PIXEL_U8 || tile->channels != w->info.channels || tile->width != tw ||
-        tile->height != th) {
-        adv_logf(ADV_LOG_ERROR, "%s: tile %u at (%u, %u) must be a U8 %u x %u image with %u "
-                 "channels, not %u x %u with %u", w->path, w->next, x, y, tw, th,
-                 w->info.channels, tile->width, tile->height, tile->channels);
-        return ADV_ERR_INVALID_ARGUMENT;
-    }
-    size_t n = deflate_tile(w, tile);
-    if (n == 0) {
-        adv_logf(ADV_LOG_ERROR, "%s: zlib failed on tile %u", w->path, w->next);
-        return ADV_ERR_IO;
-    }
-    put64(w->table + (size_t)w->next * ENTRY_SIZE, w->position);
-    put32(w->table + (size_t)w->next * ENTRY_SIZE + 8, (uint32_t)n);
-    w->next++;
-    return writer_bytes(w, w->out, n);
-}
-
-adv_result adv_tiled_image_writer_commit(adv_tiled_image_writer* w)
-{
-    ADV_ASSERT(w);
-    if (w->next != w->tile_count) {
-        adv_logf(ADV_LOG_ERROR, "%s: %u of %u tiles written; nothing published", w->path,
-                 w->next, w->tile_count);
-        adv_tiled_image_writer_abort(w);
-        return ADV_ERR_INVALID_ARGUMENT;
-    }
-    /* The table, then its offset as the last 8 bytes: a streaming writer cannot go back to
-     * the header (the output may be a pipe). */
-    uint8_t footer[FOOTER_SIZE];
-    uint64_t table_offset = w->position;
-    put64(footer, table_offset);
-    adv_result r = writer_bytes(w, w->table, (size_t)w->tile_count * ENTRY_SIZE);
-    if (r == ADV_OK)
-        r = writer_bytes(w, footer, sizeof footer);
-    if (r != ADV_OK) {
-        adv_tiled_image_writer_abort(w);
-        return r;
-    }
-    r = adv_atomic_file_commit(&w->file);
-    writer_free(w);
-    return r;
-}
-
-void adv_tiled_image_writer_abort(adv_tiled_image_writer* w)
-{
-    if (!w)
-        return;
-    adv_atomic_file_abort(&w->file);
-    writer_free(w);
-}
-
-/* ==== reading ============================================================================ */
+/* ==== the reader ========================================================================= */
 
 typedef struct cache_slot {
     uint32_t tile;              /* UINT32_MAX: empty */
     uint64_t last_use;
-    uint8_t* texels;
-    size_t capacity;
+    uint8_t* texels;            /* tile_bytes */
 } cache_slot;
 
 struct adv_tiled_image {
@@ -303,10 +82,18 @@ struct adv_tiled_image {
     char* name;
     int fd;                     /* -1 for a memory image */
     const uint8_t* data;
-    uint64_t size;
+    uint64_t size;              /* of the file or buffer */
+    uint64_t position;          /* libtiff's read position */
+    int read_errno;             /* an OS error a read met (then ADV_ERR_IO), or 0 */
+    TIFF* tif;
+    char tiff_error[320];       /* libtiff's first error since the last reset, or "" */
+    uint16_t compression;
+    bool own_inflate;           /* deflate: inflated here with zlib, every stream check ours */
+    bool predictor;             /* undo horizontal differencing (Predictor 2) after inflating */
     uint32_t tile_count;
-    uint64_t* offsets;
-    uint32_t* sizes;
+    size_t tile_bytes;          /* one whole tile (TIFF stores the edge tiles whole too) */
+    uint64_t* offsets;          /* per tile, from TileOffsets and TileByteCounts */
+    uint64_t* sizes;
     uint8_t* compressed;        /* scratch for one tile's bytes */
     size_t compressed_capacity;
     cache_slot* cache;
@@ -315,154 +102,424 @@ struct adv_tiled_image {
     adv_tiled_image_stats stats;
     const adv_allocator* allocator;
     adv_log_level failure_level; /* of the reader's failure messages: ERROR, or DEBUG (probe) */
+    adv_log_level warning_level; /* of libtiff's warnings: WARN, or DEBUG (probe) */
 };
 
-/* Exactly n bytes at offset, or false (logged as truncation / a read error naming what). */
-static bool source_read(adv_tiled_image* t, uint64_t offset, void* buf, size_t n,
-                        const char* what)
+/* ---- the source: file or memory, for libtiff and for the tile reads ---------------------- */
+
+/* Up to n bytes at offset into buf: the count read (short at the end), or -1 (read_errno). */
+static int64_t source_pread(adv_tiled_image* t, uint64_t offset, void* buf, size_t n)
 {
-    if (offset > t->size || n > t->size - offset) {
-        adv_logf(t->failure_level, "%s: truncated file: %s needs bytes [%llu, %llu), the file has "
-                 "%llu", t->name, what, (unsigned long long)offset,
-                 (unsigned long long)(offset + n), (unsigned long long)t->size);
-        return false;
-    }
-    t->stats.bytes_read += n;
+    if (offset >= t->size)
+        return 0;
+    if (n > t->size - offset)
+        n = (size_t)(t->size - offset);
     if (t->data) {
         memcpy(buf, t->data + offset, n);
-        return true;
+        t->stats.bytes_read += n;
+        return (int64_t)n;
     }
     size_t done = 0;
     while (done < n) {
         ssize_t got = pread(t->fd, (uint8_t*)buf + done, n - done, (off_t)(offset + done));
         if (got < 0 && errno == EINTR)
             continue;
-        if (got <= 0) {
-            adv_logf(t->failure_level, "%s: cannot read %s: %s", t->name, what,
-                     got < 0 ? strerror(errno) : "unexpected end of file");
-            return false;
+        if (got < 0) {
+            t->read_errno = errno;
+            return -1;
         }
+        if (got == 0)
+            break;
         done += (size_t)got;
     }
-    return true;
+    t->stats.bytes_read += done;
+    return (int64_t)done;
 }
 
-static adv_result parse_header(adv_tiled_image* t, const adv_tiled_image_read_desc* d)
+/* Exactly n bytes at offset, or the failure logged (truncation or a read error naming what). */
+static adv_result source_read(adv_tiled_image* t, uint64_t offset, void* buf, size_t n,
+                              const char* what)
 {
-    uint8_t h[HEADER_SIZE];
-    if (t->size < HEADER_SIZE + FOOTER_SIZE) {
-        adv_logf(t->failure_level, "%s: truncated file: %llu bytes, a header and footer need %u",
-                 t->name, (unsigned long long)t->size, HEADER_SIZE + FOOTER_SIZE);
+    int64_t got = source_pread(t, offset, buf, n);
+    if (got < 0) {
+        adv_logf(t->failure_level, "%s: cannot read %s: %s", t->name, what,
+                 strerror(t->read_errno));
+        return ADV_ERR_IO;
+    }
+    if ((size_t)got != n) {
+        adv_logf(t->failure_level, "%s: truncated file: %s needs bytes [%llu, %llu), the file has "
+                 "%llu", t->name, what, (unsigned long long)offset,
+                 (unsigned long long)(offset + n), (unsigned long long)t->size);
         return ADV_ERR_FORMAT;
     }
-    if (!source_read(t, 0, h, sizeof h, "the header"))
-        return t->data ? ADV_ERR_FORMAT : ADV_ERR_IO;
-    if (memcmp(h, magic, sizeof magic) != 0) {
-        adv_logf(t->failure_level, "%s: not a tiled image (bad magic)", t->name);
-        return ADV_ERR_FORMAT;
+    return ADV_OK;
+}
+
+static tmsize_t tiff_read(thandle_t h, void* buf, tmsize_t n)
+{
+    adv_tiled_image* t = (adv_tiled_image*)h;
+    int64_t got = n > 0 ? source_pread(t, t->position, buf, (size_t)n) : 0;
+    if (got > 0)
+        t->position += (uint64_t)got;
+    return (tmsize_t)got;
+}
+
+static tmsize_t tiff_no_write(thandle_t h, void* buf, tmsize_t n)
+{
+    (void)h, (void)buf, (void)n;
+    return -1;
+}
+
+static toff_t tiff_seek(thandle_t h, toff_t offset, int whence)
+{
+    adv_tiled_image* t = (adv_tiled_image*)h;
+    uint64_t base = whence == SEEK_CUR ? t->position : whence == SEEK_END ? t->size : 0;
+    uint64_t to = base + offset; /* relative offsets may be negative (two's complement) */
+    bool wrapped = whence != SEEK_SET && ((int64_t)offset < 0 ? to > base : to < base);
+    if (wrapped)
+        return (toff_t)-1;
+    t->position = to; /* past the end is allowed: reads there return nothing */
+    return to;
+}
+
+static int tiff_close(thandle_t h)
+{
+    (void)h;
+    return 0; /* the descriptor is closed by adv_tiled_image_close */
+}
+
+static toff_t tiff_size(thandle_t h)
+{
+    return ((adv_tiled_image*)h)->size;
+}
+
+static int tiff_no_map(thandle_t h, void** base, toff_t* size)
+{
+    (void)h, (void)base, (void)size;
+    return 0;
+}
+
+static void tiff_no_unmap(thandle_t h, void* base, toff_t size)
+{
+    (void)h, (void)base, (void)size;
+}
+
+/* libtiff's errors: kept (the first since the last reset) for the one message the reader
+ * logs when the call fails, and logged at DEBUG as they come. Never printed by libtiff. */
+static int on_tiff_error(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
+{
+    (void)tif;
+    adv_tiled_image* t = user;
+    char msg[sizeof t->tiff_error];
+    adv__tiff_message(msg, sizeof msg, t->name, module, fmt, ap);
+    adv_logf(ADV_LOG_DEBUG, "%s: libtiff: %s", t->name, msg);
+    if (!t->tiff_error[0])
+        memcpy(t->tiff_error, msg, sizeof msg);
+    return 1; /* handled: libtiff's global handlers (stderr) are not called */
+}
+
+static int on_tiff_warning(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
+{
+    (void)tif;
+    adv_tiled_image* t = user;
+    char msg[sizeof t->tiff_error];
+    adv__tiff_message(msg, sizeof msg, t->name, module, fmt, ap);
+    adv_logf(t->warning_level, "%s: libtiff warning: %s", t->name, msg);
+    return 1;
+}
+
+/* ---- the directory ----------------------------------------------------------------------- */
+
+static const char* codec_name(uint16_t c)
+{
+    const TIFFCodec* codec = TIFFFindCODEC(c);
+    return codec ? codec->name : "unknown";
+}
+
+/* The lossless codecs read: deflate here, the others by libtiff when it has them. */
+static bool codec_accepted(uint16_t c)
+{
+    switch (c) {
+    case COMPRESSION_ADOBE_DEFLATE:
+    case COMPRESSION_DEFLATE:
+        return true;
+    case COMPRESSION_NONE:
+    case COMPRESSION_LZW:
+    case COMPRESSION_PACKBITS:
+    case COMPRESSION_ZSTD:
+    case COMPRESSION_LZMA:
+        return TIFFIsCODECConfigured(c) != 0;
+    default:
+        return false;
     }
-    if (get32(h + 8) != FORMAT_VERSION || get32(h + 28) != COMPRESSION_ZLIB) {
-        bool version = get32(h + 8) != FORMAT_VERSION;
-        adv_logf(t->failure_level, "%s: %s %u unsupported (expected %u)", t->name,
-                 version ? "version" : "compression", get32(h + (version ? 8 : 28)),
-                 version ? FORMAT_VERSION : COMPRESSION_ZLIB);
-        return ADV_ERR_FORMAT;
+}
+
+/* How many texel bytes one byte of the codec can make at most: deflate about 1032 (a length
+ * 258 match in under 2 bits), LZW about 3641 (a string of up to 4096 bytes per 9-bit code at
+ * the least), PackBits 64 (a run of 128 in 2 bytes); 0: no bound known (ZSTD, LZMA). A tile
+ * claiming more texels than its bytes could make is refused before its buffer is allocated. */
+static uint32_t codec_max_ratio(uint16_t c)
+{
+    switch (c) {
+    case COMPRESSION_ADOBE_DEFLATE:
+    case COMPRESSION_DEFLATE:
+        return 1040;
+    case COMPRESSION_LZW:
+        return 3700;
+    case COMPRESSION_PACKBITS:
+        return 64;
+    case COMPRESSION_NONE:
+        return 1;
+    default:
+        return 0;
     }
-    uint32_t w = get32(h + 12), hh = get32(h + 16), c = get32(h + 20), tile = get32(h + 24);
-    adv_result r = check_shape(t->name, w, hh, c, tile, ADV_ERR_FORMAT, t->failure_level);
+}
+
+static adv_result refuse(adv_tiled_image* t, adv_result r, const char* fmt, ...) ADV_PRINTF(3, 4);
+static adv_result refuse(adv_tiled_image* t, adv_result r, const char* fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    adv_logf(t->failure_level, "%s: %s", t->name, msg);
+    return r;
+}
+
+/* The layout: 8-bit unsigned samples, interleaved, grey or RGB (each with or without alpha),
+ * top-left origin, square tiles, a lossless codec. */
+static adv_result check_layout(adv_tiled_image* t)
+{
+    TIFF* tif = t->tif;
+    uint16_t spp = 1, bits = 1, format = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG;
+    uint16_t photometric = 0, compression = COMPRESSION_NONE, predictor = 1, orientation = 1;
+    uint32_t tw = 0, th = 0;
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &spp);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &bits);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &format);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_PLANARCONFIG, &planar);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_ORIENTATION, &orientation);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_COMPRESSION, &compression);
+    TIFFGetField(tif, TIFFTAG_PHOTOMETRIC, &photometric);
+    TIFFGetField(tif, TIFFTAG_PREDICTOR, &predictor); /* only codecs with a predictor know it */
+    TIFFGetField(tif, TIFFTAG_TILEWIDTH, &tw);
+    TIFFGetField(tif, TIFFTAG_TILELENGTH, &th);
+    if (!TIFFIsTiled(tif))
+        return refuse(t, ADV_ERR_FORMAT, "stored in strips, not tiles: advgl reads tiled TIFF "
+                      "(`tiffcp -t -w 256 -l 256 IN OUT` converts one)");
+    if (bits != 8)
+        return refuse(t, ADV_ERR_FORMAT, "BitsPerSample %u unsupported: advgl reads 8-bit "
+                      "samples", bits);
+    if (format != SAMPLEFORMAT_UINT)
+        return refuse(t, ADV_ERR_FORMAT, "SampleFormat %u unsupported: advgl reads unsigned "
+                      "integers (1)", format);
+    if (planar != PLANARCONFIG_CONTIG && spp > 1)
+        return refuse(t, ADV_ERR_FORMAT, "PlanarConfiguration %u unsupported: advgl reads "
+                      "interleaved samples (1)", planar);
+    bool grey = spp <= 2 && photometric == PHOTOMETRIC_MINISBLACK;
+    bool rgb = (spp == 3 || spp == 4) && photometric == PHOTOMETRIC_RGB;
+    if (spp >= 1 && spp <= 4 && !grey && !rgb)
+        return refuse(t, ADV_ERR_FORMAT, "PhotometricInterpretation %u with %u samples per "
+                      "texel unsupported: advgl reads grey (MinIsBlack, 1 or 2 samples) or RGB "
+                      "(3 or 4)", photometric, spp);
+    if (orientation != ORIENTATION_TOPLEFT)
+        return refuse(t, ADV_ERR_FORMAT, "Orientation %u unsupported: advgl reads top-left "
+                      "(1) only", orientation);
+    if (!codec_accepted(compression))
+        return refuse(t, ADV_ERR_FORMAT, "Compression %u (%s) unsupported: advgl reads "
+                      "deflate, none, LZW, PackBits, ZSTD or LZMA tiles", compression,
+                      codec_name(compression));
+    if (predictor != 1 && predictor != 2)
+        return refuse(t, ADV_ERR_FORMAT, "Predictor %u unsupported: advgl reads none (1) or "
+                      "horizontal differencing (2)", predictor);
+    if (tw != th)
+        return refuse(t, ADV_ERR_FORMAT, "tiles of %u x %u (TileWidth x TileLength) are not "
+                      "square: advgl reads square tiles", tw, th);
+    t->compression = compression;
+    t->own_inflate = compression == COMPRESSION_ADOBE_DEFLATE || compression == COMPRESSION_DEFLATE;
+    t->predictor = predictor == 2;
+    t->info.channels = spp;
+    t->info.tile_size = tw;
+    return ADV_OK;
+}
+
+static adv_result check_directory(adv_tiled_image* t, const adv_tiled_image_read_desc* d)
+{
+    adv_result r = check_layout(t);
     if (r != ADV_OK)
+        return r;
+    uint32_t w = 0, h = 0, c = t->info.channels, tile = t->info.tile_size;
+    TIFFGetField(t->tif, TIFFTAG_IMAGEWIDTH, &w);
+    TIFFGetField(t->tif, TIFFTAG_IMAGELENGTH, &h);
+    if ((r = adv__tiled_check_shape(t->name, w, h, c, tile, ADV_ERR_FORMAT, t->failure_level)) !=
+        ADV_OK)
         return r;
     uint64_t max_pixels = d->max_pixels ? d->max_pixels : DEFAULT_MAX_PIXELS;
-    if ((uint64_t)w * hh > max_pixels) {
-        adv_logf(t->failure_level, "%s: %u x %u exceeds the limit of %llu pixels", t->name, w, hh,
-                 (unsigned long long)max_pixels);
-        return ADV_ERR_LIMIT;
-    }
-    t->info = make_info(w, hh, c, tile);
+    if ((uint64_t)w * h > max_pixels)
+        return refuse(t, ADV_ERR_LIMIT, "%u x %u exceeds the limit of %llu pixels", w, h,
+                      (unsigned long long)max_pixels);
+    t->info = (adv_tiled_image_info){ .width = w, .height = h, .channels = c, .tile_size = tile,
+                                      .columns = adv__div_up(w, tile),
+                                      .rows = adv__div_up(h, tile),
+                                      .compression = t->compression,
+                                      .bigtiff = TIFFIsBigTIFF(t->tif) != 0 };
     t->tile_count = t->info.columns * t->info.rows;
+    t->tile_bytes = (size_t)tile * tile * c;
+    if (TIFFNumberOfTiles(t->tif) != t->tile_count)
+        return refuse(t, ADV_ERR_FORMAT, "libtiff counts %u tiles, the dimensions give %u",
+                      TIFFNumberOfTiles(t->tif), t->tile_count);
     return ADV_OK;
 }
 
-/* Where the table is, from the footer; it must end exactly where the footer begins. */
-static adv_result locate_table(adv_tiled_image* t, uint64_t* table_offset)
-{
-    uint8_t f[FOOTER_SIZE];
-    uint64_t footer_at = t->size - FOOTER_SIZE;
-    if (!source_read(t, footer_at, f, sizeof f, "the footer"))
-        return ADV_ERR_IO;
-    uint64_t at = get64(f), bytes = (uint64_t)t->tile_count * ENTRY_SIZE;
-    if (at < HEADER_SIZE || at > footer_at || footer_at - at != bytes) {
-        adv_logf(t->failure_level, "%s: table offset %llu: a table of %u tiles (%llu bytes) must "
-                 "lie between the header (%u bytes) and the footer at %llu (truncated or "
-                 "padded file?)", t->name, (unsigned long long)at, t->tile_count,
-                 (unsigned long long)bytes, HEADER_SIZE, (unsigned long long)footer_at);
-        return ADV_ERR_FORMAT;
-    }
-    *table_offset = at;
-    return ADV_OK;
-}
+/* ---- the tile offsets -------------------------------------------------------------------- */
 
-/* One table entry's checks: in order after the previous tile, before the table, non-empty,
- * and a size that can hold the tile's texels and that zlib could have produced. */
-static adv_result check_entry(const adv_tiled_image* t, uint32_t i, uint64_t data_start,
-                              uint64_t table_offset)
+/* Bytes [*start, *end) of the first image directory's entries (count, entries, next offset). */
+static adv_result directory_span(adv_tiled_image* t, uint64_t* start, uint64_t* end)
 {
-    uint64_t off = t->offsets[i], n = t->sizes[i];
-    size_t raw = tile_bytes(&t->info, i);
-    const char* what = NULL;
-    if (n == 0)
-        what = "is empty";
-    else if (off < data_start)
-        what = i ? "overlaps the previous tile or is out of order" : "overlaps the header";
-    else if (off > table_offset || n > table_offset - off)
-        what = "runs past the tile data into the table";
-    else if ((uint64_t)raw > n * MAX_INFLATE_RATIO)
-        what = "is too small for its texels (more than zlib's 1:1032 ratio)";
-    else if (n > (uint64_t)compressBound((uLong)raw) + 64)
-        what = "is larger than zlib's bound for its texels";
-    if (what) {
-        adv_logf(t->failure_level, "%s: tile table entry %u (column %u, row %u): bytes [%llu, "
-                 "+%llu) %s", t->name, i, i % t->info.columns, i / t->info.columns,
-                 (unsigned long long)off, (unsigned long long)n, what);
-        return ADV_ERR_FORMAT;
-    }
-    return ADV_OK;
-}
-
-static adv_result read_table(adv_tiled_image* t)
-{
-    uint64_t table_offset;
-    adv_result r = locate_table(t, &table_offset);
+    uint8_t b[8];
+    bool big = t->info.bigtiff, msb = TIFFIsBigEndian(t->tif) != 0;
+    uint64_t at = TIFFCurrentDirOffset(t->tif), count = 0;
+    size_t n = big ? 8 : 2;
+    adv_result r = source_read(t, at, b, n, "the image directory");
     if (r != ADV_OK)
         return r;
-    /* The table's size was checked against the file's: these allocations are bounded by it. */
-    size_t bytes = (size_t)t->tile_count * ENTRY_SIZE;
-    uint8_t* raw = adv_alloc(t->allocator, bytes);
+    for (size_t i = 0; i < n; i++)
+        count |= (uint64_t)b[msb ? n - 1 - i : i] << (8 * i);
+    *start = at;
+    *end = at + n + count * (big ? 20u : 12u) + (big ? 8u : 4u); /* count < 2^16 in libtiff */
+    return ADV_OK;
+}
+
+static const char* tile_entry_problem(const adv_tiled_image* t, uint64_t off, uint64_t n,
+                                      uint64_t dir_start, uint64_t dir_end)
+{
+    uint64_t header = t->info.bigtiff ? 16 : 8;
+    if (n == 0 || off == 0)
+        return "is missing (no bytes in the file)";
+    if (off < header)
+        return "overlaps the TIFF header";
+    if (off > t->size || n > t->size - off)
+        return "runs past the end of the file (truncated?)";
+    if (off < dir_end && dir_start < off + n)
+        return "overlaps the image directory";
+    uint32_t ratio = codec_max_ratio(t->compression);
+    if (t->compression == COMPRESSION_NONE && n < t->tile_bytes)
+        return "holds fewer bytes than its texels (uncompressed)";
+    if (ratio && (uint64_t)t->tile_bytes > n * ratio)
+        return "is too small for its texels (more than its codec can expand)";
+    if (t->own_inflate && n > (uint64_t)compressBound((uLong)t->tile_bytes) + 64)
+        return "is larger than zlib's bound for its texels";
+    return NULL;
+}
+
+static adv_result refuse_tile(adv_tiled_image* t, uint32_t i, const char* what)
+{
+    return refuse(t, ADV_ERR_FORMAT, "tile %u (column %u, row %u): bytes [%llu, +%llu) %s", i,
+                  i % t->info.columns, i / t->info.columns, (unsigned long long)t->offsets[i],
+                  (unsigned long long)t->sizes[i], what);
+}
+
+typedef struct tile_place {
+    uint64_t offset;
+    uint32_t index;
+} tile_place;
+
+static int by_offset(const void* a, const void* b)
+{
+    const tile_place *p = a, *q = b;
+    return p->offset < q->offset ? -1 : p->offset > q->offset ? 1 : (p->index > q->index) - (p->index < q->index);
+}
+
+/* No two tiles share bytes, unless they are the same bytes (a writer may store one tile for
+ * several identical ones). The usual file has its tiles in order: checked without sorting. */
+static adv_result check_overlaps(adv_tiled_image* t)
+{
+    bool ordered = true;
+    for (uint32_t i = 1; i < t->tile_count && ordered; i++)
+        ordered = t->offsets[i] >= t->offsets[i - 1];
+    tile_place* p = NULL;
+    if (!ordered) {
+        if (!(p = adv_calloc(t->allocator, t->tile_count, sizeof *p)))
+            return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for %u tile offsets",
+                          t->tile_count);
+        for (uint32_t i = 0; i < t->tile_count; i++)
+            p[i] = (tile_place){ t->offsets[i], i };
+        qsort(p, t->tile_count, sizeof *p, by_offset);
+    }
+    adv_result r = ADV_OK;
+    for (uint32_t k = 1; k < t->tile_count && r == ADV_OK; k++) {
+        uint32_t a = p ? p[k - 1].index : k - 1, b = p ? p[k].index : k;
+        bool same = t->offsets[a] == t->offsets[b] && t->sizes[a] == t->sizes[b];
+        if (!same && t->offsets[b] < t->offsets[a] + t->sizes[a]) {
+            char what[96];
+            snprintf(what, sizeof what, "overlaps tile %u (column %u, row %u)", a,
+                     a % t->info.columns, a / t->info.columns);
+            r = refuse_tile(t, b, what);
+        }
+    }
+    adv_free(t->allocator, p);
+    return r;
+}
+
+static adv_result read_tile_table(adv_tiled_image* t)
+{
+    /* The count was checked (at most 2^22): these allocations are bounded. */
     t->offsets = adv_calloc(t->allocator, t->tile_count, sizeof *t->offsets);
     t->sizes = adv_calloc(t->allocator, t->tile_count, sizeof *t->sizes);
-    if (!raw || !t->offsets || !t->sizes) {
-        adv_free(t->allocator, raw);
-        adv_logf(t->failure_level, "%s: out of memory for a table of %u tiles", t->name,
-                 t->tile_count);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
-    r = source_read(t, table_offset, raw, bytes, "the tile table") ? ADV_OK : ADV_ERR_IO;
-    uint64_t data_start = HEADER_SIZE;
+    if (!t->offsets || !t->sizes)
+        return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for %u tile offsets",
+                      t->tile_count);
+    uint64_t dir_start, dir_end;
+    adv_result r = directory_span(t, &dir_start, &dir_end);
     for (uint32_t i = 0; r == ADV_OK && i < t->tile_count; i++) {
-        t->offsets[i] = get64(raw + (size_t)i * ENTRY_SIZE);
-        t->sizes[i] = get32(raw + (size_t)i * ENTRY_SIZE + 8);
-        if ((r = check_entry(t, i, data_start, table_offset)) == ADV_OK)
-            data_start = t->offsets[i] + t->sizes[i];
+        int bad_offset = 0, bad_size = 0;
+        t->tiff_error[0] = 0;
+        t->offsets[i] = TIFFGetStrileOffsetWithErr(t->tif, i, &bad_offset);
+        t->sizes[i] = TIFFGetStrileByteCountWithErr(t->tif, i, &bad_size);
+        if (bad_offset || bad_size)
+            return refuse(t, t->read_errno ? ADV_ERR_IO : ADV_ERR_FORMAT, "the tile offsets "
+                          "(TileOffsets, TileByteCounts) cannot be read: %s",
+                          t->read_errno ? strerror(t->read_errno)
+                          : t->tiff_error[0] ? t->tiff_error : "no such entry");
+        const char* what = tile_entry_problem(t, t->offsets[i], t->sizes[i], dir_start, dir_end);
+        if (what)
+            return refuse_tile(t, i, what);
     }
-    adv_free(t->allocator, raw);
-    return r;
+    return r == ADV_OK ? check_overlaps(t) : r;
+}
+
+/* ---- opening ----------------------------------------------------------------------------- */
+
+static adv_result open_tiff(adv_tiled_image* t)
+{
+    TIFFOpenOptions* o = TIFFOpenOptionsAlloc();
+    if (!o)
+        return ADV_ERR_OUT_OF_MEMORY;
+    TIFFOpenOptionsSetErrorHandlerExtR(o, on_tiff_error, t);
+    TIFFOpenOptionsSetWarningHandlerExtR(o, on_tiff_warning, t);
+    TIFFOpenOptionsSetMaxSingleMemAlloc(o, LIBTIFF_MAX_ALLOC);
+    /* r: read; m: no memory mapping; D: the tile offsets are loaded when first asked for, so
+     * the directory's sizes are checked before an array sized by them is allocated. */
+    t->tiff_error[0] = 0;
+    t->tif = TIFFClientOpenExt(t->name, "rmD", (thandle_t)t, tiff_read, tiff_no_write, tiff_seek,
+                               tiff_close, tiff_size, tiff_no_map, tiff_no_unmap, o);
+    TIFFOpenOptionsFree(o);
+    if (t->tif)
+        return ADV_OK;
+    if (t->read_errno)
+        return refuse(t, ADV_ERR_IO, "cannot read: %s", strerror(t->read_errno));
+    return refuse(t, ADV_ERR_FORMAT, "libtiff cannot read it: %s",
+                  t->tiff_error[0] ? t->tiff_error : "no reason given");
 }
 
 static adv_result open_common(adv_tiled_image* t, const adv_tiled_image_read_desc* d)
 {
-    adv_result r = parse_header(t, d);
+    adv_result r = open_tiff(t);
     if (r == ADV_OK)
-        r = read_table(t);
+        r = check_directory(t, d);
+    if (r == ADV_OK)
+        r = read_tile_table(t);
     if (r != ADV_OK)
         return r;
     t->cache_count = d->cache_tiles ? d->cache_tiles : DEFAULT_CACHE_TILES;
@@ -481,6 +538,7 @@ static adv_tiled_image* reader_new(const char* name, const adv_tiled_image_read_
         return NULL;
     t->allocator = d->allocator;
     t->failure_level = d->probe ? ADV_LOG_DEBUG : ADV_LOG_ERROR;
+    t->warning_level = d->probe ? ADV_LOG_DEBUG : ADV_LOG_WARN;
     t->fd = -1;
     size_t n = strlen(name) + 1;
     if (!(t->name = adv_alloc(d->allocator, n))) {
@@ -546,6 +604,8 @@ void adv_tiled_image_close(adv_tiled_image* t)
     if (!t)
         return;
     const adv_allocator* a = t->allocator;
+    if (t->tif)
+        TIFFClose(t->tif);
     if (t->fd >= 0)
         close(t->fd);
     for (uint32_t i = 0; t->cache && i < t->cache_count; i++)
@@ -570,27 +630,17 @@ adv_tiled_image_stats adv_tiled_image_get_stats(const adv_tiled_image* t)
     return t->stats;
 }
 
-/* Grow a scratch buffer to n bytes (contents not kept). */
-static bool reserve(const adv_allocator* a, uint8_t** buf, size_t* capacity, size_t n)
-{
-    if (*capacity >= n)
-        return true;
-    adv_free(a, *buf);
-    *capacity = 0;
-    if (!(*buf = adv_alloc(a, n)))
-        return false;
-    *capacity = n;
-    return true;
-}
+/* ---- tiles ------------------------------------------------------------------------------- */
 
-/* Inflate tile i's bytes (in t->compressed) into exactly raw bytes at dst. */
-static adv_result inflate_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst, size_t raw)
+/* Inflate tile i's bytes (in t->compressed) into exactly t->tile_bytes at dst. */
+static adv_result inflate_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst)
 {
     z_stream z = { 0 };
     if (inflateInit(&z) != Z_OK)
         return ADV_ERR_OUT_OF_MEMORY;
+    size_t raw = t->tile_bytes;
     z.next_in = t->compressed;
-    z.avail_in = t->sizes[i];
+    z.avail_in = (uInt)t->sizes[i];
     z.next_out = dst;
     z.avail_out = (uInt)raw;
     int ret = inflate(&z, Z_FINISH);
@@ -607,13 +657,52 @@ static adv_result inflate_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst, siz
         what = "truncated zlib stream";
     size_t produced = raw - z.avail_out;
     inflateEnd(&z);
-    if (what) {
-        adv_logf(t->failure_level, "%s: tile %u (column %u, row %u): bad zlib data: %s (%zu of "
-                 "%zu bytes)", t->name, i, i % t->info.columns, i / t->info.columns, what,
-                 produced, raw);
-        return ADV_ERR_FORMAT;
-    }
+    if (what)
+        return refuse(t, ADV_ERR_FORMAT, "tile %u (column %u, row %u): bad deflate data: %s (%zu "
+                      "of %zu bytes)", i, i % t->info.columns, i / t->info.columns, what,
+                      produced, raw);
     return ADV_OK;
+}
+
+/* Predictor 2: each sample was stored as the difference from the same channel's sample to
+ * its left, row by row of the tile. */
+static void undo_differencing(uint8_t* texels, uint32_t tile, uint32_t channels)
+{
+    size_t row = (size_t)tile * channels;
+    for (uint32_t y = 0; y < tile; y++) {
+        uint8_t* p = texels + y * row;
+        for (size_t k = channels; k < row; k++)
+            p[k] = (uint8_t)(p[k] + p[k - channels]);
+    }
+}
+
+static adv_result decode_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst)
+{
+    if (t->own_inflate) {
+        size_t n = (size_t)t->sizes[i];
+        if (t->compressed_capacity < n) {
+            adv_free(t->allocator, t->compressed);
+            t->compressed_capacity = 0;
+            if (!(t->compressed = adv_alloc(t->allocator, n)))
+                return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for tile %u", i);
+            t->compressed_capacity = n;
+        }
+        adv_result r = source_read(t, t->offsets[i], t->compressed, n, "a tile");
+        if (r == ADV_OK)
+            r = inflate_tile(t, i, dst);
+        if (r == ADV_OK && t->predictor)
+            undo_differencing(dst, t->info.tile_size, t->info.channels);
+        return r;
+    }
+    t->tiff_error[0] = 0;
+    tmsize_t got = TIFFReadEncodedTile(t->tif, i, dst, (tmsize_t)t->tile_bytes);
+    if (got == (tmsize_t)t->tile_bytes)
+        return ADV_OK;
+    if (t->read_errno)
+        return refuse(t, ADV_ERR_IO, "cannot read tile %u: %s", i, strerror(t->read_errno));
+    return refuse(t, ADV_ERR_FORMAT, "tile %u (column %u, row %u): bad %s data: %s", i,
+                  i % t->info.columns, i / t->info.columns, codec_name(t->compression),
+                  got < 0 && t->tiff_error[0] ? t->tiff_error : "short tile");
 }
 
 /* The cache slot holding tile i, decoding it into the least recently used slot if needed. */
@@ -631,16 +720,10 @@ static adv_result fetch_tile(adv_tiled_image* t, uint32_t i, const uint8_t** tex
         if (s->last_use < victim->last_use)
             victim = s;
     }
-    size_t raw = tile_bytes(&t->info, i);
     victim->tile = UINT32_MAX;
-    if (!reserve(t->allocator, &victim->texels, &victim->capacity, raw) ||
-        !reserve(t->allocator, &t->compressed, &t->compressed_capacity, t->sizes[i])) {
-        adv_logf(t->failure_level, "%s: out of memory for tile %u", t->name, i);
-        return ADV_ERR_OUT_OF_MEMORY;
-    }
-    if (!source_read(t, t->offsets[i], t->compressed, t->sizes[i], "a tile"))
-        return t->data ? ADV_ERR_FORMAT : ADV_ERR_IO;
-    adv_result r = inflate_tile(t, i, victim->texels, raw);
+    if (!victim->texels && !(victim->texels = adv_alloc(t->allocator, t->tile_bytes)))
+        return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for tile %u", i);
+    adv_result r = decode_tile(t, i, victim->texels);
     if (r != ADV_OK)
         return r;
     t->stats.tiles_decoded++;
@@ -655,17 +738,16 @@ static adv_result fetch_tile(adv_tiled_image* t, uint32_t i, const uint8_t** tex
 static adv_result copy_tile(adv_tiled_image* t, uint32_t column, uint32_t row, uint64_t x0,
                             uint64_t y0, uint64_t x1, uint64_t y1, adv_image* dst)
 {
-    uint32_t tx, ty, tw, th;
-    tile_span(&t->info, column, row, &tx, &ty, &tw, &th);
-    const uint8_t* texels;
+    uint64_t ts = t->info.tile_size, tx = column * ts, ty = row * ts;
+    const uint8_t* texels = NULL;
     adv_result r = fetch_tile(t, row * t->info.columns + column, &texels);
     if (r != ADV_OK)
         return r;
-    uint64_t cx0 = x0 > tx ? x0 : tx, cx1 = x1 < (uint64_t)tx + tw ? x1 : (uint64_t)tx + tw;
-    uint64_t cy0 = y0 > ty ? y0 : ty, cy1 = y1 < (uint64_t)ty + th ? y1 : (uint64_t)ty + th;
+    uint64_t cx0 = x0 > tx ? x0 : tx, cx1 = x1 < tx + ts ? x1 : tx + ts;
+    uint64_t cy0 = y0 > ty ? y0 : ty, cy1 = y1 < ty + ts ? y1 : ty + ts;
     size_t c = t->info.channels, n = (size_t)(cx1 - cx0) * c;
     for (uint64_t y = cy0; y < cy1; y++) {
-        const uint8_t* from = texels + ((size_t)(y - ty) * tw + (size_t)(cx0 - tx)) * c;
+        const uint8_t* from = texels + ((size_t)(y - ty) * ts + (size_t)(cx0 - tx)) * c;
         memcpy(adv_image_row_u8(dst, (uint32_t)(y - y0)) + (size_t)(cx0 - x0) * c, from, n);
     }
     return ADV_OK;

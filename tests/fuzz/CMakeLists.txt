@@ -47,6 +47,6 @@ advgl_fuzzer(png tests/data/png)
 advgl_fuzzer(mesh tests/data/bad tests/data/mesh)
 advgl_fuzzer(scene tests/data/scene)
 advgl_fuzzer(csg_expr tests/data/csg_expr)
-# Tiled image files through adv_tiled_image_open_memory and tile reads; seeds: the valid and
-# malformed corpus (tests/data/tiled_image/make_corpus.py).
+# Tiled TIFF files through adv_tiled_image_open_memory (libtiff over memory) and tile reads;
+# seeds: the valid and malformed corpus (tests/data/tiled_image/make_corpus.py).
 advgl_fuzzer(tiled_image tests/data/tiled_image)

@@ -1,9 +1,22 @@
-/* libFuzzer target: adv_tiled_image_open_memory on arbitrary bytes, then reads of the first
- * and last tiles and (for small images) of the whole image, with a small pixel limit and a
- * 2-tile cache so eviction runs too. Any result is fine; a crash, a leak, a sanitizer report,
- * a huge allocation or a hang is not. Seed corpus: tests/data/tiled_image. */
+/* libFuzzer target: adv_tiled_image_open_memory on arbitrary bytes -- libtiff parsing them
+ * through advgl's in-memory client procedures, advgl's checks -- then reads of the first and
+ * last tiles and (for small images) of the whole image, with a small pixel limit and a 2-tile
+ * cache so eviction runs too. Any result is fine; a crash, a leak, a sanitizer report, a huge
+ * allocation, a hang or libtiff printing to stderr is not. Seed corpus: tests/data/tiled_image
+ * (TIFF files, valid and malformed, from make_corpus.py). */
 #include "fuzz_common.h"
 #include <advgl/tiled_image.h>
+
+#include <stdarg.h>
+#include <tiffio.h>
+
+/* libtiff's global handlers print to stderr; advgl's per-file handlers must take every
+ * message first, so reaching one of these is a bug. */
+static void global_handler(const char* module, const char* fmt, va_list ap)
+{
+    (void)module, (void)fmt, (void)ap;
+    __builtin_trap();
+}
 
 static void read_at(adv_tiled_image* t, uint64_t x, uint64_t y, uint32_t w, uint32_t h)
 {
@@ -23,9 +36,15 @@ static void read_at(adv_tiled_image* t, uint64_t x, uint64_t y, uint32_t w, uint
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
+    static bool once;
+    if (!once) {
+        TIFFSetErrorHandler(global_handler);
+        TIFFSetWarningHandler(global_handler);
+        once = true;
+    }
     adv_tiled_image* t = NULL;
     const adv_tiled_image_read_desc desc = { .cache_tiles = 2, .max_pixels = 1u << 22 };
-    if (adv_tiled_image_open_memory(&t, data, size, "fuzz.advtile", &desc) != ADV_OK) {
+    if (adv_tiled_image_open_memory(&t, data, size, "fuzz.tif", &desc) != ADV_OK) {
         if (t)
             __builtin_trap(); /* a failed open must leave no reader */
         return 0;

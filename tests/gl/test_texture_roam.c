@@ -114,7 +114,7 @@ static void make_quad(adv_gl_mesh* m)
 static void fixture_init(fixture* f)
 {
     memset(f, 0, sizeof *f);
-    const char* path = adv_test_out_path("texture_roam/map2048.advtile");
+    const char* path = adv_test_out_path("texture_roam/map2048.tif");
     assert_int_equal(adv_roamgen_write(path, &(adv_roamgen_desc){ .size = MAP, .tile_size = 256 }),
                      ADV_OK);
     assert_int_equal(adv_tiled_image_open(&f->file, path, NULL), ADV_OK);
