@@ -5,6 +5,7 @@
 #include <advgl/demo.h>
 
 #include <stdbool.h>
+#include <stdint.h>
 
 /* Exit codes: 0 success, 1 runtime failure (a file, a context, a demo), 2 usage error. */
 enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2 };
@@ -42,6 +43,26 @@ int cli_opt_double(const cli_command* cmd, int argc, char** argv, int* i, const 
 /* "--size WxH", 1..16384 each. */
 int cli_opt_size(const cli_command* cmd, int argc, char** argv, int* i, const char* name,
                  int* w, int* h);
+
+/* The progress of a long command on stderr (tile, gallery, roamgen). On a terminal: one line,
+ * "LABEL DONE/COUNT [#####.....]  50%", redrawn in place with \r (at most 20 times a second)
+ * and closed with the seconds taken. Otherwise (a log file, a pipe): one line at the start,
+ * "LABEL: COUNT UNIT", and one at the end, "LABEL: DONE/COUNT UNIT in S s" (or "LABEL: stopped
+ * at DONE/COUNT UNIT after S s"), so a log never fills with carriage returns. */
+typedef struct cli_progress {
+    const char* label;
+    const char* unit;
+    uint64_t count, done;
+    bool tty;               /* stderr is a terminal */
+    bool shown;             /* the bar is on the terminal's last line */
+    int drawn;              /* permille last drawn */
+    double t0, last_draw;
+} cli_progress;
+void cli_progress_begin(cli_progress* p, const char* label, const char* unit, uint64_t count);
+void cli_progress_set(cli_progress* p, uint64_t done);
+/* On a terminal, erase the bar so other output can be printed; the next set draws it again. */
+void cli_progress_clear(cli_progress* p);
+void cli_progress_end(cli_progress* p);
 
 /* Path of this executable (for re-running itself), or NULL. Static buffer. */
 const char* cli_self_path(void);

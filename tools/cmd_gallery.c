@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,8 +31,22 @@ typedef struct gallery {
     const char* dir;
     int width, height, frames, jobs;
     job* items;
-    size_t count;
+    size_t count, finished;
+    cli_progress progress;  /* on stderr; the per-demo lines go to stdout */
 } gallery;
+
+/* A per-demo line on stdout, below the progress bar when both are on one terminal. */
+static void report_line(gallery* g, const char* fmt, ...) ADV_PRINTF(2, 3);
+static void report_line(gallery* g, const char* fmt, ...)
+{
+    cli_progress_clear(&g->progress);
+    va_list ap;
+    va_start(ap, fmt);
+    vprintf(fmt, ap);
+    va_end(ap);
+    fflush(stdout);
+    cli_progress_set(&g->progress, ++g->finished);
+}
 
 /* buf = DIR/NAME.EXT; false if it does not fit (paths longer than 4 KiB). */
 static bool path_in(char* buf, size_t size, const gallery* g, const char* name, const char* ext)
@@ -92,7 +107,7 @@ static void first_error_line(const char* path, char* buf, size_t size)
         fclose(f);
 }
 
-static void finish_job(const gallery* g, job* j, int status)
+static void finish_job(gallery* g, job* j, int status)
 {
     char path[4096], log[4096], stem[300];
     snprintf(stem, sizeof stem, "logs/%s", j->demo->name);
@@ -115,10 +130,9 @@ static void finish_job(const gallery* g, job* j, int status)
     }
     j->pid = 0;
     if (j->ok)
-        printf("ok    %-20s %8.2f ms\n", j->demo->name, j->frame_ms);
+        report_line(g, "ok    %-20s %8.2f ms\n", j->demo->name, j->frame_ms);
     else
-        printf("FAIL  %-20s %s\n", j->demo->name, j->why);
-    fflush(stdout);
+        report_line(g, "FAIL  %-20s %s\n", j->demo->name, j->why);
 }
 
 /* Run every job, at most g->jobs at a time. */
@@ -131,7 +145,7 @@ static void run_all(gallery* g)
             if (spawn_job(g, j))
                 running++;
             else
-                printf("FAIL  %-20s %s\n", j->demo->name, j->why);
+                report_line(g, "FAIL  %-20s %s\n", j->demo->name, j->why);
         }
         int status;
         pid_t pid = wait(&status);
@@ -258,7 +272,9 @@ static int gallery_main(int argc, char** argv)
         return cli_runtime_error(&cmd_gallery, "out of memory");
     for (size_t i = 0; i < g.count; i++)
         g.items[i].demo = demos[i];
+    cli_progress_begin(&g.progress, "gallery", "demos", g.count);
     run_all(&g);
+    cli_progress_end(&g.progress);
 
     int failed = 0;
     for (size_t i = 0; i < g.count; i++)
@@ -291,6 +307,9 @@ const cli_command cmd_gallery = {
              "demos.\n"
              "  --size WxH   picture size, default 512x512\n"
              "  --frames N   frames per demo (the last is saved), default 3\n"
-             "  --jobs N     demos rendered at once, default the number of CPUs\n",
+             "  --jobs N     demos rendered at once, default the number of CPUs\n"
+             "Prints 'ok NAME TIME' or 'FAIL NAME WHY' per demo on stdout and the progress on\n"
+             "stderr: a bar on a terminal, else 'gallery: N demos' at the start and 'gallery:\n"
+             "N/N demos in S s' at the end.\n",
     .main = gallery_main,
 };

@@ -1,5 +1,6 @@
 /* advgl tile SCENE.json --size WxH: render a scene file at any size in tiles (course 4.4),
- * streaming finished rows of tiles into the PNG, so the image is never whole in memory. */
+ * streaming finished rows of tiles into a PNG or a tiled TIFF (chosen by the extension; the
+ * TIFF's tiles deflated on all cores), so the image is never whole in memory. */
 #include "cli.h"
 
 #include <advgl/classic.h>
@@ -9,14 +10,17 @@
 #include <advgl/scene.h>
 #include <advgl/scene_csg.h>
 #include <advgl/shapes_gl.h>
+#include <advgl/tiled_image.h>
 #include <advgl/tiling_gl.h>
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #define MAX_SIDE (1u << 20) /* pixels per side; the image is streamed, so only a band counts */
+#define TIFF_TILE 256u      /* the TIFF's tiles (rendering tiles are another matter) */
 
 typedef struct tile_options {
     const char* scene;
@@ -26,7 +30,15 @@ typedef struct tile_options {
     const char* method_text;
     uint32_t width, height, tile_w, tile_h;
     adv_tile_method method;
+    bool tiff;            /* OUT ends in .tif or .tiff (any case); otherwise a PNG */
 } tile_options;
+
+/* Whether path names a TIFF file by its extension. */
+static bool tiff_name(const char* path)
+{
+    const char* dot = strrchr(path, '.');
+    return dot && !strchr(dot, '/') && (strcasecmp(dot, ".tif") == 0 || strcasecmp(dot, ".tiff") == 0);
+}
 
 /* "WxH" with 1 <= W, H <= MAX_SIDE. */
 static int parse_size(const char* opt, const char* text, uint32_t* w, uint32_t* h)
@@ -81,7 +93,8 @@ static int parse(int argc, char** argv, tile_options* o)
         }
     }
     if (!o->out && o->scene)
-        return cli_usage_error(&cmd_tile, "-o OUT.png is required");
+        return cli_usage_error(&cmd_tile, "-o OUT.png or -o OUT.tif is required");
+    o->tiff = o->out && tiff_name(o->out);
     return parse_values(o);
 }
 
@@ -95,12 +108,15 @@ typedef struct tile_run {
     adv_classic classic;
     adv_gl_mesh* meshes;   /* plain path: one per primitive */
     float view[16], proj[16];
-    adv_png_writer* png;
+    adv_png_writer* png;          /* one of the two */
+    adv_tiled_image_writer* tiff;
+    cli_progress progress;
 } tile_run;
 
 static void tile_run_deinit(tile_run* run)
 {
     adv_png_writer_abort(run->png);
+    adv_tiled_image_writer_abort(run->tiff);
     if (run->meshes)
         for (size_t i = 0; i < run->scene.primitive_count; i++)
             adv_gl_mesh_deinit(&run->meshes[i]);
@@ -177,22 +193,15 @@ static adv_result draw_tile(void* user, const adv_tile_view* v)
 
 static adv_result write_band(void* user, const adv_image* band)
 {
-    return adv_png_writer_write_rows(((tile_run*)user)->png, band);
+    tile_run* run = user;
+    return run->tiff ? adv_tiled_image_writer_write_rows(run->tiff, band)
+                     : adv_png_writer_write_rows(run->png, band);
 }
 
-/* One line on stderr, rewritten in place with \r: "tile 12/100 [#####...] 12%". */
 static void progress(void* user, uint64_t done, uint64_t count)
 {
-    (void)user;
-    enum { BAR = 30 };
-    char bar[BAR + 1];
-    int full = (int)(done * BAR / count);
-    for (int i = 0; i < BAR; i++)
-        bar[i] = i < full ? '#' : '.';
-    bar[BAR] = '\0';
-    fprintf(stderr, "\rtile %llu/%llu [%s] %3d%%%s", (unsigned long long)done, (unsigned long long)count,
-            bar, (int)(done * 100 / count), done == count ? "\n" : "");
-    fflush(stderr);
+    (void)count;
+    cli_progress_set(&((tile_run*)user)->progress, done);
 }
 
 /* ---- the run ----------------------------------------------------------------------------- */
@@ -237,23 +246,36 @@ static int render(tile_run* run, const tile_options* o)
     uint32_t tw = o->tile_w, th = o->tile_h;
     if ((!tw || !th) && adv_tile_default_size(&d, &tw, &th) != ADV_OK)
         return cli_runtime_error(&cmd_tile, "no tile size fits (see the message above)");
+    /* A TIFF takes one row of its own tiles per band: the writer keeps two such rows for its
+     * threads, so a taller band would only add memory (the same CPU time, measured). */
+    if (o->tiff && !o->tile_h && th > TIFF_TILE)
+        th = TIFF_TILE;
     d.tile_width = tw;
     d.tile_height = th;
-    adv_result r = adv_png_writer_open(&run->png, o->out, o->width, o->height, 4, NULL);
-    if (r != ADV_OK)
-        return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out, adv_result_string(r));
-    r = adv_tile_render(&d);
-    if (r != ADV_OK)
-        return cli_runtime_error(&cmd_tile, "rendering %s failed: %s", o->scene, adv_result_string(r));
-    r = adv_png_writer_close(run->png);
-    run->png = NULL;
+    d.progress_user = run;
+    adv_result r = o->tiff
+        ? adv_tiled_image_writer_open(&run->tiff, o->out, &(adv_tiled_image_write_desc){
+              .width = o->width, .height = o->height, .channels = 4, .tile_size = TIFF_TILE })
+        : adv_png_writer_open(&run->png, o->out, o->width, o->height, 4, NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out, adv_result_string(r));
     adv_tile_grid g;
     adv_tile_grid_init(&g, o->width, o->height, tw, th);
-    printf("wrote %s (%ux%u, %llu tiles of %ux%u, %s)\n", o->out, o->width, o->height,
+    cli_progress_begin(&run->progress, "tile", "tiles", adv_tile_grid_count(&g));
+    r = adv_tile_render(&d);
+    adv_result closed = ADV_OK; /* the TIFF's last tiles are deflated here */
+    if (r == ADV_OK && run->tiff)
+        closed = adv_tiled_image_writer_commit(run->tiff), run->tiff = NULL;
+    else if (r == ADV_OK)
+        closed = adv_png_writer_close(run->png), run->png = NULL;
+    cli_progress_end(&run->progress);
+    if (r != ADV_OK)
+        return cli_runtime_error(&cmd_tile, "rendering %s failed: %s", o->scene, adv_result_string(r));
+    if (closed != ADV_OK)
+        return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out, adv_result_string(closed));
+    printf("wrote %s (%ux%u, %llu tiles of %ux%u, %s%s)\n", o->out, o->width, o->height,
            (unsigned long long)adv_tile_grid_count(&g), g.tile_width, g.tile_height,
-           run->csg ? "csg" : "solids");
+           run->csg ? "csg" : "solids", o->tiff ? ", tiled TIFF" : "");
     return 0;
 }
 
@@ -275,22 +297,25 @@ static int tile_main(int argc, char** argv)
 
 const cli_command cmd_tile = {
     .name = "tile",
-    .summary = "render a scene file at any size in tiles, streamed into a PNG (course 4.4)",
+    .summary = "render a scene file at any size in tiles, streamed into a PNG or tiled TIFF (course 4.4)",
     .usage =
-        "usage: advgl tile SCENE.json --size WxH [--tile WxH] [--method ndc|frustum] -o OUT.png\n"
+        "usage: advgl tile SCENE.json --size WxH [--tile WxH] [--method ndc|frustum] -o OUT\n"
         "\n"
-        "Renders the scene tile by tile and streams each finished row of tiles into OUT.png\n"
-        "(8-bit RGBA, written atomically), so memory holds one row of tiles, never the image.\n"
-        "A scene with a \"csg\" key is drawn with stencil CSG, otherwise its primitives are drawn\n"
-        "as lit solids.\n"
+        "Renders the scene tile by tile and streams each finished row of tiles into OUT (8-bit\n"
+        "RGBA, written atomically), so memory holds a row of tiles, never the image. OUT.tif or\n"
+        "OUT.tiff is a tiled TIFF (256x256 tiles, deflate, BigTIFF past 4 GiB: what GDAL, libvips\n"
+        "and image viewers read), its tiles deflated on all cores; any other name is a PNG (one\n"
+        "zlib stream). A scene with a \"csg\" key is drawn with stencil CSG, otherwise its\n"
+        "primitives are drawn as lit solids.\n"
         "  --size WxH       the image, 1 to 1048576 pixels per side (required)\n"
         "  --tile WxH       the tile (default: the largest render target, but at most 1024\n"
         "                   wide and 1 Mpixel, and no taller than keeps a row of tiles\n"
-        "                   within 64 MiB)\n"
+        "                   within 64 MiB; for a TIFF at most 256 high: one row of its tiles)\n"
         "  --method M       ndc (default): scale and translate NDC in front of the projection;\n"
         "                   frustum: split the camera's frustum at the tile edges\n"
-        "Prints a progress bar on stderr (one line, rewritten with \\r), then on stdout:\n"
-        "  wrote OUT.png (WxH, N tiles of TWxTH, csg|solids)\n"
+        "Progress goes to stderr: on a terminal a bar rewritten with \\r, otherwise a line\n"
+        "\"tile: N tiles\" at the start and \"tile: N/N tiles in S s\" at the end. Then on stdout:\n"
+        "  wrote OUT (WxH, N tiles of TWxTH, csg|solids[, tiled TIFF])\n"
         "Exit: 0 ok, 1 bad scene or rendering failure, 2 usage.\n",
     .main = tile_main,
 };

@@ -7,6 +7,9 @@ CLI tests, which need more than header bytes. Standard library only.
   png.py values FILE     the distinct values of the first channel, sorted, space-separated
   png.py idsdepth I D    pixels where ids I (0: none) and depth D (65535: background) disagree
                          about whether something is there (prints the count; exit 1 if any)
+  png.py raw PNG RAW     exit 0 when RAW (8-bit samples interleaved, rows top first: what
+                         `vips rawsave` writes) holds exactly the PNG's samples (prints the
+                         count of those that differ)
 """
 import struct
 import sys
@@ -73,6 +76,16 @@ def main(argv):
         ids, depth = load(argv[2]), load(argv[3])
         bad = sum(1 for ri, rd in zip(ids[3], depth[3]) for i, d in zip(ri, rd)
                   if (i == 0) != (d == 65535))
+        print(bad)
+        return 1 if bad else 0
+    if argv[1] == 'raw':
+        w, h, ch, rows = load(argv[2])
+        raw = open(argv[3], 'rb').read()
+        if len(raw) != w * h * ch:
+            print('raw size', len(raw), 'expected', w * h * ch)
+            return 1
+        stride = w * ch
+        bad = sum(1 for y, r in enumerate(rows) for x, v in enumerate(r) if raw[y * stride + x] != v)
         print(bad)
         return 1 if bad else 0
     print('unknown command', argv[1])

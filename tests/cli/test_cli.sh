@@ -87,6 +87,13 @@ has out "^texture DEPTH24_STENCIL8: .* 3d=0 3d_mipmapped=0 " "no 3D depth textur
 
 expect 0 "gallery" -- "$ADVGL" gallery --out "$OUT/gallery" --size 64x64 --frames 1
 has out "ok *hello" "gallery reports hello"
+# stderr is a file: the progress is one line at the start and one at the end, no \r.
+has err "^gallery: [0-9]* demos$" "gallery progress: a line at the start"
+has err "^gallery: \([0-9]*\)/\1 demos in [0-9.]* s$" "gallery progress: a line at the end"
+[ "$(grep -c '' "$OUT/last.err")" -eq 2 ] && echo "ok: gallery progress is two lines" ||
+    { echo "FAIL: gallery stderr: $(cat "$OUT/last.err")"; failures=$((failures + 1)); }
+[ "$(tr -cd '\r' < "$OUT/last.err" | wc -c)" -eq 0 ] && echo "ok: advgl gallery 2>log leaves no carriage return" ||
+    { echo "FAIL: carriage returns in the gallery's log"; failures=$((failures + 1)); }
 for f in index.html hello.png; do
     [ -s "$OUT/gallery/$f" ] && echo "ok: gallery/$f" || { echo "FAIL: gallery/$f missing"; failures=$((failures + 1)); }
 done
