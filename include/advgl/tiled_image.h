@@ -7,7 +7,7 @@
  * Layer: advgl_io (core, image; libtiff, libdeflate, zlib, pthreads). No GL.
  *
  * The file is a tiled TIFF (BigTIFF when it could pass 4 GiB), what GDAL, libvips, QGIS and
- * image viewers read; docs/tiled-image-format.md says what is written and what is accepted.
+ * image viewers read; README.md, "Tiled TIFF files", says what is written and what is accepted.
  * The writer: 8-bit grey, grey+alpha, RGB or RGBA, square tiles (256 by default), each tile
  * deflated (libdeflate) on a small pool of threads and stored with TIFFWriteRawTile in order,
  * so the file is the same bytes whatever the number of threads; published atomically
