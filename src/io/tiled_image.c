@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,8 +52,11 @@ adv_result adv__tiled_check_shape(const char* name, uint32_t width, uint32_t hei
     return ADV_OK;
 }
 
-void adv__tiff_message(char* buf, size_t size, const char* name, const char* module,
-                       const char* fmt, va_list ap)
+/* libtiff's message (a module and a printf format) as "module: text" in buf, without the
+ * file's name (the module when libtiff uses it as one, or "NAME: " inside the text) and
+ * without the trailing newline or full stop libtiff's texts sometimes carry. */
+static void tiff_message(char* buf, size_t size, const char* name, const char* module,
+                         const char* fmt, va_list ap)
 {
     bool own = module && *module && strcmp(module, name) != 0;
     int n = own ? snprintf(buf, size, "%s: ", module) : 0;
@@ -67,6 +71,52 @@ void adv__tiff_message(char* buf, size_t size, const char* name, const char* mod
     size_t len = strlen(buf);
     while (len > 0 && (buf[len - 1] == '\n' || buf[len - 1] == '.' || buf[len - 1] == ' '))
         buf[--len] = 0;
+}
+
+static int on_tiff_error(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
+{
+    (void)tif;
+    adv__tiff_log* log = user;
+    char msg[sizeof log->error];
+    tiff_message(msg, sizeof msg, log->name, module, fmt, ap);
+    adv_logf(ADV_LOG_DEBUG, "%s: libtiff: %s", log->name, msg);
+    if (!log->error[0])
+        memcpy(log->error, msg, sizeof msg);
+    return 1; /* handled: libtiff's global handlers (stderr) are not called */
+}
+
+static int on_tiff_warning(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
+{
+    (void)tif;
+    adv__tiff_log* log = user;
+    char msg[sizeof log->error];
+    tiff_message(msg, sizeof msg, log->name, module, fmt, ap);
+    adv_logf(log->warning_level, "%s: libtiff warning: %s", log->name, msg);
+    return 1;
+}
+
+TIFFOpenOptions* adv__tiff_options(adv__tiff_log* log, tmsize_t max_alloc)
+{
+    TIFFOpenOptions* o = TIFFOpenOptionsAlloc();
+    if (!o)
+        return NULL;
+    TIFFOpenOptionsSetErrorHandlerExtR(o, on_tiff_error, log);
+    TIFFOpenOptionsSetWarningHandlerExtR(o, on_tiff_warning, log);
+    if (max_alloc)
+        TIFFOpenOptionsSetMaxSingleMemAlloc(o, max_alloc);
+    log->error[0] = 0;
+    return o;
+}
+
+int adv__tiff_no_map(thandle_t h, void** base, toff_t* size)
+{
+    (void)h, (void)base, (void)size;
+    return 0;
+}
+
+void adv__tiff_no_unmap(thandle_t h, void* base, toff_t size)
+{
+    (void)h, (void)base, (void)size;
 }
 
 /* ==== the reader ========================================================================= */
@@ -86,7 +136,7 @@ struct adv_tiled_image {
     uint64_t position;          /* libtiff's read position */
     int read_errno;             /* an OS error a read met (then ADV_ERR_IO), or 0 */
     TIFF* tif;
-    char tiff_error[320];       /* libtiff's first error since the last reset, or "" */
+    adv__tiff_log log;          /* libtiff's messages; log.error its first error since reset */
     uint16_t compression;
     bool own_inflate;           /* deflate: inflated here with zlib, every stream check ours */
     bool predictor;             /* undo horizontal differencing (Predictor 2) after inflating */
@@ -102,7 +152,6 @@ struct adv_tiled_image {
     adv_tiled_image_stats stats;
     const adv_allocator* allocator;
     adv_log_level failure_level; /* of the reader's failure messages: ERROR, or DEBUG (probe) */
-    adv_log_level warning_level; /* of libtiff's warnings: WARN, or DEBUG (probe) */
 };
 
 /* ---- the source: file or memory, for libtiff and for the tile reads ---------------------- */
@@ -191,41 +240,6 @@ static int tiff_close(thandle_t h)
 static toff_t tiff_size(thandle_t h)
 {
     return ((adv_tiled_image*)h)->size;
-}
-
-static int tiff_no_map(thandle_t h, void** base, toff_t* size)
-{
-    (void)h, (void)base, (void)size;
-    return 0;
-}
-
-static void tiff_no_unmap(thandle_t h, void* base, toff_t size)
-{
-    (void)h, (void)base, (void)size;
-}
-
-/* libtiff's errors: kept (the first since the last reset) for the one message the reader
- * logs when the call fails, and logged at DEBUG as they come. Never printed by libtiff. */
-static int on_tiff_error(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
-{
-    (void)tif;
-    adv_tiled_image* t = user;
-    char msg[sizeof t->tiff_error];
-    adv__tiff_message(msg, sizeof msg, t->name, module, fmt, ap);
-    adv_logf(ADV_LOG_DEBUG, "%s: libtiff: %s", t->name, msg);
-    if (!t->tiff_error[0])
-        memcpy(t->tiff_error, msg, sizeof msg);
-    return 1; /* handled: libtiff's global handlers (stderr) are not called */
-}
-
-static int on_tiff_warning(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
-{
-    (void)tif;
-    adv_tiled_image* t = user;
-    char msg[sizeof t->tiff_error];
-    adv__tiff_message(msg, sizeof msg, t->name, module, fmt, ap);
-    adv_logf(t->warning_level, "%s: libtiff warning: %s", t->name, msg);
-    return 1;
 }
 
 /* ---- the directory ----------------------------------------------------------------------- */
@@ -428,7 +442,9 @@ typedef struct tile_place {
 static int by_offset(const void* a, const void* b)
 {
     const tile_place *p = a, *q = b;
-    return p->offset < q->offset ? -1 : p->offset > q->offset ? 1 : (p->index > q->index) - (p->index < q->index);
+    if (p->offset != q->offset)
+        return p->offset < q->offset ? -1 : 1;
+    return (p->index > q->index) - (p->index < q->index);
 }
 
 /* No two tiles share bytes, unless they are the same bytes (a writer may store one tile for
@@ -474,14 +490,14 @@ static adv_result read_tile_table(adv_tiled_image* t)
     adv_result r = directory_span(t, &dir_start, &dir_end);
     for (uint32_t i = 0; r == ADV_OK && i < t->tile_count; i++) {
         int bad_offset = 0, bad_size = 0;
-        t->tiff_error[0] = 0;
+        t->log.error[0] = 0;
         t->offsets[i] = TIFFGetStrileOffsetWithErr(t->tif, i, &bad_offset);
         t->sizes[i] = TIFFGetStrileByteCountWithErr(t->tif, i, &bad_size);
         if (bad_offset || bad_size)
             return refuse(t, t->read_errno ? ADV_ERR_IO : ADV_ERR_FORMAT, "the tile offsets "
                           "(TileOffsets, TileByteCounts) cannot be read: %s",
                           t->read_errno ? strerror(t->read_errno)
-                          : t->tiff_error[0] ? t->tiff_error : "no such entry");
+                          : t->log.error[0] ? t->log.error : "no such entry");
         const char* what = tile_entry_problem(t, t->offsets[i], t->sizes[i], dir_start, dir_end);
         if (what)
             return refuse_tile(t, i, what);
@@ -493,24 +509,21 @@ static adv_result read_tile_table(adv_tiled_image* t)
 
 static adv_result open_tiff(adv_tiled_image* t)
 {
-    TIFFOpenOptions* o = TIFFOpenOptionsAlloc();
+    TIFFOpenOptions* o = adv__tiff_options(&t->log, LIBTIFF_MAX_ALLOC);
     if (!o)
         return ADV_ERR_OUT_OF_MEMORY;
-    TIFFOpenOptionsSetErrorHandlerExtR(o, on_tiff_error, t);
-    TIFFOpenOptionsSetWarningHandlerExtR(o, on_tiff_warning, t);
-    TIFFOpenOptionsSetMaxSingleMemAlloc(o, LIBTIFF_MAX_ALLOC);
     /* r: read; m: no memory mapping; D: the tile offsets are loaded when first asked for, so
      * the directory's sizes are checked before an array sized by them is allocated. */
-    t->tiff_error[0] = 0;
-    t->tif = TIFFClientOpenExt(t->name, "rmD", (thandle_t)t, tiff_read, tiff_no_write, tiff_seek,
-                               tiff_close, tiff_size, tiff_no_map, tiff_no_unmap, o);
+    t->tif = TIFFClientOpenExt(t->name, "rmD", (thandle_t)t, tiff_read, tiff_no_write,
+                               tiff_seek, tiff_close, tiff_size, adv__tiff_no_map,
+                               adv__tiff_no_unmap, o);
     TIFFOpenOptionsFree(o);
     if (t->tif)
         return ADV_OK;
     if (t->read_errno)
         return refuse(t, ADV_ERR_IO, "cannot read: %s", strerror(t->read_errno));
     return refuse(t, ADV_ERR_FORMAT, "libtiff cannot read it: %s",
-                  t->tiff_error[0] ? t->tiff_error : "no reason given");
+                  t->log.error[0] ? t->log.error : "no reason given");
 }
 
 static adv_result open_common(adv_tiled_image* t, const adv_tiled_image_read_desc* d)
@@ -538,7 +551,7 @@ static adv_tiled_image* reader_new(const char* name, const adv_tiled_image_read_
         return NULL;
     t->allocator = d->allocator;
     t->failure_level = d->probe ? ADV_LOG_DEBUG : ADV_LOG_ERROR;
-    t->warning_level = d->probe ? ADV_LOG_DEBUG : ADV_LOG_WARN;
+    t->log.warning_level = d->probe ? ADV_LOG_DEBUG : ADV_LOG_WARN;
     t->fd = -1;
     size_t n = strlen(name) + 1;
     if (!(t->name = adv_alloc(d->allocator, n))) {
@@ -546,6 +559,7 @@ static adv_tiled_image* reader_new(const char* name, const adv_tiled_image_read_
         return NULL;
     }
     memcpy(t->name, name, n);
+    t->log.name = t->name;
     return t;
 }
 
@@ -694,7 +708,7 @@ static adv_result decode_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst)
             undo_differencing(dst, t->info.tile_size, t->info.channels);
         return r;
     }
-    t->tiff_error[0] = 0;
+    t->log.error[0] = 0;
     tmsize_t got = TIFFReadEncodedTile(t->tif, i, dst, (tmsize_t)t->tile_bytes);
     if (got == (tmsize_t)t->tile_bytes)
         return ADV_OK;
@@ -702,7 +716,7 @@ static adv_result decode_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst)
         return refuse(t, ADV_ERR_IO, "cannot read tile %u: %s", i, strerror(t->read_errno));
     return refuse(t, ADV_ERR_FORMAT, "tile %u (column %u, row %u): bad %s data: %s", i,
                   i % t->info.columns, i / t->info.columns, codec_name(t->compression),
-                  got < 0 && t->tiff_error[0] ? t->tiff_error : "short tile");
+                  got < 0 && t->log.error[0] ? t->log.error : "short tile");
 }
 
 /* The cache slot holding tile i, decoding it into the least recently used slot if needed. */

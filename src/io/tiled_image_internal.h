@@ -5,8 +5,8 @@
 
 #include <advgl/tiled_image.h>
 
-#include <stdarg.h>
 #include <stddef.h>
+#include <tiffio.h>
 
 static inline uint32_t adv__div_up(uint32_t a, uint32_t b)
 {
@@ -21,10 +21,22 @@ adv_result adv__tiled_check_shape(const char* name, uint32_t width, uint32_t hei
                                   uint32_t channels, uint32_t tile, adv_result bad,
                                   adv_log_level level);
 
-/* libtiff's message (a module and a printf format) as "module: text" in buf, without the
- * file's name (the module when libtiff uses it as one, or "NAME: " inside the text) and
- * without the trailing newline or full stop libtiff's texts sometimes carry. */
-void adv__tiff_message(char* buf, size_t size, const char* name, const char* module,
-                       const char* fmt, va_list ap);
+/* Where libtiff's messages about one file go. */
+typedef struct adv__tiff_log {
+    const char* name;             /* the file, for messages */
+    adv_log_level warning_level;  /* of libtiff's warnings: WARN, or DEBUG for a probe */
+    char error[320];              /* libtiff's first error since the caller reset it, or "" */
+} adv__tiff_log;
+
+/* Open options whose handlers take libtiff's messages about one file: errors kept in
+ * log->error (for the one message the caller logs when the call fails) and logged at DEBUG,
+ * warnings logged at log->warning_level, both as "NAME: libtiff...: module: text" without the
+ * file's name repeated; libtiff's global handlers (stderr) are never reached. max_alloc: the
+ * largest single allocation libtiff may make, 0 for its default. NULL when out of memory. */
+TIFFOpenOptions* adv__tiff_options(adv__tiff_log* log, tmsize_t max_alloc);
+
+/* Client procedures for a file that is not memory-mapped. */
+int adv__tiff_no_map(thandle_t h, void** base, toff_t* size);
+void adv__tiff_no_unmap(thandle_t h, void* base, toff_t size);
 
 #endif

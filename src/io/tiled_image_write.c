@@ -59,7 +59,7 @@ struct adv_tiled_image_writer {
     uint32_t tile_count;
     size_t tile_bytes, row_bytes, bound; /* a whole tile, an image row, deflate's tile bound */
     TIFF* tif;
-    char tiff_error[320];       /* libtiff's first error since the last reset */
+    adv__tiff_log log;          /* libtiff's messages; log.error its first error since reset */
     writer_mode mode;
     strip strips[MAX_STRIPS];
     uint32_t strip_count;
@@ -123,58 +123,22 @@ static toff_t tiff_size(thandle_t h)
     return fflush(f) == 0 && fstat(fileno(f), &st) == 0 ? (toff_t)st.st_size : 0;
 }
 
-static int tiff_no_map(thandle_t h, void** base, toff_t* size)
-{
-    (void)h, (void)base, (void)size;
-    return 0;
-}
-
-static void tiff_no_unmap(thandle_t h, void* base, toff_t size)
-{
-    (void)h, (void)base, (void)size;
-}
-
-static int on_tiff_error(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
-{
-    (void)tif;
-    adv_tiled_image_writer* w = user;
-    char msg[sizeof w->tiff_error];
-    adv__tiff_message(msg, sizeof msg, w->path, module, fmt, ap);
-    adv_logf(ADV_LOG_DEBUG, "%s: libtiff: %s", w->path, msg);
-    if (!w->tiff_error[0])
-        memcpy(w->tiff_error, msg, sizeof msg);
-    return 1; /* handled: libtiff's global handlers (stderr) are not called */
-}
-
-static int on_tiff_warning(TIFF* tif, void* user, const char* module, const char* fmt, va_list ap)
-{
-    (void)tif;
-    adv_tiled_image_writer* w = user;
-    char msg[sizeof w->tiff_error];
-    adv__tiff_message(msg, sizeof msg, w->path, module, fmt, ap);
-    adv_logf(ADV_LOG_WARN, "%s: libtiff warning: %s", w->path, msg);
-    return 1;
-}
-
 static adv_result tiff_failed(adv_tiled_image_writer* w, const char* what)
 {
     adv_logf(ADV_LOG_ERROR, "%s: cannot %s: %s", w->path, what,
-             w->tiff_error[0] ? w->tiff_error : errno ? strerror(errno) : "libtiff failed");
+             w->log.error[0] ? w->log.error : errno ? strerror(errno) : "libtiff failed");
     return ADV_ERR_IO;
 }
 
 /* The header and the fields of the image directory. */
 static adv_result open_tiff(adv_tiled_image_writer* w, bool bigtiff)
 {
-    TIFFOpenOptions* o = TIFFOpenOptionsAlloc();
+    TIFFOpenOptions* o = adv__tiff_options(&w->log, 0);
     if (!o)
         return ADV_ERR_OUT_OF_MEMORY;
-    TIFFOpenOptionsSetErrorHandlerExtR(o, on_tiff_error, w);
-    TIFFOpenOptionsSetWarningHandlerExtR(o, on_tiff_warning, w);
-    w->tiff_error[0] = 0;
     w->tif = TIFFClientOpenExt(w->path, bigtiff ? "w8" : "w", (thandle_t)w, tiff_read,
-                               tiff_write, tiff_seek, tiff_close, tiff_size, tiff_no_map,
-                               tiff_no_unmap, o);
+                               tiff_write, tiff_seek, tiff_close, tiff_size, adv__tiff_no_map,
+                               adv__tiff_no_unmap, o);
     TIFFOpenOptionsFree(o);
     if (!w->tif)
         return tiff_failed(w, "start the TIFF file");
@@ -293,7 +257,7 @@ static void drain(adv_tiled_image_writer* w)
         *slot = (tile_result){ 0 };
         uint32_t i = w->next_write;
         pthread_mutex_unlock(&w->lock);
-        w->tiff_error[0] = 0;
+        w->log.error[0] = 0;
         bool ok = TIFFWriteRawTile(w->tif, i, res.data, (tmsize_t)res.size) == (tmsize_t)res.size;
         free(res.data);
         if (ok && w->progress)
@@ -318,7 +282,7 @@ static adv_result report(adv_tiled_image_writer* w)
     if (log)
         adv_logf(ADV_LOG_ERROR, "%s: tile %u (column %u, row %u) %s: %s%s%s", w->path, i,
                  i % w->info.columns, i / w->info.columns, what ? what : "failed",
-                 adv_result_string(r), w->tiff_error[0] ? ": " : "", w->tiff_error);
+                 adv_result_string(r), w->log.error[0] ? ": " : "", w->log.error);
     return r;
 }
 
@@ -497,6 +461,7 @@ adv_result adv_tiled_image_writer_open(adv_tiled_image_writer** out, const char*
         adv_logf(ADV_LOG_ERROR, "%s: out of memory", path);
         return ADV_ERR_OUT_OF_MEMORY;
     }
+    w->log = (adv__tiff_log){ .name = w->path, .warning_level = ADV_LOG_WARN };
     w->info = (adv_tiled_image_info){ .width = d.width, .height = d.height,
                                       .channels = d.channels, .tile_size = d.tile_size,
                                       .columns = adv__div_up(d.width, d.tile_size),
@@ -603,7 +568,7 @@ adv_result adv_tiled_image_writer_commit(adv_tiled_image_writer* w)
     }
     adv_result r = wait_unlocked(w, all_written, 0);
     workers_stop(w);
-    w->tiff_error[0] = 0;
+    w->log.error[0] = 0;
     if (r == ADV_OK && !TIFFFlush(w->tif))
         r = tiff_failed(w, "write the TIFF directory");
     if (r != ADV_OK) {
