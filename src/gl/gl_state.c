@@ -195,12 +195,21 @@ static void save_textures(adv__gl_state* s, unsigned units)
     }
 }
 
+/* An unsigned value: glGetIntegerv clamps those above INT_MAX (the stencil masks' initial all
+ * ones) to INT_MAX, which restored would clear their top bit. */
+static GLuint uint_of(GLenum name)
+{
+    GLint64 v = 0;
+    glGetInteger64v(name, &v);
+    return (GLuint)v;
+}
+
 static void save_stencil_face(adv__gl_stencil_face* f, bool back)
 {
     f->func = adv__gl_int(back ? GL_STENCIL_BACK_FUNC : GL_STENCIL_FUNC);
     f->ref = adv__gl_int(back ? GL_STENCIL_BACK_REF : GL_STENCIL_REF);
-    f->value_mask = adv__gl_int(back ? GL_STENCIL_BACK_VALUE_MASK : GL_STENCIL_VALUE_MASK);
-    f->write_mask = adv__gl_int(back ? GL_STENCIL_BACK_WRITEMASK : GL_STENCIL_WRITEMASK);
+    f->value_mask = uint_of(back ? GL_STENCIL_BACK_VALUE_MASK : GL_STENCIL_VALUE_MASK);
+    f->write_mask = uint_of(back ? GL_STENCIL_BACK_WRITEMASK : GL_STENCIL_WRITEMASK);
     f->fail = adv__gl_int(back ? GL_STENCIL_BACK_FAIL : GL_STENCIL_FAIL);
     f->zfail = adv__gl_int(back ? GL_STENCIL_BACK_PASS_DEPTH_FAIL : GL_STENCIL_PASS_DEPTH_FAIL);
     f->zpass = adv__gl_int(back ? GL_STENCIL_BACK_PASS_DEPTH_PASS : GL_STENCIL_PASS_DEPTH_PASS);
@@ -353,9 +362,9 @@ static void restore_textures(const adv__gl_state* s)
 
 static void restore_stencil_face(GLenum face, const adv__gl_stencil_face* f)
 {
-    glStencilFuncSeparate(face, (GLenum)f->func, f->ref, (GLuint)f->value_mask);
+    glStencilFuncSeparate(face, (GLenum)f->func, f->ref, f->value_mask);
     glStencilOpSeparate(face, (GLenum)f->fail, (GLenum)f->zfail, (GLenum)f->zpass);
-    glStencilMaskSeparate(face, (GLuint)f->write_mask);
+    glStencilMaskSeparate(face, f->write_mask);
 }
 
 static void restore_fragment(const adv__gl_state* s)

@@ -121,7 +121,8 @@ typedef struct adv__gl_pixel_store {
 typedef adv__gl_pixel_store adv__gl_unpack;
 
 typedef struct adv__gl_stencil_face {
-    GLint func, ref, value_mask, write_mask, fail, zfail, zpass;
+    GLint func, ref, fail, zfail, zpass;
+    GLuint value_mask, write_mask; /* read 64-bit: glGetIntegerv clamps GL's initial ~0u to INT_MAX */
 } adv__gl_stencil_face;
 
 /* Saved state; the fields of a group are valid when `groups` has it. */

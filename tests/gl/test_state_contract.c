@@ -233,8 +233,8 @@ static void caller_fragment_state(const struct caller* c)
     glDepthMask(GL_FALSE);
     glEnable(GL_DEPTH_CLAMP);
     glEnable(GL_STENCIL_TEST);
-    stencil_face(GL_FRONT, GL_LEQUAL, 3, 0x7F, 0x3F, GL_INCR, GL_DECR, GL_INVERT);
-    stencil_face(GL_BACK, GL_GREATER, 5, 0x3E, 0x1F, GL_DECR_WRAP, GL_INCR_WRAP, GL_REPLACE);
+    stencil_face(GL_FRONT, GL_LEQUAL, 3, 0x7F, 0x8000003Fu, GL_INCR, GL_DECR, GL_INVERT);
+    stencil_face(GL_BACK, GL_GREATER, 5, 0xC000003Eu, 0x1F, GL_DECR_WRAP, GL_INCR_WRAP, GL_REPLACE);
     for (GLint i = 0; i < c->draw_buffers; i++) {
         if (i % 2 == 0) /* both directions checked: some on, some off */
             glEnablei(GL_BLEND, (GLuint)i);
