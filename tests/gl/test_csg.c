@@ -4,6 +4,7 @@
  * an underestimated convexity, the allocator, and the GL state contract. */
 #include "advgl_test.h"
 #include "csg_raycast.h"
+#include "gl_snapshot.h"
 
 #include <advgl/csg_gl.h>
 #include <advgl/png.h>
@@ -292,130 +293,18 @@ static void test_allocator(void** state)
 }
 
 /* ---- the state contract (advgl/csg_gl.h: Requires / Changes / Leaves) ---------------------
- * Every entry point is called with a caller's state that differs from GL's defaults wherever
- * the renderer could touch it (textures and samplers on units 0-2, both stencil faces, clip
- * distances, primitive restart, pixel pack and unpack with buffers bound, clear values,
- * polygon mode LINE, logic op XOR...). The state must be exactly as it was after each call,
- * and the pictures must be those of a run from GL's default state: the renderer sets what
- * it needs instead of relying on defaults. */
+ * Every entry point is called from GL's defaults and from a caller's state unlike them
+ * wherever the renderer could depend on it (textures and samplers on units 0-2, both stencil
+ * faces, clip distances, pixel pack and unpack with buffers bound, clear depth 0.25 and
+ * stencil 9, polygon mode LINE, logic op XOR...): the pictures must be the same, the renderer
+ * setting what it needs instead of relying on defaults. Negative control, checked by hand:
+ * with glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT) back in csg_gl_passes.c's
+ * clear_depth_stencil, the caller's clear depth 0.25 reaches the passes and csg_contract_ids
+ * fails (3131 of 96x96 ids differ). The state must also be as it was after each call
+ * (tests/common/gl_snapshot.h, everything it tracks, from both states); gl.state_contract
+ * checks the same calls from a caller's state with every tracked value off its default. */
 
-enum { STATE_SIZE = 96, MAX_STATE = 128 };
-
-typedef struct state_value {
-    char name[56];
-    GLint value;
-} state_value;
-
-typedef struct snapshot {
-    state_value v[MAX_STATE];
-    int count;
-} snapshot;
-
-static void put(snapshot* s, const char* name, int index, GLint value)
-{
-    assert_true(s->count < MAX_STATE);
-    state_value* v = &s->v[s->count++];
-    if (index >= 0)
-        snprintf(v->name, sizeof v->name, "%s[%d]", name, index);
-    else
-        snprintf(v->name, sizeof v->name, "%s", name);
-    v->value = value;
-}
-
-static void put_ints(snapshot* s, const char* name, GLenum pname, int n)
-{
-    GLint v[4] = { 0 };
-    glGetIntegerv(pname, v);
-    for (int i = 0; i < n; i++)
-        put(s, name, n > 1 ? i : -1, v[i]);
-}
-
-static void put_float(snapshot* s, const char* name, GLenum pname)
-{
-    GLfloat f = 0;
-    glGetFloatv(pname, &f);
-    GLint bits;
-    memcpy(&bits, &f, sizeof bits);
-    put(s, name, -1, bits);
-}
-
-#define INTS(s, pname, n) put_ints(s, #pname, pname, n)
-#define ENABLED(s, cap) put(s, #cap, -1, glIsEnabled(cap))
-
-static void take_snapshot(snapshot* s)
-{
-    s->count = 0;
-    INTS(s, GL_DRAW_FRAMEBUFFER_BINDING, 1);
-    INTS(s, GL_READ_FRAMEBUFFER_BINDING, 1);
-    INTS(s, GL_VIEWPORT, 4);
-    INTS(s, GL_SCISSOR_BOX, 4);
-    INTS(s, GL_CURRENT_PROGRAM, 1);
-    INTS(s, GL_VERTEX_ARRAY_BINDING, 1);
-    INTS(s, GL_ARRAY_BUFFER_BINDING, 1);
-    INTS(s, GL_PIXEL_PACK_BUFFER_BINDING, 1);
-    INTS(s, GL_PIXEL_UNPACK_BUFFER_BINDING, 1);
-    INTS(s, GL_PACK_ALIGNMENT, 1);
-    INTS(s, GL_PACK_ROW_LENGTH, 1);
-    INTS(s, GL_PACK_SKIP_ROWS, 1);
-    INTS(s, GL_PACK_SKIP_PIXELS, 1);
-    INTS(s, GL_UNPACK_ALIGNMENT, 1);
-    INTS(s, GL_UNPACK_ROW_LENGTH, 1);
-    GLint active;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-    put(s, "GL_ACTIVE_TEXTURE", -1, active);
-    for (int u = 0; u < 3; u++) {
-        glActiveTexture(GL_TEXTURE0 + (GLenum)u);
-        GLint texture, sampler;
-        glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
-        glGetIntegerv(GL_SAMPLER_BINDING, &sampler);
-        put(s, "GL_TEXTURE_BINDING_2D of unit", u, texture);
-        put(s, "GL_SAMPLER_BINDING of unit", u, sampler);
-    }
-    glActiveTexture((GLenum)active);
-    INTS(s, GL_STENCIL_FUNC, 1);
-    INTS(s, GL_STENCIL_REF, 1);
-    INTS(s, GL_STENCIL_VALUE_MASK, 1);
-    INTS(s, GL_STENCIL_FAIL, 1);
-    INTS(s, GL_STENCIL_PASS_DEPTH_FAIL, 1);
-    INTS(s, GL_STENCIL_PASS_DEPTH_PASS, 1);
-    INTS(s, GL_STENCIL_WRITEMASK, 1);
-    INTS(s, GL_STENCIL_BACK_FUNC, 1);
-    INTS(s, GL_STENCIL_BACK_REF, 1);
-    INTS(s, GL_STENCIL_BACK_VALUE_MASK, 1);
-    INTS(s, GL_STENCIL_BACK_FAIL, 1);
-    INTS(s, GL_STENCIL_BACK_PASS_DEPTH_FAIL, 1);
-    INTS(s, GL_STENCIL_BACK_PASS_DEPTH_PASS, 1);
-    INTS(s, GL_STENCIL_BACK_WRITEMASK, 1);
-    INTS(s, GL_STENCIL_CLEAR_VALUE, 1);
-    put_float(s, "GL_DEPTH_CLEAR_VALUE", GL_DEPTH_CLEAR_VALUE);
-    INTS(s, GL_DEPTH_FUNC, 1);
-    INTS(s, GL_DEPTH_WRITEMASK, 1);
-    INTS(s, GL_COLOR_WRITEMASK, 4);
-    INTS(s, GL_CULL_FACE_MODE, 1);
-    INTS(s, GL_FRONT_FACE, 1);
-    INTS(s, GL_POLYGON_MODE, 1);
-    INTS(s, GL_BLEND_SRC_RGB, 1);
-    INTS(s, GL_BLEND_DST_RGB, 1);
-    INTS(s, GL_BLEND_SRC_ALPHA, 1);
-    INTS(s, GL_BLEND_DST_ALPHA, 1);
-    INTS(s, GL_BLEND_EQUATION_RGB, 1);
-    INTS(s, GL_BLEND_EQUATION_ALPHA, 1);
-    INTS(s, GL_LOGIC_OP_MODE, 1);
-    put_float(s, "GL_POLYGON_OFFSET_FACTOR", GL_POLYGON_OFFSET_FACTOR);
-    put_float(s, "GL_POLYGON_OFFSET_UNITS", GL_POLYGON_OFFSET_UNITS);
-    INTS(s, GL_PRIMITIVE_RESTART_INDEX, 1);
-    ENABLED(s, GL_BLEND);
-    ENABLED(s, GL_DEPTH_TEST);
-    ENABLED(s, GL_STENCIL_TEST);
-    ENABLED(s, GL_CULL_FACE);
-    ENABLED(s, GL_SCISSOR_TEST);
-    ENABLED(s, GL_DEPTH_CLAMP);
-    ENABLED(s, GL_POLYGON_OFFSET_FILL);
-    ENABLED(s, GL_COLOR_LOGIC_OP);
-    ENABLED(s, GL_PRIMITIVE_RESTART);
-    for (int i = 0; i < 8; i++)
-        put(s, "GL_CLIP_DISTANCE", i, glIsEnabled(GL_CLIP_DISTANCE0 + (GLenum)i));
-}
+enum { STATE_SIZE = 96 };
 
 /* Objects the caller's state binds: textures on units 0-2, samplers on 0-1, a VAO, an array
  * buffer and pack and unpack buffers (too small for any read or upload of the renderer). */
@@ -547,8 +436,8 @@ static void caller_state(GLuint fbo, const caller_objects* o)
 typedef struct contract_run {
     bool messy; /* caller_state, else default_state */
     const caller_objects* objects;
-    snapshot before;
-    int changed; /* values found changed, over all calls */
+    adv_test_gl_snapshot before, after;
+    size_t changed; /* values found changed, over all calls */
 } contract_run;
 
 static void enter(contract_run* c, GLuint fbo)
@@ -557,20 +446,17 @@ static void enter(contract_run* c, GLuint fbo)
         caller_state(fbo, c->objects);
     else
         default_state(fbo);
-    take_snapshot(&c->before);
+    adv_test_gl_snapshot_take(&c->before);
 }
 
 static void leave(contract_run* c, const char* call)
 {
-    snapshot after;
-    take_snapshot(&after);
-    assert_int_equal(after.count, c->before.count);
-    for (int i = 0; i < after.count; i++)
-        if (after.v[i].value != c->before.v[i].value) {
-            printf("# %s changed %s: %d (0x%x) -> %d (0x%x)\n", call, after.v[i].name, c->before.v[i].value,
-                   (unsigned)c->before.v[i].value, after.v[i].value, (unsigned)after.v[i].value);
-            c->changed++;
-        }
+    adv_test_gl_snapshot_take(&c->after);
+    char report[4096] = "";
+    size_t n = adv_test_gl_snapshot_diff(&c->before, &c->after, NULL, report, sizeof report);
+    if (n > 0)
+        printf("# %s changed %zu value(s):\n%s", call, n, report);
+    c->changed += n;
     default_state(0);
 }
 
@@ -675,6 +561,24 @@ static void test_state_contract(void** state)
     adv_test_assert_images_close("csg_contract_copy_vs_blit", &got.copy, &got.blit, 0.0);
     assert_int_equal(from_defaults.changed, 0);
     assert_int_equal(from_caller.changed, 0);
+    /* The caller's state is not GL's default where a picture would show it (the negative
+     * control above relies on the clear depth). */
+    static const char* const differ[] = { "GL_DEPTH_CLEAR_VALUE", "GL_STENCIL_CLEAR_VALUE",
+                                          "GL_POLYGON_MODE", "GL_STENCIL_BACK_FUNC",
+                                          "GL_CLIP_DISTANCE0", "GL_PACK_ROW_LENGTH",
+                                          "GL_PIXEL_UNPACK_BUFFER_BINDING",
+                                          "unit 1 GL_TEXTURE_BINDING_2D" };
+    for (size_t i = 0; i < sizeof differ / sizeof differ[0]; i++) {
+        const adv_test_gl_value* a = adv_test_gl_snapshot_find(&from_defaults.before, differ[i]);
+        const adv_test_gl_value* b = adv_test_gl_snapshot_find(&from_caller.before, differ[i]);
+        assert_true(a && b);
+        if (memcmp(a->v, b->v, sizeof a->v) == 0)
+            fail_msg("the caller's state keeps %s at GL's default", differ[i]);
+    }
+    adv_test_gl_snapshot_free(&from_defaults.before);
+    adv_test_gl_snapshot_free(&from_defaults.after);
+    adv_test_gl_snapshot_free(&from_caller.before);
+    adv_test_gl_snapshot_free(&from_caller.after);
     pictures_deinit(&expected);
     pictures_deinit(&got);
     caller_objects_deinit(&objects);
