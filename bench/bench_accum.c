@@ -154,7 +154,7 @@ static void measure(bench* b, double ms[OPS])
 int main(void)
 {
     adv_context* ctx = NULL;
-    check(adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx), "context");
+    check(adv_context_create(&ctx, &(adv_context_desc){ .no_debug = true }), "context");
     const char* threads = getenv("LP_NUM_THREADS");
     printf("adv_accum: median of %d frames (glFinish each), LP_NUM_THREADS=%s\n", FRAMES,
            threads ? threads : "(unset)");

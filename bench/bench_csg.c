@@ -186,7 +186,7 @@ static bool case_init(csg_case* c, const char* path, const char* name, int size)
 {
     memset(c, 0, sizeof *c);
     c->name = name;
-    adv_result r = adv_scene_load(path, &c->scene, NULL);
+    adv_result r = adv_scene_load(&c->scene, path, NULL);
     if (r == ADV_OK)
         r = build_csg(c);
     if (r != ADV_OK) {
@@ -610,7 +610,7 @@ int main(int argc, char** argv)
         return 1;
     }
     adv_context* ctx = NULL;
-    adv_result r = adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx);
+    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .no_debug = true });
     if (r != ADV_OK)
         die("advgl context", r);
     ocsg_peer* peer = NULL; /* after advgl's context: advgl owns the EGL display */

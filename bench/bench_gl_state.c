@@ -55,7 +55,7 @@ static double run(int c, adv_text* text)
 int main(void)
 {
     adv_context* ctx = NULL;
-    check(adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx), "context");
+    check(adv_context_create(&ctx, &(adv_context_desc){ .no_debug = true }), "context");
     adv_target target;
     check(adv_target_init(&target, &(adv_target_desc){ .width = 256, .height = 256 }), "target");
     adv_target_bind(&target);

@@ -289,7 +289,7 @@ static double gpu_chain_diff(GLuint tex, const adv_mip_chain* cpu)
         if (adv_image_init(&got, want->width, want->height, CHANNELS, ADV_PIXEL_U8, NULL) != ADV_OK)
             exit(1);
         glGetTexImage(GL_TEXTURE_2D, (GLint)k, GL_RGBA, GL_UNSIGNED_BYTE, got.pixels);
-        if (adv_image_compare(&got, want, 0.0, &cmp) != ADV_OK)
+        if (adv_image_compare(&cmp, &got, want, 0.0) != ADV_OK)
             exit(1);
         worst = fmax(worst, cmp.max_abs_diff);
         adv_image_deinit(&got);
@@ -333,7 +333,7 @@ static void print_gpu_row(const char* name, const adv_image* img, result r)
 static void bench_gpu(const adv_image* u8, double cpu_box_ms)
 {
     adv_context* ctx = NULL;
-    if (adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx) != ADV_OK) {
+    if (adv_context_create(&ctx, &(adv_context_desc){ .no_debug = true }) != ADV_OK) {
         printf("\nGPU paths: no GL context, skipped\n");
         return;
     }

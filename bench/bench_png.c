@@ -133,7 +133,7 @@ int main(void)
             return 1;
         double t2 = now_ms();
         adv_image decoded;
-        if (adv_png_read(ours, &decoded, NULL) != ADV_OK)
+        if (adv_png_read(&decoded, ours, NULL) != ADV_OK)
             return 1;
         double t3 = now_ms();
         if (libpng_read(theirs, &back) != 0)

@@ -98,7 +98,7 @@ static double plain_frames(bench* b, adv_target* t, uint64_t count)
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         adv_image px;
         if (adv_csg_draw(b->renderer, &b->prepared.partials, &cv, NULL) != ADV_OK ||
-            adv_gl_read_pixels(t->fbo, 0, 0, t->width, t->height, ADV_PIXEL_U8, &px) != ADV_OK)
+            adv_gl_read_pixels(&px, t->fbo, 0, 0, t->width, t->height, ADV_PIXEL_U8) != ADV_OK)
             return -1;
         adv_image_deinit(&px);
     }
@@ -136,7 +136,7 @@ static int run_size(bench* b, uint32_t n, uint32_t tw, uint32_t th, const char* 
 
 static int setup(bench* b, const char* scene)
 {
-    if (adv_scene_load(scene, &b->scene, NULL) != ADV_OK ||
+    if (adv_scene_load(&b->scene, scene, NULL) != ADV_OK ||
         adv_scene_csg_build(&b->prepared, &b->scene, NULL, NULL, NULL) != ADV_OK ||
         adv_csg_renderer_create(&b->renderer, NULL) != ADV_OK)
         return 1;
@@ -180,7 +180,7 @@ int main(int argc, char** argv)
     adv_context* ctx = NULL;
     bench b = { 0 };
     char dir[] = "/tmp/bench_tile-XXXXXX";
-    int code = adv_context_create(&(adv_context_desc){ 0 }, &ctx) != ADV_OK || !mkdtemp(dir);
+    int code = adv_context_create(&ctx, &(adv_context_desc){ 0 }) != ADV_OK || !mkdtemp(dir);
     if (!code)
         code = setup(&b, scene);
     if (!code) {

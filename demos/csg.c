@@ -83,7 +83,7 @@ static adv_result upload(void)
 
 static adv_result init(adv_demo_ctx* ctx)
 {
-    adv_result r = adv_scene_parse(scene_json, sizeof scene_json - 1, "csg demo", NULL, &s.scene, NULL);
+    adv_result r = adv_scene_parse(&s.scene, scene_json, sizeof scene_json - 1, "csg demo", NULL, NULL);
     if (r == ADV_OK)
         r = prepare(adv_demo_param_choice(ctx, P_EXPR));
     if (r == ADV_OK)

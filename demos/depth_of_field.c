@@ -108,7 +108,7 @@ static void frame(adv_demo_ctx* ctx)
                           .height = ctx->height };
     for (size_t i = 0; i < n && r == ADV_OK; i++) {
         adv_dof_sample smp;
-        r = adv_dof_sample_compute(&lens, ctx->view, s.lens[i], &smp);
+        r = adv_dof_sample_compute(&smp, ctx->view, s.lens[i], &lens);
         if (r != ADV_OK)
             break;
         draw_sample(ctx, &smp);

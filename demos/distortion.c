@@ -215,7 +215,7 @@ static void observer_vp(const double eye[3], const double target[3], double fovy
     adv_distortion_camera c = { .position = { eye[0], eye[1], eye[2] },
                                 .target = { target[0], target[1], target[2] },
                                 .fovy_degrees = fovy };
-    if (adv_distortion_camera_matrices(&c, &m) == ADV_OK)
+    if (adv_distortion_camera_matrices(&m, &c) == ADV_OK)
         glm_mat4_copy(m.view_projection, out);
 }
 
@@ -230,7 +230,7 @@ static bool setup_flat(const adv_demo_ctx* ctx, frame_setup* f)
     adv_offaxis_desc d = { .screen = wall, .eye = { eye[0], eye[1], eye[2] } };
     if (!warp_on)
         d.eye[0] = d.eye[1] = 0;
-    if (adv_distortion_offaxis(&d, &v) != ADV_OK)
+    if (adv_distortion_offaxis(&v, &d) != ADV_OK)
         return false;
     mat4 view;
     glm_mat4_copy(v.view, view);
@@ -255,11 +255,11 @@ static bool setup_keystone(const adv_demo_ctx* ctx, frame_setup* f)
     adv_keystone k;
     adv_keystone_desc kd = { .screen = wall, .projector = projector_camera(ctx, 0, 34) };
     adv_distortion_matrices pm;
-    if (adv_distortion_offaxis(&(adv_offaxis_desc){ .screen = wall, .eye = { eye[0], eye[1],
-                                                                             eye[2] } },
-                               &v) != ADV_OK ||
-        adv_distortion_keystone(&kd, &k) != ADV_OK ||
-        adv_distortion_camera_matrices(&kd.projector, &pm) != ADV_OK)
+    if (adv_distortion_offaxis(&v,
+                               &(adv_offaxis_desc){ .screen = wall, .eye = { eye[0], eye[1],
+                                                                             eye[2] } }) != ADV_OK ||
+        adv_distortion_keystone(&k, &kd) != ADV_OK ||
+        adv_distortion_camera_matrices(&pm, &kd.projector) != ADV_OK)
         return false;
     render_picture(v.view, v.projection);
     emit(adv_demo_param_bool(ctx, P_WARP), NULL, k.texture_matrix);
@@ -308,8 +308,8 @@ static bool setup_curved(const adv_demo_ctx* ctx, frame_setup* f)
                       .fovy_degrees = 62 },
     };
     adv_distortion_matrices om, pm;
-    if (adv_distortion_camera_matrices(&d.observer, &om) != ADV_OK ||
-        adv_distortion_camera_matrices(&d.projector, &pm) != ADV_OK ||
+    if (adv_distortion_camera_matrices(&om, &d.observer) != ADV_OK ||
+        adv_distortion_camera_matrices(&pm, &d.projector) != ADV_OK ||
         build_curved_meshes(ctx, &d) != ADV_OK)
         return false;
     render_picture(om.view, om.projection);

@@ -187,7 +187,7 @@ static void draw_level(int i, int level, float aspect)
 {
     const adv_texture* tex = s.ways[i];
     adv_texture_lod saved, only;
-    adv_texture_lod_get(GL_TEXTURE_2D, tex->id, &saved);
+    adv_texture_lod_get(&saved, GL_TEXTURE_2D, tex->id);
     only = saved;
     only.base_level = only.max_level = level;
     adv_texture_lod_set(GL_TEXTURE_2D, tex->id, &only);

@@ -132,7 +132,7 @@ static void draw_eye(adv_demo_ctx* ctx, adv_stereo_eye eye, int width, int heigh
 {
     adv_stereo_desc rig = rig_for(ctx, width, height);
     adv_stereo_view v;
-    if (adv_stereo_eye_compute(&rig, eye, &v) == ADV_OK) /* else logged; the parameter ranges
+    if (adv_stereo_eye_compute(&v, eye, &rig) == ADV_OK) /* else logged; the parameter ranges
                                                             keep the rig valid */
         draw_view(ctx, eye, &v);
 }

@@ -181,7 +181,7 @@ static int write_outputs(csg_run* run, const csg_options* o)
 
 static int setup(csg_run* run, const csg_options* o)
 {
-    adv_result r = adv_scene_load(o->scene, &run->scene, NULL);
+    adv_result r = adv_scene_load(&run->scene, o->scene, NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "cannot read %s: %s (see the message above)", o->scene,
                                  adv_result_string(r));
@@ -189,7 +189,7 @@ static int setup(csg_run* run, const csg_options* o)
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "cannot prepare the CSG expression of %s: %s", o->scene,
                                  adv_result_string(r));
-    r = adv_context_create(&(adv_context_desc){ 0 }, &run->ctx);
+    r = adv_context_create(&run->ctx, &(adv_context_desc){ 0 });
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "no OpenGL 3.3 context: %s", adv_result_string(r));
     r = adv_target_init(&run->target, &(adv_target_desc){ .width = o->width, .height = o->height });

@@ -17,7 +17,7 @@ static void print_texture_limits(void)
     const adv_tex_format* f = adv_tex_common_formats(&n);
     for (size_t i = 0; i < n; i++) {
         adv_tex_format_limits l;
-        adv_tex_format_limits_query(&f[i], &l);
+        adv_tex_format_limits_query(&l, &f[i]);
         printf("texture %s: 2d=%d 2d_mipmapped=%d 3d=%d 3d_mipmapped=%d cube=%d "
                "cube_mipmapped=%d\n", f[i].name, l.size_2d, l.size_2d_mipmapped, l.size_3d,
                l.size_3d_mipmapped, l.size_cube, l.size_cube_mipmapped);
@@ -38,12 +38,12 @@ static int info_main(int argc, char** argv)
             return cli_usage_error(&cmd_info, "unknown argument '%s'", argv[i]);
     }
     adv_platform platform = ADV_PLATFORM_AUTO;
-    if (platform_name && !adv_platform_parse(platform_name, &platform))
+    if (platform_name && !adv_platform_parse(&platform, platform_name))
         return cli_usage_error(&cmd_info, "unknown platform '%s'", platform_name);
 
     adv_context* ctx = NULL;
-    adv_result r = adv_context_create(&(adv_context_desc){ .platform = platform, .window = window,
-                                                           .width = 64, .height = 64 }, &ctx);
+    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .platform = platform, .window = window,
+                                                           .width = 64, .height = 64 });
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_info, "no OpenGL 3.3 core context: %s (the messages above "
                                  "say what each platform answered)", adv_result_string(r));

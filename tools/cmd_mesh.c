@@ -38,7 +38,7 @@ typedef struct mesh_verb {
 
 static int load(const mesh_options* o, adv_mesh* m)
 {
-    adv_result r = adv_mesh_load(o->input, m, NULL);
+    adv_result r = adv_mesh_load(m, o->input, NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_mesh, "cannot read %s: %s (see the message above)",
                                  o->input, adv_result_string(r));

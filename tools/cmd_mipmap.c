@@ -137,7 +137,7 @@ static int mipmap_main(int argc, char** argv)
     if (code || (code = make_desc(&o, &d)))
         return code;
     adv_image img = { 0 };
-    adv_result r = adv_png_read(o.input, &img, &(adv_png_read_desc){ .max_pixels = MAX_PIXELS });
+    adv_result r = adv_png_read(&img, o.input, &(adv_png_read_desc){ .max_pixels = MAX_PIXELS });
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_mipmap, "cannot read %s: %s (see the message above)",
                                  o.input, adv_result_string(r));

@@ -81,7 +81,7 @@ static int run_main(int argc, char** argv)
         if (adv_demo_params_set(demo, values, o.params[i]) != ADV_OK)
             return cli_usage_error(&cmd_run, "bad --param '%s'", o.params[i]);
     adv_platform platform = ADV_PLATFORM_AUTO;
-    if (o.platform && !adv_platform_parse(o.platform, &platform))
+    if (o.platform && !adv_platform_parse(&platform, o.platform))
         return cli_usage_error(&cmd_run, "unknown platform '%s' (auto, glfw, egl-surfaceless, "
                                "egl-device, egl-default)", o.platform);
 

@@ -208,7 +208,7 @@ static void progress(void* user, uint64_t done, uint64_t count)
 
 static int setup(tile_run* run, const tile_options* o)
 {
-    adv_result r = adv_scene_load(o->scene, &run->scene, NULL);
+    adv_result r = adv_scene_load(&run->scene, o->scene, NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot read %s: %s (see the message above)", o->scene,
                                  adv_result_string(r));
@@ -216,7 +216,7 @@ static int setup(tile_run* run, const tile_options* o)
     if (run->csg && (r = adv_scene_csg_build(&run->prepared, &run->scene, NULL, NULL, NULL)) != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot prepare the CSG expression of %s: %s", o->scene,
                                  adv_result_string(r));
-    r = adv_context_create(&(adv_context_desc){ 0 }, &run->ctx);
+    r = adv_context_create(&run->ctx, &(adv_context_desc){ 0 });
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_tile, "no OpenGL 3.3 context: %s", adv_result_string(r));
     r = run->csg ? upload_csg(run) : upload_plain(run);

@@ -34,7 +34,7 @@ static void figure17_curve(curve* c, double ratio)
         double u = (double)i / (SAMPLES - 1), x = u * u * u * u;
         c->x[i] = x;
         c->y[i] = x;
-        if (ratio > 1.0 && adv_depth_window_z(&d, 1.0 + x * (ratio - 1.0), &c->y[i]) != ADV_OK)
+        if (ratio > 1.0 && adv_depth_window_z(&c->y[i], 1.0 + x * (ratio - 1.0), &d) != ADV_OK)
             c->y[i] = NAN;
     }
     if (ratio > 1.0)
@@ -49,7 +49,7 @@ static void figure18_curve(curve* c, double ratio)
     adv_depth_desc d = { .znear = 1.0, .zfar = ratio };
     for (int i = 0; i < SAMPLES; i++) {
         c->x[i] = (double)i / (SAMPLES - 1);
-        if (adv_depth_window_z(&d, 1.0 + c->x[i], &c->y[i]) != ADV_OK)
+        if (adv_depth_window_z(&c->y[i], 1.0 + c->x[i], &d) != ADV_OK)
             c->y[i] = NAN;
     }
     snprintf(c->label, sizeof c->label, "%.0f:1", ratio); /* 1000000:1, as the course */

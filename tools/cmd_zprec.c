@@ -91,7 +91,7 @@ static int zprec_main(int argc, char** argv)
                          .znear = o.znear, .zfar = o.zfar, .bits = (uint32_t)o.bits };
     for (int k = 0; k < o.at_count; k++) {
         double z, r;
-        adv_result res = adv_depth_window_z(&d, o.at[k], &z);
+        adv_result res = adv_depth_window_z(&z, o.at[k], &d);
         if (res == ADV_OK)
             res = adv_depth_resolution(&d, o.at[k], &r);
         if (res != ADV_OK) /* parse() checked the inputs; this is a bug if it happens */

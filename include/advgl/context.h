@@ -65,7 +65,7 @@ typedef enum adv_platform {
 /* "glfw", "egl-surfaceless", "egl-device", "egl-default", "auto". */
 const char* adv_platform_name(adv_platform p);
 /* Parse one of those names; false when unknown. */
-bool adv_platform_parse(const char* name, adv_platform* out);
+bool adv_platform_parse(adv_platform* out, const char* name);
 
 typedef struct adv_context_desc {
     adv_platform platform;  /* default AUTO */
@@ -82,7 +82,7 @@ typedef struct adv_context_desc {
 
 typedef struct adv_context adv_context; /* opaque */
 
-adv_result adv_context_create(const adv_context_desc* desc, adv_context** out);
+adv_result adv_context_create(adv_context** out, const adv_context_desc* desc);
 void adv_context_destroy(adv_context* ctx); /* NULL allowed */
 
 adv_platform adv_context_platform(const adv_context* ctx);

@@ -91,7 +91,7 @@ void* adv_calloc(const adv_allocator* a, size_t count, size_t size); /* zeroed; 
 void adv_free(const adv_allocator* a, void* ptr);
 
 /* out = a * b; false (and out untouched) when it overflows size_t. */
-bool adv_size_mul(size_t a, size_t b, size_t* out);
+bool adv_size_mul(size_t* out, size_t a, size_t b);
 
 /* ---- measuring ------------------------------------------------------------------------- */
 

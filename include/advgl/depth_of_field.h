@@ -98,8 +98,8 @@ size_t adv_dof_disc_compute(adv_dof_offset* dst, size_t capacity, size_t n);
 
 /* *out = the view and projection of the sample at lens point offset (formulas above), for the
  * base view `view` (world to view space, column-major). */
-adv_result adv_dof_sample_compute(const adv_dof_desc* desc, mat4 view, adv_dof_offset offset,
-                                  adv_dof_sample* out);
+adv_result adv_dof_sample_compute(adv_dof_sample* out, mat4 view, adv_dof_offset offset,
+                                  const adv_dof_desc* desc);
 
 /* *diameter = c(distance) in pixels of the viewport (desc->width wide): the diameter of the
  * disc a point at that distance (along the view direction) spreads over when the lens points

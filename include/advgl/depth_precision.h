@@ -81,7 +81,7 @@ typedef struct adv_depth_desc {
 
 /* *window_z = z_w(distance): unclamped, so below 0 in front of the near plane and above 1
  * behind the far plane. distance > 0. */
-adv_result adv_depth_window_z(const adv_depth_desc* desc, double distance, double* window_z);
+adv_result adv_depth_window_z(double* window_z, double distance, const adv_depth_desc* desc);
 
 /* *distance = the eye distance whose window z is window_z, 0 <= window_z <= 1. */
 adv_result adv_depth_eye_distance(const adv_depth_desc* desc, double window_z,

@@ -100,8 +100,8 @@ typedef struct adv_distortion_matrices {
     mat4 view, projection, view_projection;
 } adv_distortion_matrices;
 
-adv_result adv_distortion_camera_matrices(const adv_distortion_camera* camera,
-                                          adv_distortion_matrices* out);
+adv_result adv_distortion_camera_matrices(adv_distortion_matrices* out,
+                                          const adv_distortion_camera* camera);
 
 /* ---- 1. the off-axis viewer ---------------------------------------------------------------- */
 
@@ -126,7 +126,7 @@ typedef struct adv_offaxis_view {
     double distance;       /* from the eye to the screen plane, > 0 */
 } adv_offaxis_view;
 
-adv_result adv_distortion_offaxis(const adv_offaxis_desc* desc, adv_offaxis_view* out);
+adv_result adv_distortion_offaxis(adv_offaxis_view* out, const adv_offaxis_desc* desc);
 
 /* ---- 2. keystone ---------------------------------------------------------------------------- */
 
@@ -142,7 +142,7 @@ typedef struct adv_keystone {
                                  projector image; outside [-1, 1] when it misses part of it */
 } adv_keystone;
 
-adv_result adv_distortion_keystone(const adv_keystone_desc* desc, adv_keystone* out);
+adv_result adv_distortion_keystone(adv_keystone* out, const adv_keystone_desc* desc);
 
 /* (s, t) = the screen coordinates that the projector pixel at NDC (x, y) lights, by k->H. */
 void adv_keystone_apply(const adv_keystone* k, double x, double y, double st[2]);

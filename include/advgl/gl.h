@@ -173,8 +173,8 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
  * Changes, and restores: the pixel-pack state (every GL_PACK_* parameter and
  * GL_PIXEL_PACK_BUFFER: tight rows into client memory, whatever the caller set).
  * Leaves: fbo bound to GL_READ_FRAMEBUFFER. */
-adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
-                              adv_pixel_type type, adv_image* img);
+adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width,
+                              int height, adv_pixel_type type);
 
 /* ---- full-screen triangle --------------------------------------------------------------
  * One triangle covering the viewport, generated from gl_VertexID (no vertex buffer). Use the

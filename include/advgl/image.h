@@ -89,8 +89,8 @@ typedef struct adv_image_comparison {
 
 /* Compare two images of the same width, height and channel count (any pixel types).
  * ADV_ERR_INVALID_ARGUMENT (logged, naming both shapes) when they differ. tolerance >= 0. */
-adv_result adv_image_compare(const adv_image* a, const adv_image* b, double tolerance,
-                             adv_image_comparison* out);
+adv_result adv_image_compare(adv_image_comparison* out, const adv_image* a, const adv_image* b,
+                             double tolerance);
 
 /* A picture of where a and b differ, for a human: an RGBA8 image the size of a, showing a
  * darkened grey copy of a, with pixels over tolerance in red whose brightness grows with the

@@ -134,12 +134,12 @@ typedef struct adv_mesh_load_desc {
 } adv_mesh_load_desc;
 
 /* Load a mesh file into *out (initialised here; zeroed on failure). desc may be NULL. */
-adv_result adv_mesh_load(const char* path, adv_mesh* out, const adv_mesh_load_desc* desc);
+adv_result adv_mesh_load(adv_mesh* out, const char* path, const adv_mesh_load_desc* desc);
 
 /* The same from memory. name is used in messages and, when desc->format is AUTO, for its
  * extension. A glTF read from memory cannot refer to other files: its buffers must be
  * data: URIs (or the GLB's own BIN chunk). */
-adv_result adv_mesh_load_memory(const void* data, size_t size, const char* name, adv_mesh* out,
+adv_result adv_mesh_load_memory(adv_mesh* out, const void* data, size_t size, const char* name,
                                 const adv_mesh_load_desc* desc);
 
 typedef struct adv_mesh_save_desc {

@@ -35,10 +35,10 @@ typedef struct adv_png_read_desc {
  * is ADV_ERR_LIMIT. On failure *img is zeroed.
  * desc may be NULL. Errors: ADV_ERR_IO (cannot open/read), ADV_ERR_FORMAT (not a PNG,
  * truncated, bad CRC, bad zlib data), ADV_ERR_LIMIT (dimensions beyond desc). */
-adv_result adv_png_read(const char* path, adv_image* img, const adv_png_read_desc* desc);
+adv_result adv_png_read(adv_image* img, const char* path, const adv_png_read_desc* desc);
 
 /* The same from memory; name is used in messages (for example the original path). */
-adv_result adv_png_read_memory(const void* data, size_t size, const char* name, adv_image* img,
+adv_result adv_png_read_memory(adv_image* img, const void* data, size_t size, const char* name,
                                const adv_png_read_desc* desc);
 
 typedef struct adv_png_write_desc {

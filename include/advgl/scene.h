@@ -93,10 +93,10 @@ typedef struct adv_scene {
  * Limits: at most 100000 primitives, 4096 slices/stacks, file under 64 MiB (ADV_ERR_LIMIT).
  * On failure *out is zeroed (adv_scene_deinit is safe on it).
  */
-adv_result adv_scene_load(const char* path, adv_scene* out, const adv_allocator* allocator);
+adv_result adv_scene_load(adv_scene* out, const char* path, const adv_allocator* allocator);
 /* The same from memory; name labels messages, base_dir (NULL: ".") resolves "mesh" paths. */
-adv_result adv_scene_parse(const char* json, size_t size, const char* name, const char* base_dir,
-                           adv_scene* out, const adv_allocator* allocator);
+adv_result adv_scene_parse(adv_scene* out, const char* json, size_t size, const char* name,
+                           const char* base_dir, const adv_allocator* allocator);
 void adv_scene_deinit(adv_scene* s);
 
 /* Index of the primitive called name, or -1. */

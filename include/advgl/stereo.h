@@ -110,8 +110,8 @@ typedef struct adv_stereo_view {
 } adv_stereo_view;
 
 /* *out = the matrices of one eye (formulas above). */
-adv_result adv_stereo_eye_compute(const adv_stereo_desc* desc, adv_stereo_eye eye,
-                                  adv_stereo_view* out);
+adv_result adv_stereo_eye_compute(adv_stereo_view* out, adv_stereo_eye eye,
+                                  const adv_stereo_desc* desc);
 
 /* *parallax = p(distance) = iod (distance - fusion) / distance * viewer_distance / fusion:
  * the screen parallax (right image minus left, along x, in the desc's unit) of a point at

@@ -94,7 +94,7 @@ typedef struct adv_tex_format_limits {
 } adv_tex_format_limits;
 
 /* Fill *out for format f (one of adv_tex_common_formats or adv_tex_format_find). */
-void adv_tex_format_limits_query(const adv_tex_format* f, adv_tex_format_limits* out);
+void adv_tex_format_limits_query(adv_tex_format_limits* out, const adv_tex_format* f);
 
 #ifdef __cplusplus
 }

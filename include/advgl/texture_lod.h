@@ -73,7 +73,7 @@ adv_result adv_texture_lod_set(GLenum target, GLuint texture, const adv_texture_
 /* Read the five back into *lod. ADV_ERR_INVALID_ARGUMENT (logged; *lod is the default) for
  * a target or texture name as adv_texture_lod_set refuses. Changes, and restores: unit 0's
  * binding of target and the active unit. Leaves: nothing. */
-adv_result adv_texture_lod_get(GLenum target, GLuint texture, adv_texture_lod* lod);
+adv_result adv_texture_lod_get(adv_texture_lod* lod, GLenum target, GLuint texture);
 
 /* ---- progressive loader -------------------------------------------------------------------- */
 

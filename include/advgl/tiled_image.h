@@ -147,7 +147,7 @@ adv_tiled_image_stats adv_tiled_image_get_stats(const adv_tiled_image* t);
  * decodes only the tiles the rectangle covers (or finds them in the cache).
  * ADV_ERR_INVALID_ARGUMENT (logged) when the rectangle leaves the image; ADV_ERR_FORMAT
  * (logged: the file, the tile and what is wrong) for a damaged tile; ADV_ERR_IO. */
-adv_result adv_tiled_image_read_rect(adv_tiled_image* t, uint64_t x, uint64_t y, adv_image* dst);
+adv_result adv_tiled_image_read_rect(adv_tiled_image* t, adv_image* dst, uint64_t x, uint64_t y);
 
 /* A source for advgl/texture_roam_gl.h reading from t (which must outlive its use). */
 adv_roam_source adv_tiled_image_roam_source(adv_tiled_image* t);

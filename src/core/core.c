@@ -105,7 +105,7 @@ void* adv_alloc(const adv_allocator* a, size_t size)
 void* adv_calloc(const adv_allocator* a, size_t count, size_t size)
 {
     size_t total;
-    if (!adv_size_mul(count, size, &total) || total == 0)
+    if (!adv_size_mul(&total, count, size) || total == 0)
         return NULL;
     if (!a || !a->alloc)
         return calloc(count, size);
@@ -125,7 +125,7 @@ void adv_free(const adv_allocator* a, void* ptr)
         free(ptr);
 }
 
-bool adv_size_mul(size_t a, size_t b, size_t* out)
+bool adv_size_mul(size_t* out, size_t a, size_t b)
 {
     if (a != 0 && b > SIZE_MAX / a)
         return false;

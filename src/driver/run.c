@@ -121,10 +121,10 @@ adv_result adv_demo_run(const adv_run_desc* desc)
 
     char title[256];
     snprintf(title, sizeof title, "advgl: %s", demo->name);
-    r = adv_context_create(&(adv_context_desc){ .platform = desc->platform, .window = desc->window,
+    r = adv_context_create(&run.context,
+                           &(adv_context_desc){ .platform = desc->platform, .window = desc->window,
                                                 .width = w, .height = h, .title = title,
-                                                .stereo = desc->window && demo->stereo },
-                           &run.context);
+                                                .stereo = desc->window && demo->stereo });
     bool initialised = false;
     if (r == ADV_OK) {
         run.ctx.context = run.context;

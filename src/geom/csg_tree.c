@@ -19,7 +19,7 @@ bool adv__csg_reserve(const adv_allocator* a, void** array, size_t* capacity, si
     while (cap < need)
         cap = cap > max / 2 ? max : cap * 2;
     size_t bytes;
-    if (!adv_size_mul(cap, elem, &bytes))
+    if (!adv_size_mul(&bytes, cap, elem))
         return false;
     void* p = adv_alloc(a, bytes);
     if (!p)
@@ -51,7 +51,7 @@ void* adv__csg_stack_push(adv__csg_stack* s)
 {
     if (s->count == s->capacity) {
         size_t cap = s->capacity * 2 + 64, bytes;
-        if (!adv_size_mul(cap, s->elem, &bytes))
+        if (!adv_size_mul(&bytes, cap, s->elem))
             return NULL;
         unsigned char* p = adv_alloc(s->allocator, bytes);
         if (!p)

@@ -117,8 +117,8 @@ static adv_result check_desc(const adv_dof_desc* d, const char* fn)
     return ADV_OK;
 }
 
-adv_result adv_dof_sample_compute(const adv_dof_desc* desc, mat4 view, adv_dof_offset offset,
-                                  adv_dof_sample* out)
+adv_result adv_dof_sample_compute(adv_dof_sample* out, mat4 view, adv_dof_offset offset,
+                                  const adv_dof_desc* desc)
 {
     ADV_ASSERT(desc && view && out);
     const char* fn = "adv_dof_sample_compute";

@@ -69,7 +69,7 @@ static double step_count(const adv_depth_desc* d)
     return ldexp(1.0, (int)d->bits) - 1.0;
 }
 
-adv_result adv_depth_window_z(const adv_depth_desc* desc, double distance, double* out)
+adv_result adv_depth_window_z(double* out, double distance, const adv_depth_desc* desc)
 {
     ADV_ASSERT(desc && out);
     adv_result r = check_planes(desc, "adv_depth_window_z");

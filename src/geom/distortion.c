@@ -131,8 +131,8 @@ static adv_result camera_setup(const adv_distortion_camera* in, const char* fn, 
     return r;
 }
 
-adv_result adv_distortion_camera_matrices(const adv_distortion_camera* camera,
-                                          adv_distortion_matrices* out)
+adv_result adv_distortion_camera_matrices(adv_distortion_matrices* out,
+                                          const adv_distortion_camera* camera)
 {
     ADV_ASSERT(camera && out);
     adv_distortion_camera c;
@@ -190,7 +190,7 @@ static void screen_aligned_view(mat4 view, const screen_frame* f, const double e
     }
 }
 
-adv_result adv_distortion_offaxis(const adv_offaxis_desc* desc, adv_offaxis_view* out)
+adv_result adv_distortion_offaxis(adv_offaxis_view* out, const adv_offaxis_desc* desc)
 {
     ADV_ASSERT(desc && out);
     const char* fn = "adv_distortion_offaxis";
@@ -316,7 +316,7 @@ static adv_result keystone_corners(const adv_flat_screen* s, mat4 vp, double zne
     return ADV_OK;
 }
 
-adv_result adv_distortion_keystone(const adv_keystone_desc* desc, adv_keystone* out)
+adv_result adv_distortion_keystone(adv_keystone* out, const adv_keystone_desc* desc)
 {
     ADV_ASSERT(desc && out);
     const char* fn = "adv_distortion_keystone";

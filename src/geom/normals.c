@@ -147,7 +147,7 @@ static void* scratch_array(scratch* s, size_t count, size_t elem, bool zero, boo
     void* p = NULL;
     if (zero)
         p = adv_calloc(s->a, count, elem);
-    else if (adv_size_mul(count, elem, &bytes))
+    else if (adv_size_mul(&bytes, count, elem))
         p = adv_alloc(s->a, bytes);
     *ok = p != NULL;
     return p;

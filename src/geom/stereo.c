@@ -72,8 +72,8 @@ static void toe_in_eye(const adv_stereo_desc* d, adv_stereo_view* v)
     v->toe_in_degrees = atan(fabs(v->eye_x) / d->fusion_distance) * (180.0 / GLM_PI);
 }
 
-adv_result adv_stereo_eye_compute(const adv_stereo_desc* desc, adv_stereo_eye eye,
-                                  adv_stereo_view* out)
+adv_result adv_stereo_eye_compute(adv_stereo_view* out, adv_stereo_eye eye,
+                                  const adv_stereo_desc* desc)
 {
     ADV_ASSERT(desc && out);
     const char* fn = "adv_stereo_eye_compute";

@@ -41,7 +41,7 @@ typedef struct layout {
 static size_t carve(layout* l, size_t count, size_t elem)
 {
     size_t off = l->size, bytes;
-    if (!l->ok || !adv_size_mul(count, elem, &bytes) || bytes > SIZE_MAX / 2 - off) {
+    if (!l->ok || !adv_size_mul(&bytes, count, elem) || bytes > SIZE_MAX / 2 - off) {
         l->ok = false;
         return 0;
     }

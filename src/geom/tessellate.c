@@ -155,7 +155,7 @@ adv_result adv_mesh_split_quads(adv_mesh* dst, const adv_mesh* src,
     }
     size_t tris = adv_mesh_triangle_count(src);
     size_t idx_count;
-    if (!adv_size_mul(tris, 3, &idx_count))
+    if (!adv_size_mul(&idx_count, tris, 3))
         return ADV_ERR_LIMIT;
     r = adv_mesh_init(dst, src->vertex_count, adv_mesh_attribs_of(src), tris, idx_count,
                       d.allocator);

@@ -80,7 +80,7 @@ static bool vertex_bytes(const attribute_block* blocks, size_t vertex_count, siz
         size_t n;
         if (!blocks[i].data)
             continue;
-        if (!adv_size_mul(vertex_count, (size_t)blocks[i].components * sizeof(float), &n) ||
+        if (!adv_size_mul(&n, vertex_count, (size_t)blocks[i].components * sizeof(float)) ||
             total + n < total)
             return false;
         total += n;
@@ -112,7 +112,7 @@ adv_result adv_gl_mesh_init(adv_gl_mesh* m, const adv_gl_mesh_desc* desc)
     size_t count = desc->indices ? desc->index_count : desc->vertex_count;
     size_t bytes = 0, index_bytes = 0;
     if (count > INT_MAX || !vertex_bytes(blocks, desc->vertex_count, &bytes) ||
-        !adv_size_mul(desc->index_count, sizeof(uint32_t), &index_bytes) ||
+        !adv_size_mul(&index_bytes, desc->index_count, sizeof(uint32_t)) ||
         index_bytes > (size_t)PTRDIFF_MAX) {
         adv_logf(ADV_LOG_ERROR, "adv_gl_mesh_init: %zu vertices, %zu indices: too large",
                  desc->vertex_count, desc->index_count);

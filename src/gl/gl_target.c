@@ -228,11 +228,11 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv_target_resolve(t);
-    return adv_gl_read_pixels(t->fbo, 0, 0, t->width, t->height, type, img);
+    return adv_gl_read_pixels(img, t->fbo, 0, 0, t->width, t->height, type);
 }
 
-adv_result adv_gl_read_pixels(GLuint fbo, int x, int y, int width, int height,
-                              adv_pixel_type type, adv_image* img)
+adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width,
+                              int height, adv_pixel_type type)
 {
     ADV_ASSERT(img);
     *img = (adv_image){ 0 };

@@ -9,7 +9,7 @@ adv_result adv_stereo_anaglyph_draw(const adv_stereo_desc* rig, const adv_anagly
     /* 1. Both views first: an invalid rig draws nothing. */
     adv_stereo_view views[ADV_STEREO_EYE_COUNT];
     for (int eye = 0; eye < ADV_STEREO_EYE_COUNT; eye++) {
-        adv_result r = adv_stereo_eye_compute(rig, (adv_stereo_eye)eye, &views[eye]);
+        adv_result r = adv_stereo_eye_compute(&views[eye], (adv_stereo_eye)eye, rig);
         if (r != ADV_OK)
             return r;
     }

@@ -38,7 +38,7 @@ typedef struct tess_state {
 static bool grow(const adv_allocator* a, void** p, size_t len, size_t new_cap, size_t elem)
 {
     size_t bytes;
-    if (!adv_size_mul(new_cap, elem, &bytes))
+    if (!adv_size_mul(&bytes, new_cap, elem))
         return false;
     void* q = adv_alloc(a, bytes);
     if (!q)

@@ -199,7 +199,7 @@ adv_result adv_tex_largest_fit(GLenum target, GLenum internal_format, bool mipma
     return ADV_OK;
 }
 
-void adv_tex_format_limits_query(const adv_tex_format* f, adv_tex_format_limits* out)
+void adv_tex_format_limits_query(adv_tex_format_limits* out, const adv_tex_format* f)
 {
     ADV_ASSERT(f && out);
     *out = (adv_tex_format_limits){ .format = f };

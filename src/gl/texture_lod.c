@@ -158,7 +158,7 @@ adv_result adv_texture_lod_set(GLenum target, GLuint texture, const adv_texture_
     return r;
 }
 
-adv_result adv_texture_lod_get(GLenum target, GLuint texture, adv_texture_lod* lod)
+adv_result adv_texture_lod_get(adv_texture_lod* lod, GLenum target, GLuint texture)
 {
     ADV_ASSERT(lod);
     *lod = adv_texture_lod_default();

@@ -141,8 +141,8 @@ static adv_result read_tile(tile_run* run, const adv_tile_view* v)
 {
     adv_image px;
     int m = (int)run->desc->margin;
-    adv_result r = adv_gl_read_pixels(run->target.fbo, m, m, (int)v->tile.width, (int)v->tile.height,
-                                      ADV_PIXEL_U8, &px);
+    adv_result r = adv_gl_read_pixels(&px, run->target.fbo, m, m, (int)v->tile.width,
+                                      (int)v->tile.height, ADV_PIXEL_U8);
     if (r != ADV_OK)
         return r;
     /* Every tile of a row has the row's height, so readback row k is band row k. */

@@ -53,8 +53,8 @@ static double pixel_diff(const adv_image* a, const void* row_a, const adv_image*
     return worst;
 }
 
-adv_result adv_image_compare(const adv_image* a, const adv_image* b, double tolerance,
-                             adv_image_comparison* out)
+adv_result adv_image_compare(adv_image_comparison* out, const adv_image* a, const adv_image* b,
+                             double tolerance)
 {
     ADV_ASSERT(a && b && out && a->pixels && b->pixels);
     ADV_ASSERT(tolerance >= 0.0);

@@ -156,7 +156,7 @@ static adv_mesh_format load_format(const adv_mesh_load_desc* d, const char* name
     return f;
 }
 
-adv_result adv_mesh_load(const char* path, adv_mesh* out, const adv_mesh_load_desc* desc)
+adv_result adv_mesh_load(adv_mesh* out, const char* path, const adv_mesh_load_desc* desc)
 {
     ADV_ASSERT(path && out);
     *out = (adv_mesh){ 0 };
@@ -177,7 +177,7 @@ adv_result adv_mesh_load(const char* path, adv_mesh* out, const adv_mesh_load_de
     return r;
 }
 
-adv_result adv_mesh_load_memory(const void* data, size_t size, const char* name, adv_mesh* out,
+adv_result adv_mesh_load_memory(adv_mesh* out, const void* data, size_t size, const char* name,
                                 const adv_mesh_load_desc* desc)
 {
     ADV_ASSERT((data || size == 0) && out);

@@ -415,7 +415,7 @@ static adv_result read_source(const source* src, const char* name, adv_image* im
     return r;
 }
 
-adv_result adv_png_read_memory(const void* data, size_t size, const char* name, adv_image* img,
+adv_result adv_png_read_memory(adv_image* img, const void* data, size_t size, const char* name,
                                const adv_png_read_desc* desc)
 {
     ADV_ASSERT(img && (data || size == 0));
@@ -424,7 +424,7 @@ adv_result adv_png_read_memory(const void* data, size_t size, const char* name, 
     return read_source(&src, name ? name : "<memory>", img, desc);
 }
 
-adv_result adv_png_read(const char* path, adv_image* img, const adv_png_read_desc* desc)
+adv_result adv_png_read(adv_image* img, const char* path, const adv_png_read_desc* desc)
 {
     ADV_ASSERT(path && img);
     memset(img, 0, sizeof *img);
@@ -578,8 +578,8 @@ adv_result adv_png_writer_open(adv_png_writer** out, const char* path, uint32_t 
     w->channels = channels;
     w->bit_depth = desc && desc->bit_depth ? desc->bit_depth : 8;
     size_t samples;
-    if (!adv_size_mul(width, channels, &samples) ||
-        !adv_size_mul(samples, w->bit_depth / 8, &w->row_bytes) ||
+    if (!adv_size_mul(&samples, width, channels) ||
+        !adv_size_mul(&w->row_bytes, samples, w->bit_depth / 8) ||
         !(w->row = malloc(w->row_bytes))) {
         adv_logf(ADV_LOG_ERROR, "%s: out of memory for a %u-pixel row", path, width);
         free_writer(w);

@@ -285,7 +285,7 @@ static bool cache_valid(const char* path, const adv_roamgen_desc* d, bool* prese
               info->tile_size == d->tile_size;
     adv_image last = { 0 };
     if (ok && adv_image_init(&last, 1, 1, 3, ADV_PIXEL_U8, NULL) == ADV_OK)
-        ok = adv_tiled_image_read_rect(t, d->size - 1, d->size - 1, &last) == ADV_OK;
+        ok = adv_tiled_image_read_rect(t, &last, d->size - 1, d->size - 1) == ADV_OK;
     adv_image_deinit(&last);
     adv_tiled_image_close(t);
     return ok;

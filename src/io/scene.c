@@ -214,13 +214,13 @@ static adv_result load_mesh(const adv__scene_ctx* c, const adv_scene_primitive* 
 {
     adv_mesh_load_desc d = { .allocator = c->allocator };
     if (adv_mesh_format_from_path(p->mesh_path) == ADV_MESH_FORMAT_GLTF)
-        return adv_mesh_load(p->mesh_path, out, &d);
+        return adv_mesh_load(out, p->mesh_path, &d);
     char* data;
     size_t size;
     adv_result r = adv__read_file(p->mesh_path, label, MESH_MAX_FILE_SIZE, c->allocator, &data,
                                   &size);
     if (r == ADV_OK)
-        r = adv_mesh_load_memory(data, size, label, out, &d);
+        r = adv_mesh_load_memory(out, data, size, label, &d);
     adv_free(c->allocator, data);
     return r;
 }
@@ -383,8 +383,8 @@ static adv_result parse(const char* json, size_t size, const adv__scene_ctx* c, 
     return r == ADV_OK ? build(c, s, &given) : r;
 }
 
-adv_result adv_scene_parse(const char* json, size_t size, const char* name, const char* base_dir,
-                           adv_scene* out, const adv_allocator* allocator)
+adv_result adv_scene_parse(adv_scene* out, const char* json, size_t size, const char* name,
+                           const char* base_dir, const adv_allocator* allocator)
 {
     ADV_ASSERT(out && (json || size == 0));
     *out = (adv_scene){ .allocator = allocator };
@@ -404,7 +404,7 @@ static char* dir_of(const char* path, const adv_allocator* a)
     return adv__scene_strndup(a, path, slash == path ? 1 : (size_t)(slash - path));
 }
 
-adv_result adv_scene_load(const char* path, adv_scene* out, const adv_allocator* allocator)
+adv_result adv_scene_load(adv_scene* out, const char* path, const adv_allocator* allocator)
 {
     ADV_ASSERT(path && out);
     *out = (adv_scene){ .allocator = allocator };
@@ -425,7 +425,7 @@ adv_result adv_scene_load(const char* path, adv_scene* out, const adv_allocator*
         adv_free(allocator, data);
         return adv__scene_fail(&c, ADV_ERR_OUT_OF_MEMORY, "", "out of memory");
     }
-    r = adv_scene_parse(data, size, path, dir, out, allocator);
+    r = adv_scene_parse(out, data, size, path, dir, allocator);
     adv_free(allocator, dir);
     adv_free(allocator, data);
     return r;

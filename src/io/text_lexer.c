@@ -146,7 +146,7 @@ void* adv__vec_push(adv__vec* v, size_t n)
         while (cap < need)
             cap = cap > SIZE_MAX / 2 ? need : cap * 2;
         size_t bytes;
-        if (!adv_size_mul(cap, v->elem_size, &bytes))
+        if (!adv_size_mul(&bytes, cap, v->elem_size))
             return NULL;
         void* p = adv_alloc(v->allocator, bytes);
         if (!p)

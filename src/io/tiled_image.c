@@ -767,7 +767,7 @@ static adv_result copy_tile(adv_tiled_image* t, uint32_t column, uint32_t row, u
     return ADV_OK;
 }
 
-adv_result adv_tiled_image_read_rect(adv_tiled_image* t, uint64_t x, uint64_t y, adv_image* dst)
+adv_result adv_tiled_image_read_rect(adv_tiled_image* t, adv_image* dst, uint64_t x, uint64_t y)
 {
     ADV_ASSERT(t && dst && dst->pixels && dst->type == ADV_PIXEL_U8 &&
                dst->channels == t->info.channels);
@@ -791,7 +791,7 @@ adv_result adv_tiled_image_read_rect(adv_tiled_image* t, uint64_t x, uint64_t y,
 
 static adv_result roam_read(void* user, uint64_t x, uint64_t y, adv_image* dst)
 {
-    return adv_tiled_image_read_rect(user, x, y, dst);
+    return adv_tiled_image_read_rect(user, dst, x, y);
 }
 
 adv_roam_source adv_tiled_image_roam_source(adv_tiled_image* t)

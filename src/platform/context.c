@@ -25,7 +25,7 @@ const char* adv_platform_name(adv_platform p)
     return (unsigned)p < ADV_PLATFORM_COUNT ? platform_names[p] : "unknown";
 }
 
-bool adv_platform_parse(const char* name, adv_platform* out)
+bool adv_platform_parse(adv_platform* out, const char* name)
 {
     ADV_ASSERT(name && out);
     for (int i = 0; i < ADV_PLATFORM_COUNT; i++) {
@@ -217,7 +217,7 @@ static adv_result try_platform(adv_context* ctx, adv_platform p, const adv_conte
     return r;
 }
 
-adv_result adv_context_create(const adv_context_desc* desc, adv_context** out)
+adv_result adv_context_create(adv_context** out, const adv_context_desc* desc)
 {
     ADV_ASSERT(out);
     *out = NULL;

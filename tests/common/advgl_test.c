@@ -123,7 +123,7 @@ void adv_test_assert_images_close(const char* test, const adv_image* actual,
                                   const adv_image* expected, double tolerance)
 {
     adv_image_comparison c;
-    adv_result r = adv_image_compare(actual, expected, tolerance, &c);
+    adv_result r = adv_image_compare(&c, actual, expected, tolerance);
     if (r != ADV_OK)
         fail_msg("%s: images not comparable: %s", test, adv_result_string(r));
     if (c.over_tolerance > 0) {

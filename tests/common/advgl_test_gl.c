@@ -4,7 +4,7 @@
 adv_context* adv_test_context(void)
 {
     adv_context* ctx = NULL;
-    adv_result r = adv_context_create(&(adv_context_desc){ 0 }, &ctx);
+    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ 0 });
     if (r != ADV_OK)
         fail_msg("no headless GL context: %s", adv_result_string(r));
     return ctx;

@@ -38,7 +38,7 @@ enum { N = 129, MID = 64 }; /* odd size: pixel MID's centre is on the axis exact
 
 static void parse_in(const char* json, const char* base_dir, adv_scene* s)
 {
-    adv_result r = adv_scene_parse(json, strlen(json), "test.json", base_dir, s, NULL);
+    adv_result r = adv_scene_parse(s, json, strlen(json), "test.json", base_dir, NULL);
     assert_int_equal(r, ADV_OK);
 }
 
@@ -568,7 +568,7 @@ static void test_ids_png(void** state)
     const char* path = adv_test_out_path("csg_raycast/ids_png_roundtrip.png");
     assert_int_equal(csg_raycast_write_ids_png(path, &t.ids), ADV_OK);
     adv_image back;
-    assert_int_equal(adv_png_read(path, &back, NULL), ADV_OK);
+    assert_int_equal(adv_png_read(&back, path, NULL), ADV_OK);
     assert_int_equal(back.channels, 3);
     int bx, by; /* a pixel of the backdrop box beside the ball */
     pixel_of(&t, 1.8, 1.8, -2.8, &bx, &by);

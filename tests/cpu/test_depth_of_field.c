@@ -66,7 +66,7 @@ static pixel project(const adv_dof_sample* s, const double world[4])
 static adv_dof_sample sample(const adv_dof_desc* d, mat4 view, adv_dof_offset o)
 {
     adv_dof_sample s;
-    assert_int_equal(adv_dof_sample_compute(d, view, o, &s), ADV_OK);
+    assert_int_equal(adv_dof_sample_compute(&s, view, o, d), ADV_OK);
     return s;
 }
 
@@ -238,34 +238,34 @@ static void test_bad_parameters(void** st)
     const adv_dof_offset o = { 0.5f, 0 };
     adv_dof_desc d = perspective_camera();
     d.focus = 0;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "focus 0");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "focus 0");
     d.focus = NAN;
     expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "focus");
     d = perspective_camera(), d.aperture = -0.1;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "aperture -0.1");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aperture -0.1");
     d = perspective_camera(), d.fovy_degrees = 180;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "fovy_degrees 180");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "fovy_degrees 180");
     d = perspective_camera(), d.aspect = 0;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "aspect 0");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aspect 0");
     d = perspective_camera(), d.znear = 2, d.zfar = 2;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "zfar 2");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "zfar 2");
     d = perspective_camera(), d.znear = -1;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "znear -1");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "znear -1");
     d = frustum_camera(), d.right = d.left;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "need right > left");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "need right > left");
     d = frustum_camera(), d.top = INFINITY;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "top inf");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "top inf");
     d = perspective_camera(), d.projection = (adv_dof_projection)5;
-    expect_invalid(adv_dof_sample_compute(&d, view, o, &out), "projection 5");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "projection 5");
     d = perspective_camera();
-    expect_invalid(adv_dof_sample_compute(&d, view, (adv_dof_offset){ NAN, 0 }, &out),
+    expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d),
                    "offset");
     expect_invalid(adv_dof_coc_pixels(&d, 0, &c), "distance 0");
     expect_invalid(adv_dof_coc_pixels(&d, -3, &c), "distance -3");
     d.width = 0;
     expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "width 0");
     /* A zeroed desc is no camera: refused rather than dividing by zero. */
-    expect_invalid(adv_dof_sample_compute(&(adv_dof_desc){ 0 }, view, o, &out),
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }),
                    "fovy_degrees 0");
     /* Outputs untouched. */
     assert_true(out.eye_x == 7 && c == 7);

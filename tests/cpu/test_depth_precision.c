@@ -17,7 +17,7 @@ static adv_depth_desc persp(double n, double f, uint32_t bits)
 static double wz(const adv_depth_desc* d, double distance)
 {
     double z = NAN;
-    assert_int_equal(adv_depth_window_z(d, distance, &z), ADV_OK);
+    assert_int_equal(adv_depth_window_z(&z, distance, d), ADV_OK);
     return z;
 }
 
@@ -235,14 +235,14 @@ static void test_bad_inputs(void** st)
                                           persp(5, 4, 24), persp(NAN, 10, 24),
                                           persp(1, INFINITY, 24) };
     for (size_t i = 0; i < sizeof bad_planes / sizeof bad_planes[0]; i++) {
-        expect_invalid(adv_depth_window_z(&bad_planes[i], 2, &out), "znear");
+        expect_invalid(adv_depth_window_z(&out, 2, &bad_planes[i]), "znear");
         expect_invalid(adv_depth_eye_distance(&bad_planes[i], 0.5, &out), "znear");
         expect_invalid(adv_depth_resolution(&bad_planes[i], 2, &out), "znear");
     }
     adv_depth_desc d = persp(1, 100, 24);
-    expect_invalid(adv_depth_window_z(&d, 0, &out), "distance 0");
-    expect_invalid(adv_depth_window_z(&d, -3, &out), "distance -3");
-    expect_invalid(adv_depth_window_z(&d, NAN, &out), "distance");
+    expect_invalid(adv_depth_window_z(&out, 0, &d), "distance 0");
+    expect_invalid(adv_depth_window_z(&out, -3, &d), "distance -3");
+    expect_invalid(adv_depth_window_z(&out, NAN, &d), "distance");
     expect_invalid(adv_depth_eye_distance(&d, 1.5, &out), "window z 1.5");
     expect_invalid(adv_depth_eye_distance(&d, -0.1, &out), "window z -0.1");
     expect_invalid(adv_depth_resolution(&d, 0.5, &out), "outside [znear 1, zfar 100]");

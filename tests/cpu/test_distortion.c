@@ -35,7 +35,7 @@ static void test_offaxis_centred_is_symmetric(void** state)
     (void)state;
     adv_offaxis_view v;
     adv_offaxis_desc d = { .screen = centred_screen, .znear = 0.1, .zfar = 10 };
-    assert_int_equal(adv_distortion_offaxis(&d, &v), ADV_OK);
+    assert_int_equal(adv_distortion_offaxis(&v, &d), ADV_OK);
     /* advgl/stereo.h's window: -W n / (2 D) .. W n / (2 D). */
     assert_near(v.left, -0.4 * 0.1 / 1.2, 1e-12);
     assert_near(v.right, 0.4 * 0.1 / 1.2, 1e-12);
@@ -58,7 +58,7 @@ static void test_offaxis_offcentre_formula(void** state)
     adv_offaxis_view v;
     adv_offaxis_desc d = { .screen = centred_screen, .eye = { 0.1, 0.05, 0.0 }, .znear = 0.1,
                            .zfar = 10 };
-    assert_int_equal(adv_distortion_offaxis(&d, &v), ADV_OK);
+    assert_int_equal(adv_distortion_offaxis(&v, &d), ADV_OK);
     double k = 0.1 / 0.6;
     assert_near(v.left, (-0.2 - 0.1) * k, 1e-12);
     assert_near(v.right, (0.2 - 0.1) * k, 1e-12);
@@ -91,7 +91,7 @@ static void test_offaxis_corners_land_on_image_corners(void** state)
         d.screen.lower_left[a] = world[0][a], d.screen.lower_right[a] = world[1][a],
         d.screen.upper_left[a] = world[2][a];
     adv_offaxis_view v;
-    assert_int_equal(adv_distortion_offaxis(&d, &v), ADV_OK);
+    assert_int_equal(adv_distortion_offaxis(&v, &d), ADV_OK);
     const double ndc[4][2] = { { -1, -1 }, { 1, -1 }, { -1, 1 }, { 1, 1 } };
     for (int i = 0; i < 4; i++) {
         double c[4];
@@ -119,7 +119,7 @@ static void test_keystone_maps_corners_exactly(void** state)
     (void)state;
     adv_keystone_desc d = keystone_setup();
     adv_keystone k;
-    assert_int_equal(adv_distortion_keystone(&d, &k), ADV_OK);
+    assert_int_equal(adv_distortion_keystone(&k, &d), ADV_OK);
     const double st[4][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 1 } };
     for (int i = 0; i < 4; i++) {
         double got[2];
@@ -149,8 +149,8 @@ static void test_keystone_interior_points(void** state)
     adv_keystone_desc d = keystone_setup();
     adv_keystone k;
     adv_distortion_matrices m;
-    assert_int_equal(adv_distortion_keystone(&d, &k), ADV_OK);
-    assert_int_equal(adv_distortion_camera_matrices(&d.projector, &m), ADV_OK);
+    assert_int_equal(adv_distortion_keystone(&k, &d), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&m, &d.projector), ADV_OK);
     for (int i = 0; i <= 8; i++) {
         double s = i / 8.0, t = (i * 3 % 8) / 8.0;
         double p[3] = { -0.8 + 1.6 * s, -0.6 + 1.2 * t, -3 }, c[4], got[2];
@@ -239,8 +239,8 @@ static void check_warp_grid(adv_curved_screen s)
     assert_int_equal(adv_warp_grid_build(&m, &d, &counting), ADV_OK);
     assert_true(m.face_count > 0 && m.face_count <= 2 * 24 * 18);
     adv_distortion_matrices pm, om;
-    assert_int_equal(adv_distortion_camera_matrices(&d.projector, &pm), ADV_OK);
-    assert_int_equal(adv_distortion_camera_matrices(&d.observer, &om), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&pm, &d.projector), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&om, &d.observer), ADV_OK);
     mat4 inv;
     glm_mat4_inv(pm.view_projection, inv);
     /* Rays through rim vertices, rounded to float, may leave the extent by a hair: cast them
@@ -290,25 +290,25 @@ static void test_bad_offaxis_and_keystone(void** state)
     adv_test_log_clear();
     adv_offaxis_view v;
     adv_offaxis_desc d = { .screen = centred_screen, .eye = { 0, 0, -1 } };
-    expect_error(adv_distortion_offaxis(&d, &v), "behind the screen plane");
+    expect_error(adv_distortion_offaxis(&v, &d), "behind the screen plane");
     d.eye[2] = 0, d.screen.lower_right[0] = -0.2; /* lower_right on lower_left */
-    expect_error(adv_distortion_offaxis(&d, &v), "degenerate");
+    expect_error(adv_distortion_offaxis(&v, &d), "degenerate");
     d.screen = centred_screen, d.screen.upper_left[0] = 0.1; /* a parallelogram */
-    expect_error(adv_distortion_offaxis(&d, &v), "not a rectangle");
+    expect_error(adv_distortion_offaxis(&v, &d), "not a rectangle");
     d.screen = centred_screen, d.znear = 2, d.zfar = 1;
-    expect_error(adv_distortion_offaxis(&d, &v), "znear");
+    expect_error(adv_distortion_offaxis(&v, &d), "znear");
 
     adv_keystone k;
     adv_keystone_desc kd = keystone_setup();
     kd.projector.position[2] = -4; /* behind the wall */
-    expect_error(adv_distortion_keystone(&kd, &k), "behind the screen plane");
+    expect_error(adv_distortion_keystone(&k, &kd), "behind the screen plane");
     kd = keystone_setup(), kd.projector.target[2] = 5; /* in front, looking away */
-    expect_error(adv_distortion_keystone(&kd, &k), "behind the projector");
+    expect_error(adv_distortion_keystone(&k, &kd), "behind the projector");
     kd = keystone_setup(), kd.projector.fovy_degrees = 180;
-    expect_error(adv_distortion_keystone(&kd, &k), "fovy_degrees 180");
+    expect_error(adv_distortion_keystone(&k, &kd), "fovy_degrees 180");
     kd = keystone_setup(), kd.projector.up[1] = 0, kd.projector.up[2] = -1;
     kd.projector.target[0] = 0.1, kd.projector.target[1] = 0.8;
-    expect_error(adv_distortion_keystone(&kd, &k), "parallel");
+    expect_error(adv_distortion_keystone(&k, &kd), "parallel");
 }
 
 static void test_bad_screens_and_grids(void** state)

@@ -311,10 +311,10 @@ static void test_compare_identical(void** state)
     assert_int_equal(adv_image_convert(&b, &a, 3, ADV_PIXEL_F32), ADV_OK);
     adv_image_comparison c;
     /* U8 against its F32 conversion: the same values on the normalised scale. */
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_OK);
     assert_true(c.max_abs_diff < 1e-7);
     assert_int_equal(c.over_tolerance, 0);
-    assert_int_equal(adv_image_compare(&a, &a, 0.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &a, 0.0), ADV_OK);
     assert_true(c.max_abs_diff == 0.0);
     assert_true(c.mse == 0.0);
     assert_true(isinf(c.psnr) && c.psnr > 0);
@@ -331,7 +331,7 @@ static void test_compare_one_step(void** state)
     assert_int_equal(adv_image_init(&b, 8, 5, 4, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_image_row_u8(&b, 2)[3 * 4 + 1] = 1; /* pixel (3, 2), green, one step */
     adv_image_comparison c;
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_OK);
     assert_near(c.max_abs_diff, 1.0 / 255.0, 1e-7);
     assert_int_equal(c.max_x, 3);
     assert_int_equal(c.max_y, 2);
@@ -340,21 +340,21 @@ static void test_compare_one_step(void** state)
     assert_near(c.psnr, 10.0 * log10(1.0 / mse), 1e-5);
     assert_int_equal(c.over_tolerance, 1);
     /* A tolerance of 1/255 forgives one 8-bit step... */
-    assert_int_equal(adv_image_compare(&a, &b, 1.0 / 255.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 1.0 / 255.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 0);
     /* ... whatever the types compared, */
     adv_image bf;
     assert_int_equal(adv_image_convert(&bf, &b, 4, ADV_PIXEL_F32), ADV_OK);
-    assert_int_equal(adv_image_compare(&a, &bf, 1.0 / 255.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &bf, 1.0 / 255.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 0);
-    assert_int_equal(adv_image_compare(&bf, &a, 1.0 / 255.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &bf, &a, 1.0 / 255.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 0);
     /* but not two steps, nor a step and a little more. */
     adv_image_row_f32(&bf, 2)[3 * 4 + 1] = 1.0f / 255.0f + 1e-5f;
-    assert_int_equal(adv_image_compare(&a, &bf, 1.0 / 255.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &bf, 1.0 / 255.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 1);
     adv_image_row_u8(&b, 2)[3 * 4 + 1] = 2;
-    assert_int_equal(adv_image_compare(&a, &b, 1.0 / 255.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 1.0 / 255.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 1);
     adv_image_deinit(&bf);
     adv_image_deinit(&a);
@@ -371,12 +371,12 @@ static void test_compare_first_max_and_counts(void** state)
     adv_image_set(&a, 0, 3, 0, -0.5f); /* same |diff|, later */
     adv_image_set(&a, 3, 0, 0, 0.1f);
     adv_image_comparison c;
-    assert_int_equal(adv_image_compare(&a, &b, 0.2, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.2), ADV_OK);
     assert_near(c.max_abs_diff, 0.5, 1e-12);
     assert_int_equal(c.max_x, 2);
     assert_int_equal(c.max_y, 1);
     assert_int_equal(c.over_tolerance, 2);
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 3);
     assert_near(c.mse, (0.25 + 0.25 + 0.1f * 0.1f) / 16.0, 1e-9);
     adv_image_deinit(&a);
@@ -391,12 +391,12 @@ static void test_compare_nan_is_a_difference(void** state)
     assert_int_equal(adv_image_init(&b, 2, 1, 1, ADV_PIXEL_F32, NULL), ADV_OK);
     adv_image_set(&a, 1, 0, 0, NAN);
     adv_image_comparison c;
-    assert_int_equal(adv_image_compare(&a, &b, 0.5, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.5), ADV_OK);
     assert_int_equal(c.over_tolerance, 1);
     assert_true(isinf(c.max_abs_diff));
     assert_int_equal(c.max_x, 1);
     adv_image_set(&b, 1, 0, 0, NAN);
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_OK);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_OK);
     assert_int_equal(c.over_tolerance, 0);
     adv_image_deinit(&a);
     adv_image_deinit(&b);
@@ -410,13 +410,13 @@ static void test_compare_shape_mismatch(void** state)
     assert_int_equal(adv_image_init(&a, 4, 4, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     assert_int_equal(adv_image_init(&b, 4, 5, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_image_comparison c;
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("4 x 4 x 3 vs 4 x 5 x 3"));
     assert_int_equal(adv_image_diff(&d, &a, &b, 0.0), ADV_ERR_INVALID_ARGUMENT);
     assert_null(d.pixels);
     adv_image_deinit(&b);
     assert_int_equal(adv_image_init(&b, 4, 4, 4, ADV_PIXEL_U8, NULL), ADV_OK);
-    assert_int_equal(adv_image_compare(&a, &b, 0.0, &c), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_image_compare(&c, &a, &b, 0.0), ADV_ERR_INVALID_ARGUMENT);
     adv_image_deinit(&a);
     adv_image_deinit(&b);
 }

@@ -429,13 +429,13 @@ static void test_corpus_every_file_rejected(void** state)
         char* path = data_path("bad", names[i]);
         adv_mesh m;
         adv_test_log_clear();
-        expect_failure(adv_mesh_load(path, &m, NULL), &m, e->result, path, e->message);
+        expect_failure(adv_mesh_load(&m, path, NULL), &m, e->result, path, e->message);
         /* From memory, named by its file name: the same result and message. */
         size_t size = 0;
         uint8_t* bytes = load_file(path, &size);
         assert_true(bytes || size == 0);
         adv_test_log_clear();
-        expect_failure(adv_mesh_load_memory(bytes, size, names[i], &m, NULL), &m, e->result,
+        expect_failure(adv_mesh_load_memory(&m, bytes, size, names[i], NULL), &m, e->result,
                        names[i], e->message);
         free(bytes);
         free(path);
@@ -459,7 +459,7 @@ static void load_model(const char* name, adv_mesh* m, size_t vertices, size_t fa
 {
     char* path = data_path("mesh", name);
     adv_test_log_clear();
-    adv_result r = adv_mesh_load(path, m, NULL);
+    adv_result r = adv_mesh_load(m, path, NULL);
     if (r != ADV_OK)
         fail_msg("%s: %s", name, adv_result_string(r));
     assert_int_equal(adv_test_log_error_count(), 0);
@@ -622,12 +622,12 @@ static void test_models_from_memory_and_by_content(void** state)
     for (int i = 0; i < n; i++) {
         char* path = data_path("mesh", names[i]);
         adv_mesh a, b, c;
-        assert_int_equal(adv_mesh_load(path, &a, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(&a, path, NULL), ADV_OK);
         size_t size;
         uint8_t* bytes = load_file(path, &size);
         assert_non_null(bytes);
-        assert_int_equal(adv_mesh_load_memory(bytes, size, names[i], &b, NULL), ADV_OK);
-        adv_result r = adv_mesh_load_memory(bytes, size, "no extension", &c, NULL);
+        assert_int_equal(adv_mesh_load_memory(&b, bytes, size, names[i], NULL), ADV_OK);
+        adv_result r = adv_mesh_load_memory(&c, bytes, size, "no extension", NULL);
         if (r != ADV_OK)
             fail_msg("%s by content: %s", names[i], adv_result_string(r));
         const adv_mesh* ms[2] = { &b, &c };
@@ -671,7 +671,7 @@ static void test_truncations_and_bit_flips(void** state)
                 copy[len - size - 1] ^= (uint8_t)(1u << ((len - size) % 8));
             adv_mesh m;
             adv_test_log_clear();
-            adv_result r = adv_mesh_load_memory(copy, use, names[i], &m, NULL);
+            adv_result r = adv_mesh_load_memory(&m, copy, use, names[i], NULL);
             if (r == ADV_OK) {
                 assert_int_equal(adv_test_log_error_count(), 0);
                 assert_int_equal(adv_mesh_validate(&m, names[i]), ADV_OK);
@@ -807,7 +807,7 @@ static void test_round_trip_every_format(void** state)
         assert_int_equal(adv_mesh_save(path, &m, &(adv_mesh_save_desc){ .ascii = fc->ascii }),
                          ADV_OK);
         adv_mesh b, c;
-        adv_result r = adv_mesh_load(path, &b, NULL);
+        adv_result r = adv_mesh_load(&b, path, NULL);
         if (r != ADV_OK)
             fail_msg("%s: %s", fc->file, adv_result_string(r));
         assert_int_equal(adv_test_log_error_count(), 0);
@@ -819,7 +819,7 @@ static void test_round_trip_every_format(void** state)
         sprintf(path2, "%s.2%s", again, strrchr(fc->file, '.'));
         assert_int_equal(adv_mesh_save(path2, &b, &(adv_mesh_save_desc){ .ascii = fc->ascii }),
                          ADV_OK);
-        assert_int_equal(adv_mesh_load(path2, &c, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(&c, path2, NULL), ADV_OK);
         assert_int_equal(c.vertex_count, b.vertex_count);
         assert_same_faces(&c, &b);
         assert_floats_close(c.positions, b.positions, 3 * b.vertex_count, 0.0, "position");
@@ -851,10 +851,10 @@ static void test_round_trip_models(void** state)
         char* path = data_path("mesh", names[i]);
         char* out = join(dir, names[i]);
         adv_mesh a, b;
-        assert_int_equal(adv_mesh_load(path, &a, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(&a, path, NULL), ADV_OK);
         bool ascii = strstr(names[i], "ascii") != NULL;
         assert_int_equal(adv_mesh_save(out, &a, &(adv_mesh_save_desc){ .ascii = ascii }), ADV_OK);
-        assert_int_equal(adv_mesh_load(out, &b, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(&b, out, NULL), ADV_OK);
         assert_int_equal(b.vertex_count, a.vertex_count);
         assert_int_equal(adv_mesh_attribs_of(&b), adv_mesh_attribs_of(&a));
         assert_same_faces(&b, &a);
@@ -878,7 +878,7 @@ static adv_result load_text(const char* text, const char* name, adv_mesh* m,
                             const adv_mesh_load_desc* desc)
 {
     adv_test_log_clear();
-    return adv_mesh_load_memory(text, strlen(text), name, m, desc);
+    return adv_mesh_load_memory(m, text, strlen(text), name, desc);
 }
 
 static void test_join_identical_vertices(void** state)
@@ -888,7 +888,7 @@ static void test_join_identical_vertices(void** state)
     adv_mesh m;
     char* path = data_path("mesh", "tetra_binary.stl");
     const adv_mesh_load_desc join = { .join_identical_vertices = true };
-    assert_int_equal(adv_mesh_load(path, &m, &join), ADV_OK);
+    assert_int_equal(adv_mesh_load(&m, path, &join), ADV_OK);
     /* 12 corners, 4 positions, first occurrences in order: 0, 2, 1, 3 of the tetrahedron. */
     assert_int_equal(m.vertex_count, 4);
     static const int order[4] = { 0, 2, 1, 3 };
@@ -902,7 +902,7 @@ static void test_join_identical_vertices(void** state)
 
     /* Attributes count: the 24 corners of cube_attribs differ in normal or texcoord. */
     path = data_path("mesh", "cube_attribs.obj");
-    assert_int_equal(adv_mesh_load(path, &m, &join), ADV_OK);
+    assert_int_equal(adv_mesh_load(&m, path, &join), ADV_OK);
     assert_int_equal(m.vertex_count, 24);
     adv_mesh_deinit(&m);
     free(path);
@@ -941,8 +941,8 @@ static void test_join_matches_brute_force(void** state)
     for (int i = 0; i < n; i++) {
         char* path = data_path("mesh", names[i]);
         adv_mesh plain, joined;
-        assert_int_equal(adv_mesh_load(path, &plain, NULL), ADV_OK);
-        assert_int_equal(adv_mesh_load(path, &joined, &(adv_mesh_load_desc){
+        assert_int_equal(adv_mesh_load(&plain, path, NULL), ADV_OK);
+        assert_int_equal(adv_mesh_load(&joined, path, &(adv_mesh_load_desc){
                                                           .join_identical_vertices = true }),
                          ADV_OK);
         size_t nv = plain.vertex_count, kept = 0;
@@ -1084,7 +1084,7 @@ static void test_format_names_and_detection(void** state)
     /* Binary content with no telling name is no format. */
     static const char junk[8] = { 1, 2, 3, 0, 5, 6, 7, 8 };
     adv_test_log_clear();
-    expect_failure(adv_mesh_load_memory(junk, sizeof junk, "junk", &m, NULL), &m,
+    expect_failure(adv_mesh_load_memory(&m, junk, sizeof junk, "junk", NULL), &m,
                    ADV_ERR_UNSUPPORTED, "junk", "unknown mesh format");
 
     /* Other formats of assimp, by extension: a Collada triangle. */
@@ -1116,25 +1116,25 @@ static void test_size_cap(void** state)
     adv_mesh m;
     const adv_mesh_load_desc small = { .max_file_size = 100 };
     adv_test_log_clear();
-    expect_failure(adv_mesh_load(path, &m, &small), &m, ADV_ERR_LIMIT, path,
+    expect_failure(adv_mesh_load(&m, path, &small), &m, ADV_ERR_LIMIT, path,
                    "exceeds the limit of 100 bytes (adv_mesh_load_desc.max_file_size)");
     size_t size;
     uint8_t* bytes = load_file(path, &size);
     adv_test_log_clear();
-    expect_failure(adv_mesh_load_memory(bytes, size, "prism", &m, &small), &m, ADV_ERR_LIMIT,
+    expect_failure(adv_mesh_load_memory(&m, bytes, size, "prism", &small), &m, ADV_ERR_LIMIT,
                    "prism", "file of 178 bytes exceeds the limit of 100 bytes");
-    assert_int_equal(adv_mesh_load(path, &m, &(adv_mesh_load_desc){ .max_file_size = 178 }),
+    assert_int_equal(adv_mesh_load(&m, path, &(adv_mesh_load_desc){ .max_file_size = 178 }),
                      ADV_OK);
     adv_mesh_deinit(&m);
     free(bytes);
     free(path);
 
     adv_test_log_clear();
-    expect_failure(adv_mesh_load("/no/such/file.obj", &m, NULL), &m, ADV_ERR_IO,
+    expect_failure(adv_mesh_load(&m, "/no/such/file.obj", NULL), &m, ADV_ERR_IO,
                    "/no/such/file.obj", "cannot open: No such file or directory");
     char* dir = data_path("mesh", ".");
     adv_test_log_clear();
-    expect_failure(adv_mesh_load(dir, &m, NULL), &m, ADV_ERR_IO, dir, "is a directory");
+    expect_failure(adv_mesh_load(&m, dir, NULL), &m, ADV_ERR_IO, dir, "is a directory");
     free(dir);
 }
 
@@ -1163,13 +1163,13 @@ static void test_gltf_external_buffer(void** state)
     write_file(path, json, strlen(json));
     adv_mesh m;
     adv_test_log_clear();
-    assert_int_equal(adv_mesh_load(path, &m, NULL), ADV_OK);
+    assert_int_equal(adv_mesh_load(&m, path, NULL), ADV_OK);
     assert_int_equal(m.vertex_count, 3);
     assert_floats_close(m.positions, xyz, 9, 0.0, "position");
     adv_mesh_deinit(&m);
     /* The buffer counts against the cap. */
     adv_test_log_clear();
-    expect_failure(adv_mesh_load(path, &m, &(adv_mesh_load_desc){ .max_file_size = 480 }), &m,
+    expect_failure(adv_mesh_load(&m, path, &(adv_mesh_load_desc){ .max_file_size = 480 }), &m,
                    ADV_ERR_FORMAT, path, "could not open referenced file \"tri.bin\"");
     adv_test_log_clear();
     expect_failure(load_text(json, "tri.gltf", &m, NULL), &m, ADV_ERR_FORMAT, "tri.gltf",
@@ -1190,7 +1190,7 @@ static void test_allocator_gets_everything_back(void** state)
         adv_allocator a = adv_test_counting_allocator(&c);
         char* path = data_path("mesh", names[i]);
         adv_mesh m;
-        assert_int_equal(adv_mesh_load(path, &m, &(adv_mesh_load_desc){
+        assert_int_equal(adv_mesh_load(&m, path, &(adv_mesh_load_desc){
                                                       .allocator = &a,
                                                       .join_identical_vertices = true }),
                          ADV_OK);
@@ -1221,7 +1221,7 @@ static void test_out_of_memory_every_allocation(void** state)
             adv_allocator a = adv_test_failing_allocator(&f);
             adv_mesh m;
             adv_test_log_clear();
-            r = adv_mesh_load(path, &m, &(adv_mesh_load_desc){ .allocator = &a,
+            r = adv_mesh_load(&m, path, &(adv_mesh_load_desc){ .allocator = &a,
                                                                .join_identical_vertices = true });
             if (r != ADV_OK) {
                 if (r != ADV_ERR_OUT_OF_MEMORY)
@@ -1325,11 +1325,11 @@ static void test_save_errors_leave_nothing(void** state)
     assert_int_equal(adv_mesh_save(path, &m, &as_off), ADV_OK);
     adv_mesh b;
     const adv_mesh_load_desc from_off = { .format = ADV_MESH_FORMAT_OFF };
-    assert_int_equal(adv_mesh_load(path, &b, &from_off), ADV_OK);
+    assert_int_equal(adv_mesh_load(&b, path, &from_off), ADV_OK);
     assert_same_faces(&b, &m);
     adv_mesh_deinit(&b);
     /* And from the content when the name tells nothing. */
-    assert_int_equal(adv_mesh_load(path, &b, NULL), ADV_OK);
+    assert_int_equal(adv_mesh_load(&b, path, NULL), ADV_OK);
     assert_same_faces(&b, &m);
     adv_mesh_deinit(&b);
     free(path);

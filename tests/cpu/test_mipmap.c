@@ -416,7 +416,7 @@ static double shift_mismatch(const adv_image* img, const adv_mip_desc* d)
         assert_int_equal(adv_mip_level(&level, &moved, k, d), ADV_OK);
         adv_image expect = shifted(&base.levels[k], 3, 1);
         adv_image_comparison cmp;
-        assert_int_equal(adv_image_compare(&level, &expect, 0, &cmp), ADV_OK);
+        assert_int_equal(adv_image_compare(&cmp, &level, &expect, 0), ADV_OK);
         worst = fmax(worst, cmp.max_abs_diff);
         adv_image_deinit(&expect);
         adv_image_deinit(&level);
@@ -522,7 +522,7 @@ static double chain_difference(const adv_image* img, const adv_mip_desc* a,
     double worst = 0;
     for (uint32_t k = 0; k < ca.level_count; k++) {
         adv_image_comparison cmp;
-        assert_int_equal(adv_image_compare(&ca.levels[k], &cb.levels[k], 0, &cmp), ADV_OK);
+        assert_int_equal(adv_image_compare(&cmp, &ca.levels[k], &cb.levels[k], 0), ADV_OK);
         worst = fmax(worst, cmp.max_abs_diff);
     }
     adv_mip_chain_deinit(&ca);

@@ -192,14 +192,14 @@ static void test_corpus_every_file_has_its_result(void** state)
         char* path = join(dir, de->d_name);
         adv_image img;
         adv_test_log_clear();
-        check_read(e, adv_png_read(path, &img, NULL), &img, path);
+        check_read(e, adv_png_read(&img, path, NULL), &img, path);
         adv_image from_file = img;
 
         size_t size;
         uint8_t* bytes = load_file(path, &size);
         assert_true(bytes || size == 0);
         adv_test_log_clear();
-        check_read(e, adv_png_read_memory(bytes, size, de->d_name, &img, NULL), &img,
+        check_read(e, adv_png_read_memory(&img, bytes, size, de->d_name, NULL), &img,
                    de->d_name);
         if (e->result == ADV_OK) /* the same pixels both ways */
             assert_images_equal(&img, &from_file);
@@ -217,7 +217,7 @@ static void read_valid(const char* name, adv_image* img, uint32_t w, uint32_t h,
                        uint32_t channels, adv_pixel_type type)
 {
     char* path = data_path(name);
-    assert_int_equal(adv_png_read(path, img, NULL), ADV_OK);
+    assert_int_equal(adv_png_read(img, path, NULL), ADV_OK);
     free(path);
     assert_int_equal(img->width, w);
     assert_int_equal(img->height, h);
@@ -357,7 +357,7 @@ static void test_truncations_and_bit_flips(void** state)
     for (size_t n = 0; n < size; n++) {
         adv_image img;
         adv_test_log_clear();
-        assert_int_equal(adv_png_read_memory(bytes, n, "prefix.png", &img, NULL),
+        assert_int_equal(adv_png_read_memory(&img, bytes, n, "prefix.png", NULL),
                          ADV_ERR_FORMAT);
         assert_null(img.pixels);
         assert_int_equal(adv_test_log_error_count(), 1);
@@ -368,7 +368,7 @@ static void test_truncations_and_bit_flips(void** state)
         bytes[i / 8] ^= (uint8_t)(1u << (i % 8));
         adv_image img;
         adv_test_log_clear();
-        adv_result r = adv_png_read_memory(bytes, size, "flip.png", &img, NULL);
+        adv_result r = adv_png_read_memory(&img, bytes, size, "flip.png", NULL);
         if (r == ADV_OK) {
             assert_int_equal(adv_test_log_error_count(), 0);
         } else {
@@ -394,16 +394,16 @@ static void test_read_limits(void** state)
     setup_log();
     char* path = data_path("valid_rgb8.png"); /* 4 x 3 */
     adv_image img;
-    assert_int_equal(adv_png_read(path, &img, &(adv_png_read_desc){ .max_pixels = 11 }),
+    assert_int_equal(adv_png_read(&img, path, &(adv_png_read_desc){ .max_pixels = 11 }),
                      ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("valid_rgb8.png: dimensions 4 x 3 exceed the limit of "
                                       "11 pixels"));
     assert_null(img.pixels);
-    assert_int_equal(adv_png_read(path, &img, &(adv_png_read_desc){ .max_dimension = 3 }),
+    assert_int_equal(adv_png_read(&img, path, &(adv_png_read_desc){ .max_dimension = 3 }),
                      ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("valid_rgb8.png: dimensions 4 x 3 exceed the limit of "
                                       "3 pixels per side"));
-    assert_int_equal(adv_png_read(path, &img,
+    assert_int_equal(adv_png_read(&img, path,
                                   &(adv_png_read_desc){ .max_pixels = 12, .max_dimension = 4 }),
                      ADV_OK);
     adv_image_deinit(&img);
@@ -417,7 +417,7 @@ static void test_read_uses_allocator(void** state)
     adv_allocator a = adv_test_counting_allocator(&n);
     char* path = data_path("valid_rgba16.png");
     adv_image img;
-    assert_int_equal(adv_png_read(path, &img, &(adv_png_read_desc){ .allocator = &a }), ADV_OK);
+    assert_int_equal(adv_png_read(&img, path, &(adv_png_read_desc){ .allocator = &a }), ADV_OK);
     assert_int_equal(n.allocs, 1);
     adv_image_deinit(&img);
     assert_int_equal(n.frees, 1);
@@ -429,13 +429,13 @@ static void test_read_errors_name_the_source(void** state)
     (void)state;
     setup_log();
     adv_image img;
-    assert_int_equal(adv_png_read("/no/such/dir/x.png", &img, NULL), ADV_ERR_IO);
+    assert_int_equal(adv_png_read(&img, "/no/such/dir/x.png", NULL), ADV_ERR_IO);
     assert_true(adv_test_log_contains("/no/such/dir/x.png: cannot open: No such file"));
-    assert_int_equal(adv_png_read_memory(NULL, 0, NULL, &img, NULL), ADV_ERR_FORMAT);
+    assert_int_equal(adv_png_read_memory(&img, NULL, 0, NULL, NULL), ADV_ERR_FORMAT);
     assert_true(adv_test_log_contains("<memory>: empty file"));
     /* A directory opens but cannot be read. */
     adv_test_log_clear();
-    assert_int_equal(adv_png_read(adv_test_output_dir(), &img, NULL), ADV_ERR_IO);
+    assert_int_equal(adv_png_read(&img, adv_test_output_dir(), NULL), ADV_ERR_IO);
     assert_int_equal(adv_test_log_error_count(), 1);
     assert_true(adv_test_log_contains(adv_test_output_dir()));
 }
@@ -473,8 +473,8 @@ static void test_huge_ancillary_chunk_is_skipped(void** state)
     p[3] = (uint8_t)crc;
     memcpy(p + 4, base + at, size - at);
     adv_image a, b;
-    assert_int_equal(adv_png_read_memory(big, total, "big_text.png", &a, NULL), ADV_OK);
-    assert_int_equal(adv_png_read_memory(base, size, "base.png", &b, NULL), ADV_OK);
+    assert_int_equal(adv_png_read_memory(&a, big, total, "big_text.png", NULL), ADV_OK);
+    assert_int_equal(adv_png_read_memory(&b, base, size, "base.png", NULL), ADV_OK);
     assert_images_equal(&a, &b);
     adv_image_deinit(&a);
     adv_image_deinit(&b);
@@ -571,7 +571,7 @@ static void test_ztxt_bomb_is_limited(void** state)
     memcpy(png + at + 12 + zlen, base + at, size - at);
 
     adv_image img;
-    assert_int_equal(adv_png_read_memory(png, total, "bomb.png", &img, NULL), ADV_ERR_LIMIT);
+    assert_int_equal(adv_png_read_memory(&img, png, total, "bomb.png", NULL), ADV_ERR_LIMIT);
     assert_null(img.pixels);
     assert_true(adv_test_log_contains("bomb.png: ancillary chunks exceed the limit"));
     free(png);
@@ -586,7 +586,7 @@ static void round_trip(const adv_image* src, const adv_png_write_desc* desc, adv
 {
     const char* path = adv_test_out_path("png/round_trip.png");
     assert_int_equal(adv_png_write(path, src, desc), ADV_OK);
-    assert_int_equal(adv_png_read(path, back, NULL), ADV_OK);
+    assert_int_equal(adv_png_read(back, path, NULL), ADV_OK);
 }
 
 static void test_round_trip_exact(void** state)
@@ -835,7 +835,7 @@ static void test_failed_write_keeps_old_file(void** state)
     /* A successful write replaces it. */
     fill_noise(&img, 6);
     assert_int_equal(adv_png_write(path, &img, NULL), ADV_OK);
-    assert_int_equal(adv_png_read(path, &back, NULL), ADV_OK);
+    assert_int_equal(adv_png_read(&back, path, NULL), ADV_OK);
     assert_images_equal(&back, &img);
     assert_int_equal(count_entries(dir), 1);
     adv_image_deinit(&back);

@@ -33,7 +33,7 @@ static const char example[] =
 
 static adv_result parse_str(const char* json, adv_scene* s)
 {
-    return adv_scene_parse(json, strlen(json), "t.json", adv_test_data("mesh"), s, NULL);
+    return adv_scene_parse(s, json, strlen(json), "t.json", adv_test_data("mesh"), NULL);
 }
 
 /* Column-major m applied to (x, y, z, w). */
@@ -439,17 +439,17 @@ static void test_limits(void** st)
     assert_int_equal(ftruncate(fileno(fp), ((off_t)64 << 20) + 1), 0);
     fclose(fp);
     adv_test_log_clear();
-    assert_int_equal(adv_scene_load(path, &s, NULL), ADV_ERR_LIMIT);
+    assert_int_equal(adv_scene_load(&s, path, NULL), ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("big.json: 67108865 bytes exceed the limit of 67108864"));
-    assert_int_equal(adv_scene_parse("{}", (64u << 20) + 1u, "m.json", NULL, &s, NULL),
+    assert_int_equal(adv_scene_parse(&s, "{}", (64u << 20) + 1u, "m.json", NULL, NULL),
                      ADV_ERR_LIMIT);
 
     adv_test_log_clear();
-    assert_int_equal(adv_scene_load(dir, &s, NULL), ADV_ERR_IO);
+    assert_int_equal(adv_scene_load(&s, dir, NULL), ADV_ERR_IO);
     assert_true(adv_test_log_contains("is a directory"));
     snprintf(path, sizeof path, "%s/missing.json", dir);
     adv_test_log_clear();
-    assert_int_equal(adv_scene_load(path, &s, NULL), ADV_ERR_IO);
+    assert_int_equal(adv_scene_load(&s, path, NULL), ADV_ERR_IO);
     assert_true(adv_test_log_contains("missing.json: cannot open: No such file or directory"));
     assert_int_equal(adv_test_log_error_count(), 1);
     free(dir);
@@ -484,7 +484,7 @@ static void test_mesh_primitives(void** st)
 
     adv_scene s;
     adv_test_log_clear();
-    assert_int_equal(adv_scene_load(path, &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, path, NULL), ADV_OK);
     assert_int_equal(adv_test_log_error_count(), 0);
     const adv_scene_primitive* p = &s.primitives[0];
     assert_int_equal(p->shape, ADV_SCENE_MESH);
@@ -512,7 +512,7 @@ static void test_mesh_primitives(void** st)
     fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n", fp);
     fclose(fp);
     const char* inverted = "{\"primitives\": [{\"name\": \"t\", \"mesh\": \"parts/inverted.obj\"}]}";
-    assert_int_equal(adv_scene_parse(inverted, strlen(inverted), "i.json", dir, &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_parse(&s, inverted, strlen(inverted), "i.json", dir, NULL), ADV_OK);
     const adv_mesh* tm = &s.primitives[0].mesh;
     double volume = 0;
     for (size_t f = 0; f < tm->face_count; f++) {
@@ -546,7 +546,7 @@ static void test_mesh_primitives(void** st)
     const char* json = "{\"primitives\": [{\"name\": \"a\", \"shape\": \"box\"},"
                        " {\"name\": \"b\", \"mesh\": \"parts/bad.obj\"}]}";
     adv_test_log_clear();
-    assert_int_equal(adv_scene_parse(json, strlen(json), "x.json", dir, &s, NULL), ADV_ERR_FORMAT);
+    assert_int_equal(adv_scene_parse(&s, json, strlen(json), "x.json", dir, NULL), ADV_ERR_FORMAT);
     assert_true(adv_test_log_contains("x.json: primitives[1].mesh: parts/bad.obj:"));
     assert_int_equal(adv_test_log_error_count(), 1);
     free(dir);
@@ -572,7 +572,7 @@ static void test_corpus(void** st)
         snprintf(path, sizeof path, "%s/%s", dir_copy, e->d_name);
         adv_test_log_clear();
         adv_scene s;
-        adv_result r = adv_scene_load(path, &s, NULL);
+        adv_result r = adv_scene_load(&s, path, NULL);
         if (!(r == ADV_ERR_FORMAT || r == ADV_ERR_LIMIT || r == ADV_ERR_IO) ||
             !adv_test_log_contains(e->d_name) || adv_test_log_error_count() != 1)
             fail_msg("%s: %s with %d messages", e->d_name, adv_result_string(r),
@@ -627,7 +627,7 @@ static void assert_colours_differ(const adv_scene* s)
 static void check_repo_scene(const char* path, const char* file, adv_scene* s)
 {
     adv_test_log_clear();
-    adv_result r = adv_scene_load(path, s, NULL);
+    adv_result r = adv_scene_load(s, path, NULL);
     if (r != ADV_OK)
         fail_msg("%s: %s", file, adv_result_string(r));
     assert_int_equal(adv_test_log_error_count(), 0);
@@ -697,7 +697,7 @@ static void test_touching_is_exact(void** st)
     char path[4096];
     snprintf(path, sizeof path, "%s/../../scenes/touching.json", adv_test_data(""));
     adv_scene s;
-    assert_int_equal(adv_scene_load(path, &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, path, NULL), ADV_OK);
     long base = adv_scene_find(&s, "base"), hole = adv_scene_find(&s, "hole"),
          block = adv_scene_find(&s, "block");
     assert_true(base >= 0 && hole >= 0 && block >= 0);
@@ -717,8 +717,8 @@ static void test_out_of_memory(void** st)
         adv_allocator a = adv_test_failing_allocator(&f);
         adv_scene s;
         adv_test_log_clear();
-        adv_result r = adv_scene_parse(example, strlen(example), "t.json", adv_test_data("mesh"),
-                                       &s, &a);
+        adv_result r = adv_scene_parse(&s, example, strlen(example), "t.json",
+                                       adv_test_data("mesh"), &a);
         if (r == ADV_OK) {
             ok_at = budget;
             adv_scene_deinit(&s);
@@ -734,8 +734,8 @@ static void test_out_of_memory(void** st)
     adv_test_counting n = { 0, 0 };
     adv_allocator a = adv_test_counting_allocator(&n);
     adv_scene s;
-    assert_int_equal(adv_scene_parse(example, strlen(example), "t.json", adv_test_data("mesh"),
-                                     &s, &a),
+    assert_int_equal(adv_scene_parse(&s, example, strlen(example), "t.json",
+                                     adv_test_data("mesh"), &a),
                      ADV_OK);
     assert_ptr_equal(s.primitives[0].mesh.allocator, &a);
     adv_scene_deinit(&s);

@@ -24,7 +24,7 @@ static adv_stereo_desc rig(adv_stereo_method method, double fusion)
 static adv_stereo_view eye_view(const adv_stereo_desc* d, adv_stereo_eye eye)
 {
     adv_stereo_view v;
-    assert_int_equal(adv_stereo_eye_compute(d, eye, &v), ADV_OK);
+    assert_int_equal(adv_stereo_eye_compute(&v, eye, d), ADV_OK);
     return v;
 }
 
@@ -230,7 +230,7 @@ static void expect_bad_length(size_t offset, const char* name, double v)
     *(double*)((char*)&d + offset) = v;
     adv_stereo_view out = { .eye_x = 42 };
     double p = 42;
-    expect_invalid(adv_stereo_eye_compute(&d, ADV_STEREO_LEFT, &out), name);
+    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), name);
     expect_invalid(adv_stereo_parallax(&d, 1, &p), name);
     assert_float_equal(out.eye_x, 42, 0); /* outputs untouched */
     assert_float_equal(p, 42, 0);
@@ -261,18 +261,18 @@ static void test_bad_parameters(void** st)
     double p;
     adv_stereo_desc d = rig(ADV_STEREO_CORRECT, 0);
     d.znear = 2, d.zfar = 2;
-    expect_invalid(adv_stereo_eye_compute(&d, ADV_STEREO_RIGHT, &out), "need znear < zfar");
+    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_RIGHT, &d), "need znear < zfar");
     d.znear = 3;
     expect_invalid(adv_stereo_parallax(&d, 1, &p), "znear 3, zfar 2");
     d = rig((adv_stereo_method)7, 0);
-    expect_invalid(adv_stereo_eye_compute(&d, ADV_STEREO_LEFT, &out), "method 7");
+    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), "method 7");
     d = rig(ADV_STEREO_TOE_IN, 0);
-    expect_invalid(adv_stereo_eye_compute(&d, (adv_stereo_eye)2, &out), "eye 2");
+    expect_invalid(adv_stereo_eye_compute(&out, (adv_stereo_eye)2, &d), "eye 2");
     expect_invalid(adv_stereo_parallax(&d, 0, &p), "distance 0");
     expect_invalid(adv_stereo_parallax(&d, -2, &p), "distance -2");
     expect_invalid(adv_stereo_parallax(&d, NAN, &p), "distance");
     /* A zeroed desc has no rig: refused rather than dividing by zero. */
-    expect_invalid(adv_stereo_eye_compute(&(adv_stereo_desc){ 0 }, ADV_STEREO_LEFT, &out),
+    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &(adv_stereo_desc){ 0 }),
                    "screen_width 0");
 }
 

@@ -81,7 +81,7 @@ static void read_and_check(adv_tiled_image* t, uint64_t x, uint64_t y, uint32_t 
     adv_image img;
     assert_int_equal(adv_image_init(&img, w, h, adv_tiled_image_get_info(t)->channels,
                                     ADV_PIXEL_U8, NULL), ADV_OK);
-    assert_int_equal(adv_tiled_image_read_rect(t, x, y, &img), ADV_OK);
+    assert_int_equal(adv_tiled_image_read_rect(t, &img, x, y), ADV_OK);
     assert_pattern(&img, x, y);
     adv_image_deinit(&img);
 }
@@ -126,7 +126,7 @@ static void test_round_trip_reads_only_covered_tiles(void** st)
     adv_image one;
     assert_int_equal(adv_image_init(&one, 2, 1, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_test_log_clear();
-    assert_int_equal(adv_tiled_image_read_rect(t, 299, 0, &one), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_tiled_image_read_rect(t, &one, 299, 0), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("rectangle 2 x 1 at (299, 0) leaves the 300 x 200 image"));
     adv_image_deinit(&one);
     adv_tiled_image_close(t);
@@ -443,14 +443,14 @@ static void test_corpus_malformed_tiles(void** st)
         adv_image img;
         assert_int_equal(adv_image_init(&img, 40, 24, 3, ADV_PIXEL_U8, NULL), ADV_OK);
         adv_test_log_clear();
-        adv_result r = adv_tiled_image_read_rect(t, 0, 0, &img);
+        adv_result r = adv_tiled_image_read_rect(t, &img, 0, 0);
         if (r != b->result)
             fail_msg("%s: %s", b->file, adv_result_string(r));
         expect_one_error(path, b);
         /* Another tile of the same file still reads. */
         adv_image last;
         assert_int_equal(adv_image_init(&last, 8, 8, 3, ADV_PIXEL_U8, NULL), ADV_OK);
-        assert_int_equal(adv_tiled_image_read_rect(t, 32, 16, &last), ADV_OK);
+        assert_int_equal(adv_tiled_image_read_rect(t, &last, 32, 16), ADV_OK);
         assert_pattern(&last, 32, 16);
         adv_image_deinit(&last);
         adv_image_deinit(&img);
@@ -595,7 +595,7 @@ static void test_roam_map_file_and_cache(void** st)
     adv_image got, want;
     assert_int_equal(adv_image_init(&got, 512, 512, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     assert_int_equal(adv_image_init(&want, 512, 512, 3, ADV_PIXEL_U8, NULL), ADV_OK);
-    assert_int_equal(adv_tiled_image_read_rect(t, 0, 0, &got), ADV_OK);
+    assert_int_equal(adv_tiled_image_read_rect(t, &got, 0, 0), ADV_OK);
     adv_roamgen_fill(&want, 0, 0, &d);
     assert_memory_equal(got.pixels, want.pixels, 512 * 512 * 3);
     adv_tiled_image_close(t);

@@ -12,7 +12,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
     const adv_png_read_desc desc = { .max_pixels = 1u << 18, .max_dimension = 4096 };
     adv_image img;
-    adv_result r = adv_png_read_memory(data, size, "fuzz.png", &img, &desc);
+    adv_result r = adv_png_read_memory(&img, data, size, "fuzz.png", &desc);
     if (r == ADV_OK) {
         /* Read every sample, so a wrong size or layout shows up under ASan. */
         volatile float sum = 0.0f;

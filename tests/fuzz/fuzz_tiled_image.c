@@ -24,7 +24,7 @@ static void read_at(adv_tiled_image* t, uint64_t x, uint64_t y, uint32_t w, uint
     adv_image img;
     if (adv_image_init(&img, w, h, info->channels, ADV_PIXEL_U8, NULL) != ADV_OK)
         return;
-    if (adv_tiled_image_read_rect(t, x, y, &img) == ADV_OK) {
+    if (adv_tiled_image_read_rect(t, &img, x, y) == ADV_OK) {
         volatile uint32_t sum = 0; /* touch every texel: a short copy shows up under ASan */
         for (uint32_t j = 0; j < h; j++)
             for (size_t i = 0; i < (size_t)w * info->channels; i++)

@@ -89,7 +89,7 @@ static void test_no_debug_context(void** state)
 {
     (void)state;
     adv_context* ctx = NULL;
-    assert_int_equal(adv_context_create(&(adv_context_desc){ .no_debug = true }, &ctx), ADV_OK);
+    assert_int_equal(adv_context_create(&ctx, &(adv_context_desc){ .no_debug = true }), ADV_OK);
     GLint flags = 0;
     glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
     assert_false(flags & GL_CONTEXT_FLAG_DEBUG_BIT);
@@ -106,13 +106,13 @@ static void test_platform_names(void** state)
     (void)state;
     for (int i = 0; i < ADV_PLATFORM_COUNT; i++) {
         adv_platform p = ADV_PLATFORM_COUNT;
-        assert_true(adv_platform_parse(adv_platform_name((adv_platform)i), &p));
+        assert_true(adv_platform_parse(&p, adv_platform_name((adv_platform)i)));
         assert_int_equal(p, i);
     }
     assert_string_equal(adv_platform_name(ADV_PLATFORM_EGL_SURFACELESS), "egl-surfaceless");
     adv_platform p = ADV_PLATFORM_AUTO;
-    assert_false(adv_platform_parse("osmesa", &p));
-    assert_false(adv_platform_parse("", &p));
+    assert_false(adv_platform_parse(&p, "osmesa"));
+    assert_false(adv_platform_parse(&p, ""));
 }
 
 static void test_glfw_without_display_fails_with_reason(void** state)
@@ -122,8 +122,8 @@ static void test_glfw_without_display_fails_with_reason(void** state)
     adv_test_log_capture();
     adv_test_log_clear();
     adv_context* ctx = (adv_context*)&env; /* must be reset to NULL */
-    adv_result r = adv_context_create(&(adv_context_desc){ .platform = ADV_PLATFORM_GLFW,
-                                                           .window = true }, &ctx);
+    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .platform = ADV_PLATFORM_GLFW,
+                                                           .window = true });
     assert_int_equal(r, ADV_ERR_NO_CONTEXT);
     assert_null(ctx);
     assert_int_equal(adv_test_log_error_count(), 1); /* one message listing every platform */
@@ -137,7 +137,7 @@ static void test_window_request_falls_back_to_egl(void** state)
     (void)state;
     saved_env env = clear_display();
     adv_context* ctx = NULL;
-    assert_int_equal(adv_context_create(&(adv_context_desc){ .window = true }, &ctx), ADV_OK);
+    assert_int_equal(adv_context_create(&ctx, &(adv_context_desc){ .window = true }), ADV_OK);
     assert_int_not_equal(adv_context_platform(ctx), ADV_PLATFORM_GLFW);
     assert_null(adv_context_window(ctx));
     adv_test_assert_no_gl_errors(ctx, "fallback");
@@ -156,7 +156,7 @@ static void test_forced_egl_platforms(void** state)
     for (size_t i = 0; i < sizeof platforms / sizeof platforms[0]; i++) {
         adv_test_log_clear();
         adv_context* ctx = NULL;
-        adv_result r = adv_context_create(&(adv_context_desc){ .platform = platforms[i] }, &ctx);
+        adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .platform = platforms[i] });
         if (r == ADV_OK) {
             worked++;
             assert_int_equal(adv_context_platform(ctx), platforms[i]);
@@ -274,9 +274,9 @@ static void test_window_context(void** state)
     if (!(display && *display) && !(wayland && *wayland))
         fail_msg("the window case needs a display (run it under xvfb-run)");
     adv_context* win = NULL;
-    assert_int_equal(adv_context_create(&(adv_context_desc){ .window = true, .width = 64,
+    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true, .width = 64,
                                                              .height = 48, .fixed_size = true,
-                                                             .swap_interval = -1 }, &win),
+                                                             .swap_interval = -1 }),
                      ADV_OK);
     assert_int_equal(adv_context_platform(win), ADV_PLATFORM_GLFW);
     assert_non_null(adv_context_window(win));
@@ -286,7 +286,7 @@ static void test_window_context(void** state)
     glClearColor(0, 1, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     adv_image img = { 0 };
-    assert_int_equal(adv_gl_read_pixels(0, 0, 0, 4, 4, ADV_PIXEL_U8, &img), ADV_OK);
+    assert_int_equal(adv_gl_read_pixels(&img, 0, 0, 0, 4, 4, ADV_PIXEL_U8), ADV_OK);
     assert_int_equal(adv_image_row_u8(&img, 0)[1], 255);
     adv_image_deinit(&img);
     adv_context_swap(win);
@@ -312,9 +312,9 @@ static void test_window_stereo_falls_back(void** state)
     adv_log_level level = adv_log_get_level();
     adv_log_set_level(ADV_LOG_INFO);
     adv_context* win = NULL;
-    assert_int_equal(adv_context_create(&(adv_context_desc){ .window = true, .width = 64,
+    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true, .width = 64,
                                                              .height = 48, .stereo = true,
-                                                             .swap_interval = -1 }, &win),
+                                                             .swap_interval = -1 }),
                      ADV_OK);
     assert_int_equal(adv_context_platform(win), ADV_PLATFORM_GLFW);
     GLboolean stereo = GL_TRUE;

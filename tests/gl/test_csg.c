@@ -92,7 +92,7 @@ static void check_against_raycast(const adv_scene* s, const char* name)
 static void check_scene_file(const char* file)
 {
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path(file), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path(file), NULL), ADV_OK);
     check_against_raycast(&s, file);
     adv_scene_deinit(&s);
 }
@@ -111,7 +111,7 @@ static void test_underestimated_convexity(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("box_minus_torus.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("box_minus_torus.json"), NULL), ADV_OK);
     bool found = false;
     for (size_t i = 0; i < s.primitive_count; i++)
         if (s.primitives[i].shape == ADV_SCENE_TORUS) {
@@ -129,7 +129,7 @@ static void test_near_plane_cuts(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     float d = 0;
     for (int k = 0; k < 3; k++)
         d += (s.camera.eye[k] - s.camera.center[k]) * (s.camera.eye[k] - s.camera.center[k]);
@@ -144,7 +144,7 @@ static void test_union_of_products(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     char* own = s.csg;
     char expr[256];
     snprintf(expr, sizeof expr, "(%s | %s) - (%s | %s | %s)", s.names[0], s.names[1], s.names[2], s.names[3],
@@ -161,7 +161,7 @@ static void test_comparison_can_fail(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("cube_minus_sphere.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("cube_minus_sphere.json"), NULL), ADV_OK);
     adv_image ids, depth, ref_ids, ref_depth;
     render_scene(&s, NULL, &ids, &depth, NULL);
     char expr[256];
@@ -189,7 +189,7 @@ static void test_clip_cap_area(void** state)
         " \"fovy\": 40, \"near\": 1, \"far\": 10},"
         " \"primitives\": [{\"name\": \"ball\", \"shape\": \"sphere\", \"slices\": 128, \"stacks\": 64}]}";
     adv_scene s;
-    assert_int_equal(adv_scene_parse(json, sizeof json - 1, "cap", NULL, &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_parse(&s, json, sizeof json - 1, "cap", NULL, NULL), ADV_OK);
     const float plane[4] = { -1, 0, -0.5f, 0 }; /* keeps x + z/2 <= 0 */
     adv_image ids, depth;
     render_scene(&s, plane, &ids, &depth, NULL);
@@ -254,7 +254,7 @@ static void test_allocator(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("cube_minus_sphere.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("cube_minus_sphere.json"), NULL), ADV_OK);
     adv_scene_csg prepared;
     assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
     adv_test_counting n = { 0 };
@@ -543,7 +543,7 @@ static void test_state_contract(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     caller_objects objects;
     caller_objects_init(&objects);
     contract_run from_defaults = { .messy = false, .objects = &objects };
@@ -592,7 +592,7 @@ static void test_draw_into_framebuffer(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(scene_path("csg_logo.json"), &s, NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     adv_scene_csg prepared;
     assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;

@@ -125,7 +125,7 @@ static void render_edge(rig* g, const adv_dof_desc* c, double d, double* gl, dou
         cpu[x] = 0;
     for (int i = 0; i < SAMPLES; i++) {
         adv_dof_sample s;
-        assert_int_equal(adv_dof_sample_compute(c, view, g->lens[i], &s), ADV_OK);
+        assert_int_equal(adv_dof_sample_compute(&s, view, g->lens[i], c), ADV_OK);
         mat4 mvp;
         glm_mat4_mul(s.projection, s.view, mvp);
         glBindFramebuffer(GL_FRAMEBUFFER, g->frame.fbo);

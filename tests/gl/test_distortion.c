@@ -235,8 +235,8 @@ static adv_warp_grid_desc curved_setup(const adv_curved_screen* screen)
 static void simulate_curved(const adv_warp_grid_desc* d, const adv_image* proj, float* view)
 {
     adv_distortion_matrices om, pm;
-    assert_int_equal(adv_distortion_camera_matrices(&d->observer, &om), ADV_OK);
-    assert_int_equal(adv_distortion_camera_matrices(&d->projector, &pm), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&om, &d->observer), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&pm, &d->projector), ADV_OK);
     mat4 inv;
     glm_mat4_inv(om.view_projection, inv);
     for (int j = 0; j < VIEW; j++)
@@ -319,7 +319,7 @@ static void test_cylinder_lines_straight(void** state)
 static void simulate_flat(const adv_keystone_desc* d, const adv_image* proj, float* view)
 {
     adv_distortion_matrices pm;
-    assert_int_equal(adv_distortion_camera_matrices(&d->projector, &pm), ADV_OK);
+    assert_int_equal(adv_distortion_camera_matrices(&pm, &d->projector), ADV_OK);
     const adv_flat_screen* s = &d->screen;
     for (int j = 0; j < VIEW; j++)
         for (int i = 0; i < VIEW; i++) {
@@ -342,7 +342,7 @@ static void test_keystone_edges_in_place(void** state)
                        .fovy_degrees = 42, .aspect = 1.2 },
     };
     adv_keystone k;
-    assert_int_equal(adv_distortion_keystone(&d, &k), ADV_OK);
+    assert_int_equal(adv_distortion_keystone(&k, &d), ADV_OK);
     float* view = malloc(sizeof(float) * VIEW * VIEW);
     assert_non_null(view);
     adv_image img;

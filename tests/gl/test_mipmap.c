@@ -57,7 +57,7 @@ static void read_level(GLuint tex, uint32_t level, uint32_t channels, adv_image*
 static double max_diff(const adv_image* a, const adv_image* b)
 {
     adv_image_comparison cmp;
-    assert_int_equal(adv_image_compare(a, b, 0.0, &cmp), ADV_OK);
+    assert_int_equal(adv_image_compare(&cmp, a, b, 0.0), ADV_OK);
     return cmp.max_abs_diff;
 }
 

@@ -447,7 +447,7 @@ static void make_csg(void)
     const char* dir = getenv("ADVGL_SCENES");
     char path[1024];
     snprintf(path, sizeof path, "%s/cube_minus_sphere.json", dir ? dir : "scenes");
-    ok(adv_scene_load(path, &fx.scene, NULL), path);
+    ok(adv_scene_load(&fx.scene, path, NULL), path);
     ok(adv_scene_csg_build(&fx.csg_scene, &fx.scene, NULL, NULL, NULL), "csg scene");
     ok(adv_csg_renderer_create(&fx.csg, NULL), "csg renderer");
     ok(adv_csg_renderer_set_meshes(fx.csg, fx.csg_scene.meshes, fx.csg_scene.colors,
@@ -564,7 +564,7 @@ static adv_result call_target_read(void)
 static void free_read(void) { adv_image_deinit(&fx.read); }
 static adv_result call_read_pixels(void)
 {
-    return adv_gl_read_pixels(fx.target.fbo, 1, 2, 8, 4, ADV_PIXEL_F32, &fx.read);
+    return adv_gl_read_pixels(&fx.read, fx.target.fbo, 1, 2, 8, 4, ADV_PIXEL_F32);
 }
 static adv_result call_fullscreen_init(void) { return adv_fullscreen_init(&fx.tmp_triangle); }
 static void free_fullscreen(void) { adv_fullscreen_deinit(&fx.tmp_triangle); }
@@ -807,7 +807,7 @@ static adv_result call_largest_fit(void)
 static adv_result call_format_limits(void)
 {
     adv_tex_format_limits l;
-    adv_tex_format_limits_query(adv_tex_format_find(GL_R8), &l);
+    adv_tex_format_limits_query(&l, adv_tex_format_find(GL_R8));
     return l.size_2d > 0 ? ADV_OK : ADV_ERR_GL;
 }
 
@@ -821,7 +821,7 @@ static adv_result call_lod_set(void)
 static adv_result call_lod_get(void)
 {
     adv_texture_lod lod;
-    return adv_texture_lod_get(GL_TEXTURE_2D, fx.texture.id, &lod);
+    return adv_texture_lod_get(&lod, GL_TEXTURE_2D, fx.texture.id);
 }
 static adv_result call_loader_init(void)
 {
@@ -916,7 +916,7 @@ static adv_result call_tile_render(void)
 static adv_result call_context_create(void)
 {
     adv_context* other = NULL;
-    adv_result r = adv_context_create(&(adv_context_desc){ 0 }, &other);
+    adv_result r = adv_context_create(&other, &(adv_context_desc){ 0 });
     adv_context_destroy(other);
     adv_context_make_current(fx.ctx);
     return r;
@@ -1302,7 +1302,7 @@ static void test_caller_state_is_not_default(void** st)
 {
     (void)st;
     adv_context* fresh = NULL;
-    assert_int_equal(adv_context_create(&(adv_context_desc){ 0 }, &fresh), ADV_OK);
+    assert_int_equal(adv_context_create(&fresh, &(adv_context_desc){ 0 }), ADV_OK);
     adv_test_gl_snapshot defaults = { 0 }, set = { 0 };
     adv_test_gl_snapshot_take(&defaults);
     adv_context_destroy(fresh);

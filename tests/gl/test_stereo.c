@@ -116,7 +116,7 @@ static void test_anaglyph_channels_are_the_two_eyes(void** st)
     read(&ana, &anaglyph);
     for (int eye = 0; eye < 2; eye++) {
         adv_stereo_view v;
-        assert_int_equal(adv_stereo_eye_compute(&r, (adv_stereo_eye)eye, &v), ADV_OK);
+        assert_int_equal(adv_stereo_eye_compute(&v, (adv_stereo_eye)eye, &r), ADV_OK);
         begin(&eyes[eye]);
         draw_scene(NULL, (adv_stereo_eye)eye, &v);
     }

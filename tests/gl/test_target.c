@@ -148,7 +148,7 @@ static void test_readback_top_row_first(void** state)
     adv_image_deinit(&img);
 
     /* A sub-rectangle: GL rows 2..3 are image rows 0 (GL row 3, white) and 1 (GL row 2). */
-    assert_int_equal(adv_gl_read_pixels(t.fbo, 2, 2, 4, 2, ADV_PIXEL_U8, &img), ADV_OK);
+    assert_int_equal(adv_gl_read_pixels(&img, t.fbo, 2, 2, 4, 2, ADV_PIXEL_U8), ADV_OK);
     assert_int_equal(img.width, 4);
     assert_int_equal(adv_image_row_u8(&img, 0)[0], 255);
     assert_int_equal(adv_image_row_u8(&img, 1)[0], 0);
@@ -160,7 +160,7 @@ static void test_readback_top_row_first(void** state)
     /* The default framebuffer of a headless context is incomplete: an error, logged. */
     if (adv_context_window(adv_test_ctx()) == NULL) {
         adv_test_log_clear();
-        assert_int_equal(adv_gl_read_pixels(0, 0, 0, 1, 1, ADV_PIXEL_U8, &img), ADV_ERR_GL);
+        assert_int_equal(adv_gl_read_pixels(&img, 0, 0, 0, 1, 1, ADV_PIXEL_U8), ADV_ERR_GL);
         assert_true(adv_test_log_contains("GL_FRAMEBUFFER_UNDEFINED"));
         assert_null(img.pixels);
     }

@@ -153,7 +153,7 @@ static void test_no_state_changed(void** state)
     size_t n = 0;
     const adv_tex_format* f = adv_tex_common_formats(&n);
     adv_tex_format_limits lim;
-    adv_tex_format_limits_query(&f[0], &lim);
+    adv_tex_format_limits_query(&lim, &f[0]);
     assert_ptr_equal(lim.format, &f[0]);
     assert_true(lim.size_2d >= lim.size_2d_mipmapped && lim.size_2d_mipmapped > 0);
     assert_true(fits(GL_TEXTURE_3D, GL_RGBA16F, 8, true));

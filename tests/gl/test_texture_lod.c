@@ -237,13 +237,13 @@ static void test_get_reads_back_what_set_wrote(void** state)
     solid_chain(&chain, 16);
     GLuint tex = direct_texture(&chain);
     adv_texture_lod got;
-    assert_int_equal(adv_texture_lod_get(GL_TEXTURE_2D, tex, &got), ADV_OK);
+    assert_int_equal(adv_texture_lod_get(&got, GL_TEXTURE_2D, tex), ADV_OK);
     assert_int_equal(got.base_level, 0);
     assert_int_equal(got.max_level, 4); /* direct_texture's */
     assert_true(got.min_lod == -1000.0f && got.max_lod == 1000.0f && got.lod_bias == 0.0f);
     adv_texture_lod want = lod_with(1, 3, 0.25f, 2.75f, -0.5f);
     assert_int_equal(adv_texture_lod_set(GL_TEXTURE_2D, tex, &want), ADV_OK);
-    assert_int_equal(adv_texture_lod_get(GL_TEXTURE_2D, tex, &got), ADV_OK);
+    assert_int_equal(adv_texture_lod_get(&got, GL_TEXTURE_2D, tex), ADV_OK);
     assert_memory_equal(&got, &want, sizeof got);
     glDeleteTextures(1, &tex);
     adv_mip_chain_deinit(&chain);
@@ -275,7 +275,7 @@ static void test_other_targets(void** state)
         glBindTexture(targets[i], 0);
         adv_texture_lod want = lod_with(1, 3, 0.5f, 1.5f, 0.25f), got;
         assert_int_equal(adv_texture_lod_set(targets[i], tex, &want), ADV_OK);
-        assert_int_equal(adv_texture_lod_get(targets[i], tex, &got), ADV_OK);
+        assert_int_equal(adv_texture_lod_get(&got, targets[i], tex), ADV_OK);
         assert_memory_equal(&got, &want, sizeof got);
         adv_test_log_clear();
         want.base_level = 4;
@@ -292,14 +292,14 @@ static void expect_refused(GLenum target, GLuint tex, adv_texture_lod lod, const
     adv_texture_lod before, after;
     bool named = glIsTexture(tex);
     if (named)
-        assert_int_equal(adv_texture_lod_get(GL_TEXTURE_2D, tex, &before), ADV_OK);
+        assert_int_equal(adv_texture_lod_get(&before, GL_TEXTURE_2D, tex), ADV_OK);
     adv_test_log_clear();
     assert_int_equal(adv_texture_lod_set(target, tex, &lod), ADV_ERR_INVALID_ARGUMENT);
     if (!adv_test_log_contains(message))
         fail_msg("no message containing \"%s\"", message);
     assert_int_equal(adv_test_log_error_count(), 1);
     if (named) {
-        assert_int_equal(adv_texture_lod_get(GL_TEXTURE_2D, tex, &after), ADV_OK);
+        assert_int_equal(adv_texture_lod_get(&after, GL_TEXTURE_2D, tex), ADV_OK);
         assert_memory_equal(&before, &after, sizeof after);
     }
 }
@@ -461,7 +461,7 @@ static void test_loader_ramp_eases_min_lod(void** state)
         shown = fmax(shown - 0.25, f);
         assert_float_equal(l.shown_level, shown, 1e-6);
         adv_texture_lod got;
-        assert_int_equal(adv_texture_lod_get(GL_TEXTURE_2D, l.texture.id, &got), ADV_OK);
+        assert_int_equal(adv_texture_lod_get(&got, GL_TEXTURE_2D, l.texture.id), ADV_OK);
         assert_int_equal(got.base_level, (int32_t)f);
         assert_float_equal(got.min_lod, shown - f, 1e-6);
         char what[64];

@@ -119,7 +119,7 @@ static void fixture_init(fixture* f)
                      ADV_OK);
     assert_int_equal(adv_tiled_image_open(&f->file, path, NULL), ADV_OK);
     assert_int_equal(adv_image_init(&f->whole, MAP, MAP, 3, ADV_PIXEL_U8, NULL), ADV_OK);
-    assert_int_equal(adv_tiled_image_read_rect(f->file, 0, 0, &f->whole), ADV_OK);
+    assert_int_equal(adv_tiled_image_read_rect(f->file, &f->whole, 0, 0), ADV_OK);
     assert_false(adv_image_is_uniform(&f->whole));
     assert_int_equal(adv_texture_init(&f->whole_tex, &f->whole,
                                       &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE }), ADV_OK);
@@ -237,7 +237,7 @@ static void test_roaming_view_equals_direct_draw(void** st)
     draw_roam(&f, &rt, (double)x + 1, (double)y, &off);
     draw_direct(&f, x, y, &direct);
     adv_image_comparison cmp;
-    assert_int_equal(adv_image_compare(&off, &direct, 1.0 / 255.0, &cmp), ADV_OK);
+    assert_int_equal(adv_image_compare(&cmp, &off, &direct, 1.0 / 255.0), ADV_OK);
     assert_true(cmp.over_tolerance > 1000);
     adv_image_deinit(&off);
     adv_image_deinit(&direct);

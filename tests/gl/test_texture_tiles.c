@@ -162,10 +162,10 @@ static void check_view(const view* v, size_t min_tiles)
     assert_true(covered(&single) > SIZE * SIZE / 4);
     adv_test_assert_images_close(v->name, &tiled, &single, 1.0 / 255.0);
     adv_image_comparison cmp;
-    assert_int_equal(adv_image_compare(&tiled, &single, 0.0, &cmp), ADV_OK);
+    assert_int_equal(adv_image_compare(&cmp, &tiled, &single, 0.0), ADV_OK);
     print_message("%s: with borders %zu pixels differ at all, worst %.1f/255\n", v->name,
                   cmp.over_tolerance, cmp.max_abs_diff * 255);
-    assert_int_equal(adv_image_compare(&seams, &single, 8.0 / 255.0, &cmp), ADV_OK);
+    assert_int_equal(adv_image_compare(&cmp, &seams, &single, 8.0 / 255.0), ADV_OK);
     print_message("%s: without borders %zu pixels off by > 8/255, worst %.1f/255 at (%u, %u)\n",
                   v->name, cmp.over_tolerance, cmp.max_abs_diff * 255, cmp.max_x, cmp.max_y);
     assert_true(cmp.over_tolerance > 0);

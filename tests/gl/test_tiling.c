@@ -213,7 +213,7 @@ static void check_tiled_equals_single(const adv_tile_frustum* f, adv_tile_method
     collector bare = { 0 };
     tiled_render(&s, method, 0, &bare);
     adv_image_comparison cmp;
-    assert_int_equal(adv_image_compare(&bare.img, &single, TOL, &cmp), ADV_OK);
+    assert_int_equal(adv_image_compare(&cmp, &bare.img, &single, TOL), ADV_OK);
     assert_true(cmp.over_tolerance > 20);
     adv_image_deinit(&bare.img);
     adv_image_deinit(&c.img);
@@ -269,7 +269,7 @@ static void test_streamed_png_equals_single(void** st)
     d.band_user = w;
     assert_int_equal(adv_tile_render(&d), ADV_OK);
     assert_int_equal(adv_png_writer_close(w), ADV_OK);
-    assert_int_equal(adv_png_read(path, &file, NULL), ADV_OK);
+    assert_int_equal(adv_png_read(&file, path, NULL), ADV_OK);
     adv_test_assert_images_close("tile_png", &file, &single, TOL);
     adv_image_deinit(&file);
     adv_image_deinit(&single);

@@ -16,7 +16,7 @@ int main(int argc, char** argv)
     int ok = adv_png_write(argc > 1 ? argv[1] : "consumer.png", &img, NULL) == ADV_OK;
     adv_image_deinit(&img);
     adv_platform p;
-    ok = ok && adv_platform_parse("egl-surfaceless", &p) && p == ADV_PLATFORM_EGL_SURFACELESS;
+    ok = ok && adv_platform_parse(&p, "egl-surfaceless") && p == ADV_PLATFORM_EGL_SURFACELESS;
     ok = ok && strcmp(adv_gl_enum_name(GL_INVALID_ENUM), "GL_INVALID_ENUM") == 0;
     printf("consumer: %s\n", ok ? "ok" : "FAILED");
     return ok ? 0 : 1;
