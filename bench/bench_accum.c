@@ -16,14 +16,12 @@
 
 enum { FRAMES = 201, WARMUP = 10, OPS = 7 };
 
-static const adv_shader_source textured_frag = {
-    "bench_textured.frag",
-    "#version 330 core\n"
-    "in vec2 uv;\n"
-    "uniform sampler2D u_tex;\n"
-    "out vec4 frag;\n"
-    "void main() { frag = texture(u_tex, uv); }\n"
-};
+static const adv_shader_source textured_frag = { "bench_textured.frag",
+                                                 "#version 330 core\n"
+                                                 "in vec2 uv;\n"
+                                                 "uniform sampler2D u_tex;\n"
+                                                 "out vec4 frag;\n"
+                                                 "void main() { frag = texture(u_tex, uv); }\n" };
 
 typedef struct bench {
     int size;
@@ -31,13 +29,10 @@ typedef struct bench {
     adv_target source, out8;
     adv_program textured;
     adv_fullscreen triangle;
-    GLuint nearest;      /* sampler object */
+    GLuint nearest; /* sampler object */
 } bench;
 
-static double now_ms(void)
-{
-    return adv_time_seconds() * 1e3;
-}
+static double now_ms(void) { return adv_time_seconds() * 1e3; }
 
 static void check(adv_result r, const char* what)
 {
@@ -77,7 +72,7 @@ static void bench_init(bench* b, int size)
     check(adv_target_init(&b->out8, &(adv_target_desc){ .width = size, .height = size }),
           "output target");
     check(adv_program_init(&b->textured, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                               .fs = &textured_frag }),
+                                                              .fs = &textured_frag }),
           "textured program");
     check(adv_fullscreen_init(&b->triangle), "full-screen triangle");
     glGenSamplers(1, &b->nearest);
@@ -113,8 +108,9 @@ static void draw_textured(bench* b, bool nearest)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-static const char* const op_names[OPS] = { "draw (reference)", "draw, nearest", "ACCUM",
-                                           "LOAD", "ADD", "MULT", "RETURN to RGBA8" };
+static const char* const op_names[OPS] = {
+    "draw (reference)", "draw, nearest", "ACCUM", "LOAD", "ADD", "MULT", "RETURN to RGBA8"
+};
 
 /* Operation k once. Values keep the buffer bounded: ACCUM and ADD alternate in sign. */
 static void run_op(bench* b, int k, int frame)
@@ -158,8 +154,8 @@ int main(void)
     const char* threads = getenv("LP_NUM_THREADS");
     printf("adv_accum: median of %d frames (glFinish each), LP_NUM_THREADS=%s\n", FRAMES,
            threads ? threads : "(unset)");
-    printf("%-18s %12s %10s %10s %12s %10s %10s\n", "operation", "512: ms", "Mpix/s",
-           "/ draw", "1024: ms", "Mpix/s", "/ draw");
+    printf("%-18s %12s %10s %10s %12s %10s %10s\n", "operation", "512: ms", "Mpix/s", "/ draw",
+           "1024: ms", "Mpix/s", "/ draw");
     static const int sizes[2] = { 512, 1024 };
     double ms[2][OPS];
     for (int s = 0; s < 2; s++) {
@@ -177,8 +173,8 @@ int main(void)
         printf("\n");
     }
     printf("target: ACCUM / draw <= 1.5 -> 512: %.2f, 1024: %.2f (against the nearest draw: "
-           "%.2f, %.2f)\n", ms[0][2] / ms[0][0], ms[1][2] / ms[1][0], ms[0][2] / ms[0][1],
-           ms[1][2] / ms[1][1]);
+           "%.2f, %.2f)\n",
+           ms[0][2] / ms[0][0], ms[1][2] / ms[1][0], ms[0][2] / ms[0][1], ms[1][2] / ms[1][1]);
     adv_context_check_errors(ctx, "bench_accum");
     uint32_t errors = adv_context_error_count(ctx);
     adv_context_destroy(ctx);

@@ -46,14 +46,20 @@
 #define ADV_BENCH_SCENE_DIR "scenes"
 #endif
 
-enum { WARMUP = 2, MIN_FRAMES = 3, MAX_FRAMES = 1001, MARGIN = 2,
-       VARIANTS = OCSG_ALGORITHM_COUNT * OCSG_DEPTH_COMPLEXITY_COUNT };
+enum {
+    WARMUP = 2,
+    MIN_FRAMES = 3,
+    MAX_FRAMES = 1001,
+    MARGIN = 2,
+    VARIANTS = OCSG_ALGORITHM_COUNT * OCSG_DEPTH_COMPLEXITY_COUNT
+};
 #define DEPTH_TOL 2e-3f
-#define CORRECT 0.995 /* id match fraction for "correct" */
+#define CORRECT   0.995 /* id match fraction for "correct" */
 
-static const char* const bench_scenes[] = { "cube_minus_sphere", "csg_logo", "box_minus_torus",
-                                            "plate_4x4", "plate_8x8", "plate_16x16", "sub300",
-                                            "touching", "camera_inside" };
+static const char* const bench_scenes[] = {
+    "cube_minus_sphere", "csg_logo", "box_minus_torus", "plate_4x4",    "plate_8x8",
+    "plate_16x16",       "sub300",   "touching",        "camera_inside"
+};
 
 typedef struct options {
     int size, frames;
@@ -75,10 +81,10 @@ typedef struct csg_case {
 
 /* One renderer's outcome on one scene. */
 typedef struct outcome {
-    bool failed;      /* tried and got an error (neither: not tried, no OpenCSG peer) */
-    bool ran;         /* rendered without error */
-    bool scored;      /* compared with the reference */
-    double ms;        /* median frame time */
+    bool failed; /* tried and got an error (neither: not tried, no OpenCSG peer) */
+    bool ran;    /* rendered without error */
+    bool scored; /* compared with the reference */
+    double ms;   /* median frame time */
     csg_raycast_score score;
 } outcome;
 
@@ -115,8 +121,10 @@ static bool parse_int(const char* s, int lo, int hi, int* out)
 
 static void usage_error(const char* msg, const char* arg)
 {
-    fprintf(stderr, "bench_csg: %s '%s'\nusage: bench_csg [--size N] [--frames N] "
-                    "[--budget SECONDS] [--pictures DIR] [SCENE.json...]\n", msg, arg);
+    fprintf(stderr,
+            "bench_csg: %s '%s'\nusage: bench_csg [--size N] [--frames N] "
+            "[--budget SECONDS] [--pictures DIR] [SCENE.json...]\n",
+            msg, arg);
     exit(2);
 }
 
@@ -199,8 +207,8 @@ static bool case_init(csg_case* c, const char* path, const char* name, int size)
     r = csg_raycast(&c->scene, NULL, &d, &c->ref_ids, &c->ref_depth);
     c->has_reference = r == ADV_OK;
     if (!c->has_reference)
-        fprintf(stderr, "bench_csg: %s: no ray-cast reference (%s): correctness not scored\n",
-                name, adv_result_string(r));
+        fprintf(stderr, "bench_csg: %s: no ray-cast reference (%s): correctness not scored\n", name,
+                adv_result_string(r));
     return true;
 }
 
@@ -272,10 +280,12 @@ static void score(const csg_case* c, adv_image* ids, adv_image* depth, outcome* 
 /* Right primitive at >= 99.5% of the pixels, and at the right depth at >= 99.5% of those. */
 static bool correct(const outcome* o)
 {
-    return o->ran && o->scored && o->score.id_fraction >= CORRECT && o->score.depth_fraction >= CORRECT;
+    return o->ran && o->scored && o->score.id_fraction >= CORRECT &&
+           o->score.depth_fraction >= CORRECT;
 }
 
-static void write_picture(const options* o, const csg_case* c, const char* who, const adv_image* img)
+static void write_picture(const options* o, const csg_case* c, const char* who,
+                          const adv_image* img)
 {
     if (!o->pictures)
         return;
@@ -287,7 +297,8 @@ static void write_picture(const options* o, const csg_case* c, const char* who, 
 }
 
 /* The id frame's outcome: ran (or failed, with a message) and scored. */
-static void first_frame_done(slot* s, const csg_case* c, adv_result r, adv_image* ids, adv_image* depth)
+static void first_frame_done(slot* s, const csg_case* c, adv_result r, adv_image* ids,
+                             adv_image* depth)
 {
     s->out.ran = r == ADV_OK;
     s->out.failed = !s->out.ran;
@@ -311,10 +322,7 @@ typedef struct advgl_run {
     adv_target target;
 } advgl_run;
 
-static void advgl_make_current(void* ctx)
-{
-    adv_context_make_current(ctx);
-}
+static void advgl_make_current(void* ctx) { adv_context_make_current(ctx); }
 
 static adv_result advgl_frame(void* user)
 {
@@ -356,7 +364,9 @@ static adv_result advgl_setup(advgl_run* a, const csg_case* c, int size)
 /* Set up advgl on the case and run its id frame into slot s (picture written). */
 static void advgl_begin(advgl_run* a, slot* s, const csg_case* c, const options* o)
 {
-    *s = (slot){ .frame = advgl_frame, .user = a, .make_current = advgl_make_current, .ctx = a->ctx };
+    *s = (slot){
+        .frame = advgl_frame, .user = a, .make_current = advgl_make_current, .ctx = a->ctx
+    };
     snprintf(s->label, sizeof s->label, "%s: advgl", c->name);
     adv_context_make_current(a->ctx);
     adv_result r = advgl_setup(a, c, o->size);
@@ -397,10 +407,7 @@ typedef struct ocsg_run {
     ocsg_frame_desc desc;
 } ocsg_run;
 
-static void ocsg_make_current(void* peer)
-{
-    ocsg_peer_make_current(peer);
-}
+static void ocsg_make_current(void* peer) { ocsg_peer_make_current(peer); }
 
 static adv_result ocsg_frame(void* user)
 {
@@ -434,10 +441,13 @@ static void variant_of(int v, ocsg_frame_desc* d)
 /* Variant v's id frame into slot s; the run is left set for lit (timed) frames. */
 static void ocsg_variant_begin(ocsg_run* run, int v, slot* s, const csg_case* c, adv_result setup)
 {
-    *s = (slot){ .frame = ocsg_frame, .user = run, .make_current = ocsg_make_current, .ctx = run->peer };
+    *s = (slot){
+        .frame = ocsg_frame, .user = run, .make_current = ocsg_make_current, .ctx = run->peer
+    };
     variant_of(v, &run->desc);
     snprintf(s->label, sizeof s->label, "%s: OpenCSG %s/%s", c->name,
-             ocsg_algorithm_name(run->desc.algorithm), ocsg_depth_complexity_name(run->desc.depth_complexity));
+             ocsg_algorithm_name(run->desc.algorithm),
+             ocsg_depth_complexity_name(run->desc.depth_complexity));
     adv_image ids = { 0 }, depth = { 0 };
     run->desc.shading = OCSG_SHADE_IDS;
     adv_result r = setup;
@@ -452,7 +462,8 @@ static void ocsg_variant_begin(ocsg_run* run, int v, slot* s, const csg_case* c,
 }
 
 /* Set up OpenCSG on the case and run every variant's id frame (runs[v] into slots[v]). */
-static void ocsg_begin(ocsg_peer* peer, ocsg_run runs[VARIANTS], slot slots[VARIANTS], const csg_case* c)
+static void ocsg_begin(ocsg_peer* peer, ocsg_run runs[VARIANTS], slot slots[VARIANTS],
+                       const csg_case* c)
 {
     ocsg_peer_make_current(peer);
     adv_result setup = ocsg_setup(peer, c);
@@ -496,7 +507,8 @@ static void print_header(void)
     for (int v = 0; v < VARIANTS; v++) {
         ocsg_frame_desc d;
         variant_of(v, &d);
-        printf(" | %s/%s", ocsg_algorithm_name(d.algorithm), ocsg_depth_complexity_name(d.depth_complexity));
+        printf(" | %s/%s", ocsg_algorithm_name(d.algorithm),
+               ocsg_depth_complexity_name(d.depth_complexity));
     }
     printf(" | best correct OpenCSG | advgl / best |\n|---|---|---|---");
     for (int v = 0; v < VARIANTS + 2; v++)
@@ -531,7 +543,8 @@ static void print_row(const csg_case* c, const outcome* adv, const outcome ocsg[
     } else {
         ocsg_frame_desc d;
         variant_of(best, &d);
-        printf(" | %s/%s | ", ocsg_algorithm_name(d.algorithm), ocsg_depth_complexity_name(d.depth_complexity));
+        printf(" | %s/%s | ", ocsg_algorithm_name(d.algorithm),
+               ocsg_depth_complexity_name(d.depth_complexity));
         if (adv->ran)
             printf("%.2f |\n", adv->ms / ocsg[best].ms);
         else
@@ -545,13 +558,15 @@ static void print_advgl_mismatches(const csg_case* c, const outcome* adv)
 {
     if (!adv->ran || !adv->scored || correct(adv))
         return;
-    fprintf(stderr, "bench_csg: %s: advgl ids match %.2f%% of %zu pixels, depths %.2f%% of those; "
-            "first mismatches:", c->name, 100.0 * adv->score.id_fraction, adv->score.considered,
+    fprintf(stderr,
+            "bench_csg: %s: advgl ids match %.2f%% of %zu pixels, depths %.2f%% of those; "
+            "first mismatches:",
+            c->name, 100.0 * adv->score.id_fraction, adv->score.considered,
             100.0 * adv->score.depth_fraction);
     for (size_t i = 0; i < adv->score.mismatch_count; i++) {
         const csg_raycast_mismatch* m = &adv->score.mismatches[i];
-        fprintf(stderr, " (%u,%u) id %ld want %ld depth %.5f want %.5f", (unsigned)m->x, (unsigned)m->y,
-                m->id, m->ref_id, m->depth, m->ref_depth);
+        fprintf(stderr, " (%u,%u) id %ld want %ld depth %.5f want %.5f", (unsigned)m->x,
+                (unsigned)m->y, m->id, m->ref_id, m->depth, m->ref_depth);
     }
     fprintf(stderr, "\n");
 }
@@ -624,8 +639,7 @@ int main(int argc, char** argv)
            "correct: >= %.1f%% of ids, and of depths (tolerance %g) where the id matches\n\n",
            o.size, o.size, o.frames, WARMUP, o.budget_s, threads ? threads : "(unset)",
            adv_context_gl_string(ctx, 2), peer ? ocsg_peer_gl_string(peer, 0) : "none",
-           peer ? ocsg_peer_gl_string(peer, 1) : "-",
-           100.0 * CORRECT, (double)DEPTH_TOL);
+           peer ? ocsg_peer_gl_string(peer, 1) : "-", 100.0 * CORRECT, (double)DEPTH_TOL);
     print_header();
     bool ok = true;
     if (o.scene_count > 0) {

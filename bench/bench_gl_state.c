@@ -61,9 +61,10 @@ int main(void)
     adv_target_bind(&target);
     adv_text text;
     check(adv_text_init(&text), "adv_text_init");
-    static const char* names[CASES] = {
-        "save+restore, everything (all units)", "save+restore, everything, units 0-1",
-        "save+restore, a classic draw's groups", "adv_text_draw (the pass, for scale)" };
+    static const char* names[CASES] = { "save+restore, everything (all units)",
+                                        "save+restore, everything, units 0-1",
+                                        "save+restore, a classic draw's groups",
+                                        "adv_text_draw (the pass, for scale)" };
     static double us[CASES][ROUNDS];
     for (int r = -WARMUP; r < ROUNDS; r++)
         for (int c = 0; c < CASES; c++) {

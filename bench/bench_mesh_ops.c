@@ -36,7 +36,8 @@ static double run_op(int op, const adv_mesh* m, uint32_t* strip_buffer, size_t s
     switch (op) {
     case 0:
         t0 = adv_time_seconds();
-        check(adv_mesh_weld(&out, m, &(adv_mesh_weld_desc){ .positions_only = true }, NULL), "weld");
+        check(adv_mesh_weld(&out, m, &(adv_mesh_weld_desc){ .positions_only = true }, NULL),
+              "weld");
         break;
     case 1: {
         adv_mesh_check_report rep = { 0 };
@@ -78,8 +79,9 @@ int main(void)
     size_t triangles[SIZES];
     for (int s = 0; s < SIZES; s++) {
         adv_mesh m = { 0 };
-        check(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                  .frequency = frequencies[s] }), "sphere");
+        check(adv_sphere_subdivided_mesh(
+                  &m, &(adv_sphere_subdivided_desc){ .frequency = frequencies[s] }),
+              "sphere");
         triangles[s] = m.face_count;
         size_t cap = adv_strips_bound(m.face_count, NULL);
         uint32_t* buffer = malloc(cap * sizeof *buffer);

@@ -38,7 +38,11 @@
 #pragma GCC diagnostic pop
 #endif
 #else
-typedef enum { STBIR_FILTER_BOX = 1, STBIR_FILTER_TRIANGLE = 2, STBIR_FILTER_MITCHELL = 5 } stbir_filter;
+typedef enum {
+    STBIR_FILTER_BOX = 1,
+    STBIR_FILTER_TRIANGLE = 2,
+    STBIR_FILTER_MITCHELL = 5
+} stbir_filter;
 #endif
 
 enum { SIZE = 4096, CHANNELS = 4, MAX_RUNS = 15 };
@@ -100,14 +104,14 @@ static void stb_chain(adv_image* levels, uint32_t count, const method* m)
             ok = stbir_resize_uint8_generic(src->pixels, (int)src->width, (int)src->height,
                                             (int)src->stride, dst->pixels, (int)dst->width,
                                             (int)dst->height, (int)dst->stride, CHANNELS,
-                                            STBIR_ALPHA_CHANNEL_NONE, 0, STBIR_EDGE_CLAMP,
-                                            m->stb, STBIR_COLORSPACE_LINEAR, NULL);
+                                            STBIR_ALPHA_CHANNEL_NONE, 0, STBIR_EDGE_CLAMP, m->stb,
+                                            STBIR_COLORSPACE_LINEAR, NULL);
         else
             ok = stbir_resize_float_generic(src->pixels, (int)src->width, (int)src->height,
                                             (int)src->stride, dst->pixels, (int)dst->width,
                                             (int)dst->height, (int)dst->stride, CHANNELS,
-                                            STBIR_ALPHA_CHANNEL_NONE, 0, STBIR_EDGE_CLAMP,
-                                            m->stb, STBIR_COLORSPACE_LINEAR, NULL);
+                                            STBIR_ALPHA_CHANNEL_NONE, 0, STBIR_EDGE_CLAMP, m->stb,
+                                            STBIR_COLORSPACE_LINEAR, NULL);
         if (!ok) {
             fprintf(stderr, "bench_mipmap: stb_image_resize failed at level %u\n", k);
             exit(1);
@@ -118,10 +122,7 @@ static void stb_chain(adv_image* levels, uint32_t count, const method* m)
 
 /* ---- the reference, in double, on sampled rows ----------------------------------------------- */
 
-static double tent(double u)
-{
-    return fabs(u) < 1 ? 1 - fabs(u) : 0;
-}
+static double tent(double u) { return fabs(u) < 1 ? 1 - fabs(u) : 0; }
 
 static double mitchell(double u)
 {
@@ -131,7 +132,8 @@ static double mitchell(double u)
         return ((12 - 9 * b - 6 * c) * u * u * u + (-18 + 12 * b + 6 * c) * u * u + 6 - 2 * b) / 6;
     if (u < 2)
         return ((-b - 6 * c) * u * u * u + (6 * b + 30 * c) * u * u + (-12 * b - 48 * c) * u +
-                8 * b + 24 * c) / 6;
+                8 * b + 24 * c) /
+               6;
     return 0;
 }
 
@@ -156,8 +158,9 @@ static size_t axis_weights(adv_mip_filter f, double s, uint32_t o, long* lo, dou
     size_t n = 0;
     for (long m = *lo; m <= hi; m++, n++) {
         double u = (m + 0.5 - centre) / s;
-        w[n] = f == ADV_MIP_FILTER_BOX ? (fabs(u) < 0.5 ? 1 : 0)
-                                       : f == ADV_MIP_FILTER_LINEAR ? tent(u) : mitchell(u);
+        w[n] = f == ADV_MIP_FILTER_BOX      ? (fabs(u) < 0.5 ? 1 : 0)
+               : f == ADV_MIP_FILTER_LINEAR ? tent(u)
+                                            : mitchell(u);
         sum += w[n];
     }
     for (size_t i = 0; i < n; i++)
@@ -242,7 +245,8 @@ static result time_advgl(const adv_image* img, const method* m)
             exit(1);
         t[r] = (adv_time_seconds() - t0) * 1e3;
     }
-    result res = { adv_median(t, (size_t)runs), chain_error(chain.levels, chain.level_count, m->filter) };
+    result res = { adv_median(t, (size_t)runs),
+                   chain_error(chain.levels, chain.level_count, m->filter) };
     adv_mip_chain_deinit(&chain);
     return res;
 }
@@ -302,8 +306,8 @@ typedef enum gpu_path { GPU_COURSE_DRAW, GPU_GENERATE_MIPMAP } gpu_path;
 
 static void gpu_run(adv_gpu_mipmap* g, GLuint tex, gpu_path path)
 {
-    adv_result r = path == GPU_COURSE_DRAW ? adv_gpu_mipmap_draw(g, tex, NULL)
-                                           : adv_gl_generate_mipmap(tex);
+    adv_result r =
+        path == GPU_COURSE_DRAW ? adv_gpu_mipmap_draw(g, tex, NULL) : adv_gl_generate_mipmap(tex);
     if (r != ADV_OK)
         exit(1);
 }
@@ -341,7 +345,8 @@ static void bench_gpu(const adv_image* u8, double cpu_box_ms)
     adv_mip_desc box = { .filter = ADV_MIP_FILTER_BOX, .wrap = ADV_MIP_WRAP_CLAMP };
     adv_texture drawn = { 0 }, generated = { 0 };
     adv_gpu_mipmap g = { 0 };
-    if (adv_mip_generate(&cpu, u8, &box) != ADV_OK || adv_texture_init(&drawn, u8, NULL) != ADV_OK ||
+    if (adv_mip_generate(&cpu, u8, &box) != ADV_OK ||
+        adv_texture_init(&drawn, u8, NULL) != ADV_OK ||
         adv_texture_init(&generated, u8, NULL) != ADV_OK || adv_gpu_mipmap_init(&g) != ADV_OK)
         exit(1);
     printf("\nGPU paths, %dx%d RGBA8, on %s (%s); glFinish, median of %d runs\n\n", SIZE, SIZE,
@@ -376,8 +381,7 @@ int main(int argc, char** argv)
     adv_image u8, f32;
     make_image(&u8, &f32);
     const adv_image* imgs[] = { &u8, &f32 };
-    printf("mipmap chains of %dx%d RGBA, clamp to edge, median of %d runs\n\n", SIZE, SIZE,
-           runs);
+    printf("mipmap chains of %dx%d RGBA, clamp to edge, median of %d runs\n\n", SIZE, SIZE, runs);
     printf("| filter | type | advgl ms | advgl MB/s | stb ms | stb MB/s | speed advgl/stb | "
            "advgl max err | stb max err |\n|---|---|---|---|---|---|---|---|---|\n");
     double cpu_box_ms = NAN;

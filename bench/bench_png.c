@@ -16,10 +16,7 @@
 
 enum { SIZE = 2048, RUNS = 7, LEVEL = 6 };
 
-static double now_ms(void)
-{
-    return adv_time_seconds() * 1e3;
-}
+static double now_ms(void) { return adv_time_seconds() * 1e3; }
 
 /* Gradients, a few soft rings and +-6 levels of xorshift noise; alpha a gentle ramp. */
 static void make_image(adv_image* img)

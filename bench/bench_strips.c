@@ -194,17 +194,17 @@ static tri_mesh make_icosphere(int levels)
     tri_mesh m = { "icosphere", 12, 20, xmalloc(verts * 3 * sizeof(float)),
                    xmalloc(tris * 3 * sizeof(uint32_t)) };
     const double t = (1.0 + sqrt(5.0)) / 2.0;
-    const double base[12][3] = { { -1, t, 0 }, { 1, t, 0 },  { -1, -t, 0 }, { 1, -t, 0 },
-                                 { 0, -1, t }, { 0, 1, t },  { 0, -1, -t }, { 0, 1, -t },
-                                 { t, 0, -1 }, { t, 0, 1 },  { -t, 0, -1 }, { -t, 0, 1 } };
-    const uint32_t faces[20][3] = { { 0, 11, 5 }, { 0, 5, 1 },  { 0, 1, 7 },   { 0, 7, 10 },
-                                    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },  { 11, 10, 2 },
-                                    { 10, 7, 6 }, { 7, 1, 8 },  { 3, 9, 4 },   { 3, 4, 2 },
-                                    { 3, 2, 6 },  { 3, 6, 8 },  { 3, 8, 9 },   { 4, 9, 5 },
-                                    { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },   { 9, 8, 1 } };
+    const double base[12][3] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+                                 { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t },
+                                 { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+    const uint32_t faces[20][3] = { { 0, 11, 5 },  { 0, 5, 1 },  { 0, 1, 7 },  { 0, 7, 10 },
+                                    { 0, 10, 11 }, { 1, 5, 9 },  { 5, 11, 4 }, { 11, 10, 2 },
+                                    { 10, 7, 6 },  { 7, 1, 8 },  { 3, 9, 4 },  { 3, 4, 2 },
+                                    { 3, 2, 6 },   { 3, 6, 8 },  { 3, 8, 9 },  { 4, 9, 5 },
+                                    { 2, 4, 11 },  { 6, 2, 10 }, { 8, 6, 7 },  { 9, 8, 1 } };
     for (int i = 0; i < 12; i++) {
-        double len = sqrt(base[i][0] * base[i][0] + base[i][1] * base[i][1] +
-                          base[i][2] * base[i][2]);
+        double len =
+            sqrt(base[i][0] * base[i][0] + base[i][1] * base[i][1] + base[i][2] * base[i][2]);
         for (int k = 0; k < 3; k++)
             m.positions[3 * i + k] = (float)(base[i][k] / len);
     }
@@ -214,8 +214,7 @@ static tri_mesh make_icosphere(int levels)
         size_t cap = 1;
         while (cap < m.triangle_count * 4)
             cap <<= 1;
-        edge_map em = { xmalloc(cap * sizeof(uint64_t)), xmalloc(cap * sizeof(uint32_t)),
-                        cap - 1 };
+        edge_map em = { xmalloc(cap * sizeof(uint64_t)), xmalloc(cap * sizeof(uint32_t)), cap - 1 };
         memset(em.keys, 0xFF, cap * sizeof(uint64_t));
         uint32_t* o = next;
         for (size_t f = 0; f < m.triangle_count; f++) {
@@ -329,8 +328,8 @@ typedef struct result {
 typedef enum pipeline { ADVGL, MESHOPT, MESHOPT_VCACHE, PIPELINES } pipeline;
 static const char* const pipeline_names[PIPELINES] = { "advgl", "meshopt", "meshopt+vcache" };
 
-static size_t run_once(pipeline p, const tri_mesh* m, const adv_mesh* am, uint32_t* dst,
-                       size_t cap, uint32_t* tmp)
+static size_t run_once(pipeline p, const tri_mesh* m, const adv_mesh* am, uint32_t* dst, size_t cap,
+                       uint32_t* tmp)
 {
     size_t n = 0;
     (void)tmp;
@@ -351,9 +350,7 @@ static size_t run_once(pipeline p, const tri_mesh* m, const adv_mesh* am, uint32
                              ADV_STRIPS_RESTART_INDEX);
         break;
 #endif
-    default:
-        (void)m;
-        break;
+    default: (void)m; break;
     }
     return n;
 }
@@ -388,8 +385,10 @@ static bool bench(const tri_mesh* m)
     uint32_t* offsets = xmalloc((m->triangle_count + 1) * sizeof *offsets);
     for (size_t f = 0; f <= m->triangle_count; f++)
         offsets[f] = (uint32_t)(3 * f);
-    const adv_mesh am = { .vertex_count = m->vertex_count, .positions = m->positions,
-                          .face_count = m->triangle_count, .face_offsets = offsets,
+    const adv_mesh am = { .vertex_count = m->vertex_count,
+                          .positions = m->positions,
+                          .face_count = m->triangle_count,
+                          .face_offsets = offsets,
                           .indices = m->indices };
     result r[PIPELINES];
     int np = 1;
@@ -400,8 +399,8 @@ static bool bench(const tri_mesh* m)
     measure(m, &am, np, r);
     printf("%-22s %7zu |", m->name, m->triangle_count);
     for (int p = 0; p < np; p++) {
-        printf(" %6.3f %6zu %7.2f |", (double)r[p].indices / (double)m->triangle_count,
-               r[p].strips, r[p].ms);
+        printf(" %6.3f %6zu %7.2f |", (double)r[p].indices / (double)m->triangle_count, r[p].strips,
+               r[p].ms);
         if (!r[p].ok) {
             fprintf(stderr, "bench_strips: %s on %s does not draw the input triangles\n",
                     pipeline_names[p], m->name);
@@ -409,8 +408,8 @@ static bool bench(const tri_mesh* m)
         }
     }
     if (np == PIPELINES) {
-        const result* best = r[MESHOPT_VCACHE].indices <= r[MESHOPT].indices
-                                 ? &r[MESHOPT_VCACHE] : &r[MESHOPT];
+        const result* best =
+            r[MESHOPT_VCACHE].indices <= r[MESHOPT].indices ? &r[MESHOPT_VCACHE] : &r[MESHOPT];
         printf(" %6.3f %6.2f", (double)r[ADVGL].indices / (double)best->indices,
                r[ADVGL].ms / r[MESHOPT_VCACHE].ms);
     }

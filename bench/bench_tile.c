@@ -68,9 +68,15 @@ static double peak_rss_mb(void)
 static double tiled(bench* b, uint32_t n, uint32_t tw, uint32_t th, const char* path)
 {
     adv_scene_camera_matrices(&b->scene.camera, 1.0f, b->view, b->proj);
-    adv_tile_render_desc d = { .width = n, .height = n, .tile_width = tw, .tile_height = th,
-                               .projection = b->proj, .draw = draw_tile, .draw_user = b,
-                               .band = path ? to_png : discard, .band_user = b };
+    adv_tile_render_desc d = { .width = n,
+                               .height = n,
+                               .tile_width = tw,
+                               .tile_height = th,
+                               .projection = b->proj,
+                               .draw = draw_tile,
+                               .draw_user = b,
+                               .band = path ? to_png : discard,
+                               .band_user = b };
     memcpy(d.clear_color, b->scene.background, sizeof d.clear_color);
     double t0 = adv_time_seconds();
     if (path && adv_png_writer_open(&b->png, path, n, n, 4, NULL) != ADV_OK)
@@ -88,7 +94,8 @@ static double tiled(bench* b, uint32_t n, uint32_t tw, uint32_t th, const char* 
 static double plain_frames(bench* b, adv_target* t, uint64_t count)
 {
     adv_csg_view cv = { .width = t->width, .height = t->height };
-    adv_scene_camera_matrices(&b->scene.camera, (float)t->width / (float)t->height, cv.view, cv.proj);
+    adv_scene_camera_matrices(&b->scene.camera, (float)t->width / (float)t->height, cv.view,
+                              cv.proj);
     memcpy(cv.light, b->scene.light, sizeof cv.light);
     double t0 = adv_time_seconds();
     for (uint64_t i = 0; i < count; i++) {
@@ -120,7 +127,8 @@ static int run_size(bench* b, uint32_t n, uint32_t tw, uint32_t th, const char* 
     double no_png = tiled(b, n, tw, th, NULL);
     adv_target t = { 0 };
     if (with_png < 0 || no_png < 0 ||
-        adv_target_init(&t, &(adv_target_desc){ .width = (int)g.tile_width, .height = (int)g.tile_height }) != ADV_OK)
+        adv_target_init(&t, &(adv_target_desc){ .width = (int)g.tile_width,
+                                                .height = (int)g.tile_height }) != ADV_OK)
         return 1;
     double plain = plain_frames(b, &t, adv_tile_grid_count(&g));
     adv_target_deinit(&t);
@@ -128,8 +136,8 @@ static int run_size(bench* b, uint32_t n, uint32_t tw, uint32_t th, const char* 
         return 1;
     double mpix = (double)n * n / 1e6;
     printf("| %u^2 | %llu x %ux%u | %.1f | %.1f | %.1f | %.2f | %.1f | %.0f |\n", n,
-           (unsigned long long)adv_tile_grid_count(&g), g.tile_width, g.tile_height, with_png, no_png,
-           plain, no_png / plain, 1000.0 * with_png / mpix, peak_rss_mb());
+           (unsigned long long)adv_tile_grid_count(&g), g.tile_width, g.tile_height, with_png,
+           no_png, plain, no_png / plain, 1000.0 * with_png / mpix, peak_rss_mb());
     fflush(stdout);
     return 0;
 }
@@ -168,7 +176,8 @@ int main(int argc, char** argv)
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--sizes") == 0 && i + 1 < argc)
             sizes = argv[++i];
-        else if (strcmp(argv[i], "--tile") == 0 && i + 1 < argc && sscanf(argv[i + 1], "%ux%u", &tw, &th) == 2)
+        else if (strcmp(argv[i], "--tile") == 0 && i + 1 < argc &&
+                 sscanf(argv[i + 1], "%ux%u", &tw, &th) == 2)
             i++;
         else if (argv[i][0] != '-')
             scene = argv[i];
@@ -184,9 +193,12 @@ int main(int argc, char** argv)
     if (!code)
         code = setup(&b, scene);
     if (!code) {
-        printf("%s: peak RSS after setup (context, scene, renderer) %.0f MB\n\n| size | tiles | tiled + PNG s | tiled s | plain frames s | overhead | ms/Mpixel | peak RSS MB |\n"
-               "|---|---|---|---|---|---|---|---|\n", scene, peak_rss_mb());
-        for (const char* s = sizes; !code && *s; s = strchr(s, ',') ? strchr(s, ',') + 1 : s + strlen(s))
+        printf("%s: peak RSS after setup (context, scene, renderer) %.0f MB\n\n| size | tiles | "
+               "tiled + PNG s | tiled s | plain frames s | overhead | ms/Mpixel | peak RSS MB |\n"
+               "|---|---|---|---|---|---|---|---|\n",
+               scene, peak_rss_mb());
+        for (const char* s = sizes; !code && *s;
+             s = strchr(s, ',') ? strchr(s, ',') + 1 : s + strlen(s))
             code = run_size(&b, (uint32_t)strtoul(s, NULL, 10), tw, th, dir);
         rmdir(dir);
     }

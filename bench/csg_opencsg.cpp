@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-extern "C" unsigned int glewInit(void); // GLEW 2.2: GLenum, 0 = GLEW_OK
+extern "C" unsigned int glewInit(void);            // GLEW 2.2: GLenum, 0 = GLEW_OK
 static const unsigned int GLEW_NO_GLX_DISPLAY = 4; // GLEW_ERROR_NO_GLX_DISPLAY
 
 namespace {
@@ -70,18 +70,17 @@ void draw_mesh(const gl_mesh& m, bool normals)
 
 // A product term for OpenCSG: the primitive's mesh, intersected or subtracted.
 class MeshPrimitive : public OpenCSG::Primitive {
-public:
+  public:
     MeshPrimitive(const prim_info& info, uint32_t index, bool subtract)
         : OpenCSG::Primitive(subtract ? OpenCSG::Subtraction : OpenCSG::Intersection,
                              info.convexity),
           info_(info), index_(index)
-    {
-    }
+    {}
     void render() override { draw_mesh(info_.mesh, false); }
     uint32_t index() const { return index_; }
     const prim_info& info() const { return info_; }
 
-private:
+  private:
     const prim_info& info_;
     uint32_t index_;
 };
@@ -149,7 +148,7 @@ struct ocsg_peer {
     GLuint fbo = 0, color_rb = 0, depth_rb = 0;
     std::string version, renderer;
     std::vector<std::unique_ptr<prim_info>> prims;
-    std::vector<std::unique_ptr<MeshPrimitive>> terms;     // every product's terms
+    std::vector<std::unique_ptr<MeshPrimitive>> terms;      // every product's terms
     std::vector<std::vector<OpenCSG::Primitive*>> products; // views into terms
 };
 
@@ -158,7 +157,8 @@ namespace {
 // Mesa's surfaceless display, initialised; whether it was already (by advgl's context).
 EGLDisplay open_display(bool* initialised_here)
 {
-    EGLDisplay dpy = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay dpy =
+        eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (dpy == EGL_NO_DISPLAY) {
         adv_logf(ADV_LOG_ERROR, "OpenCSG peer: no Mesa surfaceless EGL display: %s",
                  egl_error_name(eglGetError()));
@@ -230,7 +230,8 @@ adv_result create_fbo(ocsg_peer* p)
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, p->fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, p->color_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, p->depth_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              p->depth_rb);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         adv_logf(ADV_LOG_ERROR, "OpenCSG peer: %dx%d FBO incomplete (0x%04x)", p->width, p->height,
@@ -285,8 +286,9 @@ adv_result upload_mesh(const adv_mesh* m, size_t index, gl_mesh& out)
                  vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, out.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
-                 indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     out.index_count = static_cast<GLsizei>(indices.size());
     out.has_normals = m->normals != nullptr;
@@ -357,8 +359,8 @@ void set_ndc_bounds(ocsg_peer* p, const ocsg_frame_desc* d)
 adv_result read_pixels(ocsg_peer* p, GLenum format, GLenum type, uint32_t channels,
                        adv_pixel_type pixel_type, adv_image* out)
 {
-    adv_result r = adv_image_init(out, static_cast<uint32_t>(p->width), static_cast<uint32_t>(p->height),
-                                  channels, pixel_type, nullptr);
+    adv_result r = adv_image_init(out, static_cast<uint32_t>(p->width),
+                                  static_cast<uint32_t>(p->height), channels, pixel_type, nullptr);
     if (r != ADV_OK)
         return r;
     glBindFramebuffer(GL_FRAMEBUFFER, p->fbo);
@@ -402,7 +404,8 @@ void ocsg_peer_destroy(ocsg_peer* p)
 {
     if (!p)
         return;
-    if (p->ctx != EGL_NO_CONTEXT && eglMakeCurrent(p->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, p->ctx)) {
+    if (p->ctx != EGL_NO_CONTEXT &&
+        eglMakeCurrent(p->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, p->ctx)) {
         clear_primitives(p);
         OpenCSG::freeResources();
         glDeleteFramebuffers(1, &p->fbo);
@@ -471,8 +474,8 @@ adv_result ocsg_peer_set_products(ocsg_peer* p, const adv_csg_sop* sop)
                     p->terms.clear();
                     return ADV_ERR_INVALID_ARGUMENT;
                 }
-                p->terms.emplace_back(new MeshPrimitive(*p->prims[term.primitive], term.primitive,
-                                                        term.complement));
+                p->terms.emplace_back(
+                    new MeshPrimitive(*p->prims[term.primitive], term.primitive, term.complement));
                 product.push_back(p->terms.back().get());
             }
             p->products.push_back(std::move(product));
@@ -571,13 +574,41 @@ adv_result ocsg_peer_create(int, int, ocsg_peer** out)
 }
 void ocsg_peer_destroy(ocsg_peer*) {}
 void ocsg_peer_make_current(ocsg_peer*) { NO_PEER; }
-const char* ocsg_peer_gl_string(const ocsg_peer*, int) { NO_PEER; return ""; }
-adv_result ocsg_peer_set_primitives(ocsg_peer*, const ocsg_primitive*, size_t) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
-adv_result ocsg_peer_set_products(ocsg_peer*, const adv_csg_sop*) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
-adv_result ocsg_peer_render(ocsg_peer*, const ocsg_frame_desc*) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
-adv_result ocsg_peer_read_ids(ocsg_peer*, adv_image*) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
-adv_result ocsg_peer_read_depth(ocsg_peer*, adv_image*) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
-adv_result ocsg_peer_read_color(ocsg_peer*, adv_image*) { NO_PEER; return ADV_ERR_UNSUPPORTED; }
+const char* ocsg_peer_gl_string(const ocsg_peer*, int)
+{
+    NO_PEER;
+    return "";
+}
+adv_result ocsg_peer_set_primitives(ocsg_peer*, const ocsg_primitive*, size_t)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
+adv_result ocsg_peer_set_products(ocsg_peer*, const adv_csg_sop*)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
+adv_result ocsg_peer_render(ocsg_peer*, const ocsg_frame_desc*)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
+adv_result ocsg_peer_read_ids(ocsg_peer*, adv_image*)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
+adv_result ocsg_peer_read_depth(ocsg_peer*, adv_image*)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
+adv_result ocsg_peer_read_color(ocsg_peer*, adv_image*)
+{
+    NO_PEER;
+    return ADV_ERR_UNSUPPORTED;
+}
 } // extern "C"
 
 #endif // ADV_BENCH_NO_OPENCSG

@@ -42,7 +42,7 @@ typedef struct ocsg_peer ocsg_peer;
 typedef enum ocsg_algorithm {
     OCSG_AUTOMATIC = 0, /* Goldfeather when a primitive is concave, else SCS */
     OCSG_GOLDFEATHER,
-    OCSG_SCS,           /* convex primitives only: wrong for a concave one */
+    OCSG_SCS, /* convex primitives only: wrong for a concave one */
     OCSG_ALGORITHM_COUNT
 } ocsg_algorithm;
 
@@ -69,7 +69,7 @@ typedef struct ocsg_primitive {
     const adv_mesh* mesh;
     uint32_t convexity; /* >= 1: most front faces along a ray (OpenCSG's Goldfeather uses it) */
     float color[4];
-    adv_box3 bounds;    /* world-space bounds, projected to NDC for OpenCSG each frame */
+    adv_box3 bounds; /* world-space bounds, projected to NDC for OpenCSG each frame */
 } ocsg_primitive;
 
 typedef struct ocsg_frame_desc {

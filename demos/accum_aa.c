@@ -15,21 +15,22 @@ enum { P_LAYOUT, P_PASSES, P_COUNT };
 
 enum { LAYOUT_PANELS, LAYOUT_SINGLE };
 static const char* const layouts[] = { "panels", "single", NULL };
-static const char* const pass_names[] = { "1", "2", "3", "4", "5", "6", "8", "9", "12", "16",
-                                          NULL };
+static const char* const pass_names[] = {
+    "1", "2", "3", "4", "5", "6", "8", "9", "12", "16", NULL
+};
 static const int pass_counts[] = { 1, 2, 3, 4, 5, 6, 8, 9, 12, 16 };
 static const int panel_passes[4] = { 1, 4, 8, 16 };
 
 static const adv_param params[P_COUNT] = {
     [P_LAYOUT] = { "layout", "panels: 1, 4, 8, 16 passes left to right; single: one view",
                    ADV_PARAM_CHOICE, 0, 0, 1, 1, layouts },
-    [P_PASSES] = { "passes", "jittered passes of the single layout", ADV_PARAM_CHOICE, 9, 0, 9,
-                   1, pass_names },
+    [P_PASSES] = { "passes", "jittered passes of the single layout", ADV_PARAM_CHOICE, 9, 0, 9, 1,
+                   pass_names },
 };
 
-#define FOVY 40.0f
+#define FOVY  40.0f
 #define ZNEAR 0.5f
-#define ZFAR 20.0f
+#define ZFAR  20.0f
 
 static const float background[4] = { 0.08f, 0.09f, 0.12f, 1.0f };
 
@@ -37,9 +38,9 @@ static struct state {
     adv_program program;
     GLint u_mvp;
     adv_gl_mesh shapes;
-    adv_target frame;   /* each pass draws here (the output's size) */
+    adv_target frame; /* each pass draws here (the output's size) */
     adv_accum accum;
-    mat4 view;          /* this frame's view, for draw_scene */
+    mat4 view; /* this frame's view, for draw_scene */
 } s;
 
 /* ---- the scene: triangles with a colour per vertex ------------------------------------- */
@@ -69,12 +70,15 @@ static void add_bar(builder* b, float x, float y, float angle_deg, float length,
     float a = glm_rad(angle_deg);
     float ux = cosf(a), uy = sinf(a), nx = -uy * width * 0.5f, ny = ux * width * 0.5f;
     float ex = x + ux * length, ey = y + uy * length;
-    const float c[4][2] = { { x - nx, y - ny }, { ex - nx, ey - ny }, { ex + nx, ey + ny },
-                            { x + nx, y + ny } };
-    add_triangle(b, (const float[3][2]){ { c[0][0], c[0][1] }, { c[1][0], c[1][1] },
-                                         { c[2][0], c[2][1] } }, z, rgb);
-    add_triangle(b, (const float[3][2]){ { c[0][0], c[0][1] }, { c[2][0], c[2][1] },
-                                         { c[3][0], c[3][1] } }, z, rgb);
+    const float c[4][2] = {
+        { x - nx, y - ny }, { ex - nx, ey - ny }, { ex + nx, ey + ny }, { x + nx, y + ny }
+    };
+    add_triangle(
+        b, (const float[3][2]){ { c[0][0], c[0][1] }, { c[1][0], c[1][1] }, { c[2][0], c[2][1] } },
+        z, rgb);
+    add_triangle(
+        b, (const float[3][2]){ { c[0][0], c[0][1] }, { c[2][0], c[2][1] }, { c[3][0], c[3][1] } },
+        z, rgb);
 }
 
 static void build_scene(builder* b)
@@ -84,8 +88,7 @@ static void build_scene(builder* b)
     /* A fan of thin bars from the lower left: nearly horizontal to nearly vertical. */
     static const float angles[] = { 2, 6, 12, 24, 45, 68, 84, 88 };
     for (int i = 0; i < 8; i++)
-        add_bar(b, -1.2f, -1.0f, angles[i], 1.9f, 0.035f, 0.01f * (float)i,
-                i & 1 ? orange : white);
+        add_bar(b, -1.2f, -1.0f, angles[i], 1.9f, 0.035f, 0.01f * (float)i, i & 1 ? orange : white);
     /* A square turned by 8 degrees, and a triangle over it. */
     add_bar(b, 0.15f, 0.12f, 8.0f, 0.9f, 0.9f, 0.0f, blue);
     add_triangle(b, (const float[3][2]){ { 0.3f, -0.9f }, { 1.2f, -0.62f }, { 0.68f, 0.45f } },
@@ -121,8 +124,9 @@ static void draw_scene(const adv_accum_pass* pass, void* user)
 
 static adv_result init(adv_demo_ctx* ctx)
 {
-    adv_result r = adv_program_init(&s.program, &(adv_program_desc){
-        .vs = &adv_glsl_accum_aa_vert, .fs = &adv_glsl_accum_aa_frag });
+    adv_result r =
+        adv_program_init(&s.program, &(adv_program_desc){ .vs = &adv_glsl_accum_aa_vert,
+                                                          .fs = &adv_glsl_accum_aa_frag });
     if (r != ADV_OK)
         return r;
     s.u_mvp = adv_program_uniform(&s.program, "u_mvp");
@@ -160,9 +164,9 @@ static void draw_labels(const adv_demo_ctx* ctx, int panels, const int* counts)
         int r[4];
         panel_rect(ctx, p, panels, r);
         int size = r[2] >= 128 ? 4 : 2, pitch = 2 * size;
-        for (int i = 0; i < counts[p]; i++)  /* rows of 8, from the bottom left */
-            fill_rect(r[0] + pitch / 2 + (i % 8) * pitch, r[1] + pitch / 2 + (i / 8) * pitch,
-                      size, size, dot);
+        for (int i = 0; i < counts[p]; i++) /* rows of 8, from the bottom left */
+            fill_rect(r[0] + pitch / 2 + (i % 8) * pitch, r[1] + pitch / 2 + (i / 8) * pitch, size,
+                      size, dot);
         if (r[0] > 0) /* separators on the left and top edges of inner panels */
             fill_rect(r[0] - 1, r[1], 2, r[3], line);
         if (r[1] + r[3] < ctx->height)
@@ -182,10 +186,16 @@ static void frame(adv_demo_ctx* ctx)
         int v[4];
         panel_rect(ctx, p, panels, v);
         counts[p] = single ? pass_counts[adv_demo_param_choice(ctx, P_PASSES)] : panel_passes[p];
-        r = adv_accum_jitter(&s.accum, &(adv_accum_jitter_desc){
-            .frame = &s.frame, .samples = counts[p], .viewport = { v[0], v[1], v[2], v[3] },
-            .projection = ADV_ACCUM_PERSPECTIVE, .fovy_degrees = FOVY,
-            .aspect = (double)v[2] / v[3], .znear = ZNEAR, .zfar = ZFAR, .draw = draw_scene });
+        r = adv_accum_jitter(&s.accum,
+                             &(adv_accum_jitter_desc){ .frame = &s.frame,
+                                                       .samples = counts[p],
+                                                       .viewport = { v[0], v[1], v[2], v[3] },
+                                                       .projection = ADV_ACCUM_PERSPECTIVE,
+                                                       .fovy_degrees = FOVY,
+                                                       .aspect = (double)v[2] / v[3],
+                                                       .znear = ZNEAR,
+                                                       .zfar = ZFAR,
+                                                       .draw = draw_scene });
     }
     if (r == ADV_OK)
         r = adv_accum_return(&s.accum, ctx->fbo, 1.0f);
@@ -214,7 +224,9 @@ const adv_demo adv_demo_accum_aa = {
                "smooth edges.",
     .params = params,
     .param_count = P_COUNT,
-    .camera = { .fovy = FOVY, .near_plane = ZNEAR, .far_plane = ZFAR,
+    .camera = { .fovy = FOVY,
+                .near_plane = ZNEAR,
+                .far_plane = ZFAR,
                 .orbit = { .distance = 3.6f } },
     .init = init,
     .frame = frame,

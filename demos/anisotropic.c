@@ -21,10 +21,14 @@ static const adv_param params[P_COUNT] = {
                    ADV_PARAM_FLOAT, 0.35f, 0.05f, 2.0f, 0.05f, NULL },
     [P_MAX_ANISO] = { "max_anisotropy", "GL_TEXTURE_MAX_ANISOTROPY of the extension's panel",
                       ADV_PARAM_INT, 16, 1, 16, 1, NULL },
-    [P_PER_REPEAT] = { "polygons", "polygons per texture repeat along the runway (the course "
-                       "chooses one image per polygon)", ADV_PARAM_INT, 4, 1, 8, 1, NULL },
-    [P_RATIO] = { "max_ratio", "largest s:t reduction ratio of the course's choice, as log2 "
-                  "(0: no limit)", ADV_PARAM_INT, 0, 0, 7, 1, NULL },
+    [P_PER_REPEAT] = { "polygons",
+                       "polygons per texture repeat along the runway (the course "
+                       "chooses one image per polygon)",
+                       ADV_PARAM_INT, 4, 1, 8, 1, NULL },
+    [P_RATIO] = { "max_ratio",
+                  "largest s:t reduction ratio of the course's choice, as log2 "
+                  "(0: no limit)",
+                  ADV_PARAM_INT, 0, 0, 7, 1, NULL },
     [P_FILTER] = { "filter", "filter of the rip-map images", ADV_PARAM_CHOICE, 0, 0, 2, 1,
                    filters },
     [P_CHOICES] = { "show_choices", "tint the course's panel by the image each polygon chose",
@@ -39,7 +43,7 @@ static struct state {
     adv_texture plain, mipmapped, extension;
     adv_aniso_gl set;
     adv_aniso_mesh runway;
-    adv_gl_mesh tint;     /* show_choices: the runway coloured by choice, rebuilt per frame */
+    adv_gl_mesh tint; /* show_choices: the runway coloured by choice, rebuilt per frame */
     int per_repeat, filter, max_aniso;
     float ext_max;
 } s;
@@ -77,11 +81,11 @@ static adv_result make_textures(void)
     if (r == ADV_OK)
         r = adv_texture_init(&s.plain, &img, &(adv_texture_desc){ .label = "runway plain" });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.mipmapped, &img, &(adv_texture_desc){
-            .mipmaps = true, .label = "runway mipmapped" });
+        r = adv_texture_init(&s.mipmapped, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "runway mipmapped" });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.extension, &img, &(adv_texture_desc){
-            .mipmaps = true, .label = "runway anisotropic" });
+        r = adv_texture_init(&s.extension, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "runway anisotropic" });
     adv_image_deinit(&img);
     return r;
 }
@@ -144,9 +148,10 @@ static void draw_tint(const adv_classic_state* base)
         }
     }
     adv_gl_mesh_deinit(&s.tint);
-    if (adv_gl_mesh_init(&s.tint, &(adv_gl_mesh_desc){ .positions = pos, .colors = col,
-                                                      .vertex_count = 6 * quads,
-                                                      .label = "anisotropic tint" }) != ADV_OK)
+    if (adv_gl_mesh_init(&s.tint, &(adv_gl_mesh_desc){ .positions = pos,
+                                                       .colors = col,
+                                                       .vertex_count = 6 * quads,
+                                                       .label = "anisotropic tint" }) != ADV_OK)
         return;
     adv_classic_state st = *base;
     st.texture_target = ADV_TEXTURE_NONE;
@@ -176,8 +181,8 @@ static void draw_panel(adv_demo_ctx* ctx, int panel, int cols, int rows)
     glm_lookat((vec3){ 0, h, 1.0f }, (vec3){ 0, 0, -6.0f }, (vec3){ 0, 1, 0 }, st.modelview);
     bool ext = panel == EXTENSION && s.ext_max > 0;
     st.texture = panel == ISOTROPIC || (panel == EXTENSION && !ext) ? s.mipmapped.id
-                 : ext                                               ? s.extension.id
-                                                                     : s.plain.id;
+                 : ext                                              ? s.extension.id
+                                                                    : s.plain.id;
     if (panel == COURSE) {
         uint32_t ratio = (uint32_t)adv_demo_param_int(ctx, P_RATIO);
         adv_aniso_draw(&s.set, &s.classic, &st, &s.runway,

@@ -14,18 +14,18 @@
 
 enum { P_ANGLE, P_TILT, P_OFFSET, P_SPEED, P_CAP, P_CAPS, P_COUNT };
 
-static const char* const cap_names[] = { "red", "ruby", "emerald", "turquoise", "chrome",
-                                         "pearl", NULL };
+static const char* const cap_names[] = { "red",    "ruby",  "emerald", "turquoise",
+                                         "chrome", "pearl", NULL };
 
 static const adv_param params[P_COUNT] = {
-    [P_ANGLE] = { "angle", "plane normal's turn about the vertical (degrees)", ADV_PARAM_FLOAT,
-                  0, -60, 60, 4, NULL },
+    [P_ANGLE] = { "angle", "plane normal's turn about the vertical (degrees)", ADV_PARAM_FLOAT, 0,
+                  -60, 60, 4, NULL },
     [P_TILT] = { "tilt", "plane normal's tilt (degrees), the middle of its rocking",
                  ADV_PARAM_FLOAT, 15, -60, 60, 5, NULL },
     [P_OFFSET] = { "offset", "plane's distance from the centre of the scene, mean of the slide",
                    ADV_PARAM_FLOAT, 0, -1, 1, 0.05f, NULL },
-    [P_SPEED] = { "speed", "animation speed (0: the plane stands still)", ADV_PARAM_FLOAT, 1, 0,
-                  4, 0.25f, NULL },
+    [P_SPEED] = { "speed", "animation speed (0: the plane stands still)", ADV_PARAM_FLOAT, 1, 0, 4,
+                  0.25f, NULL },
     [P_CAP] = { "cap", "cap material", ADV_PARAM_CHOICE, 0, 0, 5, 1, cap_names },
     [P_CAPS] = { "caps", "draw the caps (off: the open cut)", ADV_PARAM_BOOL, 1, 0, 1, 1, NULL },
 };
@@ -59,7 +59,8 @@ static void init_materials(void)
     s.red = (adv_material){ .ambient = { 0.35f, 0.03f, 0.03f, 1 },
                             .diffuse = { 0.85f, 0.08f, 0.06f, 1 },
                             .specular = { 0.35f, 0.3f, 0.3f, 1 },
-                            .emission = { 0, 0, 0, 1 }, .shininess = 24 };
+                            .emission = { 0, 0, 0, 1 },
+                            .shininess = 24 };
 }
 
 static adv_result init(adv_demo_ctx* ctx)
@@ -99,8 +100,9 @@ static void clip_plane(const adv_demo_ctx* ctx, float plane[4])
 
 static adv_capping_solid solid(const adv_gl_mesh* mesh, vec3 at, float scale, bool joins)
 {
-    adv_capping_solid c = { .mesh = mesh, .material = &s.gold, .inner = &s.gold_inside,
-                            .joins_previous = joins };
+    adv_capping_solid c = {
+        .mesh = mesh, .material = &s.gold, .inner = &s.gold_inside, .joins_previous = joins
+    };
     glm_translate_make(c.model, at);
     glm_scale_uni(c.model, scale);
     return c;
@@ -132,7 +134,9 @@ static void frame(adv_demo_ctx* ctx)
     glm_rotate_y(solids[3].model, glm_rad(35.0f), solids[3].model);
     glm_rotate_x(solids[3].model, glm_rad(25.0f), solids[3].model);
 
-    adv_capping_desc desc = { .solids = solids, .solid_count = SOLIDS, .cap = cap_material(ctx),
+    adv_capping_desc desc = { .solids = solids,
+                              .solid_count = SOLIDS,
+                              .cap = cap_material(ctx),
                               .lighting = &s.lighting,
                               .no_caps = !adv_demo_param_bool(ctx, P_CAPS) };
     glm_mat4_copy(ctx->view, desc.view);

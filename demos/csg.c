@@ -36,15 +36,15 @@ static const char* const expressions[] = {
     NULL,
 };
 static const char* const expression_names[] = {
-    "logo", "cube_and_ball", "cube_minus_ball", "ball_minus_cube", "cube_or_ball", "union_minus_axes",
-    "axes_in_ball", NULL,
+    "logo",         "cube_and_ball",    "cube_minus_ball", "ball_minus_cube",
+    "cube_or_ball", "union_minus_axes", "axes_in_ball",    NULL,
 };
 
 enum { P_EXPR, P_WIRE, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_EXPR] = { "expr", "the CSG expression over cube, ball, cx, cy, cz", ADV_PARAM_CHOICE, 0, 0, 0, 0,
-                 expression_names },
+    [P_EXPR] = { "expr", "the CSG expression over cube, ball, cx, cy, cz", ADV_PARAM_CHOICE, 0, 0,
+                 0, 0, expression_names },
     [P_WIRE] = { "wire", "show the primitives as wireframes", ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
 };
 
@@ -83,7 +83,8 @@ static adv_result upload(void)
 
 static adv_result init(adv_demo_ctx* ctx)
 {
-    adv_result r = adv_scene_parse(&s.scene, scene_json, sizeof scene_json - 1, "csg demo", NULL, NULL);
+    adv_result r =
+        adv_scene_parse(&s.scene, scene_json, sizeof scene_json - 1, "csg demo", NULL, NULL);
     if (r == ADV_OK)
         r = prepare(adv_demo_param_choice(ctx, P_EXPR));
     if (r == ADV_OK)

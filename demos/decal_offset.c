@@ -17,8 +17,8 @@
 enum { P_FACTOR, P_UNITS, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_FACTOR] = { "factor", "glPolygonOffset slope factor (right panel)", ADV_PARAM_FLOAT, 1.0f,
-                   0, 4, 0.25f, NULL },
+    [P_FACTOR] = { "factor", "glPolygonOffset slope factor (right panel)", ADV_PARAM_FLOAT, 1.0f, 0,
+                   4, 0.25f, NULL },
     [P_UNITS] = { "units", "glPolygonOffset bias in depth steps (middle and right)",
                   ADV_PARAM_FLOAT, 1.0f, 0, 64, 1, NULL },
 };
@@ -68,9 +68,9 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = adv_gl_mesh_init_sphere(&s.ball, &(adv_sphere_desc){ .radius = 0.17f });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.9f,
-                                                                .minor_radius = 0.42f,
-                                                                .rings = 18, .sides = 9 });
+        r = adv_gl_mesh_init_torus(
+            &s.torus, &(adv_torus_desc){
+                          .major_radius = 0.9f, .minor_radius = 0.42f, .rings = 18, .sides = 9 });
     return r;
 }
 
@@ -136,8 +136,8 @@ static void draw_star(void* user)
 static void draw_decal_panel(adv_demo_ctx* ctx, adv_decal_method method)
 {
     draw_ball(ctx);
-    adv_decal_draw(&(adv_decal_desc){ .draw_base = draw_tile, .draw_decals = draw_star,
-                                      .method = method });
+    adv_decal_draw(
+        &(adv_decal_desc){ .draw_base = draw_tile, .draw_decals = draw_star, .method = method });
 }
 
 /* ---- bottom row: outlines ----------------------------------------------------------------- */
@@ -172,8 +172,7 @@ static void frame(adv_demo_ctx* ctx)
             float aspect = adv_demo_panel(ctx, col, row, 3, 2, 4).aspect;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
             glm_perspective(glm_rad(34.0f), aspect, 0.5f, 20.0f, s.st.projection);
-            adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 0.8f, 1.0f, 0 },
-                                           ctx->view);
+            adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.4f, 0.8f, 1.0f, 0 }, ctx->view);
             if (row == 0)
                 draw_decal_panel(ctx, decal_methods[col]);
             else

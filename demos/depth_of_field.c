@@ -17,17 +17,17 @@ enum { P_APERTURE, P_FOCUS, P_SAMPLES, P_COUNT };
 enum { MAX_SAMPLES = 64 };
 
 static const adv_param params[P_COUNT] = {
-    [P_APERTURE] = { "aperture", "lens radius (0: a pinhole, all sharp)", ADV_PARAM_FLOAT,
-                     0.12f, 0.0f, 0.4f, 0.02f, NULL },
-    [P_FOCUS] = { "focus", "distance from the eye to the sharp plane", ADV_PARAM_FLOAT, 6.0f,
-                  1.0f, 20.0f, 0.25f, NULL },
-    [P_SAMPLES] = { "samples", "eye positions over the lens", ADV_PARAM_INT, 32, 1,
-                    MAX_SAMPLES, 1, NULL },
+    [P_APERTURE] = { "aperture", "lens radius (0: a pinhole, all sharp)", ADV_PARAM_FLOAT, 0.12f,
+                     0.0f, 0.4f, 0.02f, NULL },
+    [P_FOCUS] = { "focus", "distance from the eye to the sharp plane", ADV_PARAM_FLOAT, 6.0f, 1.0f,
+                  20.0f, 0.25f, NULL },
+    [P_SAMPLES] = { "samples", "eye positions over the lens", ADV_PARAM_INT, 32, 1, MAX_SAMPLES, 1,
+                    NULL },
 };
 
-#define FOVY 40.0f
+#define FOVY  40.0f
 #define ZNEAR 0.3f
-#define ZFAR 60.0f
+#define ZFAR  60.0f
 
 static const float background[4] = { 0.55f, 0.62f, 0.72f, 1 };
 
@@ -61,8 +61,8 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = adv_gl_mesh_init_sphere(&s.sphere, &(adv_sphere_desc){ .radius = 0.45f });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.38f,
-                                                                .minor_radius = 0.14f });
+        r = adv_gl_mesh_init_torus(
+            &s.torus, &(adv_torus_desc){ .major_radius = 0.38f, .minor_radius = 0.14f });
     if (r == ADV_OK)
         r = adv_gl_mesh_init_square(&s.floor, 4.0f);
     adv_image img = { 0 };
@@ -70,8 +70,8 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_pattern_checker(&img, 64, 64, 8, (float[4]){ 0.85f, 0.85f, 0.82f, 1 },
                                 (float[4]){ 0.25f, 0.25f, 0.28f, 1 });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .mipmaps = true,
-                                                                    .label = "dof floor" });
+        r = adv_texture_init(&s.checker, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "dof floor" });
     adv_image_deinit(&img);
     if (r == ADV_OK)
         r = adv_accum_fit(&s.accum, &s.frame, ctx->width, ctx->height);
@@ -87,8 +87,7 @@ static void draw_sample(const adv_demo_ctx* ctx, adv_dof_sample* smp)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glm_mat4_copy(smp->projection, s.st.projection);
-    adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.5f, 1.0f, 0.6f, 0 },
-                                   smp->view);
+    adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.5f, 1.0f, 0.6f, 0 }, smp->view);
     demo_draw_props(&s.classic, &s.st, objects, OBJECTS, &s.sphere, &s.torus, smp->view,
                     (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
     /* the unit square to a 16 x 16 floor at y = 0 */
@@ -102,9 +101,13 @@ static void frame(adv_demo_ctx* ctx)
     adv_result r = adv_accum_fit(&s.accum, &s.frame, ctx->width, ctx->height);
     size_t n = (size_t)adv_demo_param_int(ctx, P_SAMPLES);
     adv_dof_disc_compute(s.lens, MAX_SAMPLES, n);
-    adv_dof_desc lens = { .fovy_degrees = FOVY, .aspect = (double)ctx->width / ctx->height,
-                          .znear = ZNEAR, .zfar = ZFAR, .focus = adv_demo_param_float(ctx, P_FOCUS),
-                          .aperture = adv_demo_param_float(ctx, P_APERTURE), .width = ctx->width,
+    adv_dof_desc lens = { .fovy_degrees = FOVY,
+                          .aspect = (double)ctx->width / ctx->height,
+                          .znear = ZNEAR,
+                          .zfar = ZFAR,
+                          .focus = adv_demo_param_float(ctx, P_FOCUS),
+                          .aperture = adv_demo_param_float(ctx, P_APERTURE),
+                          .width = ctx->width,
                           .height = ctx->height };
     for (size_t i = 0; i < n && r == ADV_OK; i++) {
         adv_dof_sample smp;
@@ -143,8 +146,12 @@ const adv_demo adv_demo_depth_of_field = {
                "rest blur with distance from it.",
     .params = params,
     .param_count = P_COUNT,
-    .camera = { .fovy = FOVY, .near_plane = ZNEAR, .far_plane = ZFAR,
-                .orbit = { .yaw = 0.0f, .pitch = 14.0f, .distance = 6.0f,
+    .camera = { .fovy = FOVY,
+                .near_plane = ZNEAR,
+                .far_plane = ZFAR,
+                .orbit = { .yaw = 0.0f,
+                           .pitch = 14.0f,
+                           .distance = 6.0f,
                            .target = { 0.0f, 0.45f, -0.6f } } },
     .init = init,
     .frame = frame,

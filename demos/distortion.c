@@ -45,8 +45,8 @@ static const adv_param params[P_COUNT] = {
                    ADV_PARAM_FLOAT, 0.8f, 0.0f, 1.2f, 0.1f, NULL },
     [P_TILT] = { "tilt", "the projector's downward tilt, degrees", ADV_PARAM_FLOAT, 12, 0, 25, 1,
                  NULL },
-    [P_WARP] = { "warp", "correct the distortion (off: the uncorrected result)", ADV_PARAM_BOOL,
-                 1, 0, 1, 1, NULL },
+    [P_WARP] = { "warp", "correct the distortion (off: the uncorrected result)", ADV_PARAM_BOOL, 1,
+                 0, 1, 1, NULL },
     [P_VIEW] = { "view", "side_by_side (projector | observer), projector or observer",
                  ADV_PARAM_CHOICE, 0, 0, 2, 1, view_names },
 };
@@ -65,7 +65,7 @@ static struct state {
     adv_target picture, emitted;
     adv_distortion_warp warp;
     adv_text text;
-    float grid_key[4];        /* screen, viewer, projector_y, tilt the meshes were built for */
+    float grid_key[4]; /* screen, viewer, projector_y, tilt the meshes were built for */
     bool grid_built;
 } s;
 
@@ -73,14 +73,16 @@ static adv_result init_meshes(void)
 {
     adv_result r = adv_gl_mesh_init_sphere(&s.sphere, &(adv_sphere_desc){ .radius = 0.35f });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.4f,
-                                                                .minor_radius = 0.14f });
+        r = adv_gl_mesh_init_torus(
+            &s.torus, &(adv_torus_desc){ .major_radius = 0.4f, .minor_radius = 0.14f });
     if (r == ADV_OK)
         r = adv_gl_mesh_init_square(&s.square, 3.0f);
     /* The wall screen with a dark 4 cm frame around the picture. */
     const float m = 0.04f;
-    const float quad[4][3] = { { -0.8f - m, -0.6f - m, -3 }, { 0.8f + m, -0.6f - m, -3 },
-                               { 0.8f + m, 0.6f + m, -3 }, { -0.8f - m, 0.6f + m, -3 } };
+    const float quad[4][3] = { { -0.8f - m, -0.6f - m, -3 },
+                               { 0.8f + m, -0.6f - m, -3 },
+                               { 0.8f + m, 0.6f + m, -3 },
+                               { -0.8f - m, 0.6f + m, -3 } };
     const uint32_t idx[6] = { 0, 1, 2, 0, 2, 3 };
     if (r == ADV_OK)
         r = adv_gl_mesh_init(&s.wall_quad, &(adv_gl_mesh_desc){ .positions = &quad[0][0],
@@ -103,14 +105,15 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_pattern_checker(&img, 64, 64, 16, (float[4]){ 0.92f, 0.92f, 0.9f, 1 },
                                 (float[4]){ 0.1f, 0.12f, 0.2f, 1 });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .mipmaps = true,
-                                                                    .label = "distortion checker" });
+        r = adv_texture_init(&s.checker, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "distortion checker" });
     adv_image_deinit(&img);
     if (r == ADV_OK)
         r = adv_target_init(&s.picture, &(adv_target_desc){ .width = PICTURE, .height = PICTURE });
     if (r == ADV_OK)
-        r = adv_target_init(&s.emitted, &(adv_target_desc){ .width = EMITTED, .height = EMITTED,
-                                                            .depth = ADV_DEPTH_NONE });
+        r = adv_target_init(
+            &s.emitted,
+            &(adv_target_desc){ .width = EMITTED, .height = EMITTED, .depth = ADV_DEPTH_NONE });
     if (r == ADV_OK)
         r = adv_distortion_warp_init(&s.warp);
     if (r == ADV_OK)
@@ -146,8 +149,8 @@ static void draw_scene(mat4 view, mat4 projection)
     glm_rotate_x(model, glm_rad(-90.0f), model);
     glm_scale(model, (vec3){ 6, 3, 1 });
     draw_checkered(view, model);
-    demo_draw_props(&s.classic, &s.st, props, sizeof props / sizeof props[0], &s.sphere,
-                    &s.torus, view, (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
+    demo_draw_props(&s.classic, &s.st, props, sizeof props / sizeof props[0], &s.sphere, &s.torus,
+                    view, (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
 }
 
 static void render_picture(mat4 view, mat4 projection)
@@ -162,10 +165,7 @@ static void render_picture(mat4 view, mat4 projection)
 
 /* ---- the set-ups ------------------------------------------------------------------------------ */
 
-static double viewer_x(const adv_demo_ctx* ctx)
-{
-    return adv_demo_param_float(ctx, P_VIEWER);
-}
+static double viewer_x(const adv_demo_ctx* ctx) { return adv_demo_param_float(ctx, P_VIEWER); }
 
 /* A projector at projector_y above the viewer's start, tilted down by `tilt` from the
  * horizontal, at distance `back` behind it. */
@@ -181,11 +181,16 @@ static adv_distortion_camera projector_camera(const adv_demo_ctx* ctx, double ba
 static adv_curved_screen curved_screen(const adv_demo_ctx* ctx)
 {
     if (adv_demo_param_choice(ctx, P_SCREEN) == SCREEN_DOME)
-        return (adv_curved_screen){ .shape = ADV_SCREEN_DOME, .radius = 2.5,
-                                    .azimuth_degrees = 180, .elevation_min_degrees = -40,
+        return (adv_curved_screen){ .shape = ADV_SCREEN_DOME,
+                                    .radius = 2.5,
+                                    .azimuth_degrees = 180,
+                                    .elevation_min_degrees = -40,
                                     .elevation_max_degrees = 75 };
-    return (adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER, .radius = 2.5,
-                                .azimuth_degrees = 180, .height_min = -1.5, .height_max = 2.0 };
+    return (adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER,
+                                .radius = 2.5,
+                                .azimuth_degrees = 180,
+                                .height_min = -1.5,
+                                .height_max = 2.0 };
 }
 
 /* What the observer sees: the view-projection for the simulated view (wider than the
@@ -255,9 +260,9 @@ static bool setup_keystone(const adv_demo_ctx* ctx, frame_setup* f)
     adv_keystone k;
     adv_keystone_desc kd = { .screen = wall, .projector = projector_camera(ctx, 0, 34) };
     adv_distortion_matrices pm;
-    if (adv_distortion_offaxis(&v,
-                               &(adv_offaxis_desc){ .screen = wall, .eye = { eye[0], eye[1],
-                                                                             eye[2] } }) != ADV_OK ||
+    if (adv_distortion_offaxis(
+            &v, &(adv_offaxis_desc){ .screen = wall, .eye = { eye[0], eye[1], eye[2] } }) !=
+            ADV_OK ||
         adv_distortion_keystone(&k, &kd) != ADV_OK ||
         adv_distortion_camera_matrices(&pm, &kd.projector) != ADV_OK)
         return false;
@@ -274,8 +279,8 @@ static bool setup_keystone(const adv_demo_ctx* ctx, frame_setup* f)
 static adv_result build_curved_meshes(const adv_demo_ctx* ctx, const adv_warp_grid_desc* d)
 {
     const float key[4] = { (float)adv_demo_param_choice(ctx, P_SCREEN),
-                           adv_demo_param_float(ctx, P_VIEWER),
-                           adv_demo_param_float(ctx, P_PROJ_Y), adv_demo_param_float(ctx, P_TILT) };
+                           adv_demo_param_float(ctx, P_VIEWER), adv_demo_param_float(ctx, P_PROJ_Y),
+                           adv_demo_param_float(ctx, P_TILT) };
     if (s.grid_built && memcmp(key, s.grid_key, sizeof key) == 0)
         return ADV_OK;
     s.grid_built = false;
@@ -303,8 +308,10 @@ static bool setup_curved(const adv_demo_ctx* ctx, frame_setup* f)
 {
     adv_curved_screen screen = curved_screen(ctx);
     adv_warp_grid_desc d = {
-        .screen = &screen, .projector = projector_camera(ctx, 1.0, 80),
-        .observer = { .position = { viewer_x(ctx), 0, 0.4 }, .target = { 0, 0.25, -2 },
+        .screen = &screen,
+        .projector = projector_camera(ctx, 1.0, 80),
+        .observer = { .position = { viewer_x(ctx), 0, 0.4 },
+                      .target = { 0, 0.25, -2 },
                       .fovy_degrees = 62 },
     };
     adv_distortion_matrices om, pm;
@@ -351,8 +358,8 @@ static void square_panel(const adv_demo_ctx* ctx, int col)
 /* Above the two squares: what each shows, and the set-up. */
 static void label_panels(const adv_demo_ctx* ctx)
 {
-    static const char* const screens[] = { "flat screen, viewer off centre", "keystone",
-                                           "dome", "cylinder" };
+    static const char* const screens[] = { "flat screen, viewer off centre", "keystone", "dome",
+                                           "cylinder" };
     bool warp = adv_demo_param_bool(ctx, P_WARP);
     char left[64];
     snprintf(left, sizeof left, "projector: %s\n%s", warp ? "corrected" : "not corrected",

@@ -44,8 +44,8 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_pattern_checker(&img, 64, 64, 32, (float[4]){ 0.85f, 0.85f, 0.8f, 1 },
                                 (float[4]){ 0.3f, 0.3f, 0.32f, 1 });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .mipmaps = true,
-                                                                    .label = "fog floor" });
+        r = adv_texture_init(&s.checker, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "fog floor" });
     adv_image_deinit(&img);
     return r;
 }

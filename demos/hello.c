@@ -5,13 +5,14 @@
 
 #include "demo_shaders.h"
 
-
 enum { P_SPEED, P_SHININESS, P_WIREFRAME, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_SPEED] = { "speed", "rotation speed in turns per minute", ADV_PARAM_FLOAT, 6, 0, 60, 1, NULL },
+    [P_SPEED] = { "speed", "rotation speed in turns per minute", ADV_PARAM_FLOAT, 6, 0, 60, 1,
+                  NULL },
     [P_SHININESS] = { "shininess", "specular exponent", ADV_PARAM_FLOAT, 40, 1, 128, 4, NULL },
-    [P_WIREFRAME] = { "wireframe", "draw the triangle edges only", ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
+    [P_WIREFRAME] = { "wireframe", "draw the triangle edges only", ADV_PARAM_BOOL, 0, 0, 1, 1,
+                      NULL },
 };
 
 static struct state {
@@ -23,8 +24,8 @@ static struct state {
 static adv_result init(adv_demo_ctx* ctx)
 {
     (void)ctx;
-    adv_result r = adv_program_init(&s.program, &(adv_program_desc){
-        .vs = &adv_glsl_hello_vert, .fs = &adv_glsl_hello_frag });
+    adv_result r = adv_program_init(
+        &s.program, &(adv_program_desc){ .vs = &adv_glsl_hello_vert, .fs = &adv_glsl_hello_frag });
     if (r != ADV_OK)
         return r;
     s.u_modelview = adv_program_uniform(&s.program, "u_modelview");
@@ -33,8 +34,9 @@ static adv_result init(adv_demo_ctx* ctx)
     s.u_light_dir = adv_program_uniform(&s.program, "u_light_dir");
     s.u_diffuse = adv_program_uniform(&s.program, "u_diffuse");
     s.u_shininess = adv_program_uniform(&s.program, "u_shininess");
-    return adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){
-        .major_radius = 1.0f, .minor_radius = 0.42f, .rings = 96, .sides = 48 });
+    return adv_gl_mesh_init_torus(
+        &s.torus,
+        &(adv_torus_desc){ .major_radius = 1.0f, .minor_radius = 0.42f, .rings = 96, .sides = 48 });
 }
 
 static void frame(adv_demo_ctx* ctx)

@@ -12,14 +12,15 @@ enum { EVAL_PER_VERTEX, EVAL_PER_FRAGMENT };
 static const char* const eval_names[] = { "per_vertex", "per_fragment", NULL };
 
 static const adv_param params[P_COUNT] = {
-    [P_EVAL] = { "eval", "evaluate lighting per vertex (Gouraud) or per fragment",
-                 ADV_PARAM_CHOICE, 0, 0, 1, 1, eval_names },
-    [P_SLICES] = { "slices", "sphere tessellation (slices; stacks are half)", ADV_PARAM_INT,
-                   16, 6, 64, 2, NULL },
+    [P_EVAL] = { "eval", "evaluate lighting per vertex (Gouraud) or per fragment", ADV_PARAM_CHOICE,
+                 0, 0, 1, 1, eval_names },
+    [P_SLICES] = { "slices", "sphere tessellation (slices; stacks are half)", ADV_PARAM_INT, 16, 6,
+                   64, 2, NULL },
     [P_SPOT] = { "spot", "the spotlight", ADV_PARAM_BOOL, 1, 0, 1, 1, NULL },
     [P_SPOT_X] = { "spot_x", "spotlight position, x", ADV_PARAM_FLOAT, 0.9f, -3, 3, 0.2f, NULL },
     [P_SPOT_Y] = { "spot_y", "spotlight position, y", ADV_PARAM_FLOAT, 0.4f, -2, 2, 0.2f, NULL },
-    [P_CUTOFF] = { "cutoff", "spotlight cutoff angle (degrees)", ADV_PARAM_FLOAT, 22, 2, 90, 2, NULL },
+    [P_CUTOFF] = { "cutoff", "spotlight cutoff angle (degrees)", ADV_PARAM_FLOAT, 22, 2, 90, 2,
+                   NULL },
     [P_EXPONENT] = { "exponent", "spotlight exponent", ADV_PARAM_FLOAT, 6, 0, 128, 2, NULL },
 };
 
@@ -36,8 +37,10 @@ static adv_result make_sphere(int slices)
 {
     adv_gl_mesh_deinit(&s.sphere);
     s.slices = slices;
-    return adv_gl_mesh_init_sphere(&s.sphere, &(adv_sphere_desc){
-        .radius = 0.42f, .slices = (uint32_t)slices, .stacks = (uint32_t)(slices / 2) });
+    return adv_gl_mesh_init_sphere(&s.sphere,
+                                   &(adv_sphere_desc){ .radius = 0.42f,
+                                                       .slices = (uint32_t)slices,
+                                                       .stacks = (uint32_t)(slices / 2) });
 }
 
 static adv_result init(adv_demo_ctx* ctx)
@@ -79,7 +82,7 @@ static void frame(adv_demo_ctx* ctx)
     glEnable(GL_CULL_FACE);
 
     s.st.eval = adv_demo_param_choice(ctx, P_EVAL) == EVAL_PER_FRAGMENT ? ADV_LIGHTING_PER_FRAGMENT
-                                                                : ADV_LIGHTING_PER_VERTEX;
+                                                                        : ADV_LIGHTING_PER_VERTEX;
     glm_mat4_copy(ctx->proj, s.st.projection);
     place_lights(ctx);
 

@@ -26,17 +26,19 @@ static const adv_param params[P_COUNT] = {
                     NULL },
     [P_SRGB] = { "srgb", "sRGB texels, filtered in linear light", ADV_PARAM_BOOL, 0, 0, 1, 1,
                  NULL },
-    [P_REPEAT] = { "repeat", "texture repeats per 8 units of ground (the eye is 0.5 above it)", ADV_PARAM_INT, 3, 1, 8,
-                   1, NULL },
-    [P_INSET] = { "inset", "level shown in each panel's corner, 16 x 16 texels magnified "
-                  "(0: none)", ADV_PARAM_INT, 2, 0, 6, 1, NULL },
+    [P_REPEAT] = { "repeat", "texture repeats per 8 units of ground (the eye is 0.5 above it)",
+                   ADV_PARAM_INT, 3, 1, 8, 1, NULL },
+    [P_INSET] = { "inset",
+                  "level shown in each panel's corner, 16 x 16 texels magnified "
+                  "(0: none)",
+                  ADV_PARAM_INT, 2, 0, 6, 1, NULL },
 };
 
 enum { TEX_SIZE = 512, WAYS = 6 };
 
 static const char* const way_names[WAYS] = {
-    "no mipmaps", "box (CPU)", "linear (CPU)", "cubic (CPU)", "course: GPU draws",
-    "glGenerateMipmap",
+    "no mipmaps",  "box (CPU)",         "linear (CPU)",
+    "cubic (CPU)", "course: GPU draws", "glGenerateMipmap",
 };
 
 static struct state {
@@ -47,10 +49,10 @@ static struct state {
     adv_gpu_mipmap gpu;
     const adv_texture* ways[WAYS]; /* the texture of each way, in way_names' order */
     adv_texture level0_only, gpu_drawn, generated; /* ways 0, 4 and 5 */
-    adv_texture_loader cpu[3];     /* ways 1-3 */
+    adv_texture_loader cpu[3];                     /* ways 1-3 */
     int spacing;
     bool srgb;
-    adv_target srgb_target;        /* the sRGB panel framebuffer (srgb on) */
+    adv_target srgb_target; /* the sRGB panel framebuffer (srgb on) */
 } s;
 
 static const adv_texture_filter trilinear = { GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR };
@@ -143,9 +145,9 @@ static adv_result ensure_srgb_target(const adv_demo_ctx* ctx)
         s.srgb_target.height == ctx->height)
         return ADV_OK;
     adv_target_deinit(&s.srgb_target);
-    return adv_target_init(&s.srgb_target, &(adv_target_desc){ .width = ctx->width,
-                                                               .height = ctx->height,
-                                                               .srgb = true });
+    return adv_target_init(
+        &s.srgb_target,
+        &(adv_target_desc){ .width = ctx->width, .height = ctx->height, .srgb = true });
 }
 
 /* ---- drawing ------------------------------------------------------------------------------- */
@@ -159,13 +161,20 @@ static adv_result make_plane(void)
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
     const float square[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     const float square_uv[] = { 0, 0, 1, 0, 1, 1, 0, 1 };
-    adv_result r = adv_gl_mesh_init(&s.plane, &(adv_gl_mesh_desc){
-        .positions = pos, .texcoords = uv, .vertex_count = 4, .indices = idx, .index_count = 6,
-        .label = "mipmap_filters plane" });
+    adv_result r =
+        adv_gl_mesh_init(&s.plane, &(adv_gl_mesh_desc){ .positions = pos,
+                                                        .texcoords = uv,
+                                                        .vertex_count = 4,
+                                                        .indices = idx,
+                                                        .index_count = 6,
+                                                        .label = "mipmap_filters plane" });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init(&s.square, &(adv_gl_mesh_desc){
-            .positions = square, .texcoords = square_uv, .vertex_count = 4, .indices = idx,
-            .index_count = 6, .label = "mipmap_filters square" });
+        r = adv_gl_mesh_init(&s.square, &(adv_gl_mesh_desc){ .positions = square,
+                                                             .texcoords = square_uv,
+                                                             .vertex_count = 4,
+                                                             .indices = idx,
+                                                             .index_count = 6,
+                                                             .label = "mipmap_filters square" });
     return r;
 }
 
@@ -220,10 +229,7 @@ static void draw_inset(const adv_panel* p, int i, int level)
 }
 
 /* A display colour as the framebuffer wants it: decoded to linear when it encodes (srgb). */
-static float shade(float c)
-{
-    return s.srgb ? powf((c + 0.055f) / 1.055f, 2.4f) : c;
-}
+static float shade(float c) { return s.srgb ? powf((c + 0.055f) / 1.055f, 2.4f) : c; }
 
 static void draw_panel(adv_demo_ctx* ctx, int i, int cols, int rows)
 {

@@ -14,8 +14,8 @@
 enum { P_CREASE, P_SIDES, P_SPEED, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_CREASE] = { "crease", "crease angle of the right-hand model (degrees)", ADV_PARAM_FLOAT,
-                   45, 1, 180, 5, NULL },
+    [P_CREASE] = { "crease", "crease angle of the right-hand model (degrees)", ADV_PARAM_FLOAT, 45,
+                   1, 180, 5, NULL },
     [P_SIDES] = { "sides", "sides of the cylinder", ADV_PARAM_INT, 16, 3, 64, 1, NULL },
     [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 4, 0, 30, 1, NULL },
 };
@@ -38,14 +38,16 @@ enum { RINGS = 3 };
 static adv_result cylinder(adv_mesh* m, int n)
 {
     size_t quads = (size_t)(RINGS - 1) * (size_t)n;
-    adv_result r = adv_mesh_init(m, (size_t)RINGS * (size_t)n, 0, quads + 2,
-                                 quads * 4 + 2 * (size_t)n, NULL);
+    adv_result r =
+        adv_mesh_init(m, (size_t)RINGS * (size_t)n, 0, quads + 2, quads * 4 + 2 * (size_t)n, NULL);
     if (r != ADV_OK)
         return r;
     for (int ring = 0; ring < RINGS; ring++)
         for (int i = 0; i < n; i++) {
-            float a = 2.0f * (float)GLM_PI * (float)i / (float)n, *p = m->positions + 3 * (ring * n + i);
-            p[0] = profile[ring][0] * cosf(a), p[1] = profile[ring][1], p[2] = -profile[ring][0] * sinf(a);
+            float a = 2.0f * (float)GLM_PI * (float)i / (float)n,
+                  *p = m->positions + 3 * (ring * n + i);
+            p[0] = profile[ring][0] * cosf(a), p[1] = profile[ring][1],
+            p[2] = -profile[ring][0] * sinf(a);
         }
     uint32_t* idx = m->indices;
     size_t f = 0, k = 0;

@@ -38,7 +38,7 @@ static struct state {
     adv_text text;
     adv_mip_chain chain;
     adv_texture_loader loading, full;
-    bool animated;         /* how `loading` was made */
+    bool animated; /* how `loading` was made */
     float rate, ramp;
     uint64_t steps_done;
 } s;
@@ -164,9 +164,12 @@ static adv_result make_plane(void)
     const float pos[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     const float uv[] = { 0, 1, 1, 1, 1, 0, 0, 0 };
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
-    return adv_gl_mesh_init(&s.plane, &(adv_gl_mesh_desc){
-        .positions = pos, .texcoords = uv, .vertex_count = 4, .indices = idx, .index_count = 6,
-        .label = "progressive_load plane" });
+    return adv_gl_mesh_init(&s.plane, &(adv_gl_mesh_desc){ .positions = pos,
+                                                           .texcoords = uv,
+                                                           .vertex_count = 4,
+                                                           .indices = idx,
+                                                           .index_count = 6,
+                                                           .label = "progressive_load plane" });
 }
 
 static void draw_panel(const adv_demo_ctx* ctx, int row, GLuint texture)
@@ -187,10 +190,12 @@ static void label_panels(const adv_demo_ctx* ctx)
     const adv_texture_loader* l = &s.loading;
     uint32_t f = adv_texture_loader_finest_level(l), side = SIZE >> f;
     char buf[160];
-    snprintf(buf, sizeof buf, "loading: finest level %u (%ux%u), %u of %u levels\n"
-             "%zu of %zu texels, MIN_LOD %.2f", (unsigned)f, (unsigned)side, (unsigned)side,
-             (unsigned)l->levels_loaded, (unsigned)l->level_count, l->texels_uploaded,
-             l->texels_total, (double)(l->shown_level - (float)f));
+    snprintf(buf, sizeof buf,
+             "loading: finest level %u (%ux%u), %u of %u levels\n"
+             "%zu of %zu texels, MIN_LOD %.2f",
+             (unsigned)f, (unsigned)side, (unsigned)side, (unsigned)l->levels_loaded,
+             (unsigned)l->level_count, l->texels_uploaded, l->texels_total,
+             (double)(l->shown_level - (float)f));
     adv_demo_panel(ctx, 0, 0, 1, 2, 4);
     adv_text_draw(&s.text, 4, 4, buf, &(adv_text_style){ .scale = 1 });
     adv_demo_panel(ctx, 0, 1, 1, 2, 4);

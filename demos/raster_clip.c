@@ -24,16 +24,23 @@ enum { P_OFFSET, P_POINT, P_LINE, P_GUARD, P_COUNT };
 static const adv_param params[P_COUNT] = {
     [P_OFFSET] = { "offset", "picture origin from the panel corner, pixels (negative: outside)",
                    ADV_PARAM_FLOAT, -48, -200, 200, 8, NULL },
-    [P_POINT] = { "point_size", "size of the points on the right edge, pixels", ADV_PARAM_INT,
-                  15, 1, 63, 1, NULL },
-    [P_LINE] = { "line_width", "width of the lines above the top edge, pixels", ADV_PARAM_INT,
-                 15, 1, 31, 1, NULL },
-    [P_GUARD] = { "fix", "right panel: moved raster position and guard band", ADV_PARAM_BOOL, 1,
-                  0, 1, 1, NULL },
+    [P_POINT] = { "point_size", "size of the points on the right edge, pixels", ADV_PARAM_INT, 15,
+                  1, 63, 1, NULL },
+    [P_LINE] = { "line_width", "width of the lines above the top edge, pixels", ADV_PARAM_INT, 15,
+                 1, 31, 1, NULL },
+    [P_GUARD] = { "fix", "right panel: moved raster position and guard band", ADV_PARAM_BOOL, 1, 0,
+                  1, 1, NULL },
 };
 
-enum { POINTS = 15, LINES = 4, PIC_W = 176, PIC_H = 112, LABEL_W = 170, LABEL_H = 40,
-       PANEL_BORDER = 24 };
+enum {
+    POINTS = 15,
+    LINES = 4,
+    PIC_W = 176,
+    PIC_H = 112,
+    LABEL_W = 170,
+    LABEL_H = 40,
+    PANEL_BORDER = 24
+};
 static const float backdrop[4] = { 0.82f, 0.84f, 0.86f, 1 };
 static const float panel_colour[4] = { 0.1f, 0.12f, 0.18f, 1 };
 static const float point_colour[4] = { 1.0f, 0.8f, 0.2f, 1 };
@@ -141,7 +148,8 @@ static void build_primitives(const int vp[4], float* points, float* lines)
 static void draw_mesh(const float* pos, size_t count, adv_primitive prim, const float colour[4])
 {
     adv_gl_mesh m;
-    if (adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = count,
+    if (adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = pos,
+                                                  .vertex_count = count,
                                                   .primitive = prim }) != ADV_OK)
         return;
     for (int c = 0; c < 4; c++)

@@ -32,9 +32,10 @@ static const char* const layout_names[] = { "auto", "anaglyph", "side_by_side", 
 static const adv_param params[P_COUNT] = {
     [P_METHOD] = { "method", "correct (off-axis frustum) or toe_in (rotated eyes)",
                    ADV_PARAM_CHOICE, 0, 0, 1, 1, method_names },
-    [P_LAYOUT] = { "layout", "how the two eyes share the output (auto: quad-buffered when the "
-                   "window has a stereo visual, else anaglyph)", ADV_PARAM_CHOICE, 0, 0, 3, 1,
-                   layout_names },
+    [P_LAYOUT] = { "layout",
+                   "how the two eyes share the output (auto: quad-buffered when the "
+                   "window has a stereo visual, else anaglyph)",
+                   ADV_PARAM_CHOICE, 0, 0, 3, 1, layout_names },
     [P_IOD] = { "iod", "interocular distance, metres", ADV_PARAM_FLOAT, 0.065f, 0.005f, 0.2f,
                 0.005f, NULL },
     [P_FUSION] = { "fusion", "fusion distance (appears on the screen), metres", ADV_PARAM_FLOAT,
@@ -68,10 +69,12 @@ static void report_quad_buffer(const adv_demo_ctx* ctx)
 {
     if (ctx->fbo_right)
         adv_logf(ADV_LOG_INFO, "stereo: quad-buffered visual: layout auto draws the left eye "
-                 "to GL_BACK_LEFT, the right eye to GL_BACK_RIGHT");
+                               "to GL_BACK_LEFT, the right eye to GL_BACK_RIGHT");
     else
-        adv_logf(ADV_LOG_INFO, "stereo: no quad-buffered stereo visual (%s): layout auto is "
-                 "the anaglyph", ctx->windowed ? "the window system offers none" : "headless");
+        adv_logf(ADV_LOG_INFO,
+                 "stereo: no quad-buffered stereo visual (%s): layout auto is "
+                 "the anaglyph",
+                 ctx->windowed ? "the window system offers none" : "headless");
 }
 
 static adv_result init(adv_demo_ctx* ctx)
@@ -82,8 +85,8 @@ static adv_result init(adv_demo_ctx* ctx)
     s.st.lights[0].enabled = true;
     adv_result r = adv_gl_mesh_init_sphere(&s.sphere, &(adv_sphere_desc){ .radius = 0.035f });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.05f,
-                                                                .minor_radius = 0.017f });
+        r = adv_gl_mesh_init_torus(
+            &s.torus, &(adv_torus_desc){ .major_radius = 0.05f, .minor_radius = 0.017f });
     if (r == ADV_OK)
         r = adv_gl_mesh_init_square(&s.floor, 12.0f);
     adv_image img = { 0 };
@@ -91,8 +94,8 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_pattern_checker(&img, 64, 64, 32, (float[4]){ 0.68f, 0.68f, 0.66f, 1 },
                                 (float[4]){ 0.42f, 0.42f, 0.44f, 1 });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .mipmaps = true,
-                                                                    .label = "stereo floor" });
+        r = adv_texture_init(&s.checker, &img,
+                             &(adv_texture_desc){ .mipmaps = true, .label = "stereo floor" });
     adv_image_deinit(&img);
     return r;
 }
@@ -102,11 +105,13 @@ static adv_result init(adv_demo_ctx* ctx)
 static adv_stereo_desc rig_for(const adv_demo_ctx* ctx, int width, int height)
 {
     double pitch = monitor_width / ctx->width;
-    return (adv_stereo_desc){ .screen_width = width * pitch, .screen_height = height * pitch,
+    return (adv_stereo_desc){ .screen_width = width * pitch,
+                              .screen_height = height * pitch,
                               .viewer_distance = viewer_distance,
                               .iod = adv_demo_param_float(ctx, P_IOD),
                               .fusion_distance = adv_demo_param_float(ctx, P_FUSION),
-                              .znear = znear, .zfar = zfar,
+                              .znear = znear,
+                              .zfar = zfar,
                               .method = (adv_stereo_method)adv_demo_param_choice(ctx, P_METHOD) };
 }
 
@@ -206,7 +211,8 @@ const adv_demo adv_demo_stereo = {
     .params = params,
     .param_count = P_COUNT,
     .stereo = true,
-    .camera = { .near_plane = 0.05f, .far_plane = 10.0f,
+    .camera = { .near_plane = 0.05f,
+                .far_plane = 10.0f,
                 .orbit = { .yaw = 0, .pitch = 4, .distance = 0.6f, .target = { 0, 0, 0 } } },
     .init = init,
     .frame = frame,

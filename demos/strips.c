@@ -19,10 +19,12 @@ static const char* const models[] = { "icosphere", "torus", NULL };
 
 static const adv_param params[P_COUNT] = {
     [P_MODEL] = { "model", "what to strip", ADV_PARAM_CHOICE, 0, 0, 1, 1, models },
-    [P_DETAIL] = { "detail", "subdivision (icosphere frequency; torus rings / 4)", ADV_PARAM_INT,
-                   6, 1, 24, 1, NULL },
-    [P_SWAPS] = { "swaps", "let strips turn the same way twice (a repeated index each): "
-                  "far fewer, longer strips", ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
+    [P_DETAIL] = { "detail", "subdivision (icosphere frequency; torus rings / 4)", ADV_PARAM_INT, 6,
+                   1, 24, 1, NULL },
+    [P_SWAPS] = { "swaps",
+                  "let strips turn the same way twice (a repeated index each): "
+                  "far fewer, longer strips",
+                  ADV_PARAM_BOOL, 0, 0, 1, 1, NULL },
     [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 3, 0, 30, 1, NULL },
 };
 
@@ -40,7 +42,8 @@ static adv_result torus_mesh(adv_mesh* m, int detail)
     adv_result r = adv_mesh_init(m, n.vertices, ADV_MESH_NORMALS, n.indices / 3, n.indices, NULL);
     if (r == ADV_OK) {
         adv_shape_torus_build(&(adv_shape_buffers){ m->positions, m->normals, NULL, n.vertices,
-                                                    m->indices, n.indices }, &d);
+                                                    m->indices, n.indices },
+                              &d);
         adv_mesh_set_uniform_faces(m, 3);
     }
     return r;
@@ -51,7 +54,9 @@ static void strip_colour(size_t k, float out[4])
 {
     float h = (float)fmod((double)k * 0.61803398875, 1.0) * 6.0f;
     float x = 1.0f - fabsf(fmodf(h, 2.0f) - 1.0f);
-    float rgb[6][3] = { { 1, x, 0 }, { x, 1, 0 }, { 0, 1, x }, { 0, x, 1 }, { x, 0, 1 }, { 1, 0, x } };
+    float rgb[6][3] = {
+        { 1, x, 0 }, { x, 1, 0 }, { 0, 1, x }, { 0, x, 1 }, { x, 0, 1 }, { 1, 0, x }
+    };
     const float* c = rgb[(int)h % 6];
     for (int i = 0; i < 3; i++)
         out[i] = 0.25f + 0.7f * c[i];
@@ -59,8 +64,8 @@ static void strip_colour(size_t k, float out[4])
 }
 
 /* The triangles the strip stream draws, in drawing order, as a mesh with a colour per strip. */
-static adv_result decode(adv_mesh* out, float** colours, const adv_mesh* src,
-                         const uint32_t* idx, size_t n)
+static adv_result decode(adv_mesh* out, float** colours, const adv_mesh* src, const uint32_t* idx,
+                         size_t n)
 {
     adv_result r = adv_mesh_init(out, src->vertex_count, adv_mesh_attribs_of(src), n, 3 * n, NULL);
     uint32_t* strip_of = r == ADV_OK ? malloc((n ? n : 1) * sizeof *strip_of) : NULL;
@@ -83,9 +88,10 @@ static adv_result make_mesh(int model, int detail, int swaps)
     s.model = model, s.detail = detail, s.swaps = swaps;
     adv_strips_desc desc = { .swaps = swaps ? ADV_STRIPS_SWAPS_ALLOW : ADV_STRIPS_SWAPS_NONE };
     adv_mesh src = { 0 }, drawn = { 0 };
-    adv_result r = model == 0 ? adv_sphere_subdivided_mesh(&src, &(adv_sphere_subdivided_desc){
-                                    .frequency = (uint32_t)detail })
-                              : torus_mesh(&src, detail);
+    adv_result r = model == 0
+                       ? adv_sphere_subdivided_mesh(
+                             &src, &(adv_sphere_subdivided_desc){ .frequency = (uint32_t)detail })
+                       : torus_mesh(&src, detail);
     size_t cap = r == ADV_OK ? adv_strips_bound(src.face_count, &desc) : 0, n = 0;
     uint32_t* idx = r == ADV_OK ? malloc(cap * sizeof *idx) : NULL;
     float* colours = NULL;

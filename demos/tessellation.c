@@ -46,17 +46,20 @@ static void area_colour(double ratio, float out[4])
 static double triangle_area(const adv_mesh* m, size_t f)
 {
     const uint32_t* t = adv_mesh_face(m, f);
-    const float *a = m->positions + 3 * t[0], *b = m->positions + 3 * t[1], *c = m->positions + 3 * t[2];
-    double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
+    const float *a = m->positions + 3 * t[0], *b = m->positions + 3 * t[1],
+                *c = m->positions + 3 * t[2];
+    double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] },
+           v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+           z = u[0] * v[1] - u[1] * v[0];
     return 0.5 * sqrt(x * x + y * y + z * z);
 }
 
 static adv_result make_sphere(int i, int freq)
 {
     adv_mesh m = { 0 };
-    adv_result r = adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-        .base = bases[i], .frequency = (uint32_t)freq });
+    adv_result r = adv_sphere_subdivided_mesh(
+        &m, &(adv_sphere_subdivided_desc){ .base = bases[i], .frequency = (uint32_t)freq });
     float* colours = r == ADV_OK ? malloc(m.face_count * 4 * sizeof(float)) : NULL;
     if (r == ADV_OK && !colours)
         r = ADV_ERR_OUT_OF_MEMORY;

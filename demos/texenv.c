@@ -12,12 +12,12 @@ enum { P_CELLS, P_TILT, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
     [P_CELLS] = { "cells", "checker cells across the texture", ADV_PARAM_INT, 4, 1, 16, 1, NULL },
-    [P_TILT] = { "tilt", "squares turned about the vertical (degrees)", ADV_PARAM_FLOAT, 0, -60,
-                 60, 5, NULL },
+    [P_TILT] = { "tilt", "squares turned about the vertical (degrees)", ADV_PARAM_FLOAT, 0, -60, 60,
+                 5, NULL },
 };
 
-static const adv_texenv_mode modes[5] = { ADV_TEXENV_MODULATE, ADV_TEXENV_DECAL,
-                                          ADV_TEXENV_BLEND, ADV_TEXENV_REPLACE, ADV_TEXENV_ADD };
+static const adv_texenv_mode modes[5] = { ADV_TEXENV_MODULATE, ADV_TEXENV_DECAL, ADV_TEXENV_BLEND,
+                                          ADV_TEXENV_REPLACE, ADV_TEXENV_ADD };
 
 static struct state {
     adv_classic classic;
@@ -36,8 +36,8 @@ static adv_result make_texture(int cells)
     adv_result r = adv_pattern_checker(&img, 64, 64, cell, (float[4]){ 1.0f, 0.93f, 0.75f, 1.0f },
                                        (float[4]){ 0.1f, 0.55f, 0.6f, 0.4f });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.checker, &img, &(adv_texture_desc){ .nearest = true,
-                                                                    .label = "texenv checker" });
+        r = adv_texture_init(&s.checker, &img,
+                             &(adv_texture_desc){ .nearest = true, .label = "texenv checker" });
     adv_image_deinit(&img);
     return r;
 }
@@ -47,18 +47,25 @@ static adv_result make_meshes(void)
 {
     const float pos[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     const float uv[] = { 0, 0, 1, 0, 1, 1, 0, 1 };
-    const float col[] = { 0.9f, 0.15f, 0.1f, 1, 0.95f, 0.85f, 0.1f, 1,
-                          0.15f, 0.3f, 0.95f, 1, 0.8f, 0.2f, 0.8f, 1 };
+    const float col[] = { 0.9f,  0.15f, 0.1f,  1, 0.95f, 0.85f, 0.1f, 1,
+                          0.15f, 0.3f,  0.95f, 1, 0.8f,  0.2f,  0.8f, 1 };
     const float grey[] = { 0.35f, 0.35f, 0.37f, 1, 0.35f, 0.35f, 0.37f, 1,
-                           0.5f, 0.5f, 0.52f, 1, 0.5f, 0.5f, 0.52f, 1 };
+                           0.5f,  0.5f,  0.52f, 1, 0.5f,  0.5f,  0.52f, 1 };
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
-    adv_result r = adv_gl_mesh_init(&s.square, &(adv_gl_mesh_desc){
-        .positions = pos, .texcoords = uv, .colors = col, .vertex_count = 4, .indices = idx,
-        .index_count = 6, .label = "texenv square" });
+    adv_result r = adv_gl_mesh_init(&s.square, &(adv_gl_mesh_desc){ .positions = pos,
+                                                                    .texcoords = uv,
+                                                                    .colors = col,
+                                                                    .vertex_count = 4,
+                                                                    .indices = idx,
+                                                                    .index_count = 6,
+                                                                    .label = "texenv square" });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init(&s.backdrop, &(adv_gl_mesh_desc){
-            .positions = pos, .colors = grey, .vertex_count = 4, .indices = idx,
-            .index_count = 6, .label = "texenv backdrop" });
+        r = adv_gl_mesh_init(&s.backdrop, &(adv_gl_mesh_desc){ .positions = pos,
+                                                               .colors = grey,
+                                                               .vertex_count = 4,
+                                                               .indices = idx,
+                                                               .index_count = 6,
+                                                               .label = "texenv backdrop" });
     return r;
 }
 

@@ -12,7 +12,8 @@ enum { P_SPEED, P_STRIPES, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
     [P_SPEED] = { "speed", "turns per minute", ADV_PARAM_FLOAT, 5, 0, 60, 1, NULL },
-    [P_STRIPES] = { "stripes", "stripes per unit length", ADV_PARAM_FLOAT, 3, 0.5f, 12, 0.5f, NULL },
+    [P_STRIPES] = { "stripes", "stripes per unit length", ADV_PARAM_FLOAT, 3, 0.5f, 12, 0.5f,
+                    NULL },
 };
 
 static struct state {
@@ -28,17 +29,20 @@ static adv_result make_textures(void)
     adv_result r = adv_pattern_stripes(&img, 64, 1, 0.3f, (float[4]){ 0.95f, 0.3f, 0.1f, 1 },
                                        (float[4]){ 1, 1, 1, 1 });
     if (r == ADV_OK)
-        r = adv_texture_init(&s.stripes, &img, &(adv_texture_desc){ .target = GL_TEXTURE_1D,
-                                                                    .mipmaps = true,
-                                                                    .label = "texgen stripes" });
+        r = adv_texture_init(&s.stripes, &img,
+                             &(adv_texture_desc){ .target = GL_TEXTURE_1D,
+                                                  .mipmaps = true,
+                                                  .label = "texgen stripes" });
     adv_image_deinit(&img);
     if (r == ADV_OK)
         r = adv_pattern_sphere_map(&img, 256);
     if (r == ADV_OK) /* a picture (top row first) -> GL's t, which grows upwards */
         adv_image_flip_rows(&img);
     if (r == ADV_OK)
-        r = adv_texture_init(&s.sphere_map, &img, &(adv_texture_desc){
-            .mipmaps = true, .wrap = GL_CLAMP_TO_EDGE, .label = "texgen sphere map" });
+        r = adv_texture_init(&s.sphere_map, &img,
+                             &(adv_texture_desc){ .mipmaps = true,
+                                                  .wrap = GL_CLAMP_TO_EDGE,
+                                                  .label = "texgen sphere map" });
     adv_image_deinit(&img);
     return r;
 }
@@ -49,9 +53,9 @@ static adv_result init(adv_demo_ctx* ctx)
     adv_classic_init(&s.classic);
     adv_classic_state_default(&s.st);
     s.st.lights[0].enabled = true;
-    adv_result r = adv_gl_mesh_init_torus(&s.torus, &(adv_torus_desc){ .major_radius = 0.62f,
-                                                                        .minor_radius = 0.28f,
-                                                                        .rings = 64, .sides = 32 });
+    adv_result r = adv_gl_mesh_init_torus(
+        &s.torus, &(adv_torus_desc){
+                      .major_radius = 0.62f, .minor_radius = 0.28f, .rings = 64, .sides = 32 });
     return r == ADV_OK ? make_textures() : r;
 }
 

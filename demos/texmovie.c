@@ -25,9 +25,9 @@ static const adv_param params[P_COUNT] = {
 static struct state {
     adv_classic classic;
     adv_text text;
-    adv_image sheet;          /* all frames, in memory */
-    adv_texture sheet_tex;    /* the sheet, only to show what memory holds */
-    adv_texture movie;        /* the one FRAME x FRAME texture the frames are subloaded into */
+    adv_image sheet;       /* all frames, in memory */
+    adv_texture sheet_tex; /* the sheet, only to show what memory holds */
+    adv_texture movie;     /* the one FRAME x FRAME texture the frames are subloaded into */
     adv_gl_mesh quad, outline;
     int frames, shown;
     adv_subload_stats stats;
@@ -43,16 +43,18 @@ static void draw_frame(adv_image* sheet, int k, int n)
                           (uint8_t)(150 + 90 * sinf(6.2832f * (hue + 0.33f))),
                           (uint8_t)(150 + 90 * sinf(6.2832f * (hue + 0.67f))), 255 };
     adv_plot_fill_rect(sheet, (adv_plot_rect){ x0, y0, FRAME, FRAME }, bg);
-    adv_plot_fill_rect(sheet, (adv_plot_rect){ x0, y0, FRAME, 2 }, (adv_plot_color){ 0, 0, 0, 255 });
-    adv_plot_fill_rect(sheet, (adv_plot_rect){ x0, y0, 2, FRAME }, (adv_plot_color){ 0, 0, 0, 255 });
+    adv_plot_fill_rect(sheet, (adv_plot_rect){ x0, y0, FRAME, 2 },
+                       (adv_plot_color){ 0, 0, 0, 255 });
+    adv_plot_fill_rect(sheet, (adv_plot_rect){ x0, y0, 2, FRAME },
+                       (adv_plot_color){ 0, 0, 0, 255 });
     const adv_plot_color ink = { 20, 20, 30, 255 };
     double cx = x0 + 64, cy = y0 + 58, a = 6.2832 * k / n;
     double ring_x[65], ring_y[65];
     for (int i = 0; i <= 64; i++)
         ring_x[i] = cx + 40 * cos(6.2832 * i / 64), ring_y[i] = cy + 40 * sin(6.2832 * i / 64);
     adv_plot_polyline(sheet, ring_x, ring_y, 65, 3, ink, NULL);
-    adv_plot_line(sheet, cx, cy, cx + 34 * sin(a), cy - 34 * cos(a), 5, (adv_plot_color){ 200, 30, 30, 255 },
-                  NULL);
+    adv_plot_line(sheet, cx, cy, cx + 34 * sin(a), cy - 34 * cos(a), 5,
+                  (adv_plot_color){ 200, 30, 30, 255 }, NULL);
     double bounce = fabs(sin(3.1416 * k / n));
     adv_plot_fill_rect(sheet, (adv_plot_rect){ x0 + 8, y0 + 112 - (int)(90 * bounce), 12, 12 },
                        (adv_plot_color){ 30, 60, 200, 255 });
@@ -76,8 +78,9 @@ static adv_result make_sheet(int n)
     for (int k = 0; k < n; k++)
         draw_frame(&s.sheet, k, n);
     s.shown = -1;
-    return adv_texture_init(&s.sheet_tex, &s.sheet, &(adv_texture_desc){
-        .wrap = GL_CLAMP_TO_EDGE, .label = "texmovie sheet" });
+    return adv_texture_init(
+        &s.sheet_tex, &s.sheet,
+        &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE, .label = "texmovie sheet" });
 }
 
 static adv_result make_meshes(void)
@@ -86,13 +89,19 @@ static adv_result make_meshes(void)
     static const float uv[] = { 0, 1, 1, 1, 1, 0, 0, 0 }; /* v = 0 (the first row) at the top */
     static const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
     static const uint32_t loop[] = { 0, 1, 2, 3, 0 };
-    adv_result r = adv_gl_mesh_init(&s.quad, &(adv_gl_mesh_desc){
-        .positions = pos, .texcoords = uv, .vertex_count = 4, .indices = idx, .index_count = 6,
-        .label = "texmovie quad" });
+    adv_result r = adv_gl_mesh_init(&s.quad, &(adv_gl_mesh_desc){ .positions = pos,
+                                                                  .texcoords = uv,
+                                                                  .vertex_count = 4,
+                                                                  .indices = idx,
+                                                                  .index_count = 6,
+                                                                  .label = "texmovie quad" });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init(&s.outline, &(adv_gl_mesh_desc){
-            .positions = pos, .vertex_count = 4, .indices = loop, .index_count = 5,
-            .primitive = ADV_PRIM_LINE_STRIP, .label = "texmovie outline" });
+        r = adv_gl_mesh_init(&s.outline, &(adv_gl_mesh_desc){ .positions = pos,
+                                                              .vertex_count = 4,
+                                                              .indices = loop,
+                                                              .index_count = 5,
+                                                              .primitive = ADV_PRIM_LINE_STRIP,
+                                                              .label = "texmovie outline" });
     return r;
 }
 
@@ -104,8 +113,9 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = adv_image_init(&blank, FRAME, FRAME, 3, ADV_PIXEL_U8, NULL);
     if (r == ADV_OK)
-        r = adv_texture_init(&s.movie, &blank, &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE,
-                                                                    .label = "texmovie frame" });
+        r = adv_texture_init(
+            &s.movie, &blank,
+            &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE, .label = "texmovie frame" });
     adv_image_deinit(&blank);
     if (r == ADV_OK)
         r = make_meshes();
@@ -176,9 +186,11 @@ static void frame(adv_demo_ctx* ctx)
     adv_text_draw(&s.text, 4, 4, line, &(adv_text_style){ .scale = 1 });
     a = adv_demo_panel(ctx, wide ? 1 : 0, wide ? 0 : 1, wide ? 2 : 1, wide ? 1 : 2, 8).aspect;
     draw_sheet(a, s.shown);
-    snprintf(line, sizeof line, "the sheet in memory, %ux%u: glTexSubImage2D with\n"
-             "ROW_LENGTH %u, SKIP_PIXELS %d, SKIP_ROWS %d", s.sheet.width, s.sheet.height,
-             s.sheet.width, (s.shown % SHEET_COLUMNS) * FRAME, (s.shown / SHEET_COLUMNS) * FRAME);
+    snprintf(line, sizeof line,
+             "the sheet in memory, %ux%u: glTexSubImage2D with\n"
+             "ROW_LENGTH %u, SKIP_PIXELS %d, SKIP_ROWS %d",
+             s.sheet.width, s.sheet.height, s.sheet.width, (s.shown % SHEET_COLUMNS) * FRAME,
+             (s.shown / SHEET_COLUMNS) * FRAME);
     adv_text_draw(&s.text, 4, 4, line, &(adv_text_style){ .scale = 1 });
     adv_demo_panels_end(ctx);
 }

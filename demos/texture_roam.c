@@ -21,12 +21,12 @@ enum { HISTORY = 48, MAX_QUADS = HISTORY * ADV_ROAM_MAX_PIECES_PER_UPDATE + 2 };
 static const char* const window_sizes[] = { "256", "512", "1024", "2048", NULL };
 
 static const adv_param params[P_COUNT] = {
-    [P_SPEED] = { "speed", "texels per second along the path", ADV_PARAM_FLOAT, 900, 0, 4000,
-                  100, NULL },
+    [P_SPEED] = { "speed", "texels per second along the path", ADV_PARAM_FLOAT, 900, 0, 4000, 100,
+                  NULL },
     [P_WINDOW] = { "window", "texture (window) size in texels", ADV_PARAM_CHOICE, 2, 0, 0, 0,
                    window_sizes },
-    [P_ZOOM] = { "zoom", "image texels per screen pixel in the view", ADV_PARAM_FLOAT, 1, 0.5f,
-                 2, 0.25f, NULL },
+    [P_ZOOM] = { "zoom", "image texels per screen pixel in the view", ADV_PARAM_FLOAT, 1, 0.5f, 2,
+                 0.25f, NULL },
 };
 
 /* A recent update, for the highlight. */
@@ -45,9 +45,9 @@ static struct state {
     int history_next;
 } s;
 
-#define FADE_SECONDS 0.75
+#define FADE_SECONDS       0.75
 #define START_BACK_SECONDS 0.3 /* the first frame shows the move from this far back */
-#define MAP_SIZE 32768
+#define MAP_SIZE           32768
 
 /* The path: a loop around the map's middle, at roughly `speed` texels per second. */
 static void path_at(double t, double speed, uint32_t window, int64_t* x, int64_t* y)
@@ -69,8 +69,9 @@ static adv_result make_roam(adv_demo_ctx* ctx)
     adv_roam_source src = adv_tiled_image_roam_source(s.map);
     for (int i = 0; i < HISTORY; i++)
         s.history[i].time = -1e30;
-    return adv_roaming_texture_init(&s.roam, &src, x, y, &(adv_roaming_texture_desc){
-        .width = w, .label = "texture_roam window" });
+    return adv_roaming_texture_init(
+        &s.roam, &src, x, y,
+        &(adv_roaming_texture_desc){ .width = w, .label = "texture_roam window" });
 }
 
 static adv_result init(adv_demo_ctx* ctx)
@@ -156,8 +157,10 @@ static void build_overlay(quads* q, double now, float line)
 static void draw_overlay(const quads* q)
 {
     adv_gl_mesh m;
-    if (adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = q->pos, .colors = q->col,
-                                                  .vertex_count = q->n * 4, .indices = q->idx,
+    if (adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = q->pos,
+                                                  .colors = q->col,
+                                                  .vertex_count = q->n * 4,
+                                                  .indices = q->idx,
                                                   .index_count = q->n * 6 }) != ADV_OK)
         return;
     adv_classic_state st;
@@ -194,9 +197,11 @@ static void label_view(void)
 {
     char line[160];
     const adv_roam_window* w = &s.roam.window;
-    snprintf(line, sizeof line, "view at (%lld, %lld) of %d^2\nthis move sent %llu texels\n"
-             "(a full reload: %u)", (long long)w->x, (long long)w->y, MAP_SIZE,
-             (unsigned long long)s.roam.last.texels, w->width * w->height);
+    snprintf(line, sizeof line,
+             "view at (%lld, %lld) of %d^2\nthis move sent %llu texels\n"
+             "(a full reload: %u)",
+             (long long)w->x, (long long)w->y, MAP_SIZE, (unsigned long long)s.roam.last.texels,
+             w->width * w->height);
     adv_text_draw(&s.text, 6, 6, line, &(adv_text_style){ .scale = 1 });
 }
 
@@ -233,8 +238,7 @@ static void frame(adv_demo_ctx* ctx)
     int side = ctx->width - vw - gap < ctx->height ? ctx->width - vw - gap : ctx->height;
     side = side > 1 ? side : 1;
     area(vw + gap, (ctx->height - side) / 2, side, side);
-    adv_roaming_texture_draw(&s.roam, &s.classic, 0, 0, s.roam.window.width,
-                             s.roam.window.height);
+    adv_roaming_texture_draw(&s.roam, &s.classic, 0, 0, s.roam.window.width, s.roam.window.height);
     static quads q; /* large; one demo instance at a time */
     build_overlay(&q, ctx->time, 1.5f * (float)s.roam.window.width / (float)side);
     draw_overlay(&q);

@@ -35,7 +35,9 @@ static struct state {
     int tile;
 } s;
 
-static const float quad_pos[12] = { -1.6f, -1.2f, 0, 1.6f, -1.2f, 0, 1.6f, 1.2f, 0, -1.6f, 1.2f, 0 };
+static const float quad_pos[12] = {
+    -1.6f, -1.2f, 0, 1.6f, -1.2f, 0, 1.6f, 1.2f, 0, -1.6f, 1.2f, 0
+};
 static const float quad_st[8] = { 0, 0, 1, 0, 1, 1, 0, 1 };
 static const uint32_t quad_idx[6] = { 0, 1, 2, 0, 2, 3 };
 
@@ -81,7 +83,8 @@ static adv_result make_grid(int tile)
     adv_gl_mesh_deinit(&s.grid);
     if (n == 0)
         return ADV_OK;
-    return adv_gl_mesh_init(&s.grid, &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 2 * n,
+    return adv_gl_mesh_init(&s.grid, &(adv_gl_mesh_desc){ .positions = pos,
+                                                          .vertex_count = 2 * n,
                                                           .primitive = ADV_PRIM_LINES,
                                                           .label = "texture_tiles grid" });
 }
@@ -98,12 +101,17 @@ static adv_result make_tiles(int tile)
 {
     release_tiles();
     s.tile = tile;
-    const adv_tiled_mesh_desc mesh = { .positions = quad_pos, .texcoords = quad_st,
-                                       .vertex_count = 4, .indices = quad_idx, .index_count = 6 };
+    const adv_tiled_mesh_desc mesh = { .positions = quad_pos,
+                                       .texcoords = quad_st,
+                                       .vertex_count = 4,
+                                       .indices = quad_idx,
+                                       .index_count = 6 };
     adv_result r = ADV_OK;
     for (int i = 0; i < 2 && r == ADV_OK; i++) {
-        r = adv_tiled_texture_init(&s.tiles[i], &s.image, &(adv_tiled_texture_desc){
-            .tile_width = (uint32_t)tile, .no_border = i == 1, .label = "texture_tiles" });
+        r = adv_tiled_texture_init(&s.tiles[i], &s.image,
+                                   &(adv_tiled_texture_desc){ .tile_width = (uint32_t)tile,
+                                                              .no_border = i == 1,
+                                                              .label = "texture_tiles" });
         if (r == ADV_OK)
             r = adv_tiled_mesh_init(&s.meshes[i], &s.tiles[i], &mesh);
     }
@@ -117,12 +125,16 @@ static adv_result init(adv_demo_ctx* ctx)
     if (r == ADV_OK)
         r = make_image();
     if (r == ADV_OK)
-        r = adv_texture_init(&s.single, &s.image, &(adv_texture_desc){
-            .wrap = GL_CLAMP_TO_EDGE, .label = "texture_tiles single" });
+        r = adv_texture_init(
+            &s.single, &s.image,
+            &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE, .label = "texture_tiles single" });
     if (r == ADV_OK)
-        r = adv_gl_mesh_init(&s.quad, &(adv_gl_mesh_desc){
-            .positions = quad_pos, .texcoords = quad_st, .vertex_count = 4, .indices = quad_idx,
-            .index_count = 6, .label = "texture_tiles quad" });
+        r = adv_gl_mesh_init(&s.quad, &(adv_gl_mesh_desc){ .positions = quad_pos,
+                                                           .texcoords = quad_st,
+                                                           .vertex_count = 4,
+                                                           .indices = quad_idx,
+                                                           .index_count = 6,
+                                                           .label = "texture_tiles quad" });
     return r == ADV_OK ? make_tiles(adv_demo_param_int(ctx, P_TILE)) : r;
 }
 

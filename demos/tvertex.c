@@ -15,7 +15,8 @@
 enum { P_AMPLITUDE, P_SPEED, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_AMPLITUDE] = { "amplitude", "height of the ripple", ADV_PARAM_FLOAT, 0.5f, 0, 1, 0.05f, NULL },
+    [P_AMPLITUDE] = { "amplitude", "height of the ripple", ADV_PARAM_FLOAT, 0.5f, 0, 1, 0.05f,
+                      NULL },
     [P_SPEED] = { "speed", "ripple speed", ADV_PARAM_FLOAT, 1, 0, 5, 0.25f, NULL },
 };
 
@@ -26,8 +27,8 @@ enum { GX = 17, GY = 9, BANDS = 4 };
 static struct state {
     adv_classic classic;
     adv_classic_state st;
-    adv_mesh base[2];   /* 0: with T-junctions, 1: repaired */
-    adv_mesh moved;     /* scratch: base[i] rippled */
+    adv_mesh base[2]; /* 0: with T-junctions, 1: repaired */
+    adv_mesh moved;   /* scratch: base[i] rippled */
     float* colours[2];
     adv_gl_mesh gl[2];
 } s;
@@ -46,7 +47,9 @@ static uint32_t vertex_at(adv_mesh* m, int32_t* table, int i, int j)
 
 static void add_quad(adv_mesh* m, int32_t* table, int i, int j, int step, size_t* k)
 {
-    const int corners[4][2] = { { i, j }, { i + step, j }, { i + step, j + step }, { i, j + step } };
+    const int corners[4][2] = {
+        { i, j }, { i + step, j }, { i + step, j + step }, { i, j + step }
+    };
     m->face_offsets[m->face_count++] = (uint32_t)*k;
     for (int c = 0; c < 4; c++)
         m->indices[(*k)++] = vertex_at(m, table, corners[c][0], corners[c][1]);

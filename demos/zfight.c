@@ -15,8 +15,8 @@
 enum { P_NEAR, P_GAP, P_COUNT };
 
 static const adv_param params[P_COUNT] = {
-    [P_NEAR] = { "near", "near plane distance of the bottom panel", ADV_PARAM_FLOAT, 0.01f,
-                 0.001f, 2, 0.01f, NULL },
+    [P_NEAR] = { "near", "near plane distance of the bottom panel", ADV_PARAM_FLOAT, 0.01f, 0.001f,
+                 2, 0.01f, NULL },
     [P_GAP] = { "gap", "height of the bands above the floor (world units)", ADV_PARAM_FLOAT,
                 0.00004f, 0.00001f, 0.002f, 0.00002f, NULL },
 };
@@ -28,7 +28,9 @@ static const float floor_half_width = 500.0f;
 static const float sky[4] = { 0.78f, 0.84f, 0.9f, 1 };
 static const float floor_colour[4] = { 0.1f, 0.12f, 0.45f, 1 };
 static const float band_colours[4][4] = {
-    { 0.9f, 0.2f, 0.15f, 1 }, { 0.95f, 0.8f, 0.2f, 1 }, { 0.25f, 0.75f, 0.3f, 1 },
+    { 0.9f, 0.2f, 0.15f, 1 },
+    { 0.95f, 0.8f, 0.2f, 1 },
+    { 0.25f, 0.75f, 0.3f, 1 },
     { 0.95f, 0.95f, 0.92f, 1 },
 };
 
@@ -39,10 +41,7 @@ static struct state {
 } s;
 
 /* Near edge of band k: lengths grow geometrically so that they look alike in perspective. */
-static float band_start(int k)
-{
-    return 0.8f * powf(1.15f, (float)k) - 0.8f;
-}
+static float band_start(int k) { return 0.8f * powf(1.15f, (float)k) - 0.8f; }
 
 /* A quad in the plane y = 0 from z = -z0 to z = -z1, counter-clockwise seen from above. */
 static void floor_quad(float* pos, float z0, float z1)
@@ -62,7 +61,8 @@ static adv_result init_bands(void)
             for (int c = 0; c < 4; c++)
                 col[24 * k + 4 * v + c] = band_colours[k % 4][c];
     }
-    return adv_gl_mesh_init(&s.bands, &(adv_gl_mesh_desc){ .positions = pos, .colors = col,
+    return adv_gl_mesh_init(&s.bands, &(adv_gl_mesh_desc){ .positions = pos,
+                                                           .colors = col,
                                                            .vertex_count = BANDS * 6,
                                                            .label = "zfight bands" });
 }
@@ -100,8 +100,10 @@ static void log_onsets(const adv_demo_ctx* ctx)
             adv_logf(ADV_LOG_INFO, "zfight: near %g, gap %g: z-fighting from distance %.1f",
                      nears[i], gap, onset);
         else
-            adv_logf(ADV_LOG_INFO, "zfight: near %g, gap %g: no z-fighting before the far "
-                     "plane (%g)", nears[i], gap, far_plane);
+            adv_logf(ADV_LOG_INFO,
+                     "zfight: near %g, gap %g: no z-fighting before the far "
+                     "plane (%g)",
+                     nears[i], gap, far_plane);
     }
 }
 
@@ -111,9 +113,9 @@ static adv_result init(adv_demo_ctx* ctx)
     adv_classic_state_default(&s.st);
     float pos[18];
     floor_quad(pos, 0, far_plane);
-    adv_result r = adv_gl_mesh_init(&s.floor, &(adv_gl_mesh_desc){ .positions = pos,
-                                                                   .vertex_count = 6,
-                                                                   .label = "zfight floor" });
+    adv_result r = adv_gl_mesh_init(
+        &s.floor,
+        &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 6, .label = "zfight floor" });
     if (r == ADV_OK)
         r = init_bands();
     if (r == ADV_OK)
@@ -176,8 +178,7 @@ const adv_demo adv_demo_zfight = {
                "(bottom): with a near plane close to the eye the floor stipples through.",
     .params = params,
     .param_count = P_COUNT,
-    .camera = { .orbit = { .yaw = 30, .pitch = 12, .distance = 6.0f,
-                           .target = { 0, 0.3f, -4 } } },
+    .camera = { .orbit = { .yaw = 30, .pitch = 12, .distance = 6.0f, .target = { 0, 0.3f, -4 } } },
     .init = init,
     .frame = frame,
     .event = event,

@@ -10,10 +10,9 @@
 #include <malloc.h>
 #include <unistd.h>
 
-static const cli_command* const commands[] = { &cmd_list, &cmd_run, &cmd_gallery, &cmd_info,
-                                                 &cmd_mesh, &cmd_csg, &cmd_mipmap,
-                                                 &cmd_zprec, &cmd_zplot, &cmd_tile,
-                                                 &cmd_roamgen };
+static const cli_command* const commands[] = { &cmd_list,  &cmd_run,  &cmd_gallery, &cmd_info,
+                                               &cmd_mesh,  &cmd_csg,  &cmd_mipmap,  &cmd_zprec,
+                                               &cmd_zplot, &cmd_tile, &cmd_roamgen };
 enum { command_count = sizeof commands / sizeof commands[0] };
 
 static void print_overview(FILE* f)
@@ -49,10 +48,7 @@ int cli_runtime_error(const cli_command* cmd, const char* fmt, ...)
     return EXIT_RUNTIME;
 }
 
-bool cli_is_help(const char* arg)
-{
-    return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
-}
+bool cli_is_help(const char* arg) { return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0; }
 
 /* Match "--name value" or "--name=value"; *value points at the value or is NULL if missing. */
 static int match_option(int argc, char** argv, int* i, const char* name, const char** value)

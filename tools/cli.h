@@ -13,12 +13,11 @@ enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2 };
 typedef struct cli_command {
     const char* name;
     const char* summary;
-    const char* usage;     /* full --help text */
+    const char* usage;                  /* full --help text */
     int (*main)(int argc, char** argv); /* argv[0] is the command name */
 } cli_command;
 
-extern const cli_command cmd_list, cmd_run, cmd_gallery, cmd_info, cmd_mesh, cmd_csg,
-    cmd_mipmap;
+extern const cli_command cmd_list, cmd_run, cmd_gallery, cmd_info, cmd_mesh, cmd_csg, cmd_mipmap;
 extern const cli_command cmd_zprec, cmd_zplot;
 extern const cli_command cmd_tile;
 extern const cli_command cmd_roamgen;
@@ -36,13 +35,13 @@ bool cli_is_help(const char* arg);
  * -1 matched but the value is missing or bad (message already printed). */
 int cli_opt_string(const cli_command* cmd, int argc, char** argv, int* i, const char* name,
                    const char** out);
-int cli_opt_int(const cli_command* cmd, int argc, char** argv, int* i, const char* name,
-                int min, int max, int* out);
+int cli_opt_int(const cli_command* cmd, int argc, char** argv, int* i, const char* name, int min,
+                int max, int* out);
 int cli_opt_double(const cli_command* cmd, int argc, char** argv, int* i, const char* name,
                    double min, double max, double* out);
 /* "--size WxH", 1..16384 each. */
-int cli_opt_size(const cli_command* cmd, int argc, char** argv, int* i, const char* name,
-                 int* w, int* h);
+int cli_opt_size(const cli_command* cmd, int argc, char** argv, int* i, const char* name, int* w,
+                 int* h);
 
 /* The progress of a long command on stderr (tile, gallery, roamgen). On a terminal: one line,
  * "LABEL DONE/COUNT [#####.....]  50%", redrawn in place with \r (at most 20 times a second)
@@ -53,9 +52,9 @@ typedef struct cli_progress {
     const char* label;
     const char* unit;
     uint64_t count, done;
-    bool tty;               /* stderr is a terminal */
-    bool shown;             /* the bar is on the terminal's last line */
-    int drawn;              /* permille last drawn */
+    bool tty;   /* stderr is a terminal */
+    bool shown; /* the bar is on the terminal's last line */
+    int drawn;  /* permille last drawn */
     double t0, last_draw;
 } cli_progress;
 void cli_progress_begin(cli_progress* p, const char* label, const char* unit, uint64_t count);

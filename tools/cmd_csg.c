@@ -27,9 +27,11 @@ typedef struct csg_options {
 static int parse_clip(csg_options* o)
 {
     char tail;
-    if (sscanf(o->clip_text, "%f,%f,%f,%f%c", &o->clip[0], &o->clip[1], &o->clip[2], &o->clip[3], &tail) != 4)
-        return cli_usage_error(&cmd_csg, "--clip '%s': expected four numbers a,b,c,d (keeps a*x+b*y+c*z+d >= 0)",
-                               o->clip_text);
+    if (sscanf(o->clip_text, "%f,%f,%f,%f%c", &o->clip[0], &o->clip[1], &o->clip[2], &o->clip[3],
+               &tail) != 4)
+        return cli_usage_error(
+            &cmd_csg, "--clip '%s': expected four numbers a,b,c,d (keeps a*x+b*y+c*z+d >= 0)",
+            o->clip_text);
     return 0;
 }
 
@@ -87,7 +89,8 @@ static void csg_run_deinit(csg_run* run)
 static void make_view(const csg_run* run, const csg_options* o, adv_csg_view* v)
 {
     *v = (adv_csg_view){ .width = o->width, .height = o->height, .ids = o->ids != NULL };
-    adv_scene_camera_matrices(&run->scene.camera, (float)o->width / (float)o->height, v->view, v->proj);
+    adv_scene_camera_matrices(&run->scene.camera, (float)o->width / (float)o->height, v->view,
+                              v->proj);
     memcpy(v->light, run->scene.light, sizeof v->light);
     memcpy(v->background, run->scene.background, sizeof v->background);
 }
@@ -121,7 +124,8 @@ static int render_frames(csg_run* run, const csg_options* o)
     if (!ms)
         return cli_runtime_error(&cmd_csg, "out of memory");
     bool readback = o->ids || o->depth;
-    adv_result r = o->timing ? frame(run, &v, readback, &stats) : ADV_OK; /* warm-up: compile, allocate */
+    adv_result r =
+        o->timing ? frame(run, &v, readback, &stats) : ADV_OK; /* warm-up: compile, allocate */
     for (int i = 0; i < o->frames && r == ADV_OK; i++) {
         double t0 = adv_time_seconds();
         r = frame(run, &v, readback, &stats);
@@ -131,11 +135,13 @@ static int render_frames(csg_run* run, const csg_options* o)
         double min = ms[0];
         for (int i = 1; i < o->frames; i++)
             min = ms[i] < min ? ms[i] : min;
-        printf("frames=%d median_ms=%.3f min_ms=%.3f\n", o->frames, adv_median(ms, (size_t)o->frames), min);
+        printf("frames=%d median_ms=%.3f min_ms=%.3f\n", o->frames,
+               adv_median(ms, (size_t)o->frames), min);
     }
     free(ms);
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_csg, "rendering %s failed: %s", o->scene, adv_result_string(r));
+        return cli_runtime_error(&cmd_csg, "rendering %s failed: %s", o->scene,
+                                 adv_result_string(r));
     if (o->stats)
         printf("partials=%zu layers=%zu extra_layers=%zu trim_draws=%zu merges=%zu batches=%zu\n",
                stats.partials, stats.layers, stats.extra_layers, stats.trim_draws, stats.merges,
@@ -185,7 +191,8 @@ static int setup(csg_run* run, const csg_options* o)
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "cannot read %s: %s (see the message above)", o->scene,
                                  adv_result_string(r));
-    r = adv_scene_csg_build(&run->prepared, &run->scene, o->expr, o->clip_text ? o->clip : NULL, NULL);
+    r = adv_scene_csg_build(&run->prepared, &run->scene, o->expr, o->clip_text ? o->clip : NULL,
+                            NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_csg, "cannot prepare the CSG expression of %s: %s", o->scene,
                                  adv_result_string(r));
@@ -255,6 +262,7 @@ const cli_command cmd_csg = {
         "  --frames N       render N frames (default 1)\n"
         "  --timing         after a warm-up frame print: frames=N median_ms=X min_ms=Y\n"
         "  --stats          print the passes of the last frame\n"
-        "Images are written top row first. Exit: 0 ok, 1 bad scene or rendering failure, 2 usage.\n",
+        "Images are written top row first. Exit: 0 ok, 1 bad scene or rendering failure, 2 "
+        "usage.\n",
     .main = csg_main,
 };

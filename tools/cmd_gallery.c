@@ -24,7 +24,7 @@ typedef struct job {
     pid_t pid;
     bool ok;
     double frame_ms;
-    char why[512];    /* first error line, for the page and the summary */
+    char why[512]; /* first error line, for the page and the summary */
 } job;
 
 typedef struct gallery {
@@ -32,7 +32,7 @@ typedef struct gallery {
     int width, height, frames, jobs;
     job* items;
     size_t count, finished;
-    cli_progress progress;  /* on stderr; the per-demo lines go to stdout */
+    cli_progress progress; /* on stderr; the per-demo lines go to stdout */
 } gallery;
 
 /* A per-demo line on stdout, below the progress bar when both are on one terminal. */
@@ -60,7 +60,8 @@ static bool spawn_job(const gallery* g, job* j)
     char png[4096], out[4096], log[4096], size[64], frames[32], stem[300];
     snprintf(stem, sizeof stem, "logs/%s", j->demo->name);
     if (!path_in(png, sizeof png, g, j->demo->name, ".png") ||
-        !path_in(out, sizeof out, g, stem, ".stats") || !path_in(log, sizeof log, g, stem, ".log")) {
+        !path_in(out, sizeof out, g, stem, ".stats") ||
+        !path_in(log, sizeof log, g, stem, ".log")) {
         snprintf(j->why, sizeof j->why, "output path too long");
         return false;
     }
@@ -69,8 +70,8 @@ static bool spawn_job(const gallery* g, job* j)
     unlink(png); /* a stale picture must not pass for this run's */
 
     const char* self = cli_self_path();
-    char* argv[] = { "advgl", "run", (char*)j->demo->name, "--headless", "--stats", "--out", png,
-                     "--size", size, "--frames", frames, NULL };
+    char* argv[] = { "advgl",  "run", (char*)j->demo->name, "--headless", "--stats", "--out", png,
+                     "--size", size,  "--frames",           frames,       NULL };
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -212,18 +213,20 @@ static adv_result write_index(const gallery* g)
     if (r != ADV_OK)
         return r;
     FILE* f = af.fp;
-    fprintf(f, "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-               "<title>advgl gallery</title>\n<style>\n"
-               "body{font-family:sans-serif;background:#1b1d22;color:#ddd;margin:2em}\n"
-               "main{display:grid;grid-template-columns:repeat(auto-fill,minmax(320px,1fr));gap:1.5em}\n"
-               "figure{margin:0;background:#25282f;padding:.6em;border-radius:6px}\n"
-               "img{width:100%%;image-rendering:auto;display:block}\n"
-               ".failed{outline:2px solid #d33}.error{color:#f77;min-height:6em}\n"
-               ".section{color:#9bd}.time{color:#999}a{color:#9bd}code{color:#cc9}\n"
-               "</style></head><body>\n<h1>advgl gallery</h1>\n"
-               "<p>Every demo of advgl %s rendered headless at %dx%d (%d frames each; the "
-               "time is the median per frame).</p>\n<main>\n",
-            ADVGL_VERSION_STRING, g->width, g->height, g->frames);
+    fprintf(
+        f,
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+        "<title>advgl gallery</title>\n<style>\n"
+        "body{font-family:sans-serif;background:#1b1d22;color:#ddd;margin:2em}\n"
+        "main{display:grid;grid-template-columns:repeat(auto-fill,minmax(320px,1fr));gap:1.5em}\n"
+        "figure{margin:0;background:#25282f;padding:.6em;border-radius:6px}\n"
+        "img{width:100%%;image-rendering:auto;display:block}\n"
+        ".failed{outline:2px solid #d33}.error{color:#f77;min-height:6em}\n"
+        ".section{color:#9bd}.time{color:#999}a{color:#9bd}code{color:#cc9}\n"
+        "</style></head><body>\n<h1>advgl gallery</h1>\n"
+        "<p>Every demo of advgl %s rendered headless at %dx%d (%d frames each; the "
+        "time is the median per frame).</p>\n<main>\n",
+        ADVGL_VERSION_STRING, g->width, g->height, g->frames);
     for (size_t i = 0; i < g->count; i++)
         write_card(f, &g->items[i]);
     fputs("</main>\n</body></html>\n", f);
@@ -247,8 +250,9 @@ static int mkdir_p(const char* dir)
 static int gallery_main(int argc, char** argv)
 {
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-    gallery g = { .dir = "gallery", .width = 512, .height = 512, .frames = 3,
-                  .jobs = cpus > 0 ? (int)cpus : 1 };
+    gallery g = {
+        .dir = "gallery", .width = 512, .height = 512, .frames = 3, .jobs = cpus > 0 ? (int)cpus : 1
+    };
     for (int i = 1; i < argc; i++) {
         int m;
         if ((m = cli_opt_string(&cmd_gallery, argc, argv, &i, "--out", &g.dir)) ||

@@ -19,8 +19,9 @@ static void print_texture_limits(void)
         adv_tex_format_limits l;
         adv_tex_format_limits_query(&l, &f[i]);
         printf("texture %s: 2d=%d 2d_mipmapped=%d 3d=%d 3d_mipmapped=%d cube=%d "
-               "cube_mipmapped=%d\n", f[i].name, l.size_2d, l.size_2d_mipmapped, l.size_3d,
-               l.size_3d_mipmapped, l.size_cube, l.size_cube_mipmapped);
+               "cube_mipmapped=%d\n",
+               f[i].name, l.size_2d, l.size_2d_mipmapped, l.size_3d, l.size_3d_mipmapped,
+               l.size_cube, l.size_cube_mipmapped);
     }
 }
 
@@ -42,11 +43,14 @@ static int info_main(int argc, char** argv)
         return cli_usage_error(&cmd_info, "unknown platform '%s'", platform_name);
 
     adv_context* ctx = NULL;
-    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .platform = platform, .window = window,
-                                                           .width = 64, .height = 64 });
+    adv_result r = adv_context_create(
+        &ctx,
+        &(adv_context_desc){ .platform = platform, .window = window, .width = 64, .height = 64 });
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_info, "no OpenGL 3.3 core context: %s (the messages above "
-                                 "say what each platform answered)", adv_result_string(r));
+        return cli_runtime_error(&cmd_info,
+                                 "no OpenGL 3.3 core context: %s (the messages above "
+                                 "say what each platform answered)",
+                                 adv_result_string(r));
     adv_gl_limits l;
     adv_gl_limits_query(&l);
     printf("advgl %s\n", ADVGL_VERSION_STRING);

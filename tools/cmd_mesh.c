@@ -19,11 +19,11 @@
 typedef struct mesh_options {
     const char* input;
     const char* output;
-    const char* indices;   /* strip: raw little-endian uint32 stream */
-    const char* weight;    /* normals */
-    const char* base;      /* sphere */
-    const char* method;    /* orient */
-    const char* split;     /* triangulate */
+    const char* indices; /* strip: raw little-endian uint32 stream */
+    const char* weight;  /* normals */
+    const char* base;    /* sphere */
+    const char* method;  /* orient */
+    const char* split;   /* triangulate */
     double crease, tolerance;
     int freq;
     bool restart, degenerate, stats, positions_only, ascii;
@@ -40,8 +40,8 @@ static int load(const mesh_options* o, adv_mesh* m)
 {
     adv_result r = adv_mesh_load(m, o->input, NULL);
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_mesh, "cannot read %s: %s (see the message above)",
-                                 o->input, adv_result_string(r));
+        return cli_runtime_error(&cmd_mesh, "cannot read %s: %s (see the message above)", o->input,
+                                 adv_result_string(r));
     return 0;
 }
 
@@ -72,8 +72,8 @@ static void print_face_sizes(const adv_mesh* m)
         uint32_t n = adv_mesh_face_size(m, f);
         tri += n == 3, quad += n == 4, more += n > 4;
     }
-    printf("faces: %zu (%zu triangles, %zu quads, %zu larger polygons)\n", m->face_count, tri,
-           quad, more);
+    printf("faces: %zu (%zu triangles, %zu quads, %zu larger polygons)\n", m->face_count, tri, quad,
+           more);
 }
 
 static int run_info(const mesh_options* o)
@@ -83,8 +83,8 @@ static int run_info(const mesh_options* o)
     if (code)
         return code;
     adv_mesh_check_report rep = { 0 };
-    adv_result r = adv_mesh_check(&m, &(adv_mesh_check_desc){ .tolerance = (float)o->tolerance },
-                                  &rep);
+    adv_result r =
+        adv_mesh_check(&m, &(adv_mesh_check_desc){ .tolerance = (float)o->tolerance }, &rep);
     if (r != ADV_OK) {
         adv_mesh_deinit(&m);
         return failed("check", r);
@@ -97,11 +97,11 @@ static int run_info(const mesh_options* o)
     printf("triangles: %zu\n", adv_mesh_triangle_count(&m));
     printf("attributes:%s%s%s\n", m.normals ? " normals" : "", m.texcoords ? " texcoords" : "",
            m.colors ? " colors" : (m.normals || m.texcoords ? "" : " none"));
-    printf("bounds: %g %g %g to %g %g %g (size %g)\n", (double)lo[0], (double)lo[1],
-           (double)lo[2], (double)hi[0], (double)hi[1], (double)hi[2], (double)adv_mesh_size(&m));
+    printf("bounds: %g %g %g to %g %g %g (size %g)\n", (double)lo[0], (double)lo[1], (double)lo[2],
+           (double)hi[0], (double)hi[1], (double)hi[2], (double)adv_mesh_size(&m));
     printf("components: %zu (%zu closed)\n", rep.component_count, rep.closed_component_count);
-    printf("closed: %s\n", rep.component_count && rep.closed_component_count ==
-                                   rep.component_count ? "yes" : "no");
+    printf("closed: %s\n",
+           rep.component_count && rep.closed_component_count == rep.component_count ? "yes" : "no");
     printf("edges: %zu\n", rep.edge_count);
     printf("boundary edges: %zu\n", rep.boundary_edge_count);
     printf("non-manifold edges: %zu (%zu of them misoriented)\n", rep.nonmanifold_edge_count,
@@ -122,8 +122,10 @@ static int run_weld(const mesh_options* o)
     if (code)
         return code;
     adv_mesh_weld_report rep = { 0 };
-    adv_result r = adv_mesh_weld(&dst, &src, &(adv_mesh_weld_desc){
-        .tolerance = (float)o->tolerance, .positions_only = o->positions_only }, &rep);
+    adv_result r = adv_mesh_weld(&dst, &src,
+                                 &(adv_mesh_weld_desc){ .tolerance = (float)o->tolerance,
+                                                        .positions_only = o->positions_only },
+                                 &rep);
     adv_mesh_deinit(&src);
     if (r != ADV_OK)
         return failed("weld", r);
@@ -138,8 +140,8 @@ static int run_fix_tjunctions(const mesh_options* o)
     if (code)
         return code;
     adv_mesh_tjunction_report rep = { 0 };
-    adv_result r = adv_mesh_fix_tjunctions(&dst, &src, &(adv_mesh_tjunction_desc){
-        .tolerance = (float)o->tolerance }, &rep);
+    adv_result r = adv_mesh_fix_tjunctions(
+        &dst, &src, &(adv_mesh_tjunction_desc){ .tolerance = (float)o->tolerance }, &rep);
     adv_mesh_deinit(&src);
     if (r != ADV_OK)
         return failed("fix-tjunctions", r);
@@ -165,8 +167,9 @@ static int run_orient(const mesh_options* o)
         return failed("orient", r);
     }
     printf("components: %zu; faces flipped: %zu; non-orientable: %zu; ambiguous: %zu; "
-           "course and robust methods disagree on %zu\n", rep.component_count, rep.faces_flipped,
-           rep.nonorientable_components, rep.ambiguous_components, rep.disagreements);
+           "course and robust methods disagree on %zu\n",
+           rep.component_count, rep.faces_flipped, rep.nonorientable_components,
+           rep.ambiguous_components, rep.disagreements);
     return save(o, &m);
 }
 
@@ -207,8 +210,8 @@ static int run_normals(const mesh_options* o)
     int code = load(o, &src);
     if (code)
         return code;
-    adv_result r = adv_mesh_normals(&dst, &src, &(adv_normals_desc){
-        .crease_degrees = (float)o->crease, .weight = weight });
+    adv_result r = adv_mesh_normals(
+        &dst, &src, &(adv_normals_desc){ .crease_degrees = (float)o->crease, .weight = weight });
     adv_mesh_deinit(&src);
     if (r != ADV_OK)
         return failed("normals", r);
@@ -288,13 +291,14 @@ static int run_sphere(const mesh_options* o)
     else
         return cli_usage_error(&cmd_mesh, "--base '%s': expected octa, icosa or latlong", o->base);
     adv_mesh m = { 0 };
-    adv_result r = adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-        .base = base, .frequency = (uint32_t)(o->freq > 0 ? o->freq : 4) });
+    adv_result r = adv_sphere_subdivided_mesh(
+        &m, &(adv_sphere_subdivided_desc){ .base = base,
+                                           .frequency = (uint32_t)(o->freq > 0 ? o->freq : 4) });
     if (r != ADV_OK)
         return failed("sphere", r);
     adv_area_stats a = adv_mesh_triangle_area_stats(&m);
-    printf("triangles=%zu area_min=%.6g area_max=%.6g area_ratio=%.4f\n", a.triangles, a.min,
-           a.max, a.ratio);
+    printf("triangles=%zu area_min=%.6g area_max=%.6g area_ratio=%.4f\n", a.triangles, a.min, a.max,
+           a.ratio);
     return save(o, &m);
 }
 
@@ -375,34 +379,33 @@ static int mesh_main(int argc, char** argv)
 const cli_command cmd_mesh = {
     .name = "mesh",
     .summary = "model files: info, weld, T-junctions, orient, triangulate, normals, strips",
-    .usage =
-        "usage: advgl mesh info FILE [--tolerance F]\n"
-        "       advgl mesh weld FILE -o OUT [--tolerance F] [--positions-only]\n"
-        "       advgl mesh fix-tjunctions FILE -o OUT [--tolerance F]\n"
-        "       advgl mesh orient FILE -o OUT [--method robust|course]\n"
-        "       advgl mesh triangulate FILE -o OUT [--split angle|area]\n"
-        "       advgl mesh normals FILE -o OUT [--crease DEG] [--weight none|angle|area]\n"
-        "       advgl mesh strip FILE [--restart|--degenerate] [--stats] [-o OUT]\n"
-        "                              [--indices OUT.u32]\n"
-        "       advgl mesh sphere --base octa|icosa|latlong --freq N -o OUT\n\n"
-        "The modelling tools of course chapter 3. FILE and OUT may be OBJ, PLY, STL, OFF,\n"
-        "glTF (.gltf, .glb) -- chosen by the extension; --ascii writes text PLY or STL.\n"
-        "Faces keep their polygons except where a verb makes triangles (and STL, which\n"
-        "holds only triangles). Outputs are written whole or not at all.\n"
-        "  info            counts, bounds, components, closed or not, and the problems\n"
-        "                  found: boundary, non-manifold and misoriented edges, degenerate\n"
-        "                  faces, T-junctions, unclosed seams\n"
-        "  weld            merge coincident vertices; --tolerance is a fraction of the\n"
-        "                  model's size (default 1e-6)\n"
-        "  fix-tjunctions  split edges at T-vertices and re-triangulate the faces on them\n"
-        "  orient          consistent winding per component, then outward\n"
-        "  triangulate     quads by the larger normal angle (Figure 2) or closest areas;\n"
-        "                  larger and concave polygons through GLU's tessellator\n"
-        "  normals         smooth normals split at creases sharper than --crease (45)\n"
-        "  strip           greedy strips (3.4.1); --stats prints 'triangles=T indices=I\n"
-        "                  strips=S singletons=N indices_per_triangle=X'; --indices writes\n"
-        "                  the stream as little-endian uint32 (restart 0xFFFFFFFF); -o the\n"
-        "                  mesh whose vertices it indexes\n"
-        "  sphere          a subdivided sphere (each edge into N); prints the area ratio\n",
+    .usage = "usage: advgl mesh info FILE [--tolerance F]\n"
+             "       advgl mesh weld FILE -o OUT [--tolerance F] [--positions-only]\n"
+             "       advgl mesh fix-tjunctions FILE -o OUT [--tolerance F]\n"
+             "       advgl mesh orient FILE -o OUT [--method robust|course]\n"
+             "       advgl mesh triangulate FILE -o OUT [--split angle|area]\n"
+             "       advgl mesh normals FILE -o OUT [--crease DEG] [--weight none|angle|area]\n"
+             "       advgl mesh strip FILE [--restart|--degenerate] [--stats] [-o OUT]\n"
+             "                              [--indices OUT.u32]\n"
+             "       advgl mesh sphere --base octa|icosa|latlong --freq N -o OUT\n\n"
+             "The modelling tools of course chapter 3. FILE and OUT may be OBJ, PLY, STL, OFF,\n"
+             "glTF (.gltf, .glb) -- chosen by the extension; --ascii writes text PLY or STL.\n"
+             "Faces keep their polygons except where a verb makes triangles (and STL, which\n"
+             "holds only triangles). Outputs are written whole or not at all.\n"
+             "  info            counts, bounds, components, closed or not, and the problems\n"
+             "                  found: boundary, non-manifold and misoriented edges, degenerate\n"
+             "                  faces, T-junctions, unclosed seams\n"
+             "  weld            merge coincident vertices; --tolerance is a fraction of the\n"
+             "                  model's size (default 1e-6)\n"
+             "  fix-tjunctions  split edges at T-vertices and re-triangulate the faces on them\n"
+             "  orient          consistent winding per component, then outward\n"
+             "  triangulate     quads by the larger normal angle (Figure 2) or closest areas;\n"
+             "                  larger and concave polygons through GLU's tessellator\n"
+             "  normals         smooth normals split at creases sharper than --crease (45)\n"
+             "  strip           greedy strips (3.4.1); --stats prints 'triangles=T indices=I\n"
+             "                  strips=S singletons=N indices_per_triangle=X'; --indices writes\n"
+             "                  the stream as little-endian uint32 (restart 0xFFFFFFFF); -o the\n"
+             "                  mesh whose vertices it indexes\n"
+             "  sphere          a subdivided sphere (each edge into N); prints the area ratio\n",
     .main = mesh_main,
 };

@@ -111,13 +111,16 @@ static int write_levels(const mipmap_options* o, const adv_mip_chain* chain)
     for (uint32_t k = 0; k < chain->level_count; k++) {
         const adv_image* l = &chain->levels[k];
         char* path = level_path(o->prefix, k);
-        adv_result r = path ? adv_png_write(path, l, &(adv_png_write_desc){
-                                  .bit_depth = l->type == ADV_PIXEL_F32 ? 16 : 8 })
+        adv_result r = path ? adv_png_write(path, l,
+                                            &(adv_png_write_desc){
+                                                .bit_depth = l->type == ADV_PIXEL_F32 ? 16 : 8 })
                             : ADV_ERR_OUT_OF_MEMORY;
         if (r != ADV_OK) {
             remove_levels(o->prefix, k);
-            int code = cli_runtime_error(&cmd_mipmap, "cannot write %s-%u.png: %s; nothing "
-                                         "written", o->prefix, k, adv_result_string(r));
+            int code = cli_runtime_error(&cmd_mipmap,
+                                         "cannot write %s-%u.png: %s; nothing "
+                                         "written",
+                                         o->prefix, k, adv_result_string(r));
             free(path);
             return code;
         }
@@ -139,8 +142,8 @@ static int mipmap_main(int argc, char** argv)
     adv_image img = { 0 };
     adv_result r = adv_png_read(&img, o.input, &(adv_png_read_desc){ .max_pixels = MAX_PIXELS });
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_mipmap, "cannot read %s: %s (see the message above)",
-                                 o.input, adv_result_string(r));
+        return cli_runtime_error(&cmd_mipmap, "cannot read %s: %s (see the message above)", o.input,
+                                 adv_result_string(r));
     adv_mip_chain chain;
     r = adv_mip_generate(&chain, &img, &d);
     adv_image_deinit(&img);
@@ -155,20 +158,19 @@ static int mipmap_main(int argc, char** argv)
 const cli_command cmd_mipmap = {
     .name = "mipmap",
     .summary = "a PNG's mipmap levels with a box, linear or cubic filter (course 5.2)",
-    .usage =
-        "usage: advgl mipmap IN.png -o PREFIX [--filter box|linear|cubic]\n"
-        "                    [--wrap repeat|clamp] [--srgb] [--cubic-b B] [--cubic-c C]\n\n"
-        "Writes PREFIX-0.png (the input's pixels), PREFIX-1.png, ... down to 1x1, level k\n"
-        "being max(1, W/2^k) x max(1, H/2^k), and prints 'wrote PREFIX-K.png: W x H' for\n"
-        "each. Any size, grey, grey+alpha, RGB or RGBA; 16-bit files give 16-bit levels.\n"
-        "  --filter  box (default): the 2x2 average, level after level (3 taps across odd\n"
-        "            sizes); linear: weights 1/8 3/8 3/8 1/8; cubic: Mitchell-Netravali,\n"
-        "            eight weights -- both from level 0, widened two-fold per level\n"
-        "  --wrap    what the filter finds past an edge: repeat (default) the other edge,\n"
-        "            clamp the edge texel; use the wrap mode the texture will be drawn with\n"
-        "  --srgb    the colour channels are sRGB: filter in linear light (alpha as is)\n"
-        "  --cubic-b, --cubic-c  the cubic's B and C in [0, 1] (default 1/3 each)\n"
-        "Inputs over 2^26 pixels (8192 x 8192) are refused. The levels are written whole\n"
-        "or not at all: if one cannot be written, those before it are removed.\n",
+    .usage = "usage: advgl mipmap IN.png -o PREFIX [--filter box|linear|cubic]\n"
+             "                    [--wrap repeat|clamp] [--srgb] [--cubic-b B] [--cubic-c C]\n\n"
+             "Writes PREFIX-0.png (the input's pixels), PREFIX-1.png, ... down to 1x1, level k\n"
+             "being max(1, W/2^k) x max(1, H/2^k), and prints 'wrote PREFIX-K.png: W x H' for\n"
+             "each. Any size, grey, grey+alpha, RGB or RGBA; 16-bit files give 16-bit levels.\n"
+             "  --filter  box (default): the 2x2 average, level after level (3 taps across odd\n"
+             "            sizes); linear: weights 1/8 3/8 3/8 1/8; cubic: Mitchell-Netravali,\n"
+             "            eight weights -- both from level 0, widened two-fold per level\n"
+             "  --wrap    what the filter finds past an edge: repeat (default) the other edge,\n"
+             "            clamp the edge texel; use the wrap mode the texture will be drawn with\n"
+             "  --srgb    the colour channels are sRGB: filter in linear light (alpha as is)\n"
+             "  --cubic-b, --cubic-c  the cubic's B and C in [0, 1] (default 1/3 each)\n"
+             "Inputs over 2^26 pixels (8192 x 8192) are refused. The levels are written whole\n"
+             "or not at all: if one cannot be written, those before it are removed.\n",
     .main = mipmap_main,
 };

@@ -22,7 +22,8 @@ static int roamgen_main(int argc, char** argv)
         int m;
         if ((m = cli_opt_string(&cmd_roamgen, argc, argv, &i, "-o", &out)) ||
             (m = cli_opt_string(&cmd_roamgen, argc, argv, &i, "--out", &out)) ||
-            (m = cli_opt_int(&cmd_roamgen, argc, argv, &i, "--size", 256, (int)ADV_ROAMGEN_MAX_SIZE, &size)) ||
+            (m = cli_opt_int(&cmd_roamgen, argc, argv, &i, "--size", 256, (int)ADV_ROAMGEN_MAX_SIZE,
+                             &size)) ||
             (m = cli_opt_int(&cmd_roamgen, argc, argv, &i, "--tile", 16, 4096, &tile))) {
             if (m < 0)
                 return EXIT_USAGE;

@@ -82,24 +82,32 @@ static int run_main(int argc, char** argv)
             return cli_usage_error(&cmd_run, "bad --param '%s'", o.params[i]);
     adv_platform platform = ADV_PLATFORM_AUTO;
     if (o.platform && !adv_platform_parse(&platform, o.platform))
-        return cli_usage_error(&cmd_run, "unknown platform '%s' (auto, glfw, egl-surfaceless, "
-                               "egl-device, egl-default)", o.platform);
+        return cli_usage_error(&cmd_run,
+                               "unknown platform '%s' (auto, glfw, egl-surfaceless, "
+                               "egl-device, egl-default)",
+                               o.platform);
 
     /* A window when asked, or by default when there is a display and no --out. */
     bool window = o.window || (!o.headless && !o.out && have_display());
     if (window && !have_display())
         return cli_runtime_error(&cmd_run, "--window needs a display (DISPLAY is unset); use "
-                                 "--out FILE.png to render headless");
+                                           "--out FILE.png to render headless");
     char default_out[256];
     if (!window && !o.out) {
         snprintf(default_out, sizeof default_out, "%s.png", demo->name);
         o.out = default_out;
     }
     adv_run_stats stats = { 0 };
-    adv_result r = adv_demo_run(&(adv_run_desc){
-        .demo = demo, .window = window, .width = o.width, .height = o.height,
-        .frames = o.frames, .time = o.time, .params = values, .platform = platform,
-        .out_path = o.out, .stats = &stats });
+    adv_result r = adv_demo_run(&(adv_run_desc){ .demo = demo,
+                                                 .window = window,
+                                                 .width = o.width,
+                                                 .height = o.height,
+                                                 .frames = o.frames,
+                                                 .time = o.time,
+                                                 .params = values,
+                                                 .platform = platform,
+                                                 .out_path = o.out,
+                                                 .stats = &stats });
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_run, "%s failed: %s%s%s", demo->name, adv_result_string(r),
                                  o.out ? "; nothing written to " : "", o.out ? o.out : "");

@@ -19,8 +19,8 @@
 #include <string.h>
 #include <strings.h>
 
-#define MAX_SIDE (1u << 20) /* pixels per side; the image is streamed, so only a band counts */
-#define TIFF_TILE 256u      /* the TIFF's tiles (rendering tiles are another matter) */
+#define MAX_SIDE  (1u << 20) /* pixels per side; the image is streamed, so only a band counts */
+#define TIFF_TILE 256u       /* the TIFF's tiles (rendering tiles are another matter) */
 
 typedef struct tile_options {
     const char* scene;
@@ -30,14 +30,15 @@ typedef struct tile_options {
     const char* method_text;
     uint32_t width, height, tile_w, tile_h;
     adv_tile_method method;
-    bool tiff;            /* OUT ends in .tif or .tiff (any case); otherwise a PNG */
+    bool tiff; /* OUT ends in .tif or .tiff (any case); otherwise a PNG */
 } tile_options;
 
 /* Whether path names a TIFF file by its extension. */
 static bool tiff_name(const char* path)
 {
     const char* dot = strrchr(path, '.');
-    return dot && !strchr(dot, '/') && (strcasecmp(dot, ".tif") == 0 || strcasecmp(dot, ".tiff") == 0);
+    return dot && !strchr(dot, '/') &&
+           (strcasecmp(dot, ".tif") == 0 || strcasecmp(dot, ".tiff") == 0);
 }
 
 /* "WxH" with 1 <= W, H <= MAX_SIDE. */
@@ -47,7 +48,8 @@ static int parse_size(const char* opt, const char* text, uint32_t* w, uint32_t* 
     char x, tail;
     if (sscanf(text, "%lu%c%lu%c", &a, &x, &b, &tail) != 3 || x != 'x' || a < 1 || b < 1 ||
         a > MAX_SIDE || b > MAX_SIDE)
-        return cli_usage_error(&cmd_tile, "%s '%s': expected WxH, each 1 to %u", opt, text, MAX_SIDE);
+        return cli_usage_error(&cmd_tile, "%s '%s': expected WxH, each 1 to %u", opt, text,
+                               MAX_SIDE);
     *w = (uint32_t)a;
     *h = (uint32_t)b;
     return 0;
@@ -68,7 +70,8 @@ static int parse_values(tile_options* o)
         else if (strcmp(o->method_text, "frustum") == 0)
             o->method = ADV_TILE_FRUSTUM;
         else
-            code = cli_usage_error(&cmd_tile, "--method '%s': expected ndc or frustum", o->method_text);
+            code = cli_usage_error(&cmd_tile, "--method '%s': expected ndc or frustum",
+                                   o->method_text);
     }
     return code;
 }
@@ -106,9 +109,9 @@ typedef struct tile_run {
     adv_context* ctx;
     adv_csg_renderer* renderer;
     adv_classic classic;
-    adv_gl_mesh* meshes;   /* plain path: one per primitive */
+    adv_gl_mesh* meshes; /* plain path: one per primitive */
     float view[16], proj[16];
-    adv_png_writer* png;          /* one of the two */
+    adv_png_writer* png; /* one of the two */
     adv_tiled_image_writer* tiff;
     cli_progress progress;
 } tile_run;
@@ -213,7 +216,8 @@ static int setup(tile_run* run, const tile_options* o)
         return cli_runtime_error(&cmd_tile, "cannot read %s: %s (see the message above)", o->scene,
                                  adv_result_string(r));
     run->csg = run->scene.csg != NULL;
-    if (run->csg && (r = adv_scene_csg_build(&run->prepared, &run->scene, NULL, NULL, NULL)) != ADV_OK)
+    if (run->csg &&
+        (r = adv_scene_csg_build(&run->prepared, &run->scene, NULL, NULL, NULL)) != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot prepare the CSG expression of %s: %s", o->scene,
                                  adv_result_string(r));
     r = adv_context_create(&run->ctx, &(adv_context_desc){ 0 });
@@ -222,7 +226,8 @@ static int setup(tile_run* run, const tile_options* o)
     r = run->csg ? upload_csg(run) : upload_plain(run);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot set up the renderer: %s", adv_result_string(r));
-    adv_scene_camera_matrices(&run->scene.camera, (float)o->width / (float)o->height, run->view, run->proj);
+    adv_scene_camera_matrices(&run->scene.camera, (float)o->width / (float)o->height, run->view,
+                              run->proj);
     return 0;
 }
 
@@ -230,7 +235,8 @@ static int setup(tile_run* run, const tile_options* o)
 static adv_tile_frustum camera_frustum(const adv_scene_camera* c, double aspect)
 {
     bool ortho = c->projection == ADV_SCENE_ORTHOGRAPHIC;
-    double top = ortho ? 0.5 * c->height : c->near_z * tan(0.5 * c->fovy * 3.14159265358979323846 / 180.0);
+    double top =
+        ortho ? 0.5 * c->height : c->near_z * tan(0.5 * c->fovy * 3.14159265358979323846 / 180.0);
     double right = top * aspect;
     return (adv_tile_frustum){ ortho, -right, right, -top, top, c->near_z, c->far_z };
 }
@@ -238,10 +244,18 @@ static adv_tile_frustum camera_frustum(const adv_scene_camera* c, double aspect)
 static int render(tile_run* run, const tile_options* o)
 {
     adv_tile_frustum frustum = camera_frustum(&run->scene.camera, (double)o->width / o->height);
-    adv_tile_render_desc d = { .width = o->width, .height = o->height, .tile_width = o->tile_w,
-                               .tile_height = o->tile_h, .method = o->method, .projection = run->proj,
-                               .frustum = &frustum, .draw = draw_tile, .draw_user = run,
-                               .band = write_band, .band_user = run, .progress = progress };
+    adv_tile_render_desc d = { .width = o->width,
+                               .height = o->height,
+                               .tile_width = o->tile_w,
+                               .tile_height = o->tile_h,
+                               .method = o->method,
+                               .projection = run->proj,
+                               .frustum = &frustum,
+                               .draw = draw_tile,
+                               .draw_user = run,
+                               .band = write_band,
+                               .band_user = run,
+                               .progress = progress };
     memcpy(d.clear_color, run->scene.background, sizeof d.clear_color);
     uint32_t tw = o->tile_w, th = o->tile_h;
     if ((!tw || !th) && adv_tile_default_size(&d, &tw, &th) != ADV_OK)
@@ -253,10 +267,14 @@ static int render(tile_run* run, const tile_options* o)
     d.tile_width = tw;
     d.tile_height = th;
     d.progress_user = run;
-    adv_result r = o->tiff
-        ? adv_tiled_image_writer_open(&run->tiff, o->out, &(adv_tiled_image_write_desc){
-              .width = o->width, .height = o->height, .channels = 4, .tile_size = TIFF_TILE })
-        : adv_png_writer_open(&run->png, o->out, o->width, o->height, 4, NULL);
+    adv_result r =
+        o->tiff
+            ? adv_tiled_image_writer_open(&run->tiff, o->out,
+                                          &(adv_tiled_image_write_desc){ .width = o->width,
+                                                                         .height = o->height,
+                                                                         .channels = 4,
+                                                                         .tile_size = TIFF_TILE })
+            : adv_png_writer_open(&run->png, o->out, o->width, o->height, 4, NULL);
     if (r != ADV_OK)
         return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out, adv_result_string(r));
     adv_tile_grid g;
@@ -270,9 +288,11 @@ static int render(tile_run* run, const tile_options* o)
         closed = adv_png_writer_close(run->png), run->png = NULL;
     cli_progress_end(&run->progress);
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_tile, "rendering %s failed: %s", o->scene, adv_result_string(r));
+        return cli_runtime_error(&cmd_tile, "rendering %s failed: %s", o->scene,
+                                 adv_result_string(r));
     if (closed != ADV_OK)
-        return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out, adv_result_string(closed));
+        return cli_runtime_error(&cmd_tile, "cannot write %s: %s", o->out,
+                                 adv_result_string(closed));
     printf("wrote %s (%ux%u, %llu tiles of %ux%u, %s%s)\n", o->out, o->width, o->height,
            (unsigned long long)adv_tile_grid_count(&g), g.tile_width, g.tile_height,
            run->csg ? "csg" : "solids", o->tiff ? ", tiled TIFF" : "");
@@ -297,7 +317,8 @@ static int tile_main(int argc, char** argv)
 
 const cli_command cmd_tile = {
     .name = "tile",
-    .summary = "render a scene file at any size in tiles, streamed into a PNG or tiled TIFF (course 4.4)",
+    .summary =
+        "render a scene file at any size in tiles, streamed into a PNG or tiled TIFF (course 4.4)",
     .usage =
         "usage: advgl tile SCENE.json --size WxH [--tile WxH] [--method ndc|frustum] -o OUT\n"
         "\n"
@@ -314,7 +335,8 @@ const cli_command cmd_tile = {
         "  --method M       ndc (default): scale and translate NDC in front of the projection;\n"
         "                   frustum: split the camera's frustum at the tile edges\n"
         "Progress goes to stderr: on a terminal a bar rewritten with \\r, otherwise a line\n"
-        "\"tile: N tiles\" at the start and \"tile: N/N tiles in S s\" at the end. Then on stdout:\n"
+        "\"tile: N tiles\" at the start and \"tile: N/N tiles in S s\" at the end. Then on "
+        "stdout:\n"
         "  wrote OUT (WxH, N tiles of TWxTH, csg|solids[, tiled TIFF])\n"
         "Exit: 0 ok, 1 bad scene or rendering failure, 2 usage.\n",
     .main = tile_main,

@@ -64,8 +64,11 @@ static adv_result draw_figure(adv_image* img, adv_plot_rect area, const char* ti
     adv_plot_series series[MAX_CURVES];
     for (int k = 0; k < count; k++) {
         make(&curves[k], ratios[k]);
-        series[k] = (adv_plot_series){ .x = curves[k].x, .y = curves[k].y, .count = SAMPLES,
-                                       .color = palette[k], .width = 1.25 + 0.5 * text_scale,
+        series[k] = (adv_plot_series){ .x = curves[k].x,
+                                       .y = curves[k].y,
+                                       .count = SAMPLES,
+                                       .color = palette[k],
+                                       .width = 1.25 + 0.5 * text_scale,
                                        .label = curves[k].label };
     }
     adv_plot_desc desc = {
@@ -86,15 +89,14 @@ static adv_result draw_figures(adv_image* img)
     static const double ratios18[] = { 2, 10, 100, 1e6 };
     int half = (int)img->width / 2, h = (int)img->height;
     int scale = half >= 480 && h >= 360 ? 2 : 1;
-    adv_result r = draw_figure(img, (adv_plot_rect){ 0, 0, half, h },
-                               "Figure 17: window z against eye z",
-                               "eye z: (d - near) / (far - near)", ratios17, 5, figure17_curve,
-                               scale);
+    adv_result r =
+        draw_figure(img, (adv_plot_rect){ 0, 0, half, h }, "Figure 17: window z against eye z",
+                    "eye z: (d - near) / (far - near)", ratios17, 5, figure17_curve, scale);
     if (r == ADV_OK)
         r = draw_figure(img, (adv_plot_rect){ half, 0, (int)img->width - half, h },
                         "Figure 18: window z near the near plane",
-                        "distance from the near plane (near = 1)", ratios18, 4,
-                        figure18_curve, scale);
+                        "distance from the near plane (near = 1)", ratios18, 4, figure18_curve,
+                        scale);
     return r;
 }
 
@@ -118,16 +120,20 @@ static int zplot_main(int argc, char** argv)
     if (!out)
         return cli_usage_error(&cmd_zplot, "needs -o FILE.png");
     if (w < MIN_WIDTH || h < MIN_HEIGHT)
-        return cli_usage_error(&cmd_zplot, "--size %dx%d: too small for two plots (at least "
-                               "%dx%d)", w, h, MIN_WIDTH, MIN_HEIGHT);
+        return cli_usage_error(&cmd_zplot,
+                               "--size %dx%d: too small for two plots (at least "
+                               "%dx%d)",
+                               w, h, MIN_WIDTH, MIN_HEIGHT);
     adv_image img = { 0 };
     adv_result r = adv_image_init(&img, (uint32_t)w, (uint32_t)h, 3, ADV_PIXEL_U8, NULL);
     if (r == ADV_OK && (r = draw_figures(&img)) == ADV_OK)
         r = adv_png_write(out, &img, NULL);
     adv_image_deinit(&img);
     if (r != ADV_OK)
-        return cli_runtime_error(&cmd_zplot, "cannot write %s: %s (see the message above); "
-                                 "nothing written", out, adv_result_string(r));
+        return cli_runtime_error(&cmd_zplot,
+                                 "cannot write %s: %s (see the message above); "
+                                 "nothing written",
+                                 out, adv_result_string(r));
     printf("wrote %s: %d x %d\n", out, w, h);
     return 0;
 }
@@ -135,15 +141,14 @@ static int zplot_main(int argc, char** argv)
 const cli_command cmd_zplot = {
     .name = "zplot",
     .summary = "the course's depth-precision Figures 17 and 18 as a PNG (course 4.3)",
-    .usage =
-        "usage: advgl zplot -o FILE.png [--size WxH]\n\n"
-        "Draws two labelled plots side by side into one RGB PNG (default 1280x560, at least\n"
-        "240x90), written atomically, and prints 'wrote FILE.png: W x H':\n"
-        "  Figure 17: window z against eye z, the eye distance d normalised to\n"
-        "    (d - near) / (far - near), for far:near = 10, 100, 1000 and 10000 (and 1:1, the\n"
-        "    linear limit, which glOrtho always gives);\n"
-        "  Figure 18: window z against the distance from the near plane over its first unit\n"
-        "    (near = 1), for far:near = 2, 10, 100 and 10^6: however far the far plane, at\n"
-        "    least half the depth range lies within one unit of the near plane.\n",
+    .usage = "usage: advgl zplot -o FILE.png [--size WxH]\n\n"
+             "Draws two labelled plots side by side into one RGB PNG (default 1280x560, at least\n"
+             "240x90), written atomically, and prints 'wrote FILE.png: W x H':\n"
+             "  Figure 17: window z against eye z, the eye distance d normalised to\n"
+             "    (d - near) / (far - near), for far:near = 10, 100, 1000 and 10000 (and 1:1, the\n"
+             "    linear limit, which glOrtho always gives);\n"
+             "  Figure 18: window z against the distance from the near plane over its first unit\n"
+             "    (near = 1), for far:near = 2, 10, 100 and 10^6: however far the far plane, at\n"
+             "    least half the depth range lies within one unit of the near plane.\n",
     .main = zplot_main,
 };

@@ -37,10 +37,8 @@ static int parse(int argc, char** argv, zprec_options* o)
 {
     for (int i = 1; i < argc; i++) {
         int m, n = 0, f = 0;
-        if ((m = n = cli_opt_double(&cmd_zprec, argc, argv, &i, "--near", 0, DBL_MAX,
-                                    &o->znear)) ||
-            (m = f = cli_opt_double(&cmd_zprec, argc, argv, &i, "--far", 0, DBL_MAX,
-                                    &o->zfar)) ||
+        if ((m = n = cli_opt_double(&cmd_zprec, argc, argv, &i, "--near", 0, DBL_MAX, &o->znear)) ||
+            (m = f = cli_opt_double(&cmd_zprec, argc, argv, &i, "--far", 0, DBL_MAX, &o->zfar)) ||
             (m = cli_opt_int(&cmd_zprec, argc, argv, &i, "--bits", 1, 32, &o->bits)) ||
             (m = parse_at(argc, argv, &i, o))) {
             if (m < 0)
@@ -88,7 +86,9 @@ static int zprec_main(int argc, char** argv)
     if (o.at_count == 0)
         default_distances(&o);
     adv_depth_desc d = { .projection = o.ortho ? ADV_DEPTH_ORTHOGRAPHIC : ADV_DEPTH_PERSPECTIVE,
-                         .znear = o.znear, .zfar = o.zfar, .bits = (uint32_t)o.bits };
+                         .znear = o.znear,
+                         .zfar = o.zfar,
+                         .bits = (uint32_t)o.bits };
     for (int k = 0; k < o.at_count; k++) {
         double z, r;
         adv_result res = adv_depth_window_z(&z, o.at[k], &d);

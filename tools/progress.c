@@ -24,8 +24,12 @@ static void draw(cli_progress* p)
 
 void cli_progress_begin(cli_progress* p, const char* label, const char* unit, uint64_t count)
 {
-    *p = (cli_progress){ .label = label, .unit = unit, .count = count, .drawn = -1,
-                         .tty = isatty(fileno(stderr)) == 1, .t0 = adv_time_seconds() };
+    *p = (cli_progress){ .label = label,
+                         .unit = unit,
+                         .count = count,
+                         .drawn = -1,
+                         .tty = isatty(fileno(stderr)) == 1,
+                         .t0 = adv_time_seconds() };
     if (p->tty) {
         draw(p);
     } else {

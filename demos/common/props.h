@@ -6,14 +6,14 @@
 #include <advgl/classic.h>
 
 typedef struct demo_prop {
-    bool torus;            /* else a sphere */
-    float position[3];     /* world units */
-    float tilt_degrees;    /* turned about x */
+    bool torus;         /* else a sphere */
+    float position[3];  /* world units */
+    float tilt_degrees; /* turned about x */
     float diffuse[3];
 } demo_prop;
 
 typedef struct demo_prop_look {
-    float specular;        /* grey specular colour */
+    float specular; /* grey specular colour */
     float shininess;
 } demo_prop_look;
 

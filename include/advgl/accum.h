@@ -79,18 +79,18 @@ extern "C" {
 #endif
 
 typedef struct adv_accum_desc {
-    int width, height;   /* required: the frame's size, 1 .. the limits of adv_target_init */
+    int width, height; /* required: the frame's size, 1 .. the limits of adv_target_init */
 } adv_accum_desc;
 
 typedef struct adv_accum {
     int width, height;
-    adv_target buffer;       /* the accumulation buffer: RGBA32F colour, no depth; read it
+    adv_target buffer;    /* the accumulation buffer: RGBA32F colour, no depth; read it
                                 with adv_target_read(&a->buffer, &img, ADV_PIXEL_F32) */
-    adv_program scale;       /* accum_scale.frag: value * the source texel under the pixel */
-    adv_program constant;    /* accum_const.frag: vec4(value) */
+    adv_program scale;    /* accum_scale.frag: value * the source texel under the pixel */
+    adv_program constant; /* accum_const.frag: vec4(value) */
     GLint scale_value, scale_uv_scale, constant_value; /* uniform locations */
     adv_fullscreen triangle;
-    GLuint nearest;          /* sampler object (NEAREST) the sources are read through */
+    GLuint nearest; /* sampler object (NEAREST) the sources are read through */
 } adv_accum;
 
 /* Create the buffer (contents undefined until a clear or LOAD) and the two programs.
@@ -155,9 +155,9 @@ adv_result adv_accum_add_pass(adv_accum* a, GLuint texture, int index, int count
 
 /* What one pass draws with. */
 typedef struct adv_accum_pass {
-    int index, count;     /* this pass (0-based) and the number of passes */
-    adv_jitter offset;    /* its shift in pixels, |x|, |y| <= 0.5; (0, 0) for a single pass */
-    mat4 proj;            /* the desc's projection shifted by offset (column-major, cglm) */
+    int index, count;  /* this pass (0-based) and the number of passes */
+    adv_jitter offset; /* its shift in pixels, |x|, |y| <= 0.5; (0, 0) for a single pass */
+    mat4 proj;         /* the desc's projection shifted by offset (column-major, cglm) */
 } adv_accum_pass;
 
 /* Draw the scene once with pass->proj into the bound framebuffer (the frame target, its
@@ -172,12 +172,12 @@ typedef enum adv_accum_projection {
 } adv_accum_projection;
 
 typedef struct adv_accum_jitter_desc {
-    adv_target* frame;        /* required: each pass is drawn into it and its colour
+    adv_target* frame;               /* required: each pass is drawn into it and its colour
                                  accumulated (resolved first when multisampled); at least
                                  the buffer's size, not a->buffer */
-    int samples;              /* passes: 1 (no jitter) or a size adv_jitter_table has (2, 3,
+    int samples;                     /* passes: 1 (no jitter) or a size adv_jitter_table has (2, 3,
                                  4, 5, 6, 8, 9, 12, 16); default (0) 1 */
-    int viewport[4];          /* x, y, width, height in pixels: where the passes draw and
+    int viewport[4];                 /* x, y, width, height in pixels: where the passes draw and
                                  accumulate, and what one pixel of jitter is relative to;
                                  default (width 0) the whole buffer */
     adv_accum_projection projection; /* the projection to shift; default perspective */

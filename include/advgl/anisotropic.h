@@ -79,9 +79,9 @@ extern "C" {
 
 /* The whole set, packed. adv_ripmap_deinit frees it (safe on a zeroed struct). */
 typedef struct adv_ripmap {
-    uint32_t width, height;     /* image (0, 0): the input's size */
-    uint32_t count_s, count_t;  /* images along each axis: floor(log2 w) + 1, floor(log2 h) + 1 */
-    adv_image atlas;            /* every image with its gutter; the input's channels and type */
+    uint32_t width, height;    /* image (0, 0): the input's size */
+    uint32_t count_s, count_t; /* images along each axis: floor(log2 w) + 1, floor(log2 h) + 1 */
+    adv_image atlas;           /* every image with its gutter; the input's channels and type */
 } adv_ripmap;
 
 /* Where image (i, j)'s texels are in the atlas (gutter excluded). */
@@ -112,14 +112,14 @@ adv_result adv_ripmap_image(adv_image* dst, const adv_ripmap* rm, uint32_t i, ui
  * width) / atlas_width, t' likewise. s0, t0 let a polygon whose coordinates lie in any one
  * repeat of the texture ([s0, s0 + 1] x [t0, t0 + 1], integers) use it: the atlas cannot
  * repeat, so each polygon must lie within one repeat. */
-void adv_ripmap_texture_matrix(float m[16], uint32_t width, uint32_t height, uint32_t i,
-                               uint32_t j, float s0, float t0);
+void adv_ripmap_texture_matrix(float m[16], uint32_t width, uint32_t height, uint32_t i, uint32_t j,
+                               float s0, float t0);
 
 /* ---- choosing an image ----------------------------------------------------------------- */
 
 typedef struct adv_aniso_choice {
-    uint32_t i, j;         /* the image: reduced 2^i along s, 2^j along t */
-    float rho_s, rho_t;    /* texels of image (0, 0) per pixel along s and t */
+    uint32_t i, j;      /* the image: reduced 2^i along s, 2^j along t */
+    float rho_s, rho_t; /* texels of image (0, 0) per pixel along s and t */
 } adv_aniso_choice;
 
 typedef struct adv_aniso_desc {
@@ -163,8 +163,8 @@ adv_result adv_aniso_runway_texture(adv_image* img, uint32_t size);
  * texture repeats every per_repeat (>= 1) quads, so quad k has texture coordinates s in
  * [0, 1] across and t in [k / per_repeat, (k + 1) / per_repeat] along, within one repeat.
  * positions holds 12 and texcoords 8 floats per quad. */
-void adv_aniso_runway_quads(float* positions, float* texcoords, uint32_t segments,
-                            float half_width, float segment_length, uint32_t per_repeat);
+void adv_aniso_runway_quads(float* positions, float* texcoords, uint32_t segments, float half_width,
+                            float segment_length, uint32_t per_repeat);
 
 #ifdef __cplusplus
 }

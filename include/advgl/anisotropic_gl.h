@@ -27,7 +27,7 @@ extern "C" {
  * (the gutters provide the wrap mode the set was made with). */
 typedef struct adv_aniso_gl {
     adv_texture atlas;
-    uint32_t width, height;     /* image (0, 0) */
+    uint32_t width, height; /* image (0, 0) */
     uint32_t count_s, count_t;
 } adv_aniso_gl;
 
@@ -42,11 +42,11 @@ void adv_aniso_gl_deinit(adv_aniso_gl* a);
  * coordinates for the choice. choices[p] is polygon p's image at the last adv_aniso_draw. */
 typedef struct adv_aniso_mesh {
     adv_gl_mesh gl;
-    float* positions;            /* 3 per vertex */
-    float* texcoords;            /* 2 per vertex */
+    float* positions; /* 3 per vertex */
+    float* texcoords; /* 2 per vertex */
     size_t polygon_count;
     uint32_t vertices_per_polygon;
-    adv_aniso_choice* choices;   /* polygon_count */
+    adv_aniso_choice* choices; /* polygon_count */
 } adv_aniso_mesh;
 
 /* The atlas cannot repeat, so each polygon's texture coordinates must lie within one repeat

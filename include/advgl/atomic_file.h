@@ -23,9 +23,9 @@ extern "C" {
 #endif
 
 typedef struct adv_atomic_file {
-    FILE* fp;          /* open for binary writing after a successful open */
-    char* path;        /* final path (owned copy) */
-    char* temp_path;   /* temporary path (owned); NULL when writing a device or pipe directly */
+    FILE* fp;        /* open for binary writing after a successful open */
+    char* path;      /* final path (owned copy) */
+    char* temp_path; /* temporary path (owned); NULL when writing a device or pipe directly */
 } adv_atomic_file;
 
 /* ADV_ERR_IO (logged with the path and strerror) when the directory is missing or

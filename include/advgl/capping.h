@@ -77,24 +77,24 @@ typedef struct adv_capping_solid {
 } adv_capping_solid;
 
 typedef struct adv_capping_desc {
-    const adv_capping_solid* solids; /* required */
-    size_t solid_count;           /* required, >= 1 */
-    mat4 view, proj;              /* required: world to eye, eye to clip */
-    float plane[4];               /* required: world plane (a, b, c, d), keeping
+    const adv_capping_solid* solids;   /* required */
+    size_t solid_count;                /* required, >= 1 */
+    mat4 view, proj;                   /* required: world to eye, eye to clip */
+    float plane[4];                    /* required: world plane (a, b, c, d), keeping
                                      a x + b y + c z + d >= 0; (a, b, c) need not be unit
                                      length but must not be zero */
-    const adv_material* cap;      /* the caps; NULL: adv_material_default() */
+    const adv_material* cap;           /* the caps; NULL: adv_material_default() */
     const adv_classic_state* lighting; /* optional: its lights (eye space, as
                                      adv_classic_set_light_position stores them), light-model
                                      ambient, local viewer and per-vertex/per-fragment
                                      evaluation are used, the rest ignored; NULL: GL's
                                      defaults with light 0 on (white, from the eye's +z) */
-    bool no_caps;                 /* draw only step 1: the cut without capping */
+    bool no_caps;                      /* draw only step 1: the cut without capping */
 } adv_capping_desc;
 
 typedef struct adv_capping {
-    adv_classic classic;          /* draws every pass */
-    adv_gl_mesh square;           /* the cap polygon: the unit square, placed on the plane */
+    adv_classic classic; /* draws every pass */
+    adv_gl_mesh square;  /* the cap polygon: the unit square, placed on the plane */
 } adv_capping;
 
 /* Create the cap polygon's mesh. The classic shaders compile on first draw.

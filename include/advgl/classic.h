@@ -71,11 +71,11 @@
 extern "C" {
 #endif
 
-#define ADV_CLASSIC_MAX_LIGHTS 8
+#define ADV_CLASSIC_MAX_LIGHTS      8
 #define ADV_CLASSIC_MAX_CLIP_PLANES 8
 
 typedef enum adv_lighting_eval {
-    ADV_LIGHTING_PER_VERTEX = 0,  /* Gouraud, as GL 1.x did (default) */
+    ADV_LIGHTING_PER_VERTEX = 0, /* Gouraud, as GL 1.x did (default) */
     ADV_LIGHTING_PER_FRAGMENT
 } adv_lighting_eval;
 
@@ -112,7 +112,7 @@ typedef enum adv_texture_target {
  * GL_RED swizzled to r = g = b, grey + alpha with a = alpha): LUMINANCE and INTENSITY read
  * r, LUMINANCE_ALPHA r and a, ALPHA a, RGB r g b, RGBA all four. */
 typedef enum adv_texture_base {
-    ADV_TEXTURE_BASE_RGBA = 0,  /* default */
+    ADV_TEXTURE_BASE_RGBA = 0, /* default */
     ADV_TEXTURE_BASE_RGB,
     ADV_TEXTURE_BASE_ALPHA,
     ADV_TEXTURE_BASE_LUMINANCE,
@@ -132,9 +132,9 @@ typedef enum adv_texgen_mode {
     ADV_TEXGEN_OFF = 0,
     ADV_TEXGEN_OBJECT_LINEAR,
     ADV_TEXGEN_EYE_LINEAR,
-    ADV_TEXGEN_SPHERE_MAP,      /* s and t only (ADV_ASSERT otherwise) */
-    ADV_TEXGEN_REFLECTION_MAP,  /* s, t, r only */
-    ADV_TEXGEN_NORMAL_MAP       /* s, t, r only */
+    ADV_TEXGEN_SPHERE_MAP,     /* s and t only (ADV_ASSERT otherwise) */
+    ADV_TEXGEN_REFLECTION_MAP, /* s, t, r only */
+    ADV_TEXGEN_NORMAL_MAP      /* s, t, r only */
 } adv_texgen_mode;
 
 typedef enum adv_fog_mode {
@@ -145,13 +145,13 @@ typedef enum adv_fog_mode {
 } adv_fog_mode;
 
 typedef enum adv_fog_coord {
-    ADV_FOG_COORD_EYE_Z = 0,     /* |z_eye|, what most GL 1.x implementations used */
-    ADV_FOG_COORD_EYE_RADIAL,    /* length of the eye-space position */
-    ADV_FOG_COORD_WINDOW_Z       /* window depth 0..1 (course 4.3: bands with perspective) */
+    ADV_FOG_COORD_EYE_Z = 0,  /* |z_eye|, what most GL 1.x implementations used */
+    ADV_FOG_COORD_EYE_RADIAL, /* length of the eye-space position */
+    ADV_FOG_COORD_WINDOW_Z    /* window depth 0..1 (course 4.3: bands with perspective) */
 } adv_fog_coord;
 
 typedef enum adv_compare {
-    ADV_COMPARE_ALWAYS = 0,  /* GL default for the alpha test */
+    ADV_COMPARE_ALWAYS = 0, /* GL default for the alpha test */
     ADV_COMPARE_NEVER,
     ADV_COMPARE_LESS,
     ADV_COMPARE_EQUAL,
@@ -163,42 +163,42 @@ typedef enum adv_compare {
 
 typedef struct adv_classic_state {
     /* transforms (copy them from adv_matrix_stack tops before drawing) */
-    mat4 modelview;            /* default identity */
-    mat4 projection;           /* default identity */
-    mat4 texture_matrix;       /* default identity */
+    mat4 modelview;      /* default identity */
+    mat4 projection;     /* default identity */
+    mat4 texture_matrix; /* default identity */
 
     /* current colour and shading */
-    float color[4];            /* glColor; default 1,1,1,1 */
-    bool flat;                 /* glShadeModel(GL_FLAT); default smooth */
+    float color[4]; /* glColor; default 1,1,1,1 */
+    bool flat;      /* glShadeModel(GL_FLAT); default smooth */
 
     /* lighting */
-    bool lighting;             /* default off: the colour is the vertex colour */
+    bool lighting; /* default off: the colour is the vertex colour */
     adv_lighting_eval eval;
     float light_model_ambient[4]; /* default 0.2,0.2,0.2,1 */
-    bool local_viewer;         /* default infinite viewer */
-    bool two_side;             /* default one-sided */
-    bool separate_specular;    /* GL 1.2 GL_SEPARATE_SPECULAR_COLOR; default single colour */
+    bool local_viewer;            /* default infinite viewer */
+    bool two_side;                /* default one-sided */
+    bool separate_specular;       /* GL 1.2 GL_SEPARATE_SPECULAR_COLOR; default single colour */
     adv_classic_light lights[ADV_CLASSIC_MAX_LIGHTS];
-    adv_material front, back;  /* default adv_material_default() */
-    bool color_material;       /* default off */
+    adv_material front, back; /* default adv_material_default() */
+    bool color_material;      /* default off */
     adv_color_material_mode color_material_mode;
 
     /* texturing (texture unit 0) */
     adv_texture_target texture_target; /* default none */
-    GLuint texture;            /* a texture of that target; its filters and wrap are its own */
+    GLuint texture;                /* a texture of that target; its filters and wrap are its own */
     adv_texture_base texture_base; /* the GL 1.x base format it stands for; default RGBA */
     adv_texenv_mode texenv;
-    float texenv_color[4];     /* GL_TEXTURE_ENV_COLOR for blend; default 0,0,0,0 */
-    adv_texgen_mode texgen[4]; /* s, t, r, q; default off */
+    float texenv_color[4];           /* GL_TEXTURE_ENV_COLOR for blend; default 0,0,0,0 */
+    adv_texgen_mode texgen[4];       /* s, t, r, q; default off */
     float texgen_object_plane[4][4]; /* defaults s: 1,0,0,0  t: 0,1,0,0  r, q: 0 */
     float texgen_eye_plane[4][4];    /* EYE space (already transformed); same defaults */
 
     /* fog */
     adv_fog_mode fog;
     adv_fog_coord fog_coord;
-    float fog_density;         /* default 1 */
-    float fog_start, fog_end;  /* default 0, 1 */
-    float fog_color[4];        /* default 0,0,0,0 */
+    float fog_density;        /* default 1 */
+    float fog_start, fog_end; /* default 0, 1 */
+    float fog_color[4];       /* default 0,0,0,0 */
 
     /* clipping (EYE space planes, already transformed) */
     bool clip_enabled[ADV_CLASSIC_MAX_CLIP_PLANES];
@@ -207,7 +207,7 @@ typedef struct adv_classic_state {
     /* per-fragment tests */
     bool alpha_test;
     adv_compare alpha_func;
-    float alpha_ref;           /* default 0 */
+    float alpha_ref; /* default 0 */
     bool stipple;
     uint8_t stipple_pattern[128]; /* 32 rows of 4 bytes, bottom row first, MSB = leftmost
                                      pixel, as glPolygonStipple takes it; default all ones */
@@ -265,9 +265,9 @@ uint64_t adv_classic_state_key(const adv_classic_state* s);
 #define ADV_CLASSIC_UNIFORM_SLOTS 32
 
 typedef struct adv_classic_variant {
-    uint64_t key;        /* feature bits chosen from the state (adv_classic_state_key) */
+    uint64_t key; /* feature bits chosen from the state (adv_classic_state_key) */
     adv_program program;
-    uint64_t last_use;   /* adv_classic.use_clock when last begun, for LRU eviction */
+    uint64_t last_use; /* adv_classic.use_clock when last begun, for LRU eviction */
     GLint uniforms[ADV_CLASSIC_UNIFORM_SLOTS]; /* locations, -1 where the variant has none */
 } adv_classic_variant;
 
@@ -276,14 +276,14 @@ typedef struct adv_classic_variant {
 typedef struct adv_classic {
     adv_classic_variant variants[ADV_CLASSIC_MAX_VARIANTS];
     int variant_count;
-    GLuint stipple_texture;  /* R8UI 32x32 pattern texture, bound to unit 1 */
+    GLuint stipple_texture; /* R8UI 32x32 pattern texture, bound to unit 1 */
     uint8_t stipple_uploaded[128];
-    uint64_t use_clock;      /* begins so far */
-    uint32_t evictions;      /* variants evicted because the cache was full (the first one
+    uint64_t use_clock;  /* begins so far */
+    uint32_t evictions;  /* variants evicted because the cache was full (the first one
                                 is logged as a warning; a growing count means thrashing) */
-    GLenum bound_target;     /* what adv_classic_begin bound on unit 0 (0: nothing) */
-    bool stipple_bound;      /* whether it bound the stipple texture on unit 1 */
-    uint8_t clip_mask;       /* the GL_CLIP_DISTANCEi it enabled */
+    GLenum bound_target; /* what adv_classic_begin bound on unit 0 (0: nothing) */
+    bool stipple_bound;  /* whether it bound the stipple texture on unit 1 */
+    uint8_t clip_mask;   /* the GL_CLIP_DISTANCEi it enabled */
 } adv_classic;
 
 /* Nothing is compiled until a variant is first needed. Returns ADV_OK. */

@@ -54,8 +54,8 @@ extern "C" {
 #endif
 
 typedef enum adv_platform {
-    ADV_PLATFORM_AUTO = 0,        /* the order above */
-    ADV_PLATFORM_GLFW,            /* a window */
+    ADV_PLATFORM_AUTO = 0, /* the order above */
+    ADV_PLATFORM_GLFW,     /* a window */
     ADV_PLATFORM_EGL_SURFACELESS,
     ADV_PLATFORM_EGL_DEVICE,
     ADV_PLATFORM_EGL_DEFAULT,
@@ -68,14 +68,14 @@ const char* adv_platform_name(adv_platform p);
 bool adv_platform_parse(adv_platform* out, const char* name);
 
 typedef struct adv_context_desc {
-    adv_platform platform;  /* default AUTO */
-    bool window;            /* ask for a window (AUTO tries GLFW first when a display exists) */
-    int width, height;      /* window size in screen coordinates, default 800 x 600 */
-    const char* title;      /* window title, default "advgl" */
-    bool fixed_size;        /* default false: the window is resizable */
-    int swap_interval;      /* default 0 -> 1 (vsync); -1 for 0 */
-    bool no_debug;          /* default false: request a debug context and install KHR_debug */
-    bool stereo;            /* window: ask for a quad-buffered stereo visual (GL_BACK_LEFT and
+    adv_platform platform; /* default AUTO */
+    bool window;           /* ask for a window (AUTO tries GLFW first when a display exists) */
+    int width, height;     /* window size in screen coordinates, default 800 x 600 */
+    const char* title;     /* window title, default "advgl" */
+    bool fixed_size;       /* default false: the window is resizable */
+    int swap_interval;     /* default 0 -> 1 (vsync); -1 for 0 */
+    bool no_debug;         /* default false: request a debug context and install KHR_debug */
+    bool stereo;           /* window: ask for a quad-buffered stereo visual (GL_BACK_LEFT and
                                GL_BACK_RIGHT); where the window system offers none the window is
                                made without it, logged at INFO (adv_context_stereo tells) */
 } adv_context_desc;
@@ -107,7 +107,8 @@ adv_result adv_context_check_errors(adv_context* ctx, const char* where);
 
 /* A human summary: GL_VENDOR, GL_RENDERER, GL_VERSION, GL_SHADING_LANGUAGE_VERSION of ctx,
  * captured when it was created (so ctx need not be current). */
-const char* adv_context_gl_string(const adv_context* ctx, int which /* 0 vendor 1 renderer 2 version 3 glsl */);
+const char* adv_context_gl_string(const adv_context* ctx,
+                                  int which /* 0 vendor 1 renderer 2 version 3 glsl */);
 
 #ifdef __cplusplus
 }

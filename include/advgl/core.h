@@ -23,9 +23,9 @@
 extern "C" {
 #endif
 
-#define ADVGL_VERSION_MAJOR 0
-#define ADVGL_VERSION_MINOR 1
-#define ADVGL_VERSION_PATCH 0
+#define ADVGL_VERSION_MAJOR  0
+#define ADVGL_VERSION_MINOR  1
+#define ADVGL_VERSION_PATCH  0
 #define ADVGL_VERSION_STRING "0.1.0"
 
 /* ---- results ---------------------------------------------------------------------------- */
@@ -34,13 +34,13 @@ typedef enum adv_result {
     ADV_OK = 0,
     ADV_ERR_INVALID_ARGUMENT, /* a runtime value (size, option, image shape) is unusable */
     ADV_ERR_OUT_OF_MEMORY,
-    ADV_ERR_IO,               /* a file could not be opened, read, written or renamed */
-    ADV_ERR_FORMAT,           /* an input file is malformed */
-    ADV_ERR_LIMIT,            /* an input exceeds a limit (dimensions, pixel count) */
-    ADV_ERR_UNSUPPORTED,      /* the platform or driver lacks a needed feature */
-    ADV_ERR_NO_CONTEXT,       /* no OpenGL context could be created */
-    ADV_ERR_SHADER,           /* a GLSL compile or link failed */
-    ADV_ERR_GL,               /* GL reported an error or an incomplete framebuffer */
+    ADV_ERR_IO,          /* a file could not be opened, read, written or renamed */
+    ADV_ERR_FORMAT,      /* an input file is malformed */
+    ADV_ERR_LIMIT,       /* an input exceeds a limit (dimensions, pixel count) */
+    ADV_ERR_UNSUPPORTED, /* the platform or driver lacks a needed feature */
+    ADV_ERR_NO_CONTEXT,  /* no OpenGL context could be created */
+    ADV_ERR_SHADER,      /* a GLSL compile or link failed */
+    ADV_ERR_GL,          /* GL reported an error or an incomplete framebuffer */
     ADV_RESULT_COUNT
 } adv_result;
 
@@ -86,7 +86,7 @@ typedef struct adv_allocator {
     void* user;
 } adv_allocator;
 
-void* adv_alloc(const adv_allocator* a, size_t size);       /* NULL on failure or size 0 */
+void* adv_alloc(const adv_allocator* a, size_t size);                /* NULL on failure or size 0 */
 void* adv_calloc(const adv_allocator* a, size_t count, size_t size); /* zeroed; overflow-checked */
 void adv_free(const adv_allocator* a, void* ptr);
 

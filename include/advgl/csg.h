@@ -89,7 +89,8 @@ bool adv_csg_classify(const adv_csg_tree* t, const bool* inside);
 
 /* The bounding box of node `node` (the course's findBounds: union -> union of the children's,
  * intersection -> intersection, subtraction -> left's) from per-primitive boxes. */
-adv_box3 adv_csg_node_bounds(const adv_csg_tree* t, uint32_t node, const adv_box3* primitive_bounds);
+adv_box3 adv_csg_node_bounds(const adv_csg_tree* t, uint32_t node,
+                             const adv_box3* primitive_bounds);
 
 /*
  * Bring t into normal form by the course's nine production rules and its normalize()
@@ -131,7 +132,8 @@ typedef struct adv_csg_sop {
  * bottom up. Redundant terms are removed: a product holding A and -A is deleted, a repeated
  * A (or -A) is kept once; so are products equal to an earlier one (as term sets).
  * ADV_ERR_INVALID_ARGUMENT when t is not normal. */
-adv_result adv_csg_sop_from_tree(adv_csg_sop* out, const adv_csg_tree* t, const adv_allocator* allocator);
+adv_result adv_csg_sop_from_tree(adv_csg_sop* out, const adv_csg_tree* t,
+                                 const adv_allocator* allocator);
 void adv_csg_sop_deinit(adv_csg_sop* s);
 bool adv_csg_sop_classify(const adv_csg_sop* s, const bool* inside);
 /* "a & b - c | d" style text, like adv_csg_tree_format. */
@@ -170,8 +172,9 @@ typedef struct adv_csg_partials {
  * whose box misses `bounds` is dropped. Identical partials (same target, side and trimming
  * set) are kept once.
  */
-adv_result adv_csg_partials_build(adv_csg_partials* out, const adv_csg_sop* sop, const uint32_t* convexity,
-                                  const adv_box3* primitive_bounds, const adv_allocator* allocator);
+adv_result adv_csg_partials_build(adv_csg_partials* out, const adv_csg_sop* sop,
+                                  const uint32_t* convexity, const adv_box3* primitive_bounds,
+                                  const adv_allocator* allocator);
 void adv_csg_partials_deinit(adv_csg_partials* p);
 
 /* ---- convexity ------------------------------------------------------------------------- */
@@ -227,8 +230,8 @@ static inline bool adv_csg_rect_is_empty(adv_csg_rect r) { return r.x0 >= r.x1 |
 /* The pixels in both (possibly empty). */
 static inline adv_csg_rect adv_csg_rect_intersect(adv_csg_rect a, adv_csg_rect b)
 {
-    adv_csg_rect r = { a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
-                       a.y1 < b.y1 ? a.y1 : b.y1 };
+    adv_csg_rect r = { a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0,
+                       a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1 };
     return r;
 }
 /* The smallest rectangle holding both; an empty one adds nothing. */
@@ -238,8 +241,8 @@ static inline adv_csg_rect adv_csg_rect_union(adv_csg_rect a, adv_csg_rect b)
         return b;
     if (adv_csg_rect_is_empty(b))
         return a;
-    adv_csg_rect r = { a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0, a.x1 > b.x1 ? a.x1 : b.x1,
-                       a.y1 > b.y1 ? a.y1 : b.y1 };
+    adv_csg_rect r = { a.x0 < b.x0 ? a.x0 : b.x0, a.y0 < b.y0 ? a.y0 : b.y0,
+                       a.x1 > b.x1 ? a.x1 : b.x1, a.y1 > b.y1 ? a.y1 : b.y1 };
     return r;
 }
 /* Whether they share a pixel (touching rectangles do not). */

@@ -70,17 +70,17 @@ typedef struct adv_csg_view {
     int width, height;        /* result size in pixels */
     float light[4];           /* world-space light position (w = 0: direction) */
     float background[4];
-    bool ids;                 /* also keep per-pixel primitive ids for adv_csg_read_ids */
+    bool ids; /* also keep per-pixel primitive ids for adv_csg_read_ids */
 } adv_csg_view;
 
 /* What one adv_csg_render did (for --timing and the benchmark's notes). */
 typedef struct adv_csg_stats {
-    size_t partials;       /* partial products drawn (after screen-bounds culling) */
-    size_t layers;         /* target layers classified */
-    size_t trim_draws;     /* trimming primitive draws */
-    size_t merges;         /* merge passes into the result */
-    size_t batches;        /* scratch-buffer rounds */
-    size_t extra_layers;   /* layers found beyond the declared convexity */
+    size_t partials;     /* partial products drawn (after screen-bounds culling) */
+    size_t layers;       /* target layers classified */
+    size_t trim_draws;   /* trimming primitive draws */
+    size_t merges;       /* merge passes into the result */
+    size_t batches;      /* scratch-buffer rounds */
+    size_t extra_layers; /* layers found beyond the declared convexity */
 } adv_csg_stats;
 
 typedef struct adv_csg_renderer_desc {
@@ -99,7 +99,8 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r);
 
 /* Upload the primitives (copied to GL buffers; the meshes may be freed afterwards).
  * ADV_ERR_INVALID_ARGUMENT for an empty or non-triangle mesh, naming its index. */
-adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count);
+adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes,
+                                       size_t count);
 /* The same from parallel arrays, as advgl/scene_csg.h's adv_scene_csg holds them. */
 adv_result adv_csg_renderer_set_meshes(adv_csg_renderer* r, const adv_mesh* const* meshes,
                                        const float (*colors)[4], size_t count);
@@ -107,8 +108,8 @@ adv_result adv_csg_renderer_set_meshes(adv_csg_renderer* r, const adv_mesh* cons
 /* Compute the CSG solid of `partials` (indices into the shapes) for the view into the
  * renderer's result buffers (made, or remade at another size, here); the bound framebuffer
  * is not touched. */
-adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
-                          adv_csg_stats* stats);
+adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials,
+                          const adv_csg_view* v, adv_csg_stats* stats);
 
 /* Draw the CSG solid of `partials` straight into the bound framebuffer at its viewport (whose
  * size must be v->width x v->height): lit colour and depth, depth-tested against what the
@@ -117,8 +118,8 @@ adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials,
  * contents are lost in the solid's screen area; ADV_ERR_INVALID_ARGUMENT without. The
  * fastest way to a picture: no result buffer, no copy. v->ids and v->background are not
  * used; adv_csg_shade and the readbacks then have nothing to give. */
-adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* partials, const adv_csg_view* v,
-                        adv_csg_stats* stats);
+adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* partials,
+                        const adv_csg_view* v, adv_csg_stats* stats);
 
 /* Copy the result (lit with per-primitive colours and the view's light; the view's
  * background where nothing is, depth 1 there) with its depth into the bound framebuffer at

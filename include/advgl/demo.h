@@ -39,16 +39,16 @@ extern "C" {
 typedef enum adv_param_type {
     ADV_PARAM_FLOAT = 0,
     ADV_PARAM_INT,
-    ADV_PARAM_BOOL,       /* 0 or 1; "on/off", "true/false", "1/0" on the command line */
-    ADV_PARAM_CHOICE      /* index into choices; the name on the command line */
+    ADV_PARAM_BOOL,  /* 0 or 1; "on/off", "true/false", "1/0" on the command line */
+    ADV_PARAM_CHOICE /* index into choices; the name on the command line */
 } adv_param_type;
 
 typedef struct adv_param {
-    const char* key;      /* --param key=value */
-    const char* help;     /* one line */
+    const char* key;  /* --param key=value */
+    const char* help; /* one line */
     adv_param_type type;
-    float def, min, max;  /* default and inclusive range (BOOL and CHOICE: set by the type) */
-    float step;           /* key step in a window; default (max - min) / 20, INT: 1 */
+    float def, min, max;        /* default and inclusive range (BOOL and CHOICE: set by the type) */
+    float step;                 /* key step in a window; default (max - min) / 20, INT: 1 */
     const char* const* choices; /* CHOICE: NULL-terminated names */
 } adv_param;
 
@@ -57,18 +57,18 @@ typedef struct adv_param {
 /* ---- callbacks -------------------------------------------------------------------------- */
 
 typedef struct adv_orbit {
-    float yaw, pitch;     /* degrees; yaw about +y, pitch up from the xz plane */
-    float distance;       /* from the target */
+    float yaw, pitch; /* degrees; yaw about +y, pitch up from the xz plane */
+    float distance;   /* from the target */
     float target[3];
 } adv_orbit;
 
 typedef struct adv_demo adv_demo;
 
 typedef struct adv_demo_ctx {
-    int width, height;    /* output size in pixels */
-    double time;          /* seconds */
-    double dt;            /* since the previous frame (1/60 headless) */
-    uint64_t frame;       /* 0-based */
+    int width, height; /* output size in pixels */
+    double time;       /* seconds */
+    double dt;         /* since the previous frame (1/60 headless) */
+    uint64_t frame;    /* 0-based */
     bool windowed;
     const adv_demo* demo; /* the demo being run (the driver sets it); the typed parameter
                              readers below check the declarations against it */
@@ -86,32 +86,32 @@ typedef struct adv_demo_ctx {
 } adv_demo_ctx;
 
 typedef enum adv_event_type {
-    ADV_EVENT_KEY = 1,        /* key pressed that the driver does not use itself */
-    ADV_EVENT_PARAM_CHANGED,  /* param holds its index; ctx->params has the new value */
-    ADV_EVENT_RESIZE          /* ctx->width/height have the new size */
+    ADV_EVENT_KEY = 1,       /* key pressed that the driver does not use itself */
+    ADV_EVENT_PARAM_CHANGED, /* param holds its index; ctx->params has the new value */
+    ADV_EVENT_RESIZE         /* ctx->width/height have the new size */
 } adv_event_type;
 
 typedef struct adv_event {
     adv_event_type type;
-    int key;      /* ADV_EVENT_KEY: a printable ASCII character, lower case */
-    int param;    /* ADV_EVENT_PARAM_CHANGED: index into adv_demo.params */
+    int key;   /* ADV_EVENT_KEY: a printable ASCII character, lower case */
+    int param; /* ADV_EVENT_PARAM_CHANGED: index into adv_demo.params */
 } adv_event;
 
 typedef struct adv_demo_camera {
-    float fovy;           /* degrees, default 40 */
+    float fovy;                  /* degrees, default 40 */
     float near_plane, far_plane; /* default distance / 20 and distance * 20 */
-    adv_orbit orbit;      /* initial pose; distance default 4 */
+    adv_orbit orbit;             /* initial pose; distance default 4 */
 } adv_demo_camera;
 
 struct adv_demo {
-    const char* name;     /* command-line name: lower case, digits, '_' */
-    const char* section;  /* course section, "3.4.1"; "-" for infrastructure demos */
-    const char* title;    /* the course section's title */
-    const char* summary;  /* one line: what the picture shows */
+    const char* name;    /* command-line name: lower case, digits, '_' */
+    const char* section; /* course section, "3.4.1"; "-" for infrastructure demos */
+    const char* title;   /* the course section's title */
+    const char* summary; /* one line: what the picture shows */
     const adv_param* params;
     int param_count;
     adv_demo_camera camera;
-    bool stereo;          /* it can draw quad-buffered stereo: in a window the driver asks for
+    bool stereo; /* it can draw quad-buffered stereo: in a window the driver asks for
                              a stereo visual and, when granted, sets ctx->fbo_right */
     /* Create GL objects. Called once with the context current and ctx filled for frame 0. */
     adv_result (*init)(adv_demo_ctx* ctx);
@@ -148,10 +148,10 @@ void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, 
  * reading an INT as a float, a choice as a bool) it reports the demo, the key and both types
  * and aborts, as ADV_ASSERT does, in every build type. INT and CHOICE values are rounded to
  * the nearest integer; BOOL is value > 0.5. */
-float adv_demo_param_float(const adv_demo_ctx* ctx, int i);  /* ADV_PARAM_FLOAT */
-int adv_demo_param_int(const adv_demo_ctx* ctx, int i);      /* ADV_PARAM_INT */
-bool adv_demo_param_bool(const adv_demo_ctx* ctx, int i);    /* ADV_PARAM_BOOL */
-int adv_demo_param_choice(const adv_demo_ctx* ctx, int i);   /* ADV_PARAM_CHOICE: index into
+float adv_demo_param_float(const adv_demo_ctx* ctx, int i); /* ADV_PARAM_FLOAT */
+int adv_demo_param_int(const adv_demo_ctx* ctx, int i);     /* ADV_PARAM_INT */
+bool adv_demo_param_bool(const adv_demo_ctx* ctx, int i);   /* ADV_PARAM_BOOL */
+int adv_demo_param_choice(const adv_demo_ctx* ctx, int i);  /* ADV_PARAM_CHOICE: index into
                                                                  choices */
 
 /* ---- panels: several views side by side in one output ---------------------------------- */
@@ -160,7 +160,7 @@ int adv_demo_param_choice(const adv_demo_ctx* ctx, int i);   /* ADV_PARAM_CHOICE
  * glViewport takes it, and its aspect ratio for a projection. */
 typedef struct adv_panel {
     int x, y, width, height;
-    float aspect;         /* width / height */
+    float aspect; /* width / height */
 } adv_panel;
 
 /* Cell (col, row) of a cols x rows grid over the output, row 0 at the top, with a gap of
@@ -179,24 +179,24 @@ void adv_demo_panels_end(const adv_demo_ctx* ctx);
 /* ---- the driver ------------------------------------------------------------------------- */
 
 typedef struct adv_run_stats {
-    double frame_ms_median;    /* CPU+GPU time per frame (glFinish), median over frames */
+    double frame_ms_median; /* CPU+GPU time per frame (glFinish), median over frames */
     uint32_t frames;
-    uint32_t gl_errors;        /* from adv_context_error_count */
+    uint32_t gl_errors; /* from adv_context_error_count */
     adv_platform platform;
 } adv_run_stats;
 
 typedef struct adv_run_desc {
-    const adv_demo* demo;      /* required */
-    bool window;               /* open a window (needs a display); default headless */
-    int width, height;         /* output size, default 512 x 512 */
-    int frames;                /* headless: frames to draw, default 1; window: close after
+    const adv_demo* demo;  /* required */
+    bool window;           /* open a window (needs a display); default headless */
+    int width, height;     /* output size, default 512 x 512 */
+    int frames;            /* headless: frames to draw, default 1; window: close after
                                   this many frames, default 0 = when the user closes it */
-    double time;               /* headless: time of the first frame, default 0 */
-    const float* params;       /* param_count values, or NULL for the defaults */
-    adv_platform platform;     /* default AUTO */
-    const char* out_path;      /* write the last frame as PNG (atomically) */
-    adv_image* out_image;      /* or receive it here (initialised; deinit it) */
-    adv_run_stats* stats;      /* optional */
+    double time;           /* headless: time of the first frame, default 0 */
+    const float* params;   /* param_count values, or NULL for the defaults */
+    adv_platform platform; /* default AUTO */
+    const char* out_path;  /* write the last frame as PNG (atomically) */
+    adv_image* out_image;  /* or receive it here (initialised; deinit it) */
+    adv_run_stats* stats;  /* optional */
 } adv_run_desc;
 
 /* Run the demo to completion: headless for desc->frames frames, or until the window is

@@ -84,8 +84,8 @@ typedef struct adv_dof_offset {
 
 /* What one pass draws with. */
 typedef struct adv_dof_sample {
-    mat4 view;        /* translate(-eye_x, -eye_y, 0) * the base view */
-    mat4 projection;  /* the base frustum sheared by -(eye_x, eye_y) * znear / focus */
+    mat4 view;           /* translate(-eye_x, -eye_y, 0) * the base view */
+    mat4 projection;     /* the base frustum sheared by -(eye_x, eye_y) * znear / focus */
     double eye_x, eye_y; /* the eye's offset in view space: aperture * (offset.x, offset.y) */
 } adv_dof_sample;
 

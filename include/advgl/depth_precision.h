@@ -84,17 +84,14 @@ typedef struct adv_depth_desc {
 adv_result adv_depth_window_z(double* window_z, double distance, const adv_depth_desc* desc);
 
 /* *distance = the eye distance whose window z is window_z, 0 <= window_z <= 1. */
-adv_result adv_depth_eye_distance(const adv_depth_desc* desc, double window_z,
-                                  double* distance);
+adv_result adv_depth_eye_distance(const adv_depth_desc* desc, double window_z, double* distance);
 
 /* The value a B-bit buffer stores for distance: round(z_w * (2^B - 1)), znear <= d <= zfar. */
-adv_result adv_depth_stored_value(const adv_depth_desc* desc, double distance,
-                                  uint32_t* stored);
+adv_result adv_depth_stored_value(const adv_depth_desc* desc, double distance, uint32_t* stored);
 
 /* *resolution = the eye-space length of the quantisation step holding distance (above),
  * znear <= distance <= zfar. */
-adv_result adv_depth_resolution(const adv_depth_desc* desc, double distance,
-                                double* resolution);
+adv_result adv_depth_resolution(const adv_depth_desc* desc, double distance, double* resolution);
 
 /* *resolution = the closed form d^2 (f - n) / (f n (2^B - 1)), or (f - n) / (2^B - 1) for
  * an orthographic projection, znear <= distance <= zfar. */

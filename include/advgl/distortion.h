@@ -87,11 +87,11 @@ extern "C" {
 /* A pinhole: an observer's eye or a projector's lens. */
 typedef struct adv_distortion_camera {
     double position[3];
-    double target[3];      /* looked at; != position */
-    double up[3];          /* default (0, 1, 0) when all 0; not parallel to target - position */
-    double fovy_degrees;   /* required, 0 < fovy < 180 */
-    double aspect;         /* width / height, default 1 */
-    double znear, zfar;    /* default 0.05 and 100; 0 < znear < zfar */
+    double target[3];    /* looked at; != position */
+    double up[3];        /* default (0, 1, 0) when all 0; not parallel to target - position */
+    double fovy_degrees; /* required, 0 < fovy < 180 */
+    double aspect;       /* width / height, default 1 */
+    double znear, zfar;  /* default 0.05 and 100; 0 < znear < zfar */
 } adv_distortion_camera;
 
 /* view = gluLookAt(position, target, up), projection = gluPerspective(fovy, aspect, znear,
@@ -115,15 +115,15 @@ typedef struct adv_flat_screen {
 typedef struct adv_offaxis_desc {
     adv_flat_screen screen;
     double eye[3];
-    double znear, zfar;    /* default 0.05 and 100; 0 < znear < zfar */
+    double znear, zfar; /* default 0.05 and 100; 0 < znear < zfar */
 } adv_offaxis_desc;
 
 typedef struct adv_offaxis_view {
-    mat4 view;             /* [vr vu vn]^T translate(-eye): eye space lined up with the screen */
-    mat4 projection;       /* glFrustum(left, right, bottom, top, znear, zfar) */
-    mat4 view_projection;  /* projection * view */
+    mat4 view;            /* [vr vu vn]^T translate(-eye): eye space lined up with the screen */
+    mat4 projection;      /* glFrustum(left, right, bottom, top, znear, zfar) */
+    mat4 view_projection; /* projection * view */
     double left, right, bottom, top; /* the window at znear */
-    double distance;       /* from the eye to the screen plane, > 0 */
+    double distance;                 /* from the eye to the screen plane, > 0 */
 } adv_offaxis_view;
 
 adv_result adv_distortion_offaxis(adv_offaxis_view* out, const adv_offaxis_desc* desc);
@@ -131,13 +131,13 @@ adv_result adv_distortion_offaxis(adv_offaxis_view* out, const adv_offaxis_desc*
 /* ---- 2. keystone ---------------------------------------------------------------------------- */
 
 typedef struct adv_keystone_desc {
-    adv_flat_screen screen;         /* where the picture must land; s, t run over it */
+    adv_flat_screen screen; /* where the picture must land; s, t run over it */
     adv_distortion_camera projector;
 } adv_keystone_desc;
 
 typedef struct adv_keystone {
-    double homography[9];  /* row-major: (s q, t q, q) = H (x, y, 1), x, y the projector NDC */
-    mat4 texture_matrix;   /* (x, y, z, 1) -> (s q, t q, 0, q): for textureProj */
+    double homography[9];     /* row-major: (s q, t q, q) = H (x, y, 1), x, y the projector NDC */
+    mat4 texture_matrix;      /* (x, y, z, 1) -> (s q, t q, 0, q): for textureProj */
     double corners_ndc[4][2]; /* where the screen's corners (ll, lr, ul, ur) fall in the
                                  projector image; outside [-1, 1] when it misses part of it */
 } adv_keystone;
@@ -150,18 +150,18 @@ void adv_keystone_apply(const adv_keystone* k, double x, double y, double st[2])
 /* ---- 3. curved screens and the warp grid ------------------------------------------------------ */
 
 typedef enum adv_screen_shape {
-    ADV_SCREEN_DOME = 0,   /* default: a piece of a sphere */
+    ADV_SCREEN_DOME = 0, /* default: a piece of a sphere */
     ADV_SCREEN_CYLINDER,
     ADV_SCREEN_SHAPE_COUNT
 } adv_screen_shape;
 
 typedef struct adv_curved_screen {
     adv_screen_shape shape;
-    double centre[3];          /* of the sphere; a point on the cylinder's axis */
-    double radius;             /* required, > 0 */
-    double up[3];              /* the axis; default (0, 1, 0) when all 0 */
-    double front[3];           /* azimuth 0; default (0, 0, -1) when all 0; not parallel to up */
-    double azimuth_degrees;    /* extent around up, centred on front; default 180; <= 360 */
+    double centre[3];       /* of the sphere; a point on the cylinder's axis */
+    double radius;          /* required, > 0 */
+    double up[3];           /* the axis; default (0, 1, 0) when all 0 */
+    double front[3];        /* azimuth 0; default (0, 0, -1) when all 0; not parallel to up */
+    double azimuth_degrees; /* extent around up, centred on front; default 180; <= 360 */
     double elevation_min_degrees, elevation_max_degrees; /* dome: -90 <= min < max <= 90;
                                   both 0: default -20 .. 60 */
     double height_min, height_max; /* cylinder: along up from centre, min < max; both 0:
@@ -186,7 +186,7 @@ typedef struct adv_warp_grid_desc {
     const adv_curved_screen* screen; /* required */
     adv_distortion_camera projector;
     adv_distortion_camera observer;
-    uint32_t columns, rows;    /* cells along u and v; default 48 each; at most 4096 */
+    uint32_t columns, rows; /* cells along u and v; default 48 each; at most 4096 */
 } adv_warp_grid_desc;
 
 /* The warp grid as a triangle mesh (dst initialised here, deinit it): positions are the
@@ -203,8 +203,8 @@ adv_result adv_warp_grid_build(adv_mesh* dst, const adv_warp_grid_desc* desc,
 /* The screen surface itself as a triangle mesh of (columns + 1) x (rows + 1) world-space
  * positions with texcoords (u, v), for drawing the screen (a simulation of what the observer
  * sees). Same defaults and errors as the grid's columns and rows. */
-adv_result adv_curved_screen_mesh(adv_mesh* dst, const adv_curved_screen* screen,
-                                  uint32_t columns, uint32_t rows, const adv_allocator* allocator);
+adv_result adv_curved_screen_mesh(adv_mesh* dst, const adv_curved_screen* screen, uint32_t columns,
+                                  uint32_t rows, const adv_allocator* allocator);
 
 #ifdef __cplusplus
 }

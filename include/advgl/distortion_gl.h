@@ -46,9 +46,9 @@ extern "C" {
 #endif
 
 typedef struct adv_distortion_warp {
-    adv_program grid;       /* distortion_grid.vert + distortion_warp.frag */
-    adv_program keystone;   /* distortion_keystone.vert + distortion_warp.frag */
-    adv_program surface;    /* distortion_surface.vert + distortion_warp.frag */
+    adv_program grid;     /* distortion_grid.vert + distortion_warp.frag */
+    adv_program keystone; /* distortion_keystone.vert + distortion_warp.frag */
+    adv_program surface;  /* distortion_surface.vert + distortion_warp.frag */
     adv_fullscreen triangle;
 } adv_distortion_warp;
 

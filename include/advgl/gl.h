@@ -32,8 +32,12 @@
 extern "C" {
 #endif
 
-enum { ADV_ATTRIB_POSITION = 0, ADV_ATTRIB_NORMAL = 1, ADV_ATTRIB_TEXCOORD = 2,
-       ADV_ATTRIB_COLOR = 3 };
+enum {
+    ADV_ATTRIB_POSITION = 0,
+    ADV_ATTRIB_NORMAL = 1,
+    ADV_ATTRIB_TEXCOORD = 2,
+    ADV_ATTRIB_COLOR = 3
+};
 
 /* ---- programs from embedded GLSL -------------------------------------------------------
  *
@@ -43,22 +47,22 @@ enum { ADV_ATTRIB_POSITION = 0, ADV_ATTRIB_NORMAL = 1, ADV_ATTRIB_TEXCOORD = 2,
  * header (advgl_gl_shaders.h, demo_shaders.h). Each file begins with "#version 330 core".
  */
 typedef struct adv_shader_source {
-    const char* name;   /* file name, for messages: "lit.frag" */
-    const char* text;   /* NUL-terminated GLSL */
+    const char* name; /* file name, for messages: "lit.frag" */
+    const char* text; /* NUL-terminated GLSL */
 } adv_shader_source;
 
 typedef struct adv_program_desc {
-    const adv_shader_source* vs;  /* required */
-    const adv_shader_source* fs;  /* required */
-    const adv_shader_source* gs;  /* optional */
-    const char* defines;          /* optional text inserted after the #version line
+    const adv_shader_source* vs; /* required */
+    const adv_shader_source* fs; /* required */
+    const adv_shader_source* gs; /* optional */
+    const char* defines;         /* optional text inserted after the #version line
                                      ("#define LIT 1\n"); line numbers in logs still refer to
                                      the file, through #line */
-    const char* label;            /* name for logs and KHR_debug; default "vs.name+fs.name" */
+    const char* label;           /* name for logs and KHR_debug; default "vs.name+fs.name" */
     const adv_shader_source* const* chunks; /* optional: GLSL shared between stages (without
                                      #version), inserted into every stage after the defines,
                                      in order; logs name the chunk and its own line numbers */
-    size_t chunk_count;           /* entries of chunks; 0 without */
+    size_t chunk_count;                     /* entries of chunks; 0 without */
 } adv_program_desc;
 
 typedef struct adv_program {
@@ -83,10 +87,10 @@ GLint adv_program_uniform(const adv_program* p, const char* name);
 /* ---- render targets --------------------------------------------------------------------- */
 
 typedef enum adv_color_format {
-    ADV_COLOR_RGBA8 = 0,  /* default */
+    ADV_COLOR_RGBA8 = 0, /* default */
     ADV_COLOR_RGBA16F,
     ADV_COLOR_RGBA32F,
-    ADV_COLOR_NONE        /* depth-only target */
+    ADV_COLOR_NONE /* depth-only target */
 } adv_color_format;
 
 typedef enum adv_depth_format {
@@ -95,12 +99,12 @@ typedef enum adv_depth_format {
 } adv_depth_format;
 
 typedef struct adv_target_desc {
-    int width, height;        /* required, 1 .. GL_MAX_RENDERBUFFER_SIZE */
-    adv_color_format color;   /* default RGBA8 */
-    adv_depth_format depth;   /* default depth24-stencil8 */
-    int samples;              /* 0 or 1: single-sampled; 4: 4x MSAA, drawn into multisampled
+    int width, height;      /* required, 1 .. GL_MAX_RENDERBUFFER_SIZE */
+    adv_color_format color; /* default RGBA8 */
+    adv_depth_format depth; /* default depth24-stencil8 */
+    int samples;            /* 0 or 1: single-sampled; 4: 4x MSAA, drawn into multisampled
                                  renderbuffers and resolved by adv_target_resolve */
-    bool srgb;                /* default false. true: the colour buffer is GL_SRGB8_ALPHA8 (colour
+    bool srgb;              /* default false. true: the colour buffer is GL_SRGB8_ALPHA8 (colour
                                  must be RGBA8): it stores sRGB-encoded R, G, B (alpha linear).
                                  The encoding happens on writes only while GL_FRAMEBUFFER_SRGB
                                  is enabled, which adv_target_bind does for such a target; blending
@@ -112,11 +116,11 @@ typedef struct adv_target {
     int width, height, samples;
     adv_color_format color;
     adv_depth_format depth;
-    bool srgb;           /* the colour buffer is GL_SRGB8_ALPHA8 (adv_target_desc.srgb) */
-    GLuint fbo;          /* single-sampled: colour and depth textures (sampleable) */
-    GLuint color_tex;    /* GL_TEXTURE_2D, 0 for ADV_COLOR_NONE */
-    GLuint depth_tex;    /* GL_TEXTURE_2D DEPTH24_STENCIL8, 0 for ADV_DEPTH_NONE */
-    GLuint msaa_fbo;     /* multisampled draw framebuffer, 0 when samples <= 1 */
+    bool srgb;        /* the colour buffer is GL_SRGB8_ALPHA8 (adv_target_desc.srgb) */
+    GLuint fbo;       /* single-sampled: colour and depth textures (sampleable) */
+    GLuint color_tex; /* GL_TEXTURE_2D, 0 for ADV_COLOR_NONE */
+    GLuint depth_tex; /* GL_TEXTURE_2D DEPTH24_STENCIL8, 0 for ADV_DEPTH_NONE */
+    GLuint msaa_fbo;  /* multisampled draw framebuffer, 0 when samples <= 1 */
     GLuint msaa_color_rb, msaa_depth_rb;
 } adv_target;
 
@@ -173,8 +177,8 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
  * Changes, and restores: the pixel-pack state (every GL_PACK_* parameter and
  * GL_PIXEL_PACK_BUFFER: tight rows into client memory, whatever the caller set).
  * Leaves: fbo bound to GL_READ_FRAMEBUFFER. */
-adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width,
-                              int height, adv_pixel_type type);
+adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width, int height,
+                              adv_pixel_type type);
 
 /* ---- full-screen triangle --------------------------------------------------------------
  * One triangle covering the viewport, generated from gl_VertexID (no vertex buffer). Use the
@@ -208,15 +212,15 @@ typedef enum adv_primitive {
 #define ADV_PRIMITIVE_RESTART 0xFFFFFFFFu
 
 typedef struct adv_gl_mesh_desc {
-    const float* positions;   /* required: 3 floats per vertex */
-    const float* normals;     /* optional: 3 per vertex */
-    const float* texcoords;   /* optional: 2 per vertex */
-    const float* colors;      /* optional: 4 per vertex */
-    size_t vertex_count;      /* required, >= 1 */
-    const uint32_t* indices;  /* optional; may contain ADV_PRIMITIVE_RESTART */
+    const float* positions;  /* required: 3 floats per vertex */
+    const float* normals;    /* optional: 3 per vertex */
+    const float* texcoords;  /* optional: 2 per vertex */
+    const float* colors;     /* optional: 4 per vertex */
+    size_t vertex_count;     /* required, >= 1 */
+    const uint32_t* indices; /* optional; may contain ADV_PRIMITIVE_RESTART */
     size_t index_count;
-    adv_primitive primitive;  /* default triangles */
-    const char* label;        /* optional KHR_debug label */
+    adv_primitive primitive; /* default triangles */
+    const char* label;       /* optional KHR_debug label */
 } adv_gl_mesh_desc;
 
 typedef struct adv_gl_mesh {
@@ -242,20 +246,20 @@ void adv_gl_mesh_deinit(adv_gl_mesh* m);
 /* ---- limits --------------------------------------------------------------------------- */
 
 typedef struct adv_gl_limits {
-    int max_texture_size;        /* GL_MAX_TEXTURE_SIZE */
-    int max_3d_texture_size;     /* GL_MAX_3D_TEXTURE_SIZE */
-    int max_cube_map_size;       /* GL_MAX_CUBE_MAP_TEXTURE_SIZE */
-    int max_renderbuffer_size;   /* GL_MAX_RENDERBUFFER_SIZE */
-    int max_samples;             /* GL_MAX_SAMPLES */
-    int stencil_bits;            /* of a depth24-stencil8 framebuffer attachment */
-    int depth_bits;              /* likewise */
-    int max_clip_distances;      /* GL_MAX_CLIP_DISTANCES */
-    float max_anisotropy;        /* GL_MAX_TEXTURE_MAX_ANISOTROPY, 1 without the extension */
-    int max_color_attachments;   /* GL_MAX_COLOR_ATTACHMENTS */
-    int max_texture_units;       /* GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS */
-    int max_viewport[2];         /* GL_MAX_VIEWPORT_DIMS */
-    float line_width[2];         /* GL_ALIASED_LINE_WIDTH_RANGE */
-    float point_size[2];         /* GL_POINT_SIZE_RANGE */
+    int max_texture_size;      /* GL_MAX_TEXTURE_SIZE */
+    int max_3d_texture_size;   /* GL_MAX_3D_TEXTURE_SIZE */
+    int max_cube_map_size;     /* GL_MAX_CUBE_MAP_TEXTURE_SIZE */
+    int max_renderbuffer_size; /* GL_MAX_RENDERBUFFER_SIZE */
+    int max_samples;           /* GL_MAX_SAMPLES */
+    int stencil_bits;          /* of a depth24-stencil8 framebuffer attachment */
+    int depth_bits;            /* likewise */
+    int max_clip_distances;    /* GL_MAX_CLIP_DISTANCES */
+    float max_anisotropy;      /* GL_MAX_TEXTURE_MAX_ANISOTROPY, 1 without the extension */
+    int max_color_attachments; /* GL_MAX_COLOR_ATTACHMENTS */
+    int max_texture_units;     /* GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS */
+    int max_viewport[2];       /* GL_MAX_VIEWPORT_DIMS */
+    float line_width[2];       /* GL_ALIASED_LINE_WIDTH_RANGE */
+    float point_size[2];       /* GL_POINT_SIZE_RANGE */
 } adv_gl_limits;
 
 /* Query the current context. Changes, and restores: the framebuffer and renderbuffer

@@ -32,10 +32,10 @@ typedef enum adv_pixel_type {
 
 typedef struct adv_image {
     uint32_t width, height;
-    uint32_t channels;   /* 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA */
+    uint32_t channels; /* 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA */
     adv_pixel_type type;
-    size_t stride;       /* bytes from one row to the next (width * channels * size) */
-    void* pixels;        /* top row first */
+    size_t stride;                  /* bytes from one row to the next (width * channels * size) */
+    void* pixels;                   /* top row first */
     const adv_allocator* allocator; /* what pixels came from; NULL: malloc */
 } adv_image;
 
@@ -80,11 +80,11 @@ bool adv_image_is_uniform(const adv_image* img);
 /* ---- comparison ------------------------------------------------------------------------- */
 
 typedef struct adv_image_comparison {
-    double max_abs_diff;    /* largest |a - b| over all pixels and channels */
-    uint32_t max_x, max_y;  /* where it occurs (the first such pixel in row order) */
-    double mse;             /* mean squared difference over all samples */
-    double psnr;            /* 10 log10(1 / mse) in dB; INFINITY when identical */
-    size_t over_tolerance;  /* pixels with any channel differing by more than tolerance */
+    double max_abs_diff;   /* largest |a - b| over all pixels and channels */
+    uint32_t max_x, max_y; /* where it occurs (the first such pixel in row order) */
+    double mse;            /* mean squared difference over all samples */
+    double psnr;           /* 10 log10(1 / mse) in dB; INFINITY when identical */
+    size_t over_tolerance; /* pixels with any channel differing by more than tolerance */
 } adv_image_comparison;
 
 /* Compare two images of the same width, height and channel count (any pixel types).
@@ -95,8 +95,7 @@ adv_result adv_image_compare(adv_image_comparison* out, const adv_image* a, cons
 /* A picture of where a and b differ, for a human: an RGBA8 image the size of a, showing a
  * darkened grey copy of a, with pixels over tolerance in red whose brightness grows with the
  * difference (a difference of 1/255 is still clearly visible). dst is initialised here. */
-adv_result adv_image_diff(adv_image* dst, const adv_image* a, const adv_image* b,
-                          double tolerance);
+adv_result adv_image_diff(adv_image* dst, const adv_image* a, const adv_image* b, double tolerance);
 
 #ifdef __cplusplus
 }

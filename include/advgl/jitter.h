@@ -43,10 +43,10 @@ const adv_jitter* adv_jitter_table(int samples, size_t* count);
 
 /* How one pass is shifted. */
 typedef struct adv_jitter_desc {
-    int width, height;     /* viewport in pixels; required, > 0 */
-    double pixdx, pixdy;   /* image shift in pixels (an adv_jitter); default 0 */
-    double eyedx, eyedy;   /* eye shift in eye coordinates, for depth of field; default 0 */
-    double focus;          /* distance from the eye to the plane that stays sharp; required
+    int width, height;   /* viewport in pixels; required, > 0 */
+    double pixdx, pixdy; /* image shift in pixels (an adv_jitter); default 0 */
+    double eyedx, eyedy; /* eye shift in eye coordinates, for depth of field; default 0 */
+    double focus;        /* distance from the eye to the plane that stays sharp; required
                               (> 0) when eyedx or eyedy is not 0, unused otherwise */
 } adv_jitter_desc;
 
@@ -67,8 +67,8 @@ void adv_jitter_perspective(mat4 proj, mat4 eye_shift, double fovy_degrees, doub
 /* glOrtho shifted by (pixdx, pixdy) pixels the same way (the course's ortho_jitter, as a
  * shift of the box instead of a modelview translation). An orthographic view has no depth
  * of field: the eye offsets must be 0. */
-void adv_jitter_ortho(mat4 proj, double left, double right, double bottom, double top,
-                      double znear, double zfar, const adv_jitter_desc* desc);
+void adv_jitter_ortho(mat4 proj, double left, double right, double bottom, double top, double znear,
+                      double zfar, const adv_jitter_desc* desc);
 
 #ifdef __cplusplus
 }

@@ -24,18 +24,18 @@ extern "C" {
 
 /* glMaterial state of one face. */
 typedef struct adv_material {
-    float ambient[4];   /* GL default 0.2, 0.2, 0.2, 1 */
-    float diffuse[4];   /* GL default 0.8, 0.8, 0.8, 1 */
-    float specular[4];  /* GL default 0, 0, 0, 1 */
-    float emission[4];  /* GL default 0, 0, 0, 1 */
-    float shininess;    /* GL default 0; 0 to 128 */
+    float ambient[4];  /* GL default 0.2, 0.2, 0.2, 1 */
+    float diffuse[4];  /* GL default 0.8, 0.8, 0.8, 1 */
+    float specular[4]; /* GL default 0, 0, 0, 1 */
+    float emission[4]; /* GL default 0, 0, 0, 1 */
+    float shininess;   /* GL default 0; 0 to 128 */
 } adv_material;
 
 /* GL's initial material (the defaults above). */
 adv_material adv_material_default(void);
 
 typedef struct adv_named_material {
-    const char* name;   /* "brass", "polished_bronze", "black_plastic", ... */
+    const char* name; /* "brass", "polished_bronze", "black_plastic", ... */
     adv_material material;
 } adv_named_material;
 

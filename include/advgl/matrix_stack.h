@@ -56,8 +56,8 @@ void adv_matrix_frustum(mat4 dst, double left, double right, double bottom, doub
                         double znear, double zfar);
 /* glOrtho: the box [left, right] x [bottom, top] x [-znear, -zfar] maps to the unit cube.
  * Requires left != right, bottom != top, znear != zfar. */
-void adv_matrix_ortho(mat4 dst, double left, double right, double bottom, double top,
-                      double znear, double zfar);
+void adv_matrix_ortho(mat4 dst, double left, double right, double bottom, double top, double znear,
+                      double zfar);
 /* gluPerspective: fovy in degrees (0 < fovy < 180), aspect = width / height (> 0). The same
  * matrix as adv_matrix_frustum with top = znear * tan(fovy / 2), right = top * aspect and
  * left = -right, bottom = -top. Requires 0 < znear != zfar. */
@@ -65,8 +65,7 @@ void adv_matrix_perspective(mat4 dst, double fovy_degrees, double aspect, double
                             double zfar);
 /* gluLookAt: maps eye to the origin and the direction to center onto -z, with up projected
  * onto +y. Requires eye != center and up not parallel to center - eye. */
-void adv_matrix_look_at(mat4 dst, const double eye[3], const double center[3],
-                        const double up[3]);
+void adv_matrix_look_at(mat4 dst, const double eye[3], const double center[3], const double up[3]);
 /* dst = a * b, computed in double; dst may alias a or b (which are only read). */
 void adv_matrix_mul(mat4 dst, mat4 a, mat4 b);
 
@@ -102,8 +101,7 @@ void adv_matrix_stack_mult(adv_matrix_stack* s, mat4 m);
 
 /* top = top * (the builder's matrix), with the builder's arguments and requirements. */
 void adv_matrix_stack_translate(adv_matrix_stack* s, float x, float y, float z);
-void adv_matrix_stack_rotate(adv_matrix_stack* s, float angle_degrees, float x, float y,
-                             float z);
+void adv_matrix_stack_rotate(adv_matrix_stack* s, float angle_degrees, float x, float y, float z);
 void adv_matrix_stack_scale(adv_matrix_stack* s, float x, float y, float z);
 void adv_matrix_stack_frustum(adv_matrix_stack* s, double left, double right, double bottom,
                               double top, double znear, double zfar);

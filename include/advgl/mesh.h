@@ -32,13 +32,13 @@ typedef enum adv_mesh_attribs {
 
 typedef struct adv_mesh {
     size_t vertex_count;
-    float* positions;        /* 3 per vertex, required */
-    float* normals;          /* 3 per vertex or NULL */
-    float* texcoords;        /* 2 per vertex or NULL */
-    float* colors;           /* 4 per vertex or NULL */
+    float* positions; /* 3 per vertex, required */
+    float* normals;   /* 3 per vertex or NULL */
+    float* texcoords; /* 2 per vertex or NULL */
+    float* colors;    /* 4 per vertex or NULL */
     size_t face_count;
-    uint32_t* face_offsets;  /* face_count + 1 entries, face_offsets[0] = 0, increasing */
-    uint32_t* indices;       /* face_offsets[face_count] entries, each < vertex_count */
+    uint32_t* face_offsets;         /* face_count + 1 entries, face_offsets[0] = 0, increasing */
+    uint32_t* indices;              /* face_offsets[face_count] entries, each < vertex_count */
     const adv_allocator* allocator; /* what the arrays came from; NULL: malloc */
 } adv_mesh;
 

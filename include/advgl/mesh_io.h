@@ -109,12 +109,12 @@ extern "C" {
 typedef enum adv_mesh_format {
     ADV_MESH_FORMAT_AUTO = 0, /* from the extension (or, for memory, the content) */
     ADV_MESH_FORMAT_OBJ,
-    ADV_MESH_FORMAT_PLY,      /* ASCII or binary on load; desc.ascii picks on save */
-    ADV_MESH_FORMAT_STL,      /* ASCII or binary on load; desc.ascii picks on save */
+    ADV_MESH_FORMAT_PLY, /* ASCII or binary on load; desc.ascii picks on save */
+    ADV_MESH_FORMAT_STL, /* ASCII or binary on load; desc.ascii picks on save */
     ADV_MESH_FORMAT_OFF,
-    ADV_MESH_FORMAT_GLTF,     /* .gltf: JSON */
-    ADV_MESH_FORMAT_GLB,      /* .glb: binary glTF */
-    ADV_MESH_FORMAT_ASSIMP,   /* load only: any other format assimp reads */
+    ADV_MESH_FORMAT_GLTF,   /* .gltf: JSON */
+    ADV_MESH_FORMAT_GLB,    /* .glb: binary glTF */
+    ADV_MESH_FORMAT_ASSIMP, /* load only: any other format assimp reads */
     ADV_MESH_FORMAT_COUNT
 } adv_mesh_format;
 
@@ -126,10 +126,10 @@ const char* adv_mesh_format_name(adv_mesh_format format);
 adv_mesh_format adv_mesh_format_from_path(const char* path);
 
 typedef struct adv_mesh_load_desc {
-    adv_mesh_format format;        /* default AUTO: from the extension (see above) */
-    uint64_t max_file_size;        /* default 1 GiB; a larger input is ADV_ERR_LIMIT, before
+    adv_mesh_format format;         /* default AUTO: from the extension (see above) */
+    uint64_t max_file_size;         /* default 1 GiB; a larger input is ADV_ERR_LIMIT, before
                                       anything is read or allocated */
-    bool join_identical_vertices;  /* default false: the file's vertices as they are */
+    bool join_identical_vertices;   /* default false: the file's vertices as they are */
     const adv_allocator* allocator; /* the mesh arrays and scratch; default malloc */
 } adv_mesh_load_desc;
 
@@ -143,8 +143,8 @@ adv_result adv_mesh_load_memory(adv_mesh* out, const void* data, size_t size, co
                                 const adv_mesh_load_desc* desc);
 
 typedef struct adv_mesh_save_desc {
-    adv_mesh_format format;        /* default AUTO: from the extension of path */
-    bool ascii;                    /* PLY and STL: write the text variant; default binary */
+    adv_mesh_format format; /* default AUTO: from the extension of path */
+    bool ascii;             /* PLY and STL: write the text variant; default binary */
 } adv_mesh_save_desc;
 
 /* Write m to path atomically, in the format of desc->format or of path's extension.

@@ -60,10 +60,10 @@ extern "C" {
 #endif
 
 typedef enum adv_orient_method {
-    ADV_ORIENT_ROBUST = 0,      /* default: signed volume or ray vote; the course's when those
+    ADV_ORIENT_ROBUST = 0,     /* default: signed volume or ray vote; the course's when those
                                    cannot tell */
-    ADV_ORIENT_COURSE,          /* the farthest vertex; the robust one when it cannot tell */
-    ADV_ORIENT_CONSISTENT_ONLY  /* steps 1, 2 and 4 only: each component keeps its lowest
+    ADV_ORIENT_COURSE,         /* the farthest vertex; the robust one when it cannot tell */
+    ADV_ORIENT_CONSISTENT_ONLY /* steps 1, 2 and 4 only: each component keeps its lowest
                                    face's winding; no verdicts computed */
 } adv_orient_method;
 
@@ -84,31 +84,31 @@ typedef enum adv_orient_applied {
 } adv_orient_applied;
 
 typedef struct adv_mesh_orient_desc {
-    adv_orient_method method;  /* default ADV_ORIENT_ROBUST */
-    uint32_t ray_pairs;        /* ray pairs per ray vote, default 64 */
-    float vote_margin;         /* a vote decides when |fronts - backs| > margin * (fronts +
+    adv_orient_method method;       /* default ADV_ORIENT_ROBUST */
+    uint32_t ray_pairs;             /* ray pairs per ray vote, default 64 */
+    float vote_margin;              /* a vote decides when |fronts - backs| > margin * (fronts +
                                   backs); default 0.1 */
-    uint64_t seed;             /* for the ray directions and targets; default a fixed value,
+    uint64_t seed;                  /* for the ray directions and targets; default a fixed value,
                                   so results are reproducible */
     const adv_allocator* allocator; /* scratch; default malloc */
 } adv_mesh_orient_desc;
 
 typedef struct adv_mesh_orient_component {
-    uint32_t first_face;          /* its lowest face: its source winding seeds the walk */
+    uint32_t first_face; /* its lowest face: its source winding seeds the walk */
     uint32_t face_count;
-    uint32_t faces_flipped;       /* its faces reversed by this call */
-    uint32_t inconsistent_edges;  /* connecting edges still run the same way on both sides */
-    uint32_t nonmanifold_faces;   /* its faces with an edge used by more than two faces */
-    bool closed;                  /* every edge used by exactly two of its faces */
-    bool orientable;              /* no inconsistent edge */
-    bool ambiguous;               /* orientable, but neither method could tell */
-    bool disagree;                /* both methods decided, differently */
-    adv_orient_verdict course;    /* (a) */
-    adv_orient_verdict robust;    /* (b) */
+    uint32_t faces_flipped;      /* its faces reversed by this call */
+    uint32_t inconsistent_edges; /* connecting edges still run the same way on both sides */
+    uint32_t nonmanifold_faces;  /* its faces with an edge used by more than two faces */
+    bool closed;                 /* every edge used by exactly two of its faces */
+    bool orientable;             /* no inconsistent edge */
+    bool ambiguous;              /* orientable, but neither method could tell */
+    bool disagree;               /* both methods decided, differently */
+    adv_orient_verdict course;   /* (a) */
+    adv_orient_verdict robust;   /* (b) */
     adv_orient_applied applied;
     /* The evidence, measured on the final winding (so positive / more fronts = outward): */
-    float course_cosine;          /* the farthest vertex's normal . its direction */
-    double volume;                /* signed volume; 0 unless closed */
+    float course_cosine;            /* the farthest vertex's normal . its direction */
+    double volume;                  /* signed volume; 0 unless closed */
     uint32_t rays_front, rays_back; /* ray votes; 0 when no vote was cast */
 } adv_mesh_orient_component;
 
@@ -120,7 +120,7 @@ typedef struct adv_mesh_orient_report {
     size_t inconsistent_edges;
     size_t nonmanifold_faces;
     size_t ambiguous_components;
-    size_t disagreements;          /* components where course and robust disagree */
+    size_t disagreements; /* components where course and robust disagree */
     /* Optional caller buffer: the first components_capacity components, by lowest face. */
     adv_mesh_orient_component* components;
     size_t components_capacity;

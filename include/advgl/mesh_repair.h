@@ -109,25 +109,25 @@ typedef enum adv_mesh_weld_mode {
 } adv_mesh_weld_mode;
 
 typedef struct adv_mesh_weld_desc {
-    adv_mesh_weld_mode mode;   /* default ADV_WELD_TOLERANCE. ADV_WELD_EXACT takes none of
+    adv_mesh_weld_mode mode;        /* default ADV_WELD_TOLERANCE. ADV_WELD_EXACT takes none of
                                   the three fields below (they must stay 0) */
-    float tolerance;           /* merge distance as a fraction of adv_mesh_size(src); default
+    float tolerance;                /* merge distance as a fraction of adv_mesh_size(src); default
                                   ADV_MESH_DEFAULT_TOLERANCE; negative: bit-equal positions */
-    float attribute_tolerance; /* largest difference of any attribute component, default
+    float attribute_tolerance;      /* largest difference of any attribute component, default
                                   ADV_MESH_DEFAULT_ATTRIBUTE_TOLERANCE; negative: exact */
-    bool positions_only;       /* merge by position alone; the first vertex's attributes win.
+    bool positions_only;            /* merge by position alone; the first vertex's attributes win.
                                   Default false: attributes must agree too */
     const adv_allocator* allocator; /* dst's arrays and scratch; default malloc */
-    const char* label;         /* names the mesh in error messages (a file name); default
+    const char* label;              /* names the mesh in error messages (a file name); default
                                   "adv_mesh_weld" */
 } adv_mesh_weld_desc;
 
 typedef struct adv_mesh_weld_report {
     /* Filled by adv_mesh_weld. */
-    size_t vertices_merged;  /* source vertices folded into an earlier one */
-    size_t faces_dropped;    /* faces left with fewer than 3 vertices: not in dst */
-    size_t faces_shrunk;     /* faces that lost collapsed edges and kept 3 or more vertices */
-    size_t faces_pinched;    /* kept faces that still repeat a vertex */
+    size_t vertices_merged; /* source vertices folded into an earlier one */
+    size_t faces_dropped;   /* faces left with fewer than 3 vertices: not in dst */
+    size_t faces_shrunk;    /* faces that lost collapsed edges and kept 3 or more vertices */
+    size_t faces_pinched;   /* kept faces that still repeat a vertex */
     /* Optional caller buffers (NULL: not wanted). */
     uint32_t* remap;         /* src->vertex_count entries: the dst vertex of each src vertex */
     uint32_t* dropped_faces; /* source indices of dropped faces, ascending ... */
@@ -152,8 +152,8 @@ typedef enum adv_mesh_checks {
 } adv_mesh_checks;
 
 typedef struct adv_mesh_check_desc {
-    uint32_t checks;   /* adv_mesh_checks mask, default ADV_CHECK_ALL */
-    float tolerance;   /* T-junction distance, seam coincidence and degenerate height, as a
+    uint32_t checks; /* adv_mesh_checks mask, default ADV_CHECK_ALL */
+    float tolerance; /* T-junction distance, seam coincidence and degenerate height, as a
                           fraction of adv_mesh_size(m); default ADV_MESH_DEFAULT_TOLERANCE */
     const adv_allocator* allocator; /* scratch; default malloc */
 } adv_mesh_check_desc;
@@ -168,20 +168,20 @@ typedef struct adv_mesh_edge_info {
 
 /* A vertex lying strictly inside an edge it is not an end of. */
 typedef struct adv_mesh_tjunction {
-    uint32_t vertex;  /* the T-vertex */
-    uint32_t v0, v1;  /* the edge (v0 < v1) */
-    uint32_t face;    /* the lowest face using the edge */
-    float t;          /* position along v0 -> v1, in (0, 1) */
+    uint32_t vertex; /* the T-vertex */
+    uint32_t v0, v1; /* the edge (v0 < v1) */
+    uint32_t face;   /* the lowest face using the edge */
+    float t;         /* position along v0 -> v1, in (0, 1) */
 } adv_mesh_tjunction;
 
 /* A boundary edge whose end positions are also another boundary edge's: an open seam. */
 typedef struct adv_mesh_seam {
-    uint32_t v0, v1;  /* the boundary edge (v0 < v1) */
-    uint32_t w0, w1;  /* the other edge's vertices, w0 at v0's position, w1 at v1's */
+    uint32_t v0, v1; /* the boundary edge (v0 < v1) */
+    uint32_t w0, w1; /* the other edge's vertices, w0 at v0's position, w1 at v1's */
 } adv_mesh_seam;
 
 typedef struct adv_mesh_component_info {
-    uint32_t first_face;        /* its lowest face */
+    uint32_t first_face; /* its lowest face */
     uint32_t face_count;
     uint32_t boundary_edges;    /* edges used once */
     uint32_t nonmanifold_edges; /* as adv_mesh_check_report.nonmanifold_edge_count */
@@ -191,14 +191,14 @@ typedef struct adv_mesh_component_info {
 
 typedef struct adv_mesh_check_report {
     /* Filled by adv_mesh_check (counts are totals, whatever the buffers' capacities). */
-    size_t edge_count;              /* distinct undirected edges */
-    size_t boundary_edge_count;     /* used once */
-    size_t nonmanifold_edge_count;  /* used by more than two faces, twice in one direction,
+    size_t edge_count;             /* distinct undirected edges */
+    size_t boundary_edge_count;    /* used once */
+    size_t nonmanifold_edge_count; /* used by more than two faces, twice in one direction,
                                        or twice by one face */
-    size_t misoriented_edge_count;  /* of those, two faces in the same direction */
+    size_t misoriented_edge_count; /* of those, two faces in the same direction */
     size_t degenerate_face_count;
-    size_t tjunction_count;         /* (vertex, edge) pairs */
-    size_t seam_edge_count;         /* boundary edges with a coincident partner */
+    size_t tjunction_count; /* (vertex, edge) pairs */
+    size_t seam_edge_count; /* boundary edges with a coincident partner */
     size_t component_count;
     size_t closed_component_count;
     /* Optional caller buffers: NULL or capacity 0 means not wanted; lists are in edge (v0,
@@ -215,7 +215,7 @@ typedef struct adv_mesh_check_report {
     size_t seams_capacity;
     adv_mesh_component_info* components;
     size_t components_capacity;
-    uint32_t* face_components;      /* m->face_count entries: each face's component */
+    uint32_t* face_components; /* m->face_count entries: each face's component */
 } adv_mesh_check_report;
 
 /* Check m; report is required (its buffers are optional) and its counts are overwritten.
@@ -234,18 +234,18 @@ typedef enum adv_tjunction_vertex {
 } adv_tjunction_vertex;
 
 typedef struct adv_mesh_tjunction_desc {
-    float tolerance;            /* as adv_mesh_check_desc.tolerance; default 1e-6 */
-    float attribute_tolerance;  /* for ADV_TJUNCTION_MATCH, default 1e-5 */
-    adv_tjunction_vertex vertex; /* default ADV_TJUNCTION_SHARE */
+    float tolerance;                /* as adv_mesh_check_desc.tolerance; default 1e-6 */
+    float attribute_tolerance;      /* for ADV_TJUNCTION_MATCH, default 1e-5 */
+    adv_tjunction_vertex vertex;    /* default ADV_TJUNCTION_SHARE */
     const adv_allocator* allocator; /* dst's arrays and scratch; default malloc */
 } adv_mesh_tjunction_desc;
 
 typedef struct adv_mesh_tjunction_report {
-    size_t tjunctions_fixed;  /* (vertex, edge) pairs stitched */
-    size_t edges_split;       /* edges that had T-vertices */
-    size_t faces_split;       /* triangles re-triangulated */
-    size_t faces_extended;    /* polygons of 4+ vertices that gained vertices */
-    size_t vertices_added;    /* new vertices: attribute mismatches and centroids */
+    size_t tjunctions_fixed; /* (vertex, edge) pairs stitched */
+    size_t edges_split;      /* edges that had T-vertices */
+    size_t faces_split;      /* triangles re-triangulated */
+    size_t faces_extended;   /* polygons of 4+ vertices that gained vertices */
+    size_t vertices_added;   /* new vertices: attribute mismatches and centroids */
 } adv_mesh_tjunction_report;
 
 /* Stitch src's T-junctions into dst (initialised here; src's vertices come first, unchanged,

@@ -103,9 +103,9 @@ typedef enum adv_mip_wrap {
 } adv_mip_wrap;
 
 typedef struct adv_mip_desc {
-    adv_mip_filter filter;  /* default BOX */
-    adv_mip_wrap wrap;      /* default REPEAT */
-    bool srgb;              /* default false: values are linear */
+    adv_mip_filter filter; /* default BOX */
+    adv_mip_wrap wrap;     /* default REPEAT */
+    bool srgb;             /* default false: values are linear */
     /* CUBIC's B and C, each in [0, 1]. Both 0 (a zeroed desc) means B = C = 1/3, Mitchell
      * and Netravali's recommendation, so the pair (0, 0) itself cannot be chosen. Examples:
      * (0, 0.5) Catmull-Rom, (1, 0) the cubic B-spline. Ignored by the other filters. */

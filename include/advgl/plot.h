@@ -60,8 +60,7 @@ adv_result adv_plot_polyline(adv_image* img, const double* xs, const double* ys,
 
 /* Text at integer scale >= 1 with its cell's top-left corner at (x, y); '\n' starts a new
  * line. Returns the width in pixels of its longest line. */
-int adv_plot_text(adv_image* img, int x, int y, const char* text, int scale,
-                  adv_plot_color color);
+int adv_plot_text(adv_image* img, int x, int y, const char* text, int scale, adv_plot_color color);
 /* The same, turned 90 degrees counter-clockwise (reading upwards, as a y axis label); (x, y)
  * is the top-left corner of the turned box, which is 9 * scale wide and
  * adv_plot_text_width(text, scale) tall. */
@@ -79,20 +78,20 @@ typedef enum adv_plot_scale {
 } adv_plot_scale;
 
 typedef struct adv_plot_axis {
-    double min, max;       /* the range shown, min < max (and min > 0 for LOG10) */
-    adv_plot_scale scale;  /* default linear */
-    double tick_step;      /* linear: spacing of the labelled ticks; 0 (default): a 1, 2 or 5
+    double min, max;      /* the range shown, min < max (and min > 0 for LOG10) */
+    adv_plot_scale scale; /* default linear */
+    double tick_step;     /* linear: spacing of the labelled ticks; 0 (default): a 1, 2 or 5
                               times a power of ten giving 4 to 10 ticks */
-    const char* label;     /* NULL: none */
+    const char* label;    /* NULL: none */
 } adv_plot_axis;
 
 typedef struct adv_plot_series {
-    const double* x;       /* count points, in axis units; non-finite values break the line */
+    const double* x; /* count points, in axis units; non-finite values break the line */
     const double* y;
     size_t count;
     adv_plot_color color;
-    double width;          /* line width in pixels; 0: 1.75 */
-    const char* label;     /* in the legend; NULL: not listed */
+    double width;      /* line width in pixels; 0: 1.75 */
+    const char* label; /* in the legend; NULL: not listed */
 } adv_plot_series;
 
 typedef enum adv_plot_legend {
@@ -104,12 +103,12 @@ typedef enum adv_plot_legend {
 } adv_plot_legend;
 
 typedef struct adv_plot_desc {
-    const char* title;     /* NULL: none */
+    const char* title; /* NULL: none */
     adv_plot_axis x, y;
     const adv_plot_series* series;
     size_t series_count;
     adv_plot_legend legend;
-    int text_scale;        /* font scale; 0: 1 */
+    int text_scale; /* font scale; 0: 1 */
 } adv_plot_desc;
 
 /* Draw a whole plot into the rectangle area of img: a white background, the title, a framed

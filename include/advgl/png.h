@@ -21,8 +21,8 @@ extern "C" {
 #endif
 
 typedef struct adv_png_read_desc {
-    uint64_t max_pixels;      /* default 1 << 28 (16384 x 16384); larger files: ADV_ERR_LIMIT */
-    uint32_t max_dimension;   /* default 1 << 20 per side */
+    uint64_t max_pixels;    /* default 1 << 28 (16384 x 16384); larger files: ADV_ERR_LIMIT */
+    uint32_t max_dimension; /* default 1 << 20 per side */
     const adv_allocator* allocator; /* for the image pixels; default malloc */
 } adv_png_read_desc;
 
@@ -42,9 +42,9 @@ adv_result adv_png_read_memory(adv_image* img, const void* data, size_t size, co
                                const adv_png_read_desc* desc);
 
 typedef struct adv_png_write_desc {
-    uint32_t bit_depth;       /* 8 (default) or 16. F32 images default to 8 too; values are
+    uint32_t bit_depth;    /* 8 (default) or 16. F32 images default to 8 too; values are
                                  clamped to [0,1] and rounded. */
-    int compression_level;    /* zlib level 0-9; 0 = default (6). Use -1 for level 0 (store). */
+    int compression_level; /* zlib level 0-9; 0 = default (6). Use -1 for level 0 (store). */
 } adv_png_write_desc;
 
 /* Write img (any channel count, U8 or F32) to path, atomically. desc may be NULL. */
@@ -57,8 +57,7 @@ typedef struct adv_png_writer adv_png_writer; /* opaque */
 /* Start writing a width x height PNG with the given channel count (1-4) to a temporary file
  * beside path. Nothing is renamed until adv_png_writer_close succeeds. */
 adv_result adv_png_writer_open(adv_png_writer** out, const char* path, uint32_t width,
-                               uint32_t height, uint32_t channels,
-                               const adv_png_write_desc* desc);
+                               uint32_t height, uint32_t channels, const adv_png_write_desc* desc);
 
 /* Append all rows of strip (top row first). strip->width and channels must equal the
  * writer's; the type may be U8 or F32 (converted). Writing more rows than the height is

@@ -49,9 +49,9 @@ extern "C" {
  * invalid position. */
 typedef struct adv_raster {
     bool valid;
-    float x, y;  /* window coordinates, pixels */
-    float z;     /* window depth, 0..1 */
-    float w;     /* clip-space w */
+    float x, y; /* window coordinates, pixels */
+    float z;    /* window depth, 0..1 */
+    float w;    /* clip-space w */
 } adv_raster;
 
 /* glRasterPos4f: (x, y, z, w) in object coordinates through modelview and projection to clip
@@ -137,8 +137,8 @@ adv_result adv_draw_pixels(adv_pixels* p, const adv_raster* r, const adv_image* 
 typedef struct adv_wide_guard {
     GLint viewport[4], scissor_box[4];
     GLboolean scissor_test;
-    uint32_t margin;   /* pixels added on each side: ceil(widest) - 1 */
-    GLint window[4];   /* the enlarged viewport set */
+    uint32_t margin; /* pixels added on each side: ceil(widest) - 1 */
+    GLint window[4]; /* the enlarged viewport set */
 } adv_wide_guard;
 
 /* Prepare to draw points and lines up to `widest` pixels wide (point size or line width, >=
@@ -153,8 +153,7 @@ typedef struct adv_wide_guard {
  * Requires: the viewport (and scissor) of the visible region set.
  * Leaves: the viewport, scissor box and GL_SCISSOR_TEST so set, until adv_wide_guard_end
  * (on ADV_ERR_LIMIT, nothing). */
-adv_result adv_wide_guard_begin(adv_wide_guard* g, float widest, mat4 projection,
-                                mat4 guarded);
+adv_result adv_wide_guard_begin(adv_wide_guard* g, float widest, mat4 projection, mat4 guarded);
 /* Leaves: the viewport, scissor box and GL_SCISSOR_TEST adv_wide_guard_begin found. */
 void adv_wide_guard_end(const adv_wide_guard* g);
 

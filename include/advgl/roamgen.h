@@ -26,9 +26,9 @@ extern "C" {
 #define ADV_ROAMGEN_MAX_SIZE 65536u
 
 typedef struct adv_roamgen_desc {
-    uint32_t size;       /* the image is size x size; default 32768; 256..ADV_ROAMGEN_MAX_SIZE */
-    uint32_t tile_size;  /* tiles of the file; default 256; 16..4096, a multiple of 16 */
-    uint32_t threads;    /* threads making and deflating tiles; default (0): one per CPU */
+    uint32_t size;      /* the image is size x size; default 32768; 256..ADV_ROAMGEN_MAX_SIZE */
+    uint32_t tile_size; /* tiles of the file; default 256; 16..4096, a multiple of 16 */
+    uint32_t threads;   /* threads making and deflating tiles; default (0): one per CPU */
     void (*progress)(void* user, uint64_t done, uint64_t count); /* optional, adv_roamgen_write:
                             after each tile written (calling thread), tiles done of count */
     void* progress_user;

@@ -68,7 +68,7 @@ typedef struct adv_scene_primitive {
 } adv_scene_primitive;
 
 typedef struct adv_scene {
-    char* path;              /* the file loaded, or the name given to adv_scene_parse */
+    char* path; /* the file loaded, or the name given to adv_scene_parse */
     bool has_camera;
     adv_scene_camera camera; /* has_camera false: adv_scene_default_camera's */
     float background[4];     /* "background", default 0.1 0.1 0.12 1 */
@@ -76,9 +76,9 @@ typedef struct adv_scene {
                                 default a directional light from the camera's upper left */
     adv_scene_primitive* primitives;
     size_t primitive_count;
-    const char** names;      /* primitive names in file order (adv_scene_names) */
-    char* csg;               /* the "csg" expression, NULL when the file has none */
-    adv_box3 bounds;         /* union of the primitives' bounds */
+    const char** names; /* primitive names in file order (adv_scene_names) */
+    char* csg;          /* the "csg" expression, NULL when the file has none */
+    adv_box3 bounds;    /* union of the primitives' bounds */
     const adv_allocator* allocator;
 } adv_scene;
 
@@ -109,7 +109,8 @@ const char* const* adv_scene_names(const adv_scene* s);
 void adv_scene_default_camera(const adv_scene* s, adv_scene_camera* out);
 
 /* Column-major view and projection matrices for a viewport of the given aspect (w / h). */
-void adv_scene_camera_matrices(const adv_scene_camera* c, float aspect, float view[16], float proj[16]);
+void adv_scene_camera_matrices(const adv_scene_camera* c, float aspect, float view[16],
+                               float proj[16]);
 
 #ifdef __cplusplus
 }

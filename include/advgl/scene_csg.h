@@ -17,15 +17,15 @@ extern "C" {
 #endif
 
 typedef struct adv_scene_csg {
-    adv_csg_tree tree;          /* normalized and pruned */
+    adv_csg_tree tree; /* normalized and pruned */
     adv_csg_sop sop;
     adv_csg_partials partials;
-    size_t shape_count;         /* the scene's primitives, plus one with a clip plane */
-    const adv_mesh** meshes;    /* per shape; the last is clip_mesh when clipping */
-    const float (*colors)[4];   /* per shape; the clip shape has the cap colour */
-    uint32_t* convexity;        /* per shape: the file's value, else adv_mesh_convexity */
-    adv_box3* bounds;           /* per shape */
-    adv_mesh clip_mesh;         /* the half-space (adv_solid_halfspace), empty without a clip */
+    size_t shape_count;       /* the scene's primitives, plus one with a clip plane */
+    const adv_mesh** meshes;  /* per shape; the last is clip_mesh when clipping */
+    const float (*colors)[4]; /* per shape; the clip shape has the cap colour */
+    uint32_t* convexity;      /* per shape: the file's value, else adv_mesh_convexity */
+    adv_box3* bounds;         /* per shape */
+    adv_mesh clip_mesh;       /* the half-space (adv_solid_halfspace), empty without a clip */
     float cap_color[4];
 } adv_scene_csg;
 

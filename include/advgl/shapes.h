@@ -23,12 +23,12 @@ extern "C" {
 #endif
 
 typedef struct adv_shape_buffers {
-    float* positions;        /* 3 per vertex, required */
-    float* normals;          /* 3 per vertex, optional */
-    float* texcoords;        /* 2 per vertex, optional */
-    size_t vertex_capacity;  /* in vertices */
-    uint32_t* indices;       /* 3 per triangle, required */
-    size_t index_capacity;   /* in indices */
+    float* positions;       /* 3 per vertex, required */
+    float* normals;         /* 3 per vertex, optional */
+    float* texcoords;       /* 2 per vertex, optional */
+    size_t vertex_capacity; /* in vertices */
+    uint32_t* indices;      /* 3 per triangle, required */
+    size_t index_capacity;  /* in indices */
 } adv_shape_buffers;
 
 typedef struct adv_shape_counts {
@@ -37,10 +37,10 @@ typedef struct adv_shape_counts {
 
 /* A torus around the y axis, centred at the origin. */
 typedef struct adv_torus_desc {
-    float major_radius;   /* centre of the tube to the axis, default 1 */
-    float minor_radius;   /* tube radius, default 0.4 */
-    uint32_t rings;       /* segments around the axis, default 48, min 3 */
-    uint32_t sides;       /* segments around the tube, default 24, min 3 */
+    float major_radius; /* centre of the tube to the axis, default 1 */
+    float minor_radius; /* tube radius, default 0.4 */
+    uint32_t rings;     /* segments around the axis, default 48, min 3 */
+    uint32_t sides;     /* segments around the tube, default 24, min 3 */
 } adv_torus_desc;
 
 adv_shape_counts adv_shape_torus_bound(const adv_torus_desc* desc);
@@ -52,9 +52,9 @@ adv_shape_counts adv_shape_torus_build(const adv_shape_buffers* dst, const adv_t
  * (0) to the north pole (1); normals are radial. Each pole is one triangle per slice, with
  * its own pole vertex at the slice's middle s, so no triangle is degenerate. */
 typedef struct adv_sphere_desc {
-    float radius;     /* default 1 */
-    uint32_t slices;  /* segments around the axis, default 32, min 3 */
-    uint32_t stacks;  /* segments from pole to pole, default 16, min 2 */
+    float radius;    /* default 1 */
+    uint32_t slices; /* segments around the axis, default 32, min 3 */
+    uint32_t stacks; /* segments from pole to pole, default 16, min 2 */
 } adv_sphere_desc;
 
 adv_shape_counts adv_shape_sphere_bound(const adv_sphere_desc* desc);

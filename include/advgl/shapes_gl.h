@@ -26,7 +26,8 @@ adv_result adv_gl_mesh_init_sphere(adv_gl_mesh* m, const adv_sphere_desc* desc);
  * mesh has no normals, its facet normal, so lighting shows the facets). Without face_colors
  * the mesh's vertices are shared as they are. ADV_ERR_INVALID_ARGUMENT for a mesh that fails
  * adv_mesh_validate. */
-adv_result adv_gl_mesh_init_from_mesh(adv_gl_mesh* m, const adv_mesh* src, const float* face_colors);
+adv_result adv_gl_mesh_init_from_mesh(adv_gl_mesh* m, const adv_mesh* src,
+                                      const float* face_colors);
 
 /* A unit square in the z = 0 plane from (-1,-1) to (1,1), normal +z, texture coordinates
  * 0..repeat in s and t, counter-clockwise from +z. */

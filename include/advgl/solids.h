@@ -23,7 +23,8 @@ extern "C" {
 /* The cube [-1, 1]^3: 12 triangles, 24 vertices. */
 adv_result adv_solid_box(adv_mesh* out, const adv_allocator* allocator);
 /* Radius 1 at the origin, poles on z; slices >= 3 around z, stacks >= 2 pole to pole. */
-adv_result adv_solid_sphere(adv_mesh* out, uint32_t slices, uint32_t stacks, const adv_allocator* allocator);
+adv_result adv_solid_sphere(adv_mesh* out, uint32_t slices, uint32_t stacks,
+                            const adv_allocator* allocator);
 /* Radius 1 around z, from z = -0.5 to 0.5, with both caps; slices >= 3. */
 adv_result adv_solid_cylinder(adv_mesh* out, uint32_t slices, const adv_allocator* allocator);
 /* Base of radius 1 at z = -0.5 (capped), apex at z = 0.5 on the axis; slices >= 3. */

@@ -88,21 +88,21 @@ typedef enum adv_stereo_eye {
 
 /* The rig. Every length is in the same unit and required (no defaults): finite and > 0. */
 typedef struct adv_stereo_desc {
-    double screen_width;     /* width of the viewing area (the viewport) on the screen */
-    double screen_height;    /* its height; screen_width / screen_height should be the
+    double screen_width;      /* width of the viewing area (the viewport) on the screen */
+    double screen_height;     /* its height; screen_width / screen_height should be the
                                 viewport's aspect ratio, or the image is stretched */
-    double viewer_distance;  /* from the viewer (midway between the eyes) to the screen */
-    double iod;              /* interocular distance */
-    double fusion_distance;  /* scene distance that appears on the screen plane */
-    double znear, zfar;      /* clip plane distances, 0 < znear < zfar */
+    double viewer_distance;   /* from the viewer (midway between the eyes) to the screen */
+    double iod;               /* interocular distance */
+    double fusion_distance;   /* scene distance that appears on the screen plane */
+    double znear, zfar;       /* clip plane distances, 0 < znear < zfar */
     adv_stereo_method method; /* default ADV_STEREO_CORRECT */
 } adv_stereo_desc;
 
 /* One eye's set-up. */
 typedef struct adv_stereo_view {
-    mat4 view;            /* eye from viewer space: modelview = view * viewing * modeling */
-    mat4 projection;      /* glFrustum(left, right, bottom, top, znear, zfar) */
-    double eye_x;         /* the eye's offset along the viewer's x: -iod/2 left, +iod/2 right */
+    mat4 view;             /* eye from viewer space: modelview = view * viewing * modeling */
+    mat4 projection;       /* glFrustum(left, right, bottom, top, znear, zfar) */
+    double eye_x;          /* the eye's offset along the viewer's x: -iod/2 left, +iod/2 right */
     double toe_in_degrees; /* how far the eye turns towards the centreline (the left eye to
                               +x, the right to -x): atan((iod/2) / fusion) for toe-in, 0 for
                               the correct method */

@@ -103,18 +103,18 @@ typedef enum adv_strips_swaps {
 } adv_strips_swaps;
 
 typedef struct adv_strips_desc {
-    adv_strips_join join;            /* default ADV_STRIPS_JOIN_RESTART */
-    adv_strips_swaps swaps;          /* default ADV_STRIPS_SWAPS_ALLOW */
-    const adv_allocator* allocator;  /* scratch memory, all freed before return; NULL: malloc */
+    adv_strips_join join;           /* default ADV_STRIPS_JOIN_RESTART */
+    adv_strips_swaps swaps;         /* default ADV_STRIPS_SWAPS_ALLOW */
+    const adv_allocator* allocator; /* scratch memory, all freed before return; NULL: malloc */
 } adv_strips_desc;
 
 typedef struct adv_strips_stats {
-    size_t triangles;     /* triangles drawn: the input's, less the dropped ones */
-    size_t dropped;       /* degenerate input triangles (two equal indices), not drawn */
-    size_t indices;       /* indices written, restarts and joins included */
-    size_t strips;        /* strips (restart-separated or degenerate-joined) */
-    size_t singletons;    /* strips of one triangle (course 3.4's "orphans") */
-    size_t swaps;         /* indices repeated inside strips (swaps and parity fixes), each
+    size_t triangles;            /* triangles drawn: the input's, less the dropped ones */
+    size_t dropped;              /* degenerate input triangles (two equal indices), not drawn */
+    size_t indices;              /* indices written, restarts and joins included */
+    size_t strips;               /* strips (restart-separated or degenerate-joined) */
+    size_t singletons;           /* strips of one triangle (course 3.4's "orphans") */
+    size_t swaps;                /* indices repeated inside strips (swaps and parity fixes), each
                              one degenerate triangle; joins not counted */
     double indices_per_triangle; /* indices / triangles; 0 when nothing is drawn */
 } adv_strips_stats;
@@ -143,15 +143,15 @@ size_t adv_strips_decode(uint32_t* dst_triangles, size_t dst_capacity, const uin
                          size_t index_count, uint32_t* strip_ids);
 
 typedef struct adv_fans_desc {
-    const adv_allocator* allocator;  /* scratch memory, all freed before return; NULL: malloc */
+    const adv_allocator* allocator; /* scratch memory, all freed before return; NULL: malloc */
 } adv_fans_desc;
 
 typedef struct adv_fans_stats {
-    size_t triangles;     /* triangles drawn: the faces' fan triangulations, less dropped */
-    size_t dropped;       /* degenerate triangles of those triangulations, not drawn */
-    size_t indices;       /* indices written, restarts included */
-    size_t fans;          /* fans, single triangles included */
-    size_t singletons;    /* fans of one triangle */
+    size_t triangles;            /* triangles drawn: the faces' fan triangulations, less dropped */
+    size_t dropped;              /* degenerate triangles of those triangulations, not drawn */
+    size_t indices;              /* indices written, restarts included */
+    size_t fans;                 /* fans, single triangles included */
+    size_t singletons;           /* fans of one triangle */
     double indices_per_triangle; /* indices / triangles; 0 when nothing is drawn */
 } adv_fans_stats;
 

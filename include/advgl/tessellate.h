@@ -65,9 +65,8 @@ typedef enum adv_quad_diagonal {
 
 /* The diagonal that splits the quad p0 p1 p2 p3 by method (see step 1 above). Ties (a planar
  * convex quad under the angle criterion, equal area differences) give ADV_QUAD_DIAGONAL_02. */
-adv_quad_diagonal adv_quad_choose_diagonal(const float p0[3], const float p1[3],
-                                           const float p2[3], const float p3[3],
-                                           adv_quad_split method);
+adv_quad_diagonal adv_quad_choose_diagonal(const float p0[3], const float p1[3], const float p2[3],
+                                           const float p3[3], adv_quad_split method);
 
 /* True when the polygon indices[0..count) (or positions 0..count-1 when indices is NULL) is
  * strictly convex around its Newell normal: every corner turns the same way by more than a
@@ -83,12 +82,12 @@ typedef enum adv_winding_rule {
 } adv_winding_rule;
 
 typedef struct adv_triangulate_desc {
-    adv_quad_split quad_split;       /* default ADV_QUAD_SPLIT_ANGLE */
-    adv_winding_rule winding;        /* GLU only; default ADV_WINDING_ODD */
-    bool reject_self_intersections;  /* GLU only; default false: a polygon that crosses
+    adv_quad_split quad_split;      /* default ADV_QUAD_SPLIT_ANGLE */
+    adv_winding_rule winding;       /* GLU only; default ADV_WINDING_ODD */
+    bool reject_self_intersections; /* GLU only; default false: a polygon that crosses
                                         itself gets new vertices at the crossings, their
                                         attributes interpolated; true: ADV_ERR_FORMAT */
-    const adv_allocator* allocator;  /* the output mesh and scratch; default malloc */
+    const adv_allocator* allocator; /* the output mesh and scratch; default malloc */
 } adv_triangulate_desc;
 
 /* Triangulate src into dst (initialised here; src untouched): triangles are copied, quads
@@ -102,13 +101,12 @@ typedef struct adv_triangulate_desc {
 adv_result adv_mesh_split_quads(adv_mesh* dst, const adv_mesh* src,
                                 const adv_triangulate_desc* desc);
 
-
 /* ---- triangle sizes ----------------------------------------------------------------------- */
 
 typedef struct adv_area_stats {
-    size_t triangles;  /* counted (faces of more than three vertices count as their fans) */
+    size_t triangles; /* counted (faces of more than three vertices count as their fans) */
     double min, max, mean;
-    double ratio;      /* max / min; INFINITY when a triangle has zero area, 0 when none */
+    double ratio; /* max / min; INFINITY when a triangle has zero area, 0 when none */
 } adv_area_stats;
 
 /* Areas of the triangles of m (a polygon face contributes its fan from its first vertex). */
@@ -129,10 +127,10 @@ typedef enum adv_sphere_base {
  * icosahedron has vertices (0, +-1, +-phi) and its cyclic permutations, normalised. Every
  * vertex is unique (no seams, no texture coordinates); normals are position / radius. */
 typedef struct adv_sphere_subdivided_desc {
-    adv_sphere_base base;            /* default ADV_SPHERE_ICOSAHEDRON */
-    uint32_t frequency;              /* n, segments per base edge; default 4, 1..4096 */
-    float radius;                    /* default 1 */
-    const adv_allocator* allocator;  /* adv_sphere_subdivided_mesh's mesh; default malloc */
+    adv_sphere_base base;           /* default ADV_SPHERE_ICOSAHEDRON */
+    uint32_t frequency;             /* n, segments per base edge; default 4, 1..4096 */
+    float radius;                   /* default 1 */
+    const adv_allocator* allocator; /* adv_sphere_subdivided_mesh's mesh; default malloc */
 } adv_sphere_subdivided_desc;
 
 #define ADV_PRIMITIVE_RESTART 0xFFFFFFFFu

@@ -27,9 +27,9 @@ adv_result adv_text_init(adv_text* t);
 void adv_text_deinit(adv_text* t);
 
 typedef struct adv_text_style {
-    int scale;            /* integer pixel scale of the font, default (0) 2 */
-    float color[4];       /* default (all 0) opaque white */
-    float background[4];  /* a box behind the text, padded by `scale` pixels; alpha 0: none
+    int scale;           /* integer pixel scale of the font, default (0) 2 */
+    float color[4];      /* default (all 0) opaque white */
+    float background[4]; /* a box behind the text, padded by `scale` pixels; alpha 0: none
                              (default: translucent black, set background_none for none) */
     bool background_none;
 } adv_text_style;

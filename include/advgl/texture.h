@@ -15,15 +15,15 @@ extern "C" {
 #endif
 
 typedef struct adv_texture_desc {
-    GLenum target;     /* GL_TEXTURE_2D (default), GL_TEXTURE_1D (images of height 1),
+    GLenum target;      /* GL_TEXTURE_2D (default), GL_TEXTURE_1D (images of height 1),
                           GL_TEXTURE_3D (layer_count images = depth slices, first at r = 0),
                           GL_TEXTURE_CUBE_MAP (6 images in the order +x -x +y -y +z -z) */
-    size_t layer_count;/* images given (3D: depth; cube: 6); default 1 */
-    bool mipmaps;      /* glGenerateMipmap and a trilinear minification filter; default off */
-    bool nearest;      /* GL_NEAREST filters; default GL_LINEAR */
-    GLenum wrap;       /* all wrap modes; default GL_REPEAT (GL_CLAMP_TO_EDGE for cube maps) */
-    const char* label; /* optional KHR_debug label */
-    bool srgb;         /* default false: values are linear. true: the texels are sRGB-encoded
+    size_t layer_count; /* images given (3D: depth; cube: 6); default 1 */
+    bool mipmaps;       /* glGenerateMipmap and a trilinear minification filter; default off */
+    bool nearest;       /* GL_NEAREST filters; default GL_LINEAR */
+    GLenum wrap;        /* all wrap modes; default GL_REPEAT (GL_CLAMP_TO_EDGE for cube maps) */
+    const char* label;  /* optional KHR_debug label */
+    bool srgb;          /* default false: values are linear. true: the texels are sRGB-encoded
                           colours, stored as GL_SRGB8 (3 channels) or GL_SRGB8_ALPHA8 (4), which
                           sampling decodes to linear light before filtering (alpha stays
                           linear). U8 RGB or RGBA images only (ADV_ERR_INVALID_ARGUMENT,

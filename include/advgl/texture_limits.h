@@ -48,10 +48,10 @@ extern "C" {
 /* An internal format the queries know, with a client format and type that glTexImage accepts
  * for it (only used to specify the proxy; no pixels are passed). */
 typedef struct adv_tex_format {
-    const char* name;        /* "RGBA8": the GL name without GL_ */
-    GLenum internal_format;  /* GL_RGBA8 */
-    GLenum format, type;     /* GL_RGBA, GL_UNSIGNED_BYTE */
-    bool depth;              /* a depth or depth-stencil format (no 3D textures) */
+    const char* name;       /* "RGBA8": the GL name without GL_ */
+    GLenum internal_format; /* GL_RGBA8 */
+    GLenum format, type;    /* GL_RGBA, GL_UNSIGNED_BYTE */
+    bool depth;             /* a depth or depth-stencil format (no 3D textures) */
 } adv_tex_format;
 
 /* The formats `advgl info` reports, in its order: RGBA8, RGB8, R8, SRGB8_ALPHA8, RGBA16F,
@@ -64,11 +64,11 @@ const adv_tex_format* adv_tex_common_formats(size_t* count);
 const adv_tex_format* adv_tex_format_find(GLenum internal_format);
 
 typedef struct adv_tex_proxy_desc {
-    GLenum target;           /* GL_TEXTURE_2D (default), GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP */
-    GLenum internal_format;  /* required: one adv_tex_format_find knows */
-    int width, height, depth;/* width required (>= 1); height and depth 0 mean width. 2D uses
+    GLenum target;            /* GL_TEXTURE_2D (default), GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP */
+    GLenum internal_format;   /* required: one adv_tex_format_find knows */
+    int width, height, depth; /* width required (>= 1); height and depth 0 mean width. 2D uses
                                 width x height, cube faces must be square, 3D uses all three */
-    bool mipmapped;          /* false: level 0 alone; true: every level down to 1x1(x1) */
+    bool mipmapped;           /* false: level 0 alone; true: every level down to 1x1(x1) */
 } adv_tex_proxy_desc;
 
 /* *fits = whether the driver accepts that texture (see above). ADV_ERR_INVALID_ARGUMENT
@@ -82,14 +82,13 @@ adv_result adv_tex_proxy_fits(const adv_tex_proxy_desc* desc, bool* fits);
  * maximum until one fits, then a binary search between it and the next power of two (or
  * the maximum), which assumes that smaller sizes fit when a larger one does. Errors as
  * adv_tex_proxy_fits (*size 0). */
-adv_result adv_tex_largest_fit(GLenum target, GLenum internal_format, bool mipmapped,
-                               int* size);
+adv_result adv_tex_largest_fit(GLenum target, GLenum internal_format, bool mipmapped, int* size);
 
 /* The largest sizes of one format, as `advgl info` prints them. */
 typedef struct adv_tex_format_limits {
     const adv_tex_format* format;
     int size_2d, size_2d_mipmapped;
-    int size_3d, size_3d_mipmapped;     /* 0 for depth formats */
+    int size_3d, size_3d_mipmapped; /* 0 for depth formats */
     int size_cube, size_cube_mipmapped;
 } adv_tex_format_limits;
 

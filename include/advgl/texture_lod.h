@@ -101,7 +101,7 @@ typedef struct adv_texture_loader {
     size_t texels_total;        /* texels of the whole chain */
     size_t texels_per_step;
     float lod_ramp;
-    float shown_level;          /* the finest level sampling may use: base + MIN_LOD */
+    float shown_level; /* the finest level sampling may use: base + MIN_LOD */
 } adv_texture_loader;
 
 /* Define every level of chain's texture without data and upload its coarsest level; BASE_LEVEL

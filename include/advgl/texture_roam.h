@@ -40,34 +40,34 @@ extern "C" {
 typedef struct adv_roam_source {
     adv_result (*read)(void* user, uint64_t x, uint64_t y, adv_image* dst);
     void* user;
-    uint64_t width, height;   /* the image's size */
+    uint64_t width, height; /* the image's size */
     uint32_t channels;
 } adv_roam_source;
 
 /* The window: its texture size and the image texel at its top-left corner. */
 typedef struct adv_roam_window {
-    uint32_t width, height;   /* W x H texels, >= 1 */
-    int64_t x, y;             /* origin; may be any integer for the logic here */
-    bool loaded;              /* false: nothing in the texture yet (the first move loads all) */
+    uint32_t width, height; /* W x H texels, >= 1 */
+    int64_t x, y;           /* origin; may be any integer for the logic here */
+    bool loaded;            /* false: nothing in the texture yet (the first move loads all) */
 } adv_roam_window;
 
 /* A sub-rectangle of a strip and where it goes in the texture. */
 typedef struct adv_roam_piece {
-    uint32_t strip_x, strip_y;  /* its first texel inside the strip */
-    uint32_t tex_x, tex_y;      /* where that texel goes in the texture */
+    uint32_t strip_x, strip_y; /* its first texel inside the strip */
+    uint32_t tex_x, tex_y;     /* where that texel goes in the texture */
     uint32_t width, height;
 } adv_roam_piece;
 
 typedef enum adv_roam_strip_kind {
-    ADV_ROAM_STRIP_WINDOW = 0,  /* the whole window: a first load or a jump */
-    ADV_ROAM_STRIP_COLUMNS,     /* the new columns, the window's whole height */
-    ADV_ROAM_STRIP_ROWS         /* the new rows, over the columns both windows share */
+    ADV_ROAM_STRIP_WINDOW = 0, /* the whole window: a first load or a jump */
+    ADV_ROAM_STRIP_COLUMNS,    /* the new columns, the window's whole height */
+    ADV_ROAM_STRIP_ROWS        /* the new rows, over the columns both windows share */
 } adv_roam_strip_kind;
 
 /* A rectangle of the image exposed by a move, cut at the texture's wrap. */
 typedef struct adv_roam_strip {
     adv_roam_strip_kind kind;
-    int64_t x, y;               /* its top-left texel in the image */
+    int64_t x, y; /* its top-left texel in the image */
     uint32_t width, height;
     adv_roam_piece pieces[4];
     uint32_t piece_count;
@@ -82,7 +82,7 @@ typedef struct adv_roam_strip {
 typedef struct adv_roam_update {
     adv_roam_strip strips[2];
     uint32_t strip_count;
-    uint64_t texels;            /* sum of the strips' areas */
+    uint64_t texels; /* sum of the strips' areas */
 } adv_roam_update;
 
 /* The update that moves w's origin to (x, y). Pure; w is not changed. */

@@ -29,20 +29,20 @@ extern "C" {
 #endif
 
 typedef struct adv_roaming_texture_desc {
-    uint32_t width;       /* window texels; default 1024; at most GL_MAX_TEXTURE_SIZE */
-    uint32_t height;      /* default (0): width */
-    bool nearest;         /* GL_NEAREST filters; default GL_LINEAR */
-    const char* label;    /* optional KHR_debug label */
+    uint32_t width;    /* window texels; default 1024; at most GL_MAX_TEXTURE_SIZE */
+    uint32_t height;   /* default (0): width */
+    bool nearest;      /* GL_NEAREST filters; default GL_LINEAR */
+    const char* label; /* optional KHR_debug label */
 } adv_roaming_texture_desc;
 
 typedef struct adv_roaming_texture {
-    adv_texture texture;      /* W x H, GL_REPEAT; image texel (x, y) at (x mod W, y mod H) */
-    adv_roam_window window;   /* the origin now */
+    adv_texture texture;    /* W x H, GL_REPEAT; image texel (x, y) at (x mod W, y mod H) */
+    adv_roam_window window; /* the origin now */
     adv_roam_source source;
-    adv_image scratch;        /* W x H: the strips are read here */
-    adv_roam_update last;     /* what the last init or move loaded */
-    adv_subload_stats stats;  /* everything sent since init, the first load included */
-    adv_gl_mesh quad;         /* the view quad: (u, v) = (0, 0) at the top left */
+    adv_image scratch;       /* W x H: the strips are read here */
+    adv_roam_update last;    /* what the last init or move loaded */
+    adv_subload_stats stats; /* everything sent since init, the first load included */
+    adv_gl_mesh quad;        /* the view quad: (u, v) = (0, 0) at the top left */
 } adv_roaming_texture;
 
 /* Create the texture and load the window whose top-left image texel is (x, y). The window

@@ -28,8 +28,8 @@ extern "C" {
 
 /* Texels sent so far; adv_texture_subload adds to it. Zero it to start counting. */
 typedef struct adv_subload_stats {
-    uint64_t calls;            /* glTexSubImage2D calls made */
-    uint64_t texels;           /* texels sent by them */
+    uint64_t calls;  /* glTexSubImage2D calls made */
+    uint64_t texels; /* texels sent by them */
 } adv_subload_stats;
 
 /* The rectangle src_x, src_y, width x height of src goes to texels [dst_x, dst_x + width) x
@@ -42,8 +42,8 @@ typedef struct adv_subload_stats {
  * state (every GL_UNPACK_* parameter; GL_PIXEL_UNPACK_BUFFER 0 during the call).
  * Leaves: nothing. */
 adv_result adv_texture_subload(const adv_texture* t, uint32_t dst_x, uint32_t dst_y,
-                               const adv_image* src, uint32_t src_x, uint32_t src_y,
-                               uint32_t width, uint32_t height, adv_subload_stats* stats);
+                               const adv_image* src, uint32_t src_x, uint32_t src_y, uint32_t width,
+                               uint32_t height, adv_subload_stats* stats);
 
 /* The same into mipmap level `level` of t (whose storage that level must have), the
  * destination checked against that level's size (GL's: each side halved, at least 1).

@@ -124,8 +124,8 @@ typedef struct adv_st_rect {
  * outer sides of the edge tiles at -+INFINITY (step 3). Neighbours share their edge values
  * bit for bit (each is one division of an integer texel index). Inline so that both layers
  * use the one definition. */
-static inline adv_st_rect adv_texture_tile_region(const adv_texture_tile_grid* g,
-                                                  uint32_t column, uint32_t row)
+static inline adv_st_rect adv_texture_tile_region(const adv_texture_tile_grid* g, uint32_t column,
+                                                  uint32_t row)
 {
     adv_texture_tile_span sp = adv_texture_tile_span_of(g, column, row);
     adv_st_rect r = { (float)sp.x0 / (float)g->image_width, (float)sp.y0 / (float)g->image_height,
@@ -158,7 +158,7 @@ size_t adv_st_clip_polygon(float* dst, size_t dst_capacity, const float* src, si
 
 /* Most vertices adv_texture_tile_clip_mesh writes for triangle_count triangles: each triangle
  * clipped to one rectangle is at most a heptagon, i.e. 5 triangles. */
-#define ADV_TILE_CLIP_MESH_BOUND(triangle_count) ((triangle_count) * 15)
+#define ADV_TILE_CLIP_MESH_BOUND(triangle_count) ((triangle_count)*15)
 
 /* The pieces of a triangle mesh that tile (column, row) draws, as a triangle list (fans of
  * the clipped polygons): dst_positions gets 3 floats and dst_texcoords 2 per vertex, at most

@@ -36,12 +36,12 @@ typedef struct adv_tiled_texture_desc {
     bool no_border;       /* the control: tiles without borders; default off */
     adv_tile_edge edge;   /* borders at the image's edges; default clamp */
     const adv_allocator* allocator; /* the tile array and scratch images; NULL: malloc */
-    const char* label;    /* optional KHR_debug label prefix of the tile textures */
+    const char* label;              /* optional KHR_debug label prefix of the tile textures */
 } adv_tiled_texture_desc;
 
 typedef struct adv_tiled_texture {
     adv_texture_tile_grid grid;
-    adv_texture* tiles;   /* grid.columns * grid.rows, row-major, row 0 at t = 0 */
+    adv_texture* tiles; /* grid.columns * grid.rows, row-major, row 0 at t = 0 */
     size_t tile_count;
     const adv_allocator* allocator;
 } adv_tiled_texture;
@@ -56,17 +56,17 @@ adv_result adv_tiled_texture_init(adv_tiled_texture* t, const adv_image* image,
 void adv_tiled_texture_deinit(adv_tiled_texture* t);
 
 typedef struct adv_tiled_mesh_desc {
-    const float* positions;   /* required: 3 floats per vertex */
-    const float* texcoords;   /* required: 2 floats per vertex, (0,0)..(1,1) over the image */
-    size_t vertex_count;      /* required, >= 1 */
-    const uint32_t* indices;  /* optional triangle list; NULL: vertices in threes */
-    size_t index_count;       /* a multiple of 3 */
+    const float* positions;  /* required: 3 floats per vertex */
+    const float* texcoords;  /* required: 2 floats per vertex, (0,0)..(1,1) over the image */
+    size_t vertex_count;     /* required, >= 1 */
+    const uint32_t* indices; /* optional triangle list; NULL: vertices in threes */
+    size_t index_count;      /* a multiple of 3 */
 } adv_tiled_mesh_desc;
 
 typedef struct adv_tiled_mesh {
-    adv_gl_mesh* pieces;      /* one per tile (vao 0 where the tile has no piece) */
+    adv_gl_mesh* pieces; /* one per tile (vao 0 where the tile has no piece) */
     size_t tile_count;
-    size_t triangle_count;    /* triangles of all pieces together */
+    size_t triangle_count; /* triangles of all pieces together */
     const adv_allocator* allocator;
 } adv_tiled_mesh;
 

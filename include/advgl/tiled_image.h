@@ -41,32 +41,32 @@ extern "C" {
 /* Limits (the writer's and the reader's): each dimension 1..2^20, tile size 16..4096 and a
  * multiple of 16 (TIFF's rule for tiles), channels 1..4, at most 2^22 tiles. */
 #define ADV_TILED_IMAGE_MAX_DIMENSION ((uint32_t)1 << 20)
-#define ADV_TILED_IMAGE_MIN_TILE 16u
-#define ADV_TILED_IMAGE_MAX_TILE 4096u
-#define ADV_TILED_IMAGE_MAX_TILES ((uint32_t)1 << 22)
+#define ADV_TILED_IMAGE_MIN_TILE      16u
+#define ADV_TILED_IMAGE_MAX_TILE      4096u
+#define ADV_TILED_IMAGE_MAX_TILES     ((uint32_t)1 << 22)
 
 typedef struct adv_tiled_image_info {
-    uint32_t width, height;   /* texels */
-    uint32_t channels;        /* 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA; U8 */
-    uint32_t tile_size;       /* square tiles; the last column and row hang over the edge */
-    uint32_t columns, rows;   /* ceil(width / tile_size), ceil(height / tile_size) */
-    uint32_t compression;     /* the TIFF Compression value (8: deflate, as advgl writes) */
-    bool bigtiff;             /* BigTIFF (64-bit offsets) rather than classic TIFF */
+    uint32_t width, height; /* texels */
+    uint32_t channels;      /* 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA; U8 */
+    uint32_t tile_size;     /* square tiles; the last column and row hang over the edge */
+    uint32_t columns, rows; /* ceil(width / tile_size), ceil(height / tile_size) */
+    uint32_t compression;   /* the TIFF Compression value (8: deflate, as advgl writes) */
+    bool bigtiff;           /* BigTIFF (64-bit offsets) rather than classic TIFF */
 } adv_tiled_image_info;
 
 /* ---- writing ---------------------------------------------------------------------------- */
 
 typedef struct adv_tiled_image_write_desc {
-    uint32_t width, height;   /* required, 1..ADV_TILED_IMAGE_MAX_DIMENSION */
-    uint32_t channels;        /* required, 1..4: grey, grey+alpha, RGB, RGBA (alpha
+    uint32_t width, height;  /* required, 1..ADV_TILED_IMAGE_MAX_DIMENSION */
+    uint32_t channels;       /* required, 1..4: grey, grey+alpha, RGB, RGBA (alpha
                                  unassociated, as in PNG) */
-    uint32_t tile_size;       /* default 256; 16..4096, a multiple of 16 */
-    int level;                /* deflate level 1..12 (libdeflate); default (0): 6 */
-    uint32_t threads;         /* threads deflating tiles; default (0): one per online CPU (at
+    uint32_t tile_size;      /* default 256; 16..4096, a multiple of 16 */
+    int level;               /* deflate level 1..12 (libdeflate); default (0): 6 */
+    uint32_t threads;        /* threads deflating tiles; default (0): one per online CPU (at
                                  most 64); 1: all in the calling thread, none started */
-    bool bigtiff;             /* BigTIFF even when classic TIFF would do; default off:
+    bool bigtiff;            /* BigTIFF even when classic TIFF would do; default off:
                                  BigTIFF exactly when the file could pass 4 GiB */
-    size_t max_buffer_bytes;  /* rows of tiles held for the threads in write_rows (at least
+    size_t max_buffer_bytes; /* rows of tiles held for the threads in write_rows (at least
                                  one row of tiles, at most 4); default 48 MiB */
     void (*progress)(void* user, uint64_t done, uint64_t count); /* optional: after each tile
                                  is written, in the calling thread: tiles written, of count */
@@ -92,8 +92,7 @@ adv_result adv_tiled_image_writer_write_rows(adv_tiled_image_writer* w, const ad
  * from the writer's threads at once for different tiles: it must be safe to call
  * concurrently. A result other than ADV_OK stops the writer and is returned by
  * adv_tiled_image_writer_fill. */
-typedef adv_result (*adv_tiled_image_fill_fn)(void* user, adv_image* tile, uint32_t x,
-                                              uint32_t y);
+typedef adv_result (*adv_tiled_image_fill_fn)(void* user, adv_image* tile, uint32_t x, uint32_t y);
 
 /* Every tile of the image from fill (so making the texels, not only deflating them, runs on
  * all the threads), written in order; returns when the last is written. Only on a writer
@@ -111,19 +110,19 @@ void adv_tiled_image_writer_abort(adv_tiled_image_writer* w);
 /* ---- reading ---------------------------------------------------------------------------- */
 
 typedef struct adv_tiled_image_read_desc {
-    uint32_t cache_tiles;     /* decoded tiles kept; default 16 */
-    uint64_t max_pixels;      /* refuse larger images (ADV_ERR_LIMIT); default 2^32 */
+    uint32_t cache_tiles;           /* decoded tiles kept; default 16 */
+    uint64_t max_pixels;            /* refuse larger images (ADV_ERR_LIMIT); default 2^32 */
     const adv_allocator* allocator; /* NULL: malloc (libtiff allocates its own) */
-    bool probe;               /* log the reader's failures (and libtiff's warnings) at DEBUG
+    bool probe;                     /* log the reader's failures (and libtiff's warnings) at DEBUG
                                  instead of ERROR (WARN): for a check whose failure the
                                  caller handles itself (a cache that is made again when
                                  damaged); default off */
 } adv_tiled_image_read_desc;
 
 typedef struct adv_tiled_image_stats {
-    uint64_t tiles_decoded;   /* tiles read from the file and decompressed */
-    uint64_t cache_hits;      /* tile requests served from the cache */
-    uint64_t bytes_read;      /* bytes read from the file (header and directory included) */
+    uint64_t tiles_decoded; /* tiles read from the file and decompressed */
+    uint64_t cache_hits;    /* tile requests served from the cache */
+    uint64_t bytes_read;    /* bytes read from the file (header and directory included) */
 } adv_tiled_image_stats;
 
 typedef struct adv_tiled_image adv_tiled_image;

@@ -55,8 +55,8 @@ typedef struct adv_tile_rect {
 /* How a W x H image is cut. */
 typedef struct adv_tile_grid {
     uint32_t image_width, image_height;
-    uint32_t tile_width, tile_height;   /* nominal; edge tiles may be smaller */
-    uint32_t columns, rows;             /* ceil(image / tile) */
+    uint32_t tile_width, tile_height; /* nominal; edge tiles may be smaller */
+    uint32_t columns, rows;           /* ceil(image / tile) */
 } adv_tile_grid;
 
 /* A frustum as glFrustum (perspective) or glOrtho takes it. */

@@ -37,17 +37,17 @@ extern "C" {
 #endif
 
 typedef enum adv_tile_method {
-    ADV_TILE_NDC = 0,  /* default: scale and translate NDC in front of desc->projection */
-    ADV_TILE_FRUSTUM   /* split desc->frustum at the tile's edges */
+    ADV_TILE_NDC = 0, /* default: scale and translate NDC in front of desc->projection */
+    ADV_TILE_FRUSTUM  /* split desc->frustum at the tile's edges */
 } adv_tile_method;
 
 /* What draw() is told about the tile it draws. */
 typedef struct adv_tile_view {
-    adv_tile_rect tile;     /* the tile's pixels in the full image (GL coordinates, y up) */
-    adv_tile_rect window;   /* the tile grown by the margin: what the viewport shows */
-    float proj[16];         /* column-major projection for the window */
-    int viewport[4];        /* the viewport set: 0, 0, window.width, window.height */
-    uint64_t index, count;  /* this tile's number (from 0, in drawing order) and the total */
+    adv_tile_rect tile;    /* the tile's pixels in the full image (GL coordinates, y up) */
+    adv_tile_rect window;  /* the tile grown by the margin: what the viewport shows */
+    float proj[16];        /* column-major projection for the window */
+    int viewport[4];       /* the viewport set: 0, 0, window.width, window.height */
+    uint64_t index, count; /* this tile's number (from 0, in drawing order) and the total */
 } adv_tile_view;
 
 /* Draw the scene for one tile. Called with the target bound, cleared (colour to
@@ -77,9 +77,9 @@ typedef struct adv_tile_render_desc {
     size_t max_band_bytes;            /* for the default tile height; default 64 MiB */
     adv_tile_draw_fn draw;            /* required */
     void* draw_user;
-    adv_tile_band_fn band;            /* required */
+    adv_tile_band_fn band; /* required */
     void* band_user;
-    adv_tile_progress_fn progress;    /* optional */
+    adv_tile_progress_fn progress; /* optional */
     void* progress_user;
 } adv_tile_render_desc;
 

@@ -9,13 +9,13 @@ typedef struct adv__run {
     const adv_demo* demo;
     adv_context* context;
     adv_target target;
-    adv_target right;        /* the right eye's output: quad-buffered stereo only */
+    adv_target right; /* the right eye's output: quad-buffered stereo only */
     adv_demo_ctx ctx;
     float params[ADV_MAX_PARAMS];
-    double* frame_ms;        /* per-frame timings (headless) */
-    uint32_t frames_timed;   /* entries in frame_ms */
+    double* frame_ms;      /* per-frame timings (headless) */
+    uint32_t frames_timed; /* entries in frame_ms */
     uint32_t frames_drawn;
-    uint32_t max_frames;     /* window: close after this many frames; 0 = when closed */
+    uint32_t max_frames; /* window: close after this many frames; 0 = when closed */
 } adv__run;
 
 /* The demo's initial camera pose with defaults applied. */

@@ -6,7 +6,8 @@ adv_panel adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, in
     ADV_ASSERT(ctx && cols > 0 && rows > 0 && col >= 0 && col < cols && row >= 0 && row < rows);
     /* Integer edges computed per cell so the cells tile the output exactly. */
     int x0 = ctx->width * col / cols, x1 = ctx->width * (col + 1) / cols;
-    int y1 = ctx->height - ctx->height * row / rows, y0 = ctx->height - ctx->height * (row + 1) / rows;
+    int y1 = ctx->height - ctx->height * row / rows,
+        y0 = ctx->height - ctx->height * (row + 1) / rows;
     int half = gap / 2;
     x0 += col > 0 ? half : 0, x1 -= col < cols - 1 ? gap - half : 0;
     y1 -= row > 0 ? half : 0, y0 += row < rows - 1 ? gap - half : 0;

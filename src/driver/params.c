@@ -29,8 +29,8 @@ static void list_keys(const adv_demo* demo, char* buf, size_t size)
     size_t used = 0;
     buf[0] = 0;
     for (int i = 0; i < demo->param_count && used < size; i++)
-        used += (size_t)snprintf(buf + used, size - used, "%s%s", i ? ", " : "",
-                                 demo->params[i].key);
+        used +=
+            (size_t)snprintf(buf + used, size - used, "%s%s", i ? ", " : "", demo->params[i].key);
 }
 
 static bool parse_bool(const char* s, float* out)
@@ -134,21 +134,14 @@ void adv_demo_param_format(const adv_demo* demo, int i, float value, char* buf, 
     ADV_ASSERT(demo && i >= 0 && i < demo->param_count && buf && size > 0);
     const adv_param* p = &demo->params[i];
     switch (p->type) {
-    case ADV_PARAM_BOOL:
-        snprintf(buf, size, "%s=%s", p->key, value > 0.5f ? "on" : "off");
-        break;
+    case ADV_PARAM_BOOL: snprintf(buf, size, "%s=%s", p->key, value > 0.5f ? "on" : "off"); break;
     case ADV_PARAM_CHOICE: {
         int k = (int)lroundf(value);
-        snprintf(buf, size, "%s=%s", p->key,
-                 k >= 0 && k < choice_count(p) ? p->choices[k] : "?");
+        snprintf(buf, size, "%s=%s", p->key, k >= 0 && k < choice_count(p) ? p->choices[k] : "?");
         break;
     }
-    case ADV_PARAM_INT:
-        snprintf(buf, size, "%s=%ld", p->key, lroundf(value));
-        break;
-    case ADV_PARAM_FLOAT:
-        snprintf(buf, size, "%s=%g", p->key, (double)value);
-        break;
+    case ADV_PARAM_INT: snprintf(buf, size, "%s=%ld", p->key, lroundf(value)); break;
+    case ADV_PARAM_FLOAT: snprintf(buf, size, "%s=%g", p->key, (double)value); break;
     }
 }
 

@@ -115,15 +115,23 @@ adv_result adv_demo_run(const adv_run_desc* desc)
         memcpy(run.params, desc->params, sizeof(float) * (size_t)demo->param_count);
     else
         adv_demo_params_default(demo, run.params);
-    run.ctx = (adv_demo_ctx){ .width = w, .height = h, .time = desc->time, .dt = 1.0 / 60.0,
-                              .windowed = desc->window, .demo = demo, .params = run.params,
+    run.ctx = (adv_demo_ctx){ .width = w,
+                              .height = h,
+                              .time = desc->time,
+                              .dt = 1.0 / 60.0,
+                              .windowed = desc->window,
+                              .demo = demo,
+                              .params = run.params,
                               .orbit = adv__orbit_initial(demo) };
 
     char title[256];
     snprintf(title, sizeof title, "advgl: %s", demo->name);
     r = adv_context_create(&run.context,
-                           &(adv_context_desc){ .platform = desc->platform, .window = desc->window,
-                                                .width = w, .height = h, .title = title,
+                           &(adv_context_desc){ .platform = desc->platform,
+                                                .window = desc->window,
+                                                .width = w,
+                                                .height = h,
+                                                .title = title,
                                                 .stereo = desc->window && demo->stereo });
     bool initialised = false;
     if (r == ADV_OK) {

@@ -15,7 +15,7 @@
  * and only one demo window runs at a time, so the loop's state is file-static. */
 static struct window_state {
     adv__run* run;
-    int selected;          /* parameter the arrow keys change */
+    int selected; /* parameter the arrow keys change */
     bool paused;
     double paused_at, paused_total;
     bool dragging_orbit, dragging_zoom;
@@ -115,8 +115,12 @@ static void on_key(GLFWwindow* win, int key, int scancode, int action, int mods)
             w.selected = (w.selected + (mods & GLFW_MOD_SHIFT ? count - 1 : 1)) % count;
         w.title_dirty = true;
         return;
-    case GLFW_KEY_UP: case GLFW_KEY_KP_ADD: case GLFW_KEY_EQUAL: change_param(+1); return;
-    case GLFW_KEY_DOWN: case GLFW_KEY_KP_SUBTRACT: case GLFW_KEY_MINUS: change_param(-1); return;
+    case GLFW_KEY_UP:
+    case GLFW_KEY_KP_ADD:
+    case GLFW_KEY_EQUAL: change_param(+1); return;
+    case GLFW_KEY_DOWN:
+    case GLFW_KEY_KP_SUBTRACT:
+    case GLFW_KEY_MINUS: change_param(-1); return;
     case GLFW_KEY_SPACE:
         if (action == GLFW_PRESS) {
             w.paused = !w.paused;

@@ -30,7 +30,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define GRID 96
+#define GRID                 96
 #define FIBONACCI_DIRECTIONS 38
 
 static double dot_p(const double n[3], const float* p)
@@ -83,7 +83,7 @@ static int compare_edges(const void* pa, const void* pb)
 typedef struct surface {
     const adv_mesh* m;
     double tol;
-    uint32_t* cls;       /* per vertex: the lowest vertex at the same position */
+    uint32_t* cls; /* per vertex: the lowest vertex at the same position */
     uint32_t* corner_face;
     edge_key* edges;     /* one per corner, sorted: twins are neighbours */
     double (*planes)[4]; /* per face: unit normal, offset */
@@ -91,10 +91,7 @@ typedef struct surface {
     double* angle;       /* per position class: the sum of its corner angles */
 } surface;
 
-static const float* vpos(const adv_mesh* m, uint32_t v)
-{
-    return m->positions + 3 * (size_t)v;
-}
+static const float* vpos(const adv_mesh* m, uint32_t v) { return m->positions + 3 * (size_t)v; }
 
 static uint32_t next_corner(const adv_mesh* m, uint32_t f, uint32_t c)
 {

@@ -41,10 +41,7 @@ static inline void* adv__csg_stack_top(const adv__csg_stack* s)
 {
     return s->data + (s->count - 1) * s->elem;
 }
-static inline void adv__csg_stack_pop(adv__csg_stack* s)
-{
-    s->count--;
-}
+static inline void adv__csg_stack_pop(adv__csg_stack* s) { s->count--; }
 
 /* snprintf-style text output: len counts everything written, buf receives what fits. */
 typedef struct adv__csg_text {

@@ -49,10 +49,7 @@ static void set_error(work* w, adv_result r)
         w->error = r;
 }
 
-static bool is_leaf(const work* w, uint32_t n)
-{
-    return w->nodes[n].op == ADV_CSG_PRIMITIVE;
-}
+static bool is_leaf(const work* w, uint32_t n) { return w->nodes[n].op == ADV_CSG_PRIMITIVE; }
 
 static bool is_empty_set(const work* w, uint32_t n)
 {
@@ -69,12 +66,9 @@ static adv_box3 node_box(const work* w, const adv_csg_node* n)
         adv_box3 b = w->primitive_bounds[n->primitive];
         return adv_box3_is_empty(&b) ? adv_box3_empty() : b;
     }
-    case ADV_CSG_UNION:
-        return adv_box3_union(&w->boxes[n->left], &w->boxes[n->right]);
-    case ADV_CSG_INTERSECT:
-        return adv__box3_meet(&w->boxes[n->left], &w->boxes[n->right]);
-    case ADV_CSG_SUBTRACT:
-        break;
+    case ADV_CSG_UNION: return adv_box3_union(&w->boxes[n->left], &w->boxes[n->right]);
+    case ADV_CSG_INTERSECT: return adv__box3_meet(&w->boxes[n->left], &w->boxes[n->right]);
+    case ADV_CSG_SUBTRACT: break;
     }
     return w->boxes[n->left];
 }
@@ -96,9 +90,8 @@ static uint32_t append(work* w, adv_csg_node n)
     size_t need = w->count + 1;
     if (!adv__csg_reserve(w->allocator, (void**)&w->nodes, &w->capacity, need, sizeof *w->nodes,
                           ADV_CSG_MAX_NODES) ||
-        (w->primitive_bounds &&
-         !adv__csg_reserve(w->allocator, (void**)&w->boxes, &w->box_capacity, need,
-                           sizeof *w->boxes, ADV_CSG_MAX_NODES))) {
+        (w->primitive_bounds && !adv__csg_reserve(w->allocator, (void**)&w->boxes, &w->box_capacity,
+                                                  need, sizeof *w->boxes, ADV_CSG_MAX_NODES))) {
         set_error(w, ADV_ERR_OUT_OF_MEMORY);
         return ADV_CSG_NONE;
     }
@@ -175,7 +168,7 @@ static int match_rule(const work* w, uint32_t n)
     if (t->op != ADV_CSG_SUBTRACT && t->op != ADV_CSG_INTERSECT)
         return 0;
     adv_csg_op l = w->nodes[t->left].op, r = w->nodes[t->right].op;
-    static const int subtract_rules[4] = { 0, 1, 3, 5 };  /* by the right child's op */
+    static const int subtract_rules[4] = { 0, 1, 3, 5 }; /* by the right child's op */
     static const int intersect_rules[4] = { 0, 2, 4, 6 };
     if (t->op == ADV_CSG_SUBTRACT)
         return r != ADV_CSG_PRIMITIVE ? subtract_rules[r] : l == ADV_CSG_UNION ? 8 : 0;
@@ -185,7 +178,8 @@ static int match_rule(const work* w, uint32_t n)
 }
 
 /* A new node's content until the rule sets it. */
-static const adv_csg_node placeholder = { ADV_CSG_PRIMITIVE, EMPTY_SET, ADV_CSG_NONE, ADV_CSG_NONE };
+static const adv_csg_node placeholder = { ADV_CSG_PRIMITIVE, EMPTY_SET, ADV_CSG_NONE,
+                                          ADV_CSG_NONE };
 
 /* Rewrite node n by rule k. The child the rule takes apart (x op (y op z) or (x op y) op z)
  * is reused for the new inner node; rules 2, 3, 5, 8 and 9 use X or Z twice and copy it. */
@@ -238,19 +232,17 @@ static bool apply_rule(work* w, uint32_t n, int k)
         set_node(w, n, ADV_CSG_UNION, L, m);
         return true;
     }
-    default:
-        ADV_ASSERT(!"no such rule");
-        return false;
+    default: ADV_ASSERT(!"no such rule"); return false;
     }
 }
 
 /* ---- pruning ---------------------------------------------------------------------------- */
 
 typedef enum settled {
-    SETTLED_SAME,  /* n is an operator with both children kept; its box is current */
-    SETTLED_LEAF,  /* n is (now) a primitive or the empty set */
-    SETTLED_LEFT,  /* n now holds what its left child held */
-    SETTLED_RIGHT  /* n now holds what its right child held */
+    SETTLED_SAME, /* n is an operator with both children kept; its box is current */
+    SETTLED_LEAF, /* n is (now) a primitive or the empty set */
+    SETTLED_LEFT, /* n now holds what its left child held */
+    SETTLED_RIGHT /* n now holds what its right child held */
 } settled;
 
 static settled take_child(work* w, uint32_t n, uint32_t child, settled which)
@@ -279,7 +271,8 @@ static settled settle(work* w, uint32_t n)
         break;
     case ADV_CSG_INTERSECT:
         if (!adv_box3_overlap(bl, br)) { /* rule 1: delete the intersection */
-            w->nodes[n] = (adv_csg_node){ ADV_CSG_PRIMITIVE, EMPTY_SET, ADV_CSG_NONE, ADV_CSG_NONE };
+            w->nodes[n] =
+                (adv_csg_node){ ADV_CSG_PRIMITIVE, EMPTY_SET, ADV_CSG_NONE, ADV_CSG_NONE };
             w->boxes[n] = adv_box3_empty();
             return SETTLED_LEAF;
         }
@@ -288,8 +281,7 @@ static settled settle(work* w, uint32_t n)
         if (!adv_box3_overlap(bl, br)) /* rule 2: replace the subtraction by its left child */
             return take_child(w, n, t.left, SETTLED_LEFT);
         break;
-    case ADV_CSG_PRIMITIVE:
-        break;
+    case ADV_CSG_PRIMITIVE: break;
     }
     w->boxes[n] = node_box(w, &t);
     return SETTLED_SAME;
@@ -439,8 +431,8 @@ bool adv_csg_is_normal(const adv_csg_tree* t)
         }
         ADV_ASSERT(n->left < t->count && n->right < t->count);
         if (n->op != ADV_CSG_UNION)
-            normal = t->nodes[n->right].op == ADV_CSG_PRIMITIVE &&
-                     t->nodes[n->left].op != ADV_CSG_UNION;
+            normal =
+                t->nodes[n->right].op == ADV_CSG_PRIMITIVE && t->nodes[n->left].op != ADV_CSG_UNION;
         *(uint32_t*)adv__csg_stack_push_or_die(&s) = n->left;
         *(uint32_t*)adv__csg_stack_push_or_die(&s) = n->right;
     }

@@ -12,10 +12,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#define MAX_DEPTH 1000
+#define MAX_DEPTH  1000
 #define MAX_LENGTH ((size_t)1 << 20)
-#define SHOWN_NAME 40    /* characters of a long name quoted in a message */
-#define SHOWN_LIST 160   /* characters of the primitive list in a message */
+#define SHOWN_NAME 40  /* characters of a long name quoted in a message */
+#define SHOWN_LIST 160 /* characters of the primitive list in a message */
 
 typedef struct parser {
     const char* s;
@@ -28,18 +28,12 @@ typedef struct parser {
     adv_result error; /* ADV_OK until the first error, which is logged once */
 } parser;
 
-static bool is_space(char c)
-{
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-}
+static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 static bool is_name_start(char c)
 {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
 }
-static bool is_name_char(char c)
-{
-    return is_name_start(c) || (c >= '0' && c <= '9') || c == '.';
-}
+static bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '.'; }
 
 static void skip_space(parser* p)
 {
@@ -240,8 +234,11 @@ adv_result adv_csg_parse(adv_csg_tree* out, const char* expr, const char* const*
 {
     ADV_ASSERT(out && expr && (names || name_count == 0));
     adv_csg_tree_init(out, allocator);
-    parser p = { .s = expr, .len = strnlen(expr, MAX_LENGTH + 1), .names = names,
-                 .name_count = name_count, .label = label ? label : "CSG expression",
+    parser p = { .s = expr,
+                 .len = strnlen(expr, MAX_LENGTH + 1),
+                 .names = names,
+                 .name_count = name_count,
+                 .label = label ? label : "CSG expression",
                  .out = out };
     if (p.len > MAX_LENGTH) {
         adv_logf(ADV_LOG_ERROR, "%s: the expression is longer than %zu bytes (1 MiB)", p.label,

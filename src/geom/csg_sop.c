@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define HUGE_EXTENT 1e30f       /* "everything": the bounds of a partial when none are given */
-#define MAX_ITEMS ((size_t)UINT32_MAX) /* terms, products, partials, trims */
+#define HUGE_EXTENT 1e30f /* "everything": the bounds of a partial when none are given */
+#define MAX_ITEMS   ((size_t)UINT32_MAX) /* terms, products, partials, trims */
 
 static int compare_terms(const void* pa, const void* pb)
 {
@@ -138,7 +138,7 @@ typedef struct sop_build {
     size_t spine_capacity;
     struct ranked_term* ranked; /* scratch: the current product's terms, sorted */
     size_t ranked_capacity;
-    uint8_t* keep;       /* scratch: per term of the current product */
+    uint8_t* keep; /* scratch: per term of the current product */
     size_t keep_capacity;
     item_set products;
 } sop_build;
@@ -155,7 +155,8 @@ static bool product_equal(const void* ctx, uint32_t a, uint32_t b)
     const sop_build* s = ctx;
     const adv_csg_product* pa = &s->out->products[a];
     const adv_csg_product* pb = &s->out->products[b];
-    return pa->count == pb->count && same_terms(s->canon + pa->first, s->canon + pb->first, pa->count);
+    return pa->count == pb->count &&
+           same_terms(s->canon + pa->first, s->canon + pb->first, pa->count);
 }
 
 static bool append_term(sop_build* s, adv_csg_term t)
@@ -176,7 +177,8 @@ static bool read_product(sop_build* s, const adv_csg_tree* t, uint32_t q)
         const adv_csg_node* n = &t->nodes[q];
         if (!grow(&s->b, &s->spine, &s->spine_capacity, depth + 1, sizeof *s->spine))
             return false;
-        s->spine[depth++] = (adv_csg_term){ t->nodes[n->right].primitive, n->op == ADV_CSG_SUBTRACT };
+        s->spine[depth++] =
+            (adv_csg_term){ t->nodes[n->right].primitive, n->op == ADV_CSG_SUBTRACT };
         q = n->left;
     }
     if (!append_term(s, (adv_csg_term){ t->nodes[q].primitive, false }))
@@ -283,7 +285,8 @@ static void read_sum(sop_build* s, const adv_csg_tree* t)
     adv__csg_stack_free(&st);
 }
 
-adv_result adv_csg_sop_from_tree(adv_csg_sop* out, const adv_csg_tree* t, const adv_allocator* allocator)
+adv_result adv_csg_sop_from_tree(adv_csg_sop* out, const adv_csg_tree* t,
+                                 const adv_allocator* allocator)
 {
     ADV_ASSERT(out && t);
     *out = (adv_csg_sop){ .allocator = allocator };
@@ -431,7 +434,8 @@ static void add_partial(partial_build* s, const adv_csg_term* terms, size_t coun
     memcpy(s->canon + first, o->trims + first, n * sizeof *s->canon);
     qsort(s->canon + first, n, sizeof *s->canon, compare_terms);
     uint32_t layers = convexity[tt.primitive] ? convexity[tt.primitive] : 1;
-    o->partials[o->count] = (adv_csg_partial){ tt.primitive, tt.complement, layers, first, n, bounds };
+    o->partials[o->count] =
+        (adv_csg_partial){ tt.primitive, tt.complement, layers, first, n, bounds };
     bool seen = item_set_seen(&s->partials, &s->b, (uint32_t)o->count);
     if (s->b.error == ADV_OK && !seen) {
         o->count++;
@@ -439,12 +443,14 @@ static void add_partial(partial_build* s, const adv_csg_term* terms, size_t coun
     }
 }
 
-adv_result adv_csg_partials_build(adv_csg_partials* out, const adv_csg_sop* sop, const uint32_t* convexity,
-                                  const adv_box3* primitive_bounds, const adv_allocator* allocator)
+adv_result adv_csg_partials_build(adv_csg_partials* out, const adv_csg_sop* sop,
+                                  const uint32_t* convexity, const adv_box3* primitive_bounds,
+                                  const adv_allocator* allocator)
 {
     ADV_ASSERT(out && sop && (convexity || sop->product_count == 0));
     *out = (adv_csg_partials){ .allocator = allocator };
-    partial_build s = { .b = { allocator, ADV_OK }, .out = out,
+    partial_build s = { .b = { allocator, ADV_OK },
+                        .out = out,
                         .primitive_bounds = primitive_bounds };
     s.partials = (item_set){ .hash = partial_hash, .equal = partial_equal, .ctx = &s };
     for (size_t p = 0; p < sop->product_count && s.b.error == ADV_OK; p++) {

@@ -35,8 +35,11 @@ bool adv__csg_reserve(const adv_allocator* a, void** array, size_t* capacity, si
 void adv__csg_stack_init(adv__csg_stack* s, size_t elem, void* storage, size_t storage_count,
                          const adv_allocator* allocator)
 {
-    *s = (adv__csg_stack){ .data = storage, .capacity = storage_count, .elem = elem,
-                           .storage = storage, .allocator = allocator };
+    *s = (adv__csg_stack){ .data = storage,
+                           .capacity = storage_count,
+                           .elem = elem,
+                           .storage = storage,
+                           .allocator = allocator };
 }
 
 void adv__csg_stack_free(adv__csg_stack* s)
@@ -124,9 +127,8 @@ adv_result adv_csg_tree_copy(adv_csg_tree* dst, const adv_csg_tree* src)
 {
     ADV_ASSERT(dst && src && dst != src);
     adv_csg_tree_init(dst, src->allocator);
-    if (src->count &&
-        !adv__csg_reserve(dst->allocator, (void**)&dst->nodes, &dst->capacity, src->count,
-                          sizeof *dst->nodes, ADV_CSG_MAX_NODES)) {
+    if (src->count && !adv__csg_reserve(dst->allocator, (void**)&dst->nodes, &dst->capacity,
+                                        src->count, sizeof *dst->nodes, ADV_CSG_MAX_NODES)) {
         adv_logf(ADV_LOG_ERROR, "CSG tree: out of memory copying %zu nodes", src->count);
         return ADV_ERR_OUT_OF_MEMORY;
     }

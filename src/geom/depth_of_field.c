@@ -50,10 +50,7 @@ size_t adv_dof_disc_compute(adv_dof_offset* dst, size_t capacity, size_t n)
 
 /* ---- the camera ------------------------------------------------------------------------ */
 
-static bool finite_positive(double v)
-{
-    return isfinite(v) && v > 0.0;
-}
+static bool finite_positive(double v) { return isfinite(v) && v > 0.0; }
 
 static adv_result invalid(const char* fn, const char* field, double value, const char* need)
 {
@@ -99,8 +96,10 @@ static adv_result check_window(const adv_dof_desc* d, const char* fn)
 static adv_result check_desc(const adv_dof_desc* d, const char* fn)
 {
     if ((unsigned)d->projection >= ADV_DOF_PROJECTION_COUNT) {
-        adv_logf(ADV_LOG_ERROR, "%s: projection %d: need ADV_DOF_PERSPECTIVE or "
-                 "ADV_DOF_FRUSTUM", fn, (int)d->projection);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: projection %d: need ADV_DOF_PERSPECTIVE or "
+                 "ADV_DOF_FRUSTUM",
+                 fn, (int)d->projection);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv_result r = check_window(d, fn);
@@ -136,10 +135,10 @@ adv_result adv_dof_sample_compute(adv_dof_sample* out, mat4 view, adv_dof_offset
     /* accFrustum with an eye offset: the eye translation and the shear that keeps the
      * window at distance focus in place. The viewport size only scales pixel jitter (0). */
     mat4 eye_shift;
-    adv_jitter_frustum(s.projection, eye_shift, w[0], w[1], w[2], w[3], desc->znear,
-                       desc->zfar, &(adv_jitter_desc){ .width = 1, .height = 1,
-                                                       .eyedx = s.eye_x, .eyedy = s.eye_y,
-                                                       .focus = desc->focus });
+    adv_jitter_frustum(
+        s.projection, eye_shift, w[0], w[1], w[2], w[3], desc->znear, desc->zfar,
+        &(adv_jitter_desc){
+            .width = 1, .height = 1, .eyedx = s.eye_x, .eyedy = s.eye_y, .focus = desc->focus });
     adv_matrix_mul(s.view, eye_shift, view);
     *out = s;
     return ADV_OK;
@@ -161,7 +160,7 @@ adv_result adv_dof_coc_pixels(const adv_dof_desc* desc, double distance, double*
     double w[4];
     base_window(desc, w);
     double pixels_per_unit_at_focus = desc->width * desc->znear / ((w[1] - w[0]) * desc->focus);
-    *diameter = 2.0 * desc->aperture * fabs(distance - desc->focus) / distance *
-                pixels_per_unit_at_focus;
+    *diameter =
+        2.0 * desc->aperture * fabs(distance - desc->focus) / distance * pixels_per_unit_at_focus;
     return ADV_OK;
 }

@@ -13,8 +13,8 @@ static bool is_perspective(const adv_depth_desc* d)
 static adv_result check_planes(const adv_depth_desc* d, const char* fn)
 {
     if (!isfinite(d->znear) || !isfinite(d->zfar) || d->znear <= 0.0 || d->zfar <= d->znear) {
-        adv_logf(ADV_LOG_ERROR, "%s: znear %g, zfar %g: need finite 0 < znear < zfar", fn,
-                 d->znear, d->zfar);
+        adv_logf(ADV_LOG_ERROR, "%s: znear %g, zfar %g: need finite 0 < znear < zfar", fn, d->znear,
+                 d->zfar);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -64,10 +64,7 @@ static double eye_length(const adv_depth_desc* d, double z1, double z2)
 }
 
 /* 2^bits - 1, exact in a double for bits <= 32. */
-static double step_count(const adv_depth_desc* d)
-{
-    return ldexp(1.0, (int)d->bits) - 1.0;
-}
+static double step_count(const adv_depth_desc* d) { return ldexp(1.0, (int)d->bits) - 1.0; }
 
 adv_result adv_depth_window_z(double* out, double distance, const adv_depth_desc* desc)
 {

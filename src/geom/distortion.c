@@ -38,10 +38,7 @@ static bool finite3(const double v[3])
 {
     return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
-static bool is_zero3(const double v[3])
-{
-    return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0;
-}
+static bool is_zero3(const double v[3]) { return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0; }
 /* clip = m * (p, 1), m a column-major GL matrix (&mat4[0][0]), evaluated in double. */
 static void clip_of(const float* m, const double p[3], double clip[4])
 {
@@ -73,8 +70,8 @@ static adv_distortion_camera camera_resolved(const adv_distortion_camera* c)
 static adv_result check_clip_range(double znear, double zfar, const char* fn, const char* who)
 {
     if (!isfinite(znear) || !isfinite(zfar) || znear <= 0.0 || zfar <= znear) {
-        adv_logf(ADV_LOG_ERROR, "%s: %s znear %g, zfar %g: need 0 < znear < zfar", fn, who,
-                 znear, zfar);
+        adv_logf(ADV_LOG_ERROR, "%s: %s znear %g, zfar %g: need 0 < znear < zfar", fn, who, znear,
+                 zfar);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -97,8 +94,8 @@ static adv_result check_camera(const adv_distortion_camera* c, const char* fn, c
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (!(sqrt(dot3(side, side)) > 1e-9 * reach)) {
-        adv_logf(ADV_LOG_ERROR, "%s: %s up (%g, %g, %g) is parallel to its line of sight", fn,
-                 who, c->up[0], c->up[1], c->up[2]);
+        adv_logf(ADV_LOG_ERROR, "%s: %s up (%g, %g, %g) is parallel to its line of sight", fn, who,
+                 c->up[0], c->up[1], c->up[2]);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (!(c->fovy_degrees > 0.0 && c->fovy_degrees < 180.0)) {
@@ -161,14 +158,18 @@ static adv_result flat_screen_frame(const adv_flat_screen* s, const char* fn, sc
     f->width = unit3(f->vr, across);
     f->height = unit3(f->vu, up);
     if (f->width <= 0.0 || f->height <= 0.0) {
-        adv_logf(ADV_LOG_ERROR, "%s: screen is degenerate: width %g, height %g (corners "
-                 "coincide)", fn, f->width, f->height);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: screen is degenerate: width %g, height %g (corners "
+                 "coincide)",
+                 fn, f->width, f->height);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     double c = dot3(f->vr, f->vu);
     if (fabs(c) > 1e-6) {
-        adv_logf(ADV_LOG_ERROR, "%s: screen corners make an angle of %g degrees at lower_left, "
-                 "not a rectangle's 90", fn, acos(fmax(-1.0, fmin(1.0, c))) / DEG);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: screen corners make an angle of %g degrees at lower_left, "
+                 "not a rectangle's 90",
+                 fn, acos(fmax(-1.0, fmin(1.0, c))) / DEG);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     cross3(f->vn, f->vr, f->vu);
@@ -211,10 +212,11 @@ adv_result adv_distortion_offaxis(adv_offaxis_view* out, const adv_offaxis_desc*
     sub3(vc, desc->screen.upper_left, desc->eye);
     double d = -dot3(va, f.vn);
     if (!(d > 1e-12 * (f.width + f.height))) {
-        adv_logf(ADV_LOG_ERROR, "%s: eye (%g, %g, %g) is %s the screen plane (distance %g); it "
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: eye (%g, %g, %g) is %s the screen plane (distance %g); it "
                  "must be in front, on the side of (lower_right - lower_left) x (upper_left - "
-                 "lower_left)", fn, desc->eye[0], desc->eye[1], desc->eye[2],
-                 d < 0.0 ? "behind" : "on", d);
+                 "lower_left)",
+                 fn, desc->eye[0], desc->eye[1], desc->eye[2], d < 0.0 ? "behind" : "on", d);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv_offaxis_view v;
@@ -291,8 +293,8 @@ void adv_keystone_apply(const adv_keystone* k, double x, double y, double st[2])
 }
 
 /* Every corner in front of the projector (clip w > znear): its NDC into corners_ndc. */
-static adv_result keystone_corners(const adv_flat_screen* s, mat4 vp, double znear,
-                                   const char* fn, double ndc[4][2])
+static adv_result keystone_corners(const adv_flat_screen* s, mat4 vp, double znear, const char* fn,
+                                   double ndc[4][2])
 {
     const double* given[3] = { s->lower_left, s->lower_right, s->upper_left };
     static const char* const names[4] = { "lower_left", "lower_right", "upper_left",
@@ -306,9 +308,10 @@ static adv_result keystone_corners(const adv_flat_screen* s, mat4 vp, double zne
                 p[a] = s->lower_right[a] + s->upper_left[a] - s->lower_left[a];
         clip_of(&vp[0][0], p, clip);
         if (!(clip[3] > znear)) {
-            adv_logf(ADV_LOG_ERROR, "%s: screen corner %s (%g, %g, %g) is behind the "
-                     "projector (depth %g, near plane %g)", fn, names[i], p[0], p[1], p[2],
-                     clip[3], znear);
+            adv_logf(ADV_LOG_ERROR,
+                     "%s: screen corner %s (%g, %g, %g) is behind the "
+                     "projector (depth %g, near plane %g)",
+                     fn, names[i], p[0], p[1], p[2], clip[3], znear);
             return ADV_ERR_INVALID_ARGUMENT;
         }
         ndc[i][0] = clip[0] / clip[3], ndc[i][1] = clip[1] / clip[3];
@@ -332,8 +335,10 @@ adv_result adv_distortion_keystone(adv_keystone* out, const adv_keystone_desc* d
     sub3(to_plane, desc->screen.lower_left, cam.position);
     double k_plane = dot3(f.vn, to_plane);
     if (!(k_plane < 0.0)) {
-        adv_logf(ADV_LOG_ERROR, "%s: projector (%g, %g, %g) is %s the screen plane; it must "
-                 "light its front", fn, cam.position[0], cam.position[1], cam.position[2],
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: projector (%g, %g, %g) is %s the screen plane; it must "
+                 "light its front",
+                 fn, cam.position[0], cam.position[1], cam.position[2],
                  k_plane > 0.0 ? "behind" : "in");
         return ADV_ERR_INVALID_ARGUMENT;
     }
@@ -356,8 +361,8 @@ adv_result adv_distortion_keystone(adv_keystone* out, const adv_keystone_desc* d
 typedef struct resolved_screen {
     adv_curved_screen s;
     double right[3];
-    double az;       /* extent, radians */
-    double lo, hi;   /* elevation (radians) or height range */
+    double az;     /* extent, radians */
+    double lo, hi; /* elevation (radians) or height range */
 } resolved_screen;
 
 static bool resolve_screen(const adv_curved_screen* in, resolved_screen* out)
@@ -393,8 +398,10 @@ adv_result adv_curved_screen_check(const adv_curved_screen* s, const char* fn)
 {
     ADV_ASSERT(s && fn);
     if ((unsigned)s->shape >= ADV_SCREEN_SHAPE_COUNT) {
-        adv_logf(ADV_LOG_ERROR, "%s: screen shape %d: need ADV_SCREEN_DOME or "
-                 "ADV_SCREEN_CYLINDER", fn, (int)s->shape);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: screen shape %d: need ADV_SCREEN_DOME or "
+                 "ADV_SCREEN_CYLINDER",
+                 fn, (int)s->shape);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (!finite3(s->centre) || !finite3(s->up) || !finite3(s->front))
@@ -411,11 +418,13 @@ adv_result adv_curved_screen_check(const adv_curved_screen* s, const char* fn)
                  rs.s.azimuth_degrees);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    if (s->shape == ADV_SCREEN_DOME &&
-        !(rs.s.elevation_min_degrees >= -90.0 && rs.s.elevation_min_degrees <
-          rs.s.elevation_max_degrees && rs.s.elevation_max_degrees <= 90.0)) {
-        adv_logf(ADV_LOG_ERROR, "%s: dome elevation %g .. %g degrees: need -90 <= min < max <= "
-                 "90", fn, rs.s.elevation_min_degrees, rs.s.elevation_max_degrees);
+    if (s->shape == ADV_SCREEN_DOME && !(rs.s.elevation_min_degrees >= -90.0 &&
+                                         rs.s.elevation_min_degrees < rs.s.elevation_max_degrees &&
+                                         rs.s.elevation_max_degrees <= 90.0)) {
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: dome elevation %g .. %g degrees: need -90 <= min < max <= "
+                 "90",
+                 fn, rs.s.elevation_min_degrees, rs.s.elevation_max_degrees);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (s->shape == ADV_SCREEN_CYLINDER &&
@@ -524,8 +533,8 @@ static adv_result grid_size(uint32_t* columns, uint32_t* rows, const char* fn)
     if (*rows == 0)
         *rows = DEFAULT_GRID;
     if (*columns > MAX_GRID || *rows > MAX_GRID) {
-        adv_logf(ADV_LOG_ERROR, "%s: grid %u x %u: at most %d x %d cells", fn,
-                 (unsigned)*columns, (unsigned)*rows, MAX_GRID, MAX_GRID);
+        adv_logf(ADV_LOG_ERROR, "%s: grid %u x %u: at most %d x %d cells", fn, (unsigned)*columns,
+                 (unsigned)*rows, MAX_GRID, MAX_GRID);
         return ADV_ERR_LIMIT;
     }
     return ADV_OK;
@@ -554,7 +563,8 @@ static void place_vertex(const grid_setup* g, double u, double v, grid_vertex* o
     if (!out->placed)
         return;
     out->ndc[0] = (float)(pc[0] / pc[3]), out->ndc[1] = (float)(pc[1] / pc[3]);
-    out->st[0] = (float)(0.5 * oc[0] / oc[3] + 0.5), out->st[1] = (float)(0.5 * oc[1] / oc[3] + 0.5);
+    out->st[0] = (float)(0.5 * oc[0] / oc[3] + 0.5),
+    out->st[1] = (float)(0.5 * oc[1] / oc[3] + 0.5);
 }
 
 static bool cell_placed(const grid_vertex* verts, uint32_t stride, uint32_t i, uint32_t j)
@@ -640,7 +650,8 @@ static adv_result build_from_vertices(adv_mesh* dst, grid_vertex* verts, const g
     size_t cells = number_vertices(verts, g, remap, &used);
     adv_result r = ADV_OK;
     if (cells == 0) {
-        adv_logf(ADV_LOG_ERROR, "%s: no cell of the %u x %u grid lies in front of both the "
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: no cell of the %u x %u grid lies in front of both the "
                  "projector and the observer (is one of them pointing away from the screen?)",
                  fn, (unsigned)g->columns, (unsigned)g->rows);
         r = ADV_ERR_INVALID_ARGUMENT;
@@ -678,8 +689,8 @@ adv_result adv_warp_grid_build(adv_mesh* dst, const adv_warp_grid_desc* desc,
     return r;
 }
 
-adv_result adv_curved_screen_mesh(adv_mesh* dst, const adv_curved_screen* screen,
-                                  uint32_t columns, uint32_t rows, const adv_allocator* allocator)
+adv_result adv_curved_screen_mesh(adv_mesh* dst, const adv_curved_screen* screen, uint32_t columns,
+                                  uint32_t rows, const adv_allocator* allocator)
 {
     ADV_ASSERT(dst && screen);
     const char* fn = "adv_curved_screen_mesh";
@@ -692,8 +703,7 @@ adv_result adv_curved_screen_mesh(adv_mesh* dst, const adv_curved_screen* screen
     resolve_screen(screen, &rs);
     size_t stride = (size_t)columns + 1, cells = (size_t)columns * rows;
     adv_mesh m;
-    r = adv_mesh_init(&m, stride * (rows + 1), ADV_MESH_TEXCOORDS, 2 * cells, 6 * cells,
-                      allocator);
+    r = adv_mesh_init(&m, stride * (rows + 1), ADV_MESH_TEXCOORDS, 2 * cells, 6 * cells, allocator);
     if (r != ADV_OK)
         return r;
     for (uint32_t j = 0; j <= rows; j++)

@@ -69,8 +69,8 @@ void adv_matrix_rotate(mat4 dst, float angle_degrees, float x, float y, float z)
         double cross[3][3] = { { 0, u[2], -u[1] }, { -u[2], 0, u[0] }, { u[1], -u[0], 0 } };
         for (int col = 0; col < 3; col++)
             for (int row = 0; row < 3; row++)
-                m[col][row] = u[row] * u[col] * (1.0 - c) + (row == col ? c : 0.0) +
-                              s * cross[col][row];
+                m[col][row] =
+                    u[row] * u[col] * (1.0 - c) + (row == col ? c : 0.0) + s * cross[col][row];
     }
     store(dst, m);
 }
@@ -92,8 +92,8 @@ void adv_matrix_frustum(mat4 dst, double left, double right, double bottom, doub
     store(dst, m);
 }
 
-void adv_matrix_ortho(mat4 dst, double left, double right, double bottom, double top,
-                      double znear, double zfar)
+void adv_matrix_ortho(mat4 dst, double left, double right, double bottom, double top, double znear,
+                      double zfar)
 {
     ADV_ASSERT(dst);
     ADV_ASSERT(left != right && bottom != top && znear != zfar);
@@ -108,8 +108,7 @@ void adv_matrix_ortho(mat4 dst, double left, double right, double bottom, double
     store(dst, m);
 }
 
-void adv_matrix_perspective(mat4 dst, double fovy_degrees, double aspect, double znear,
-                            double zfar)
+void adv_matrix_perspective(mat4 dst, double fovy_degrees, double aspect, double znear, double zfar)
 {
     ADV_ASSERT(fovy_degrees > 0.0 && fovy_degrees < 180.0 && aspect > 0.0);
     /* GLU writes f = cot(fovy / 2) into the diagonal; as a frustum that is the symmetric
@@ -134,8 +133,7 @@ static void cross3(const double a[3], const double b[3], double out[3])
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-void adv_matrix_look_at(mat4 dst, const double eye[3], const double center[3],
-                        const double up[3])
+void adv_matrix_look_at(mat4 dst, const double eye[3], const double center[3], const double up[3])
 {
     ADV_ASSERT(dst && eye && center && up);
     double f[3] = { center[0] - eye[0], center[1] - eye[1], center[2] - eye[2] };
@@ -251,8 +249,7 @@ void adv_matrix_stack_translate(adv_matrix_stack* s, float x, float y, float z)
     adv_matrix_stack_mult(s, m);
 }
 
-void adv_matrix_stack_rotate(adv_matrix_stack* s, float angle_degrees, float x, float y,
-                             float z)
+void adv_matrix_stack_rotate(adv_matrix_stack* s, float angle_degrees, float x, float y, float z)
 {
     mat4 m;
     adv_matrix_rotate(m, angle_degrees, x, y, z);

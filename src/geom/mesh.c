@@ -21,8 +21,10 @@ adv_result adv_mesh_init(adv_mesh* m, size_t vertex_count, uint32_t attribs, siz
     ADV_ASSERT(m);
     *m = (adv_mesh){ .allocator = allocator };
     if (vertex_count > MAX_COUNT || face_count > MAX_COUNT || index_count > MAX_COUNT) {
-        adv_logf(ADV_LOG_ERROR, "mesh of %zu vertices, %zu faces and %zu indices exceeds the "
-                 "limit of %zu each", vertex_count, face_count, index_count, MAX_COUNT);
+        adv_logf(ADV_LOG_ERROR,
+                 "mesh of %zu vertices, %zu faces and %zu indices exceeds the "
+                 "limit of %zu each",
+                 vertex_count, face_count, index_count, MAX_COUNT);
         return ADV_ERR_LIMIT;
     }
     bool ok = true;
@@ -91,8 +93,8 @@ adv_result adv_mesh_copy(adv_mesh* dst, const adv_mesh* src, const adv_allocator
 {
     ADV_ASSERT(dst && src && dst != src);
     size_t n_idx = src->face_offsets ? src->face_offsets[src->face_count] : 0;
-    adv_result r = adv_mesh_init(dst, src->vertex_count, adv_mesh_attribs_of(src),
-                                 src->face_count, n_idx, allocator);
+    adv_result r = adv_mesh_init(dst, src->vertex_count, adv_mesh_attribs_of(src), src->face_count,
+                                 n_idx, allocator);
     if (r != ADV_OK)
         return r;
     adv_mesh_copy_vertices(dst, src, src->vertex_count);
@@ -148,8 +150,8 @@ adv_result adv_mesh_validate(const adv_mesh* m, const char* name)
     for (size_t f = 0; f < m->face_count; f++) {
         uint32_t begin = m->face_offsets[f], end = m->face_offsets[f + 1];
         if (end < begin || end - begin < 3) {
-            adv_logf(ADV_LOG_ERROR, "%s: face %zu has %ld vertices; a face needs at least 3",
-                     name, f, (long)end - (long)begin);
+            adv_logf(ADV_LOG_ERROR, "%s: face %zu has %ld vertices; a face needs at least 3", name,
+                     f, (long)end - (long)begin);
             return ADV_ERR_FORMAT;
         }
         for (uint32_t k = begin; k < end; k++)

@@ -84,21 +84,20 @@ void adv__components_closed(const adv__edges* e, const adv__components* c, uint8
 
 typedef void (*adv__box_fn)(void* user, size_t item, double lo[3], double hi[3]);
 /* Return true to stop the walk. t0..t1: the part of the segment (0..1) inside the cell. */
-typedef bool (*adv__cell_fn)(void* user, const uint32_t* items, size_t count, double t0,
-                             double t1);
+typedef bool (*adv__cell_fn)(void* user, const uint32_t* items, size_t count, double t0, double t1);
 
 typedef struct adv__grid_slot {
-    uint64_t key;         /* packed cell coordinates + 1; 0: empty */
+    uint64_t key; /* packed cell coordinates + 1; 0: empty */
     uint32_t cell;
 } adv__grid_slot;
 
 typedef struct adv__grid {
     double origin[3];
-    double cell;          /* edge length of a cell */
-    size_t slot_mask;     /* hash slots - 1 */
+    double cell;      /* edge length of a cell */
+    size_t slot_mask; /* hash slots - 1 */
     adv__grid_slot* slots;
     size_t cell_count;
-    uint32_t* offsets;    /* cell_count + 1 */
+    uint32_t* offsets; /* cell_count + 1 */
     uint32_t* items;
     const adv_allocator* allocator;
 } adv__grid;
@@ -113,8 +112,8 @@ void adv__grid_free(adv__grid* g);
 
 /* Visit the cells along p0 -> p1 in order (both inside the grid's box), calling fn with the
  * items of each non-empty one. */
-void adv__grid_segment(const adv__grid* g, const double p0[3], const double p1[3],
-                       adv__cell_fn fn, void* user);
+void adv__grid_segment(const adv__grid* g, const double p0[3], const double p1[3], adv__cell_fn fn,
+                       void* user);
 
 /* ---- shared geometry -------------------------------------------------------------------- */
 

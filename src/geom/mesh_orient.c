@@ -21,10 +21,7 @@ static uint64_t splitmix(uint64_t* s)
     return z ^ (z >> 31);
 }
 
-static double uniform(uint64_t* s)
-{
-    return (double)(splitmix(s) >> 11) * 0x1p-53;
-}
+static double uniform(uint64_t* s) { return (double)(splitmix(s) >> 11) * 0x1p-53; }
 
 static void vload(const adv_mesh* m, uint32_t v, double p[3])
 {
@@ -53,10 +50,7 @@ typedef struct comp {
     double lo[3], hi[3], centre[3], diag;
 } comp;
 
-static double face_sign(const comp* c, uint32_t f)
-{
-    return c->flip[f] ? -1.0 : 1.0;
-}
+static double face_sign(const comp* c, uint32_t f) { return c->flip[f] ? -1.0 : 1.0; }
 
 static void comp_bounds(comp* c)
 {
@@ -148,18 +142,18 @@ static adv_orient_verdict volume_verdict(const comp* c, double* volume)
     }
     *volume = v;
     return fabs(v) > VOLUME_EPS * c->diag * c->diag * c->diag ? verdict_of(v)
-                                                             : ADV_ORIENT_UNDECIDED;
+                                                              : ADV_ORIENT_UNDECIDED;
 }
 
 /* ---- (b) open: the ray vote ------------------------------------------------------------- */
 
 typedef struct ray_ctx {
     const comp* c;
-    double o[3], dir[3];   /* the ray o + s dir, s >= 0 */
-    double s0, s1;         /* the part inside the grid box */
-    double best;           /* nearest hit so far */
+    double o[3], dir[3]; /* the ray o + s dir, s >= 0 */
+    double s0, s1;       /* the part inside the grid box */
+    double best;         /* nearest hit so far */
     uint32_t best_face;
-    double best_dot;       /* oriented normal . dir at the hit */
+    double best_dot; /* oriented normal . dir at the hit */
 } ray_ctx;
 
 static void face_box(void* user, size_t i, double lo[3], double hi[3])
@@ -291,9 +285,8 @@ static void sample_face(const adv_mesh* m, uint32_t f, double u, double v, doubl
     }
 }
 
-static adv_orient_verdict ray_verdict(const comp* c, const adv_mesh_orient_desc* d,
-                                      uint64_t seed, uint32_t* front, uint32_t* back,
-                                      adv_result* res)
+static adv_orient_verdict ray_verdict(const comp* c, const adv_mesh_orient_desc* d, uint64_t seed,
+                                      uint32_t* front, uint32_t* back, adv_result* res)
 {
     const adv_mesh* m = c->m;
     *front = *back = 0;
@@ -432,11 +425,15 @@ adv_result adv_mesh_orient(adv_mesh* m, const adv_mesh_orient_desc* desc,
     adv_mesh_orient_report rp = { 0 };
     rp.component_count = cc.count;
     for (size_t id = 0; id < cc.count; id++) {
-        comp c = { .m = m, .faces = cc.faces + cc.offsets[id],
-                   .count = cc.offsets[id + 1] - cc.offsets[id], .flip = flip };
+        comp c = { .m = m,
+                   .faces = cc.faces + cc.offsets[id],
+                   .count = cc.offsets[id + 1] - cc.offsets[id],
+                   .flip = flip };
         adv_mesh_orient_component info = {
-            .first_face = c.faces[0], .face_count = (uint32_t)c.count,
-            .inconsistent_edges = inconsistent[id], .closed = closed[id] != 0,
+            .first_face = c.faces[0],
+            .face_count = (uint32_t)c.count,
+            .inconsistent_edges = inconsistent[id],
+            .closed = closed[id] != 0,
             .orientable = inconsistent[id] == 0,
         };
         for (size_t i = 0; i < c.count; i++)

@@ -83,7 +83,7 @@ static void check_degenerate(const adv_mesh* m, double eps, adv_mesh_check_repor
 }
 
 typedef struct seam_key {
-    uint64_t key;   /* (lower class, higher class) of the end positions */
+    uint64_t key; /* (lower class, higher class) of the end positions */
     uint32_t edge;
 } seam_key;
 

@@ -35,7 +35,7 @@ typedef struct find_ctx {
     const adv_mesh* m;
     const uint32_t* verts; /* referenced vertices (grid items) */
     double eps;
-    uint32_t* stamp;       /* per vertex: edge + 1 when already tested against that edge */
+    uint32_t* stamp; /* per vertex: edge + 1 when already tested against that edge */
     /* the edge being walked */
     uint32_t edge, v0, v1, face;
     double p0[3], d[3], len2;
@@ -191,8 +191,8 @@ static int interpolate(const adv_mesh* m, uint32_t a, uint32_t b, double t, floa
         for (int i = 0; i < widths[k]; i++)
             out[n + i] = (float)((1.0 - t) * x[i] + t * y[i]);
         if (k == 0) {
-            double l = sqrt((double)out[0] * out[0] + (double)out[1] * out[1] +
-                            (double)out[2] * out[2]);
+            double l =
+                sqrt((double)out[0] * out[0] + (double)out[1] * out[1] + (double)out[2] * out[2]);
             for (int i = 0; l > 0.0 && i < 3; i++)
                 out[i] = (float)(out[i] / l);
         }
@@ -322,7 +322,8 @@ adv_result adv_mesh_fix_tjunctions(adv_mesh* dst, const adv_mesh* src,
     /* Per edge ranges: both lists are sorted by (v0, v1). */
     for (size_t i = 0, j = 0; i < e.edge_count; i++) {
         tj_begin[i] = (uint32_t)j;
-        while (j < tj.count && tj.items[j].v0 == e.edge_v[2 * i] && tj.items[j].v1 == e.edge_v[2 * i + 1])
+        while (j < tj.count && tj.items[j].v0 == e.edge_v[2 * i] &&
+               tj.items[j].v1 == e.edge_v[2 * i + 1])
             j++;
         tj_begin[i + 1] = (uint32_t)j;
     }
@@ -419,7 +420,8 @@ adv_result adv_mesh_fix_tjunctions(adv_mesh* dst, const adv_mesh* src,
                 dst->positions[3 * (size_t)cv + (size_t)k] =
                     (float)(((double)src->positions[3 * (size_t)tri[0] + (size_t)k] +
                              src->positions[3 * (size_t)tri[1] + (size_t)k] +
-                             src->positions[3 * (size_t)tri[2] + (size_t)k]) / 3.0);
+                             src->positions[3 * (size_t)tri[2] + (size_t)k]) /
+                            3.0);
             }
             if (av) {
                 float a0[9], a1[9], a2[9];

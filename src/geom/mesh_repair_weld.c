@@ -95,9 +95,9 @@ adv_result adv__weld_classes(const adv_mesh* m, double eps, bool positions_only,
         for (int dz = 0; dz <= (near[2] != 0); dz++)
             for (int dy = 0; dy <= (near[1] != 0); dy++)
                 for (int dx = 0; dx <= (near[0] != 0); dx++) {
-                    weld_slot_entry* e = weld_slot(&h, cell_key(c[0] + dx * near[0],
-                                                                c[1] + dy * near[1],
-                                                                c[2] + dz * near[2]));
+                    weld_slot_entry* e =
+                        weld_slot(&h, cell_key(c[0] + dx * near[0], c[1] + dy * near[1],
+                                               c[2] + dz * near[2]));
                     if (!home)
                         home = e; /* the first probe is v's own cell */
                     if (e->key == 0)
@@ -265,7 +265,8 @@ adv_result adv_mesh_weld(adv_mesh* dst, const adv_mesh* src, const adv_mesh_weld
         size_t kept = out_i - start;
         if (kept < 3) {
             out_i = start;
-            if (report && report->dropped_faces && rp.faces_dropped < report->dropped_faces_capacity)
+            if (report && report->dropped_faces &&
+                rp.faces_dropped < report->dropped_faces_capacity)
                 report->dropped_faces[rp.faces_dropped] = (uint32_t)f;
             rp.faces_dropped++;
             continue;

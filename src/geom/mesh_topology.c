@@ -214,7 +214,7 @@ void adv__components_closed(const adv__edges* e, const adv__components* c, uint8
 /* ---- sparse grid ------------------------------------------------------------------------ */
 
 #define GRID_BITS 21
-#define GRID_MAX ((1 << GRID_BITS) - 1)
+#define GRID_MAX  ((1 << GRID_BITS) - 1)
 
 static int64_t grid_coord(const adv__grid* g, double x, int k)
 {
@@ -287,8 +287,8 @@ static uint32_t grid_insert(adv__grid* g, uint64_t key)
     }
 }
 
-static void item_range(const adv__grid* g, adv__box_fn box, void* user, size_t i,
-                       int64_t lo[3], int64_t hi[3])
+static void item_range(const adv__grid* g, adv__box_fn box, void* user, size_t i, int64_t lo[3],
+                       int64_t hi[3])
 {
     double bl[3], bh[3];
     box(user, i, bl, bh);
@@ -383,8 +383,8 @@ oom:
     return ADV_ERR_OUT_OF_MEMORY;
 }
 
-void adv__grid_segment(const adv__grid* g, const double p0[3], const double p1[3],
-                       adv__cell_fn fn, void* user)
+void adv__grid_segment(const adv__grid* g, const double p0[3], const double p1[3], adv__cell_fn fn,
+                       void* user)
 {
     int64_t cur[3], left[3], step[3];
     double tmax[3], tdelta[3];

@@ -8,7 +8,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define NONE UINT32_MAX
+#define NONE         UINT32_MAX
 #define NON_MANIFOLD (UINT32_MAX - 1)
 
 /* ---- facet normals ------------------------------------------------------------------------ */
@@ -45,8 +45,7 @@ float adv_normal_quad(float dst[3], const float p0[3], const float p1[3], const 
     return store_unit(dst, z20 * y13 - y20 * z13, x20 * z13 - z20 * x13, y20 * x13 - x20 * y13);
 }
 
-float adv_normal_newell(float dst[3], const float* positions, const uint32_t* indices,
-                        size_t count)
+float adv_normal_newell(float dst[3], const float* positions, const uint32_t* indices, size_t count)
 {
     ADV_ASSERT(dst && positions && count >= 3);
     double n[3] = { 0, 0, 0 };
@@ -96,31 +95,31 @@ typedef struct edge {
 
 typedef struct scratch {
     const adv_allocator* a;
-    uint32_t* pid;         /* per vertex: position id (bit-identical positions share one) */
-    uint32_t* pos_vertex;  /* per position: its first vertex */
-    uint32_t* face_of;     /* per corner */
-    uint32_t* cpos;        /* per corner: its position, the next corner's, the previous one's */
+    uint32_t* pid;        /* per vertex: position id (bit-identical positions share one) */
+    uint32_t* pos_vertex; /* per position: its first vertex */
+    uint32_t* face_of;    /* per corner */
+    uint32_t* cpos;       /* per corner: its position, the next corner's, the previous one's */
     uint32_t* npos;
     uint32_t* ppos;
-    uint32_t* pos_first;   /* position -> corners (CSR) */
+    uint32_t* pos_first; /* position -> corners (CSR) */
     uint32_t* pos_corners;
-    float* fn;             /* per face: unit facet normal */
-    float* area;           /* per face: area (area weighting only) */
+    float* fn;   /* per face: unit facet normal */
+    float* area; /* per face: area (area weighting only) */
     edge* edges;
-    uint8_t* kind;         /* edge_kind per edge */
+    uint8_t* kind; /* edge_kind per edge */
     size_t edge_count;
-    uint8_t* hard_count;   /* per position, saturating at 2 */
-    uint8_t* open;         /* per position: a border or non-manifold edge touches it */
-    uint32_t* hard_other;  /* per position: the far end of its (only) hard edge */
-    uint32_t* cut_edge;    /* per position: the extra cut of step 4, or NONE */
+    uint8_t* hard_count;  /* per position, saturating at 2 */
+    uint8_t* open;        /* per position: a border or non-manifold edge touches it */
+    uint32_t* hard_other; /* per position: the far end of its (only) hard edge */
+    uint32_t* cut_edge;   /* per position: the extra cut of step 4, or NONE */
     float* cut_dot;
-    uint32_t* parent;      /* per corner: union-find, then the group id */
-    uint32_t* root_gid;    /* per corner root: group id */
-    float* acc;            /* per group: normal sum */
-    uint32_t* v_first;     /* vertex -> corners (CSR) */
+    uint32_t* parent;   /* per corner: union-find, then the group id */
+    uint32_t* root_gid; /* per corner root: group id */
+    float* acc;         /* per group: normal sum */
+    uint32_t* v_first;  /* vertex -> corners (CSR) */
     uint32_t* v_corners;
-    uint32_t* stamp;       /* per group */
-    uint32_t* new_id;      /* per group */
+    uint32_t* stamp;  /* per group */
+    uint32_t* new_id; /* per group */
 } scratch;
 
 #define SCRATCH_FREE(s, field) (adv_free((s)->a, (s)->field), (s)->field = NULL)
@@ -429,8 +428,7 @@ static size_t emit_vertices(scratch* s, const adv_mesh* m, adv_mesh* dst, uint32
                     memcpy(dst->positions + 3 * count, m->positions + 3 * v, 3 * sizeof(float));
                     memcpy(dst->normals + 3 * count, s->acc + 3 * (size_t)g, 3 * sizeof(float));
                     if (m->texcoords)
-                        memcpy(dst->texcoords + 2 * count, m->texcoords + 2 * v,
-                               2 * sizeof(float));
+                        memcpy(dst->texcoords + 2 * count, m->texcoords + 2 * v, 2 * sizeof(float));
                     if (m->colors)
                         memcpy(dst->colors + 4 * count, m->colors + 4 * v, 4 * sizeof(float));
                 }
@@ -589,8 +587,10 @@ adv_result adv_mesh_normals(adv_mesh* dst, const adv_mesh* src, const adv_normal
     return ADV_OK;
 
 out_of_memory:
-    adv_logf(ADV_LOG_ERROR, "adv_mesh_normals: out of memory for a mesh of %zu vertices and "
-             "%zu corners", m->vertex_count, corners);
+    adv_logf(ADV_LOG_ERROR,
+             "adv_mesh_normals: out of memory for a mesh of %zu vertices and "
+             "%zu corners",
+             m->vertex_count, corners);
     scratch_free(&s);
     *dst = (adv_mesh){ 0 };
     return ADV_ERR_OUT_OF_MEMORY;

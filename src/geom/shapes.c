@@ -140,8 +140,7 @@ static void sphere_vertices(const adv_shape_buffers* dst, const adv_sphere_desc*
             /* Exact 0 at both ends of the ring so the seam copies are bit-identical. */
             double u = i == d->slices ? 0.0 : 2.0 * M_PI * i / d->slices;
             sphere_vertex(dst, d->slices + (size_t)(j - 1) * cols + i, d->radius, cos(phi),
-                          sin(phi), u, (float)i / (float)d->slices,
-                          (float)j / (float)d->stacks);
+                          sin(phi), u, (float)i / (float)d->slices, (float)j / (float)d->stacks);
         }
     }
 }

@@ -26,8 +26,8 @@
 static adv_result init_triangles(adv_mesh* out, size_t vertices, size_t triangles,
                                  const adv_allocator* allocator)
 {
-    adv_result r = adv_mesh_init(out, vertices, ADV_MESH_NORMALS, triangles, 3 * triangles,
-                                 allocator);
+    adv_result r =
+        adv_mesh_init(out, vertices, ADV_MESH_NORMALS, triangles, 3 * triangles, allocator);
     if (r == ADV_OK)
         adv_mesh_set_uniform_faces(out, 3);
     return r;
@@ -104,8 +104,10 @@ static adv_result shape_mesh(adv_mesh* out, adv_shape_counts need, const adv_all
     adv_result r = init_triangles(out, need.vertices, need.indices / 3, allocator);
     if (r != ADV_OK)
         return r;
-    *dst = (adv_shape_buffers){ .positions = out->positions, .normals = out->normals,
-                                .vertex_capacity = need.vertices, .indices = out->indices,
+    *dst = (adv_shape_buffers){ .positions = out->positions,
+                                .normals = out->normals,
+                                .vertex_capacity = need.vertices,
+                                .indices = out->indices,
                                 .index_capacity = need.indices };
     return ADV_OK;
 }
@@ -130,8 +132,9 @@ adv_result adv_solid_torus(adv_mesh* out, float major, float minor, uint32_t sli
 {
     ADV_ASSERT(out && slices >= 3 && sides >= 3 && slices <= MAX_SEGMENTS && sides <= MAX_SEGMENTS);
     ADV_ASSERT(isfinite(major) && minor > 0.0f && minor < major);
-    adv_torus_desc d = { .major_radius = major, .minor_radius = minor, .rings = slices,
-                         .sides = sides };
+    adv_torus_desc d = {
+        .major_radius = major, .minor_radius = minor, .rings = slices, .sides = sides
+    };
     adv_shape_buffers dst;
     adv_result r = shape_mesh(out, adv_shape_torus_bound(&d), allocator, &dst);
     if (r != ADV_OK)

@@ -81,7 +81,8 @@ static polygon cap_polygon(const cut_box* c, const float n[3])
         for (int k = 0; k < 3; k++)
             centre[k] += poly.p[i][k] / poly.n;
     /* A basis (e1, e2) of the plane with e1 x e2 = -n: counter-clockwise seen from outside. */
-    double e1[3], e2[3], ref[3] = { fabs(n[0]) < 0.9 ? 1.0 : 0.0, fabs(n[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
+    double e1[3], e2[3],
+        ref[3] = { fabs(n[0]) < 0.9 ? 1.0 : 0.0, fabs(n[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
     e1[0] = ref[1] * n[2] - ref[2] * n[1];
     e1[1] = ref[2] * n[0] - ref[0] * n[2];
     e1[2] = ref[0] * n[1] - ref[1] * n[0];
@@ -90,8 +91,10 @@ static polygon cap_polygon(const cut_box* c, const float n[3])
     e2[2] = e1[0] * n[1] - e1[1] * n[0];
     double angle[MAX_POLY];
     for (int i = 0; i < poly.n; i++) {
-        double d[3] = { poly.p[i][0] - centre[0], poly.p[i][1] - centre[1], poly.p[i][2] - centre[2] };
-        angle[i] = atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
+        double d[3] = { poly.p[i][0] - centre[0], poly.p[i][1] - centre[1],
+                        poly.p[i][2] - centre[2] };
+        angle[i] = atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2],
+                         d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
     }
     for (int i = 1; i < poly.n; i++) /* insertion sort by angle */
         for (int j = i; j > 0 && angle[j - 1] > angle[j]; j--) {
@@ -148,9 +151,11 @@ adv_result adv_solid_halfspace(adv_mesh* out, const adv_box3* box, const float p
 {
     ADV_ASSERT(out && box && plane);
     *out = (adv_mesh){ 0 };
-    double nlen = sqrt((double)plane[0] * plane[0] + (double)plane[1] * plane[1] + (double)plane[2] * plane[2]);
+    double nlen = sqrt((double)plane[0] * plane[0] + (double)plane[1] * plane[1] +
+                       (double)plane[2] * plane[2]);
     if (!(nlen > 0) || !isfinite(nlen) || !isfinite(plane[3])) {
-        adv_logf(ADV_LOG_ERROR, "clip plane %g,%g,%g,%g: the normal (a, b, c) must be finite and non-zero",
+        adv_logf(ADV_LOG_ERROR,
+                 "clip plane %g,%g,%g,%g: the normal (a, b, c) must be finite and non-zero",
                  plane[0], plane[1], plane[2], plane[3]);
         return ADV_ERR_INVALID_ARGUMENT;
     }
@@ -161,12 +166,13 @@ adv_result adv_solid_halfspace(adv_mesh* out, const adv_box3* box, const float p
         for (int k = 0; k < 3; k++)
             c.corner[i][k] = (i >> k) & 1 ? box->max[k] : box->min[k];
         c.side[i] = (plane[0] * (double)c.corner[i][0] + plane[1] * (double)c.corner[i][1] +
-                     plane[2] * (double)c.corner[i][2] + plane[3]) / nlen;
+                     plane[2] * (double)c.corner[i][2] + plane[3]) /
+                    nlen;
         kept += c.side[i] >= 0;
     }
     if (kept == 0) {
-        adv_logf(ADV_LOG_ERROR, "clip plane %g,%g,%g,%g keeps nothing of the scene", plane[0], plane[1],
-                 plane[2], plane[3]);
+        adv_logf(ADV_LOG_ERROR, "clip plane %g,%g,%g,%g keeps nothing of the scene", plane[0],
+                 plane[1], plane[2], plane[3]);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     polygon faces[7];
@@ -193,7 +199,8 @@ adv_result adv_solid_halfspace(adv_mesh* out, const adv_box3* box, const float p
         vertices += (size_t)faces[i].n;
         triangles += (size_t)faces[i].n - 2;
     }
-    adv_result r = adv_mesh_init(out, vertices, ADV_MESH_NORMALS, triangles, 3 * triangles, allocator);
+    adv_result r =
+        adv_mesh_init(out, vertices, ADV_MESH_NORMALS, triangles, 3 * triangles, allocator);
     if (r != ADV_OK)
         return r;
     adv_mesh_set_uniform_faces(out, 3);

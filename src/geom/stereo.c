@@ -5,10 +5,7 @@
 
 #include <math.h>
 
-static bool positive_length(double v)
-{
-    return isfinite(v) && v > 0.0;
-}
+static bool positive_length(double v) { return isfinite(v) && v > 0.0; }
 
 /* Every length finite and > 0, znear < zfar, the method in range. One message names the
  * first field that is wrong. */
@@ -18,9 +15,12 @@ static adv_result check_desc(const adv_stereo_desc* d, const char* fn)
         const char* name;
         double value;
     } lengths[] = {
-        { "screen_width", d->screen_width },       { "screen_height", d->screen_height },
-        { "viewer_distance", d->viewer_distance }, { "iod", d->iod },
-        { "fusion_distance", d->fusion_distance }, { "znear", d->znear },
+        { "screen_width", d->screen_width },
+        { "screen_height", d->screen_height },
+        { "viewer_distance", d->viewer_distance },
+        { "iod", d->iod },
+        { "fusion_distance", d->fusion_distance },
+        { "znear", d->znear },
         { "zfar", d->zfar },
     };
     for (size_t i = 0; i < sizeof lengths / sizeof lengths[0]; i++)
@@ -30,13 +30,12 @@ static adv_result check_desc(const adv_stereo_desc* d, const char* fn)
             return ADV_ERR_INVALID_ARGUMENT;
         }
     if (d->zfar <= d->znear) {
-        adv_logf(ADV_LOG_ERROR, "%s: znear %g, zfar %g: need znear < zfar", fn, d->znear,
-                 d->zfar);
+        adv_logf(ADV_LOG_ERROR, "%s: znear %g, zfar %g: need znear < zfar", fn, d->znear, d->zfar);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if ((unsigned)d->method >= ADV_STEREO_METHOD_COUNT) {
-        adv_logf(ADV_LOG_ERROR, "%s: method %d: need ADV_STEREO_CORRECT or ADV_STEREO_TOE_IN",
-                 fn, (int)d->method);
+        adv_logf(ADV_LOG_ERROR, "%s: method %d: need ADV_STEREO_CORRECT or ADV_STEREO_TOE_IN", fn,
+                 (int)d->method);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;

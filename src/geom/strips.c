@@ -151,8 +151,7 @@ static adv_result check_faces(const adv_mesh* m, bool triangles_only, const char
     for (size_t f = 0; f < m->face_count; f++) {
         uint32_t b = m->face_offsets[f], e = m->face_offsets[f + 1];
         if (e < b || e - b < 3 || (triangles_only && e - b != 3)) {
-            adv_logf(ADV_LOG_ERROR, "%s: face %zu has %ld vertices; %s", what, f,
-                     (long)e - (long)b,
+            adv_logf(ADV_LOG_ERROR, "%s: face %zu has %ld vertices; %s", what, f, (long)e - (long)b,
                      triangles_only ? "strips need a triangle mesh (triangulate it first)"
                                     : "a face needs at least 3");
             return ADV_ERR_INVALID_ARGUMENT;
@@ -182,26 +181,26 @@ enum { USED = 1, WALKED = 2 }; /* strip_state.state bits */
 
 /* How a pass walks and which of the walks through a start it keeps (step 3). */
 typedef enum walk_rule {
-    RULE_SWAPS,    /* swaps allowed; the walk that saves most */
-    RULE_LONGEST,  /* sequential; the walk that saves most */
-    RULE_PARALLEL  /* sequential; no parity fix, then beside what is sealed (rank_walk) */
+    RULE_SWAPS,   /* swaps allowed; the walk that saves most */
+    RULE_LONGEST, /* sequential; the walk that saves most */
+    RULE_PARALLEL /* sequential; no parity fix, then beside what is sealed (rank_walk) */
 } walk_rule;
 
 typedef struct strip_state {
     const uint32_t* v;
     const uint32_t* nbr;
-    uint8_t* deg;           /* unused neighbours of each triangle */
-    uint8_t* state;         /* USED, WALKED (in the walk being built) */
-    uint32_t* bnext;        /* unused triangles in buckets by deg: doubly linked, newest first */
+    uint8_t* deg;    /* unused neighbours of each triangle */
+    uint8_t* state;  /* USED, WALKED (in the walk being built) */
+    uint32_t* bnext; /* unused triangles in buckets by deg: doubly linked, newest first */
     uint32_t* bprev;
     uint32_t head[4];
-    uint32_t* cur;          /* the walk being built, in strip order */
-    uint32_t* best;         /* the best walk so far for this start */
+    uint32_t* cur;  /* the walk being built, in strip order */
+    uint32_t* best; /* the best walk so far for this start */
     size_t count;
     walk_rule rule;
-    bool swaps;             /* rule == RULE_SWAPS */
+    bool swaps; /* rule == RULE_SWAPS */
     bool degenerate_join;
-    uint32_t ends[2];       /* the previous strip's end triangles, or NONE */
+    uint32_t ends[2]; /* the previous strip's end triangles, or NONE */
 } strip_state;
 
 static void bucket_remove(strip_state* s, uint32_t t)
@@ -395,14 +394,13 @@ static bool parity_swap(const strip_state* s, const uint32_t* path, size_t len, 
  * start) depends on the end and the position. So a path is counted once, forward (not at
  * all when sequential: no two turns alike), and each way of sending it costs that, its
  * parity and its join (the ADV_ASSERT after the written encode checks the one kept). */
-static strip_plan plan_strip(const strip_state* s, const uint32_t* path, size_t len,
-                             size_t written)
+static strip_plan plan_strip(const strip_state* s, const uint32_t* path, size_t len, size_t written)
 {
     size_t inner = len + 2; /* the indices without a parity swap */
     if (s->swaps && len > 2) {
         size_t sw = 0;
-        inner = encode(s, path, len, false, false, NULL, &sw) -
-                parity_swap(s, path, len, false, false);
+        inner =
+            encode(s, path, len, false, false, NULL, &sw) - parity_swap(s, path, len, false, false);
     }
     strip_plan best = { SIZE_MAX, false, false };
     for (int r = 0; r < (len > 1 ? 2 : 1); r++)
@@ -508,8 +506,7 @@ static void commit(strip_state* s, const uint32_t* path, size_t len)
 }
 
 /* The first index encode() writes for a path. */
-static uint32_t first_index(const strip_state* s, const uint32_t* path, size_t len,
-                            strip_plan plan)
+static uint32_t first_index(const strip_state* s, const uint32_t* path, size_t len, strip_plan plan)
 {
     uint32_t e = path[plan.reversed ? len - 1 : 0];
     const uint32_t* tv = s->v + 3 * (size_t)el_tri(e);
@@ -553,8 +550,7 @@ static size_t strips_pass(strip_state* s, walk_rule rule, uint32_t* dst, size_t 
         /* step 3: the three ways through t0 (edge pairs 0-1, 1-2, 2-0); keep the best */
         for (uint32_t k = 0; k < 3; k++) {
             uint32_t in0 = k, out0 = mod3(k + 1);
-            if (len && !available(s, s->nbr[3 * t0 + in0]) &&
-                !available(s, s->nbr[3 * t0 + out0]))
+            if (len && !available(s, s->nbr[3 * t0 + in0]) && !available(s, s->nbr[3 * t0 + out0]))
                 continue;
             size_t n = walk(s, t0, in0, out0);
             strip_plan p = plan_strip(s, s->cur, n, written);
@@ -683,12 +679,17 @@ adv_result adv_strips_build(uint32_t* dst, size_t dst_capacity, const adv_mesh* 
                         what);
     if (r == ADV_OK) {
         strip_state s = {
-            .v = v, .nbr = nbr, .deg = block + o_deg, .state = block + o_state,
+            .v = v,
+            .nbr = nbr,
+            .deg = block + o_deg,
+            .state = block + o_state,
             .bnext = (uint32_t*)(void*)(block + o_bnext),
             .bprev = (uint32_t*)(void*)(block + o_bprev),
             .head = { NONE, NONE, NONE, NONE },
-            .cur = (uint32_t*)(void*)(block + o_cur), .best = (uint32_t*)(void*)(block + o_best),
-            .count = count, .degenerate_join = d.join == ADV_STRIPS_JOIN_DEGENERATE,
+            .cur = (uint32_t*)(void*)(block + o_cur),
+            .best = (uint32_t*)(void*)(block + o_best),
+            .count = count,
+            .degenerate_join = d.join == ADV_STRIPS_JOIN_DEGENERATE,
             .ends = { NONE, NONE },
         };
         /* steps 2 to 5 once per rule, keeping the shortest result: with swaps for meshes
@@ -732,16 +733,16 @@ adv_result adv_strips_build(uint32_t* dst, size_t dst_capacity, const adv_mesh* 
 /* ---- fans --------------------------------------------------------------------------------- */
 
 typedef struct fan_state {
-    const uint32_t* v;      /* pool triangles */
+    const uint32_t* v; /* pool triangles */
     const uint32_t* nbr;
-    uint8_t* used;          /* per pool triangle */
+    uint8_t* used;             /* per pool triangle */
     const uint32_t* inc_start; /* triangles at vertex w: inc[inc_start[w] .. inc_start[w + 1]) */
-    const uint32_t* inc;    /* triangle << 2 | the vertex's corner */
-    uint32_t* valence;      /* unused pool triangles at each vertex */
-    uint32_t* vnext;        /* vertices in buckets by valence, doubly linked */
+    const uint32_t* inc;       /* triangle << 2 | the vertex's corner */
+    uint32_t* valence;         /* unused pool triangles at each vertex */
+    uint32_t* vnext;           /* vertices in buckets by valence, doubly linked */
     uint32_t* vprev;
-    uint32_t* vhead;        /* max_valence + 1 */
-    uint8_t* done;          /* a vertex already used as a centre */
+    uint32_t* vhead; /* max_valence + 1 */
+    uint8_t* done;   /* a vertex already used as a centre */
     uint32_t* dst;
     size_t written;
     adv_fans_stats* st;

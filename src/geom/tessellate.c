@@ -34,15 +34,11 @@ static double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static double len3(const double a[3])
-{
-    return sqrt(dot3(a, a));
-}
+static double len3(const double a[3]) { return sqrt(dot3(a, a)); }
 
 /* The unnormalised normal at corner p of the edges to next and prev: (next - p) x (prev - p),
  * the normal of the triangle (prev, p, next). */
-static void corner_normal(double out[3], const float prev[3], const float p[3],
-                          const float next[3])
+static void corner_normal(double out[3], const float prev[3], const float p[3], const float next[3])
 {
     double a[3], b[3];
     sub3(a, next, p);
@@ -52,9 +48,8 @@ static void corner_normal(double out[3], const float prev[3], const float p[3],
 
 /* ---- quads -------------------------------------------------------------------------------- */
 
-adv_quad_diagonal adv_quad_choose_diagonal(const float p0[3], const float p1[3],
-                                           const float p2[3], const float p3[3],
-                                           adv_quad_split method)
+adv_quad_diagonal adv_quad_choose_diagonal(const float p0[3], const float p1[3], const float p2[3],
+                                           const float p3[3], adv_quad_split method)
 {
     ADV_ASSERT(p0 && p1 && p2 && p3);
     ADV_ASSERT(method >= ADV_QUAD_SPLIT_DEFAULT && method <= ADV_QUAD_SPLIT_AREA);
@@ -148,8 +143,10 @@ adv_result adv_mesh_split_quads(adv_mesh* dst, const adv_mesh* src,
     for (size_t f = 0; f < src->face_count; f++) {
         uint32_t n = adv_mesh_face_size(src, f);
         if (n > 4 && !adv_polygon_is_convex(src->positions, adv_mesh_face(src, f), n)) {
-            adv_logf(ADV_LOG_ERROR, "face %zu (%u vertices) is not convex: triangulate with "
-                     "adv_mesh_triangulate", f, (unsigned)n);
+            adv_logf(ADV_LOG_ERROR,
+                     "face %zu (%u vertices) is not convex: triangulate with "
+                     "adv_mesh_triangulate",
+                     f, (unsigned)n);
             return ADV_ERR_UNSUPPORTED;
         }
     }
@@ -171,8 +168,9 @@ adv_result adv_mesh_split_quads(adv_mesh* dst, const adv_mesh* src,
         uint32_t n = adv_mesh_face_size(src, f);
         if (n == 4) {
             const float* p = src->positions;
-            adv_quad_diagonal diag = adv_quad_choose_diagonal(p + 3 * (size_t)q[0],
-                p + 3 * (size_t)q[1], p + 3 * (size_t)q[2], p + 3 * (size_t)q[3], method);
+            adv_quad_diagonal diag =
+                adv_quad_choose_diagonal(p + 3 * (size_t)q[0], p + 3 * (size_t)q[1],
+                                         p + 3 * (size_t)q[2], p + 3 * (size_t)q[3], method);
             uint32_t s = diag == ADV_QUAD_DIAGONAL_13 ? 1u : 0u;
             uint32_t a = q[s], b = q[s + 1], c = q[(s + 2) & 3], e = q[(s + 3) & 3];
             uint32_t tri[6] = { a, b, c, a, c, e };
@@ -253,8 +251,8 @@ static void polyhedron_build(polyhedron* ph, adv_sphere_base base)
 {
     memset(ph, 0, sizeof *ph);
     if (base == ADV_SPHERE_OCTAHEDRON) {
-        static const double oct[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 },
-                                          { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+        static const double oct[6][3] = { { 1, 0, 0 },  { -1, 0, 0 }, { 0, 1, 0 },
+                                          { 0, -1, 0 }, { 0, 0, 1 },  { 0, 0, -1 } };
         ph->nv = 6;
         memcpy(ph->v, oct, sizeof oct);
     } else {
@@ -363,8 +361,8 @@ static void polyhedron_vertices(const adv_shape_buffers* dst, const polyhedron* 
             for (uint32_t j = 1; j < i; j++) {
                 double w[3] = { n - i, i - j, j }, p[3];
                 for (int k = 0; k < 3; k++)
-                    p[k] = (w[0] * ph->v[c[0]][k] + w[1] * ph->v[c[1]][k] +
-                            w[2] * ph->v[c[2]][k]) / n;
+                    p[k] =
+                        (w[0] * ph->v[c[0]][k] + w[1] * ph->v[c[1]][k] + w[2] * ph->v[c[2]][k]) / n;
                 put_vertex(dst, grid_index(ph, f, n, i, j), p, radius);
             }
     }
@@ -375,10 +373,7 @@ typedef struct latlong {
     uint32_t slices, stacks;
 } latlong;
 
-static latlong latlong_of(uint32_t n)
-{
-    return (latlong){ .slices = 4 * n, .stacks = 2 * n };
-}
+static latlong latlong_of(uint32_t n) { return (latlong){ .slices = 4 * n, .stacks = 2 * n }; }
 
 static uint32_t ring_vertex(latlong g, uint32_t ring, uint32_t i)
 {
@@ -493,12 +488,13 @@ adv_result adv_sphere_subdivided_mesh(adv_mesh* dst, const adv_sphere_subdivided
         tris = 2 * (size_t)g.slices * (g.stacks - 1);
     else
         tris = (d.base == ADV_SPHERE_OCTAHEDRON ? 8 : 20) * n * n;
-    adv_result r = adv_mesh_init(dst, bound.vertices, ADV_MESH_NORMALS, tris, 3 * tris,
-                                 d.allocator);
+    adv_result r =
+        adv_mesh_init(dst, bound.vertices, ADV_MESH_NORMALS, tris, 3 * tris, d.allocator);
     if (r != ADV_OK)
         return r;
     adv_mesh_set_uniform_faces(dst, 3);
-    adv_shape_buffers vb = { .positions = dst->positions, .normals = dst->normals,
+    adv_shape_buffers vb = { .positions = dst->positions,
+                             .normals = dst->normals,
                              .vertex_capacity = dst->vertex_count };
     uint32_t* out = dst->indices;
 
@@ -515,8 +511,8 @@ adv_result adv_sphere_subdivided_mesh(adv_mesh* dst, const adv_sphere_subdivided
                 out = put_tri(out, a0, c1, c0);
             }
         for (uint32_t i = 0; i < g.slices; i++)
-            out = put_tri(out, ring_vertex(g, g.stacks - 1, i),
-                          ring_vertex(g, g.stacks - 1, i + 1), north);
+            out = put_tri(out, ring_vertex(g, g.stacks - 1, i), ring_vertex(g, g.stacks - 1, i + 1),
+                          north);
     } else {
         polyhedron ph;
         polyhedron_build(&ph, d.base);
@@ -527,9 +523,9 @@ adv_result adv_sphere_subdivided_mesh(adv_mesh* dst, const adv_sphere_subdivided
                 for (uint32_t j = 0; j <= i; j++) {
                     /* Upward (P(i,j) P(i+1,j) P(i+1,j+1)) and downward triangles, both
                      * counter-clockwise like the face (a, b, c) they lie in. */
-                    out = put_tri(out, grid_index(&ph, f, fn, i, j),
-                                  grid_index(&ph, f, fn, i + 1, j),
-                                  grid_index(&ph, f, fn, i + 1, j + 1));
+                    out =
+                        put_tri(out, grid_index(&ph, f, fn, i, j), grid_index(&ph, f, fn, i + 1, j),
+                                grid_index(&ph, f, fn, i + 1, j + 1));
                     if (j < i)
                         out = put_tri(out, grid_index(&ph, f, fn, i, j),
                                       grid_index(&ph, f, fn, i + 1, j + 1),

@@ -33,15 +33,18 @@ adv_tile_rect adv_tile_grid_tile(const adv_tile_grid* g, uint32_t column, uint32
     ADV_ASSERT(g && column < g->columns && row < g->rows);
     /* The course's guard: edges are integer multiples, never running sums. */
     uint64_t x = (uint64_t)column * g->tile_width, y = (uint64_t)row * g->tile_height;
-    return (adv_tile_rect){ .x = (int64_t)x, .y = (int64_t)y,
+    return (adv_tile_rect){ .x = (int64_t)x,
+                            .y = (int64_t)y,
                             .width = min_u32(g->tile_width, (uint32_t)(g->image_width - x)),
                             .height = min_u32(g->tile_height, (uint32_t)(g->image_height - y)) };
 }
 
 adv_tile_rect adv_tile_expand(adv_tile_rect r, uint32_t margin)
 {
-    return (adv_tile_rect){ .x = r.x - margin, .y = r.y - margin,
-                            .width = r.width + 2 * margin, .height = r.height + 2 * margin };
+    return (adv_tile_rect){ .x = r.x - margin,
+                            .y = r.y - margin,
+                            .width = r.width + 2 * margin,
+                            .height = r.height + 2 * margin };
 }
 
 /* The full range [lo, hi] at pixel edge e of n: one expression of the integer e, so tiles

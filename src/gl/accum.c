@@ -27,9 +27,9 @@ static void set_pass_state(blend_mode blend, bool all_channels)
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     if (blend == BLEND_ADD)
-        glBlendFunc(GL_ONE, GL_ONE);             /* src + dst */
+        glBlendFunc(GL_ONE, GL_ONE); /* src + dst */
     else
-        glBlendFunc(GL_ZERO, GL_SRC_COLOR);      /* 0 * src + dst * src */
+        glBlendFunc(GL_ZERO, GL_SRC_COLOR); /* 0 * src + dst * src */
 }
 
 /* ---- passes ------------------------------------------------------------------------------- */
@@ -45,14 +45,14 @@ typedef struct pass_desc {
     GLuint texture;
     int tex_w, tex_h;
     blend_mode blend;
-    bool all_channels;   /* false: the caller's colour mask applies (RETURN) */
+    bool all_channels; /* false: the caller's colour mask applies (RETURN) */
 } pass_desc;
 
 /* What a pass changes: everything but the pixel store, the clear values, the current
  * attributes and the draw buffers; of the texture units only unit 0. */
-#define PASS_GROUPS                                                                             \
-    (ADV__GL_FRAMEBUFFERS | ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX |                \
-     ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND |      \
+#define PASS_GROUPS                                                                                \
+    (ADV__GL_FRAMEBUFFERS | ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX |                  \
+     ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND |       \
      ADV__GL_RASTER)
 
 /* Saves and restores the state of the contract around the draw. */
@@ -94,9 +94,10 @@ static adv_result check_source(const adv_accum* a, GLuint src, const char* op, i
     adv__gl_state_restore(&saved);
     *w = tw, *h = th;
     if (tw < a->width || th < a->height) {
-        adv_logf(ADV_LOG_ERROR, "adv_accum_%s: source texture %u is %dx%d, smaller than the "
-                 "%dx%d accumulation buffer", op, (unsigned)src, (int)tw, (int)th, a->width,
-                 a->height);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_accum_%s: source texture %u is %dx%d, smaller than the "
+                 "%dx%d accumulation buffer",
+                 op, (unsigned)src, (int)tw, (int)th, a->width, a->height);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -113,8 +114,8 @@ static void check_ready(const adv_accum* a)
 static adv_result init_program(adv_program* p, const adv_shader_source* fs, const char* label,
                                GLint* u_value, GLint* u_uv_scale)
 {
-    adv_result r = adv_program_init(p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                            .fs = fs, .label = label });
+    adv_result r = adv_program_init(
+        p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert, .fs = fs, .label = label });
     if (r != ADV_OK)
         return r;
     *u_value = adv_program_uniform(p, "u_value");
@@ -132,12 +133,13 @@ static adv_result init_program(adv_program* p, const adv_shader_source* fs, cons
 
 static adv_result build(adv_accum* a)
 {
-    adv_result r = adv_target_init(&a->buffer, &(adv_target_desc){
-        .width = a->width, .height = a->height, .color = ADV_COLOR_RGBA32F,
-        .depth = ADV_DEPTH_NONE });
+    adv_result r = adv_target_init(&a->buffer, &(adv_target_desc){ .width = a->width,
+                                                                   .height = a->height,
+                                                                   .color = ADV_COLOR_RGBA32F,
+                                                                   .depth = ADV_DEPTH_NONE });
     if (r == ADV_OK)
-        r = init_program(&a->scale, &adv_glsl_accum_scale_frag, "adv_accum scale",
-                         &a->scale_value, &a->scale_uv_scale);
+        r = init_program(&a->scale, &adv_glsl_accum_scale_frag, "adv_accum scale", &a->scale_value,
+                         &a->scale_uv_scale);
     GLint unused = -1;
     if (r == ADV_OK)
         r = init_program(&a->constant, &adv_glsl_accum_const_frag, "adv_accum constant",
@@ -201,7 +203,7 @@ void adv_accum_clear(adv_accum* a, const float value[4])
     adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS | ADV__GL_BLEND | ADV__GL_RASTER);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, a->buffer.fbo);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDisable(GL_RASTERIZER_DISCARD); /* which would drop the clear */
+    glDisable(GL_RASTERIZER_DISCARD);    /* which would drop the clear */
     glClearBufferfv(GL_COLOR, 0, value); /* honours the scissor box, as glClear does */
     adv__gl_state_restore(&saved);
 }
@@ -214,10 +216,16 @@ static adv_result scale_pass(adv_accum* a, GLuint src, float value, blend_mode b
     int w = 0, h = 0;
     adv_result r = check_source(a, src, op, &w, &h);
     if (r == ADV_OK)
-        run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo, .program = &a->scale,
-                             .u_value = a->scale_value, .u_uv_scale = a->scale_uv_scale,
-                             .value = value, .texture = src, .tex_w = w, .tex_h = h,
-                             .blend = blend, .all_channels = true });
+        run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo,
+                                  .program = &a->scale,
+                                  .u_value = a->scale_value,
+                                  .u_uv_scale = a->scale_uv_scale,
+                                  .value = value,
+                                  .texture = src,
+                                  .tex_w = w,
+                                  .tex_h = h,
+                                  .blend = blend,
+                                  .all_channels = true });
     return r;
 }
 
@@ -234,18 +242,24 @@ adv_result adv_accum_accum(adv_accum* a, GLuint src, float value)
 adv_result adv_accum_add(adv_accum* a, float value)
 {
     check_ready(a);
-    run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo, .program = &a->constant,
-                         .u_value = a->constant_value, .value = value, .blend = BLEND_ADD,
-                         .all_channels = true });
+    run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo,
+                              .program = &a->constant,
+                              .u_value = a->constant_value,
+                              .value = value,
+                              .blend = BLEND_ADD,
+                              .all_channels = true });
     return ADV_OK;
 }
 
 adv_result adv_accum_mult(adv_accum* a, float value)
 {
     check_ready(a);
-    run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo, .program = &a->constant,
-                         .u_value = a->constant_value, .value = value, .blend = BLEND_MULTIPLY,
-                         .all_channels = true });
+    run_pass(a, &(pass_desc){ .fbo = a->buffer.fbo,
+                              .program = &a->constant,
+                              .u_value = a->constant_value,
+                              .value = value,
+                              .blend = BLEND_MULTIPLY,
+                              .all_channels = true });
     return ADV_OK;
 }
 
@@ -269,10 +283,15 @@ adv_result adv_accum_return(const adv_accum* a, GLuint fbo, float value)
     ADV_ASSERT(fbo != a->buffer.fbo); /* a feedback loop */
     adv_result r = check_destination(fbo);
     if (r == ADV_OK)
-        run_pass(a, &(pass_desc){ .fbo = fbo, .program = &a->scale, .u_value = a->scale_value,
-                             .u_uv_scale = a->scale_uv_scale, .value = value,
-                             .texture = a->buffer.color_tex, .tex_w = a->width,
-                             .tex_h = a->height, .blend = BLEND_REPLACE });
+        run_pass(a, &(pass_desc){ .fbo = fbo,
+                                  .program = &a->scale,
+                                  .u_value = a->scale_value,
+                                  .u_uv_scale = a->scale_uv_scale,
+                                  .value = value,
+                                  .texture = a->buffer.color_tex,
+                                  .tex_w = a->width,
+                                  .tex_h = a->height,
+                                  .blend = BLEND_REPLACE });
     return r;
 }
 
@@ -284,15 +303,14 @@ static void jittered_projection(const adv_accum_jitter_desc* d, int w, int h, ad
     adv_jitter_desc j = { .width = w, .height = h, .pixdx = p->offset.x, .pixdy = p->offset.y };
     switch (d->projection) {
     case ADV_ACCUM_FRUSTUM:
-        adv_jitter_frustum(p->proj, NULL, d->left, d->right, d->bottom, d->top, d->znear,
-                           d->zfar, &j);
+        adv_jitter_frustum(p->proj, NULL, d->left, d->right, d->bottom, d->top, d->znear, d->zfar,
+                           &j);
         break;
     case ADV_ACCUM_ORTHO:
         adv_jitter_ortho(p->proj, d->left, d->right, d->bottom, d->top, d->znear, d->zfar, &j);
         break;
     default:
-        adv_jitter_perspective(p->proj, NULL, d->fovy_degrees, d->aspect, d->znear, d->zfar,
-                               &j);
+        adv_jitter_perspective(p->proj, NULL, d->fovy_degrees, d->aspect, d->znear, d->zfar, &j);
         break;
     }
 }
@@ -341,14 +359,18 @@ adv_result adv_accum_jitter(adv_accum* a, const adv_accum_jitter_desc* desc)
     size_t count = 0;
     const adv_jitter* table = n == 1 ? NULL : adv_jitter_table(n, &count);
     if (n > 1 && !table) {
-        adv_logf(ADV_LOG_ERROR, "adv_accum_jitter: no jitter table for %d samples "
-                 "(2, 3, 4, 5, 6, 8, 9, 12 or 16)", n);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_accum_jitter: no jitter table for %d samples "
+                 "(2, 3, 4, 5, 6, 8, 9, 12 or 16)",
+                 n);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     int vp[4];
     if (!jitter_viewport(a, desc, vp)) {
-        adv_logf(ADV_LOG_ERROR, "adv_accum_jitter: viewport %d,%d %dx%d outside the %dx%d "
-                 "buffer", vp[0], vp[1], vp[2], vp[3], a->width, a->height);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_accum_jitter: viewport %d,%d %dx%d outside the %dx%d "
+                 "buffer",
+                 vp[0], vp[1], vp[2], vp[3], a->width, a->height);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv__gl_state saved;

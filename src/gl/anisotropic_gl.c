@@ -11,8 +11,9 @@ adv_result adv_aniso_gl_init(adv_aniso_gl* a, const adv_ripmap* rm)
 {
     ADV_ASSERT(a && rm && rm->atlas.pixels);
     memset(a, 0, sizeof *a);
-    adv_result r = adv_texture_init(&a->atlas, &rm->atlas, &(adv_texture_desc){
-        .wrap = GL_CLAMP_TO_EDGE, .label = "anisotropic ripmap atlas" });
+    adv_result r = adv_texture_init(
+        &a->atlas, &rm->atlas,
+        &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE, .label = "anisotropic ripmap atlas" });
     if (r != ADV_OK)
         return r;
     a->width = rm->width;
@@ -51,17 +52,20 @@ static bool polygon_repeat(const float* st, uint32_t n, float* s0, float* t0)
 static adv_result check_polygons(const float* texcoords, size_t count, uint32_t n)
 {
     if (count == 0 || n < 3 || n > 64) {
-        adv_logf(ADV_LOG_ERROR, "anisotropic mesh: %zu polygons of %u vertices (1 or more "
-                 "polygons of 3 to 64 vertices are needed)", count, n);
+        adv_logf(ADV_LOG_ERROR,
+                 "anisotropic mesh: %zu polygons of %u vertices (1 or more "
+                 "polygons of 3 to 64 vertices are needed)",
+                 count, n);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     for (size_t p = 0; p < count; p++) {
         float s0, t0;
         if (!polygon_repeat(texcoords + 2 * (size_t)n * p, n, &s0, &t0)) {
-            adv_logf(ADV_LOG_ERROR, "anisotropic mesh: polygon %zu's texture coordinates do "
+            adv_logf(ADV_LOG_ERROR,
+                     "anisotropic mesh: polygon %zu's texture coordinates do "
                      "not lie within one repeat of the texture (from s %g, t %g they span "
-                     "more than 1), which the packed set cannot draw; split it", p,
-                     (double)s0, (double)t0);
+                     "more than 1), which the packed set cannot draw; split it",
+                     p, (double)s0, (double)t0);
             return ADV_ERR_INVALID_ARGUMENT;
         }
     }
@@ -98,15 +102,17 @@ adv_result adv_aniso_mesh_init(adv_aniso_mesh* m, const float* positions, const 
     m->choices = adv_calloc(NULL, polygon_count, sizeof *m->choices);
     uint32_t* idx = fan_indices(polygon_count, vertices_per_polygon, &index_count);
     if (!m->positions || !m->texcoords || !m->choices || !idx) {
-        adv_logf(ADV_LOG_ERROR, "anisotropic mesh: out of memory for %zu polygons",
-                 polygon_count);
+        adv_logf(ADV_LOG_ERROR, "anisotropic mesh: out of memory for %zu polygons", polygon_count);
         r = ADV_ERR_OUT_OF_MEMORY;
     } else {
         memcpy(m->positions, positions, vertices * 3 * sizeof(float));
         memcpy(m->texcoords, texcoords, vertices * 2 * sizeof(float));
-        r = adv_gl_mesh_init(&m->gl, &(adv_gl_mesh_desc){
-            .positions = positions, .texcoords = texcoords, .vertex_count = vertices,
-            .indices = idx, .index_count = index_count, .label = "anisotropic mesh" });
+        r = adv_gl_mesh_init(&m->gl, &(adv_gl_mesh_desc){ .positions = positions,
+                                                          .texcoords = texcoords,
+                                                          .vertex_count = vertices,
+                                                          .indices = idx,
+                                                          .index_count = index_count,
+                                                          .label = "anisotropic mesh" });
     }
     adv_free(NULL, idx);
     if (r != ADV_OK)
@@ -151,8 +157,8 @@ adv_result adv_aniso_draw(const adv_aniso_gl* a, adv_classic* c, const adv_class
     for (size_t p = 0; r == ADV_OK && p < m->polygon_count; p++) {
         float s0, t0;
         polygon_repeat(m->texcoords + 2 * (size_t)n * p, n, &s0, &t0);
-        adv_ripmap_texture_matrix((float*)st.texture_matrix, a->width, a->height,
-                                  m->choices[p].i, m->choices[p].j, s0, t0);
+        adv_ripmap_texture_matrix((float*)st.texture_matrix, a->width, a->height, m->choices[p].i,
+                                  m->choices[p].j, s0, t0);
         if ((r = adv_classic_begin(c, &st)) != ADV_OK)
             break;
         glBindVertexArray(m->gl.vao);
@@ -169,8 +175,7 @@ adv_result adv_aniso_draw(const adv_aniso_gl* a, adv_classic* c, const adv_class
 static bool have_extension(void)
 {
     return epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
-           epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") ||
-           epoxy_gl_version() >= 46;
+           epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") || epoxy_gl_version() >= 46;
 }
 
 float adv_aniso_ext_max(void)
@@ -192,9 +197,10 @@ adv_result adv_aniso_ext_apply(const adv_texture* t, float anisotropy)
     }
     float max = adv_aniso_ext_max();
     if (max == 0.0f) {
-        adv_logf(ADV_LOG_ERROR, "anisotropic filtering: GL_EXT_texture_filter_anisotropic is "
-                 "not available (GL %s, %s)", (const char*)glGetString(GL_VERSION),
-                 (const char*)glGetString(GL_RENDERER));
+        adv_logf(ADV_LOG_ERROR,
+                 "anisotropic filtering: GL_EXT_texture_filter_anisotropic is "
+                 "not available (GL %s, %s)",
+                 (const char*)glGetString(GL_VERSION), (const char*)glGetString(GL_RENDERER));
         return ADV_ERR_UNSUPPORTED;
     }
     if (anisotropy > max) {

@@ -30,8 +30,10 @@ static adv_result check_framebuffer(bool need_stencil, int* stencil_bits)
     int bits = adv__gl_draw_attachment_bits(true);
     *stencil_bits = bits > 8 ? 8 : bits;
     if (need_stencil && bits == 0) {
-        adv_logf(ADV_LOG_ERROR, "adv_capping_draw: draw framebuffer %d has no stencil buffer "
-                 "(capping needs at least 1 bit; set no_caps to draw without caps)", (int)fbo);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_capping_draw: draw framebuffer %d has no stencil buffer "
+                 "(capping needs at least 1 bit; set no_caps to draw without caps)",
+                 (int)fbo);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -62,8 +64,8 @@ static int plane_frustum_points(mat4 vp_inv, vec3 n, float d, vec3 out[24])
     vec3 corner[8];
     float f[8];
     for (int i = 0; i < 8; i++) {
-        vec4 ndc = { (i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f,
-                     1.0f }, w;
+        vec4 ndc = { (i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f, 1.0f },
+             w;
         glm_mat4_mulv(vp_inv, ndc, w);
         if (!(fabsf(w[3]) > 1e-30f))
             return 0; /* a projection without a finite view volume */
@@ -131,7 +133,7 @@ static bool cap_model(mat4 view, mat4 proj, vec3 n, float d, mat4 out)
 typedef struct draw_ctx {
     adv_capping* c;
     const adv_capping_desc* desc;
-    const adv__gl_state* caller;  /* the caller's state, restored at the end */
+    const adv__gl_state* caller; /* the caller's state, restored at the end */
     mat4 view;
     adv_classic_state lit, unlit; /* the solids' passes: lit, and for the stencil */
 } draw_ctx;
@@ -302,9 +304,11 @@ adv_result adv_capping_draw(adv_capping* c, const adv_capping_desc* desc)
     vec3 n;
     float d;
     if (!unit_plane(desc->plane, n, &d)) {
-        adv_logf(ADV_LOG_ERROR, "adv_capping_draw: clip plane (%g, %g, %g, %g) has a zero or "
-                 "non-finite normal", (double)desc->plane[0], (double)desc->plane[1],
-                 (double)desc->plane[2], (double)desc->plane[3]);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_capping_draw: clip plane (%g, %g, %g, %g) has a zero or "
+                 "non-finite normal",
+                 (double)desc->plane[0], (double)desc->plane[1], (double)desc->plane[2],
+                 (double)desc->plane[3]);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     int bits = 0;

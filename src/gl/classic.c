@@ -14,13 +14,32 @@
 /* ---- uniforms ----------------------------------------------------------------------------- */
 
 typedef enum uniform_id {
-    U_MODELVIEW, U_PROJECTION, U_NORMAL_MATRIX,
-    U_LIGHT_COUNT, U_LIGHT_AMBIENT, U_LIGHT_DIFFUSE, U_LIGHT_SPECULAR, U_LIGHT_POSITION,
-    U_LIGHT_SPOT, U_LIGHT_ATTENUATION,
-    U_MATERIAL_AMBIENT, U_MATERIAL_DIFFUSE, U_MATERIAL_SPECULAR, U_MATERIAL_EMISSION,
-    U_MATERIAL_SHININESS, U_LIGHT_MODEL_AMBIENT,
-    U_TEXTURE, U_TEXTURE_MATRIX, U_TEXGEN_OBJECT_PLANE, U_TEXGEN_EYE_PLANE, U_TEXENV_COLOR,
-    U_FOG_PARAMS, U_FOG_COLOR, U_CLIP_PLANE, U_ALPHA_REF, U_STIPPLE,
+    U_MODELVIEW,
+    U_PROJECTION,
+    U_NORMAL_MATRIX,
+    U_LIGHT_COUNT,
+    U_LIGHT_AMBIENT,
+    U_LIGHT_DIFFUSE,
+    U_LIGHT_SPECULAR,
+    U_LIGHT_POSITION,
+    U_LIGHT_SPOT,
+    U_LIGHT_ATTENUATION,
+    U_MATERIAL_AMBIENT,
+    U_MATERIAL_DIFFUSE,
+    U_MATERIAL_SPECULAR,
+    U_MATERIAL_EMISSION,
+    U_MATERIAL_SHININESS,
+    U_LIGHT_MODEL_AMBIENT,
+    U_TEXTURE,
+    U_TEXTURE_MATRIX,
+    U_TEXGEN_OBJECT_PLANE,
+    U_TEXGEN_EYE_PLANE,
+    U_TEXENV_COLOR,
+    U_FOG_PARAMS,
+    U_FOG_COLOR,
+    U_CLIP_PLANE,
+    U_ALPHA_REF,
+    U_STIPPLE,
     U_COUNT
 } uniform_id;
 
@@ -63,9 +82,8 @@ enum { TEXTURE_UNIT = 0, STIPPLE_UNIT = 1 };
 /* The shaders compare the key's fields with constants of their own (ADV_TEXENV_ADD 4, ...):
  * the enums must keep these values. */
 _Static_assert(ADV_TEXTURE_CUBE == 4 && ADV_TEXENV_ADD == 4 && ADV_TEXTURE_BASE_INTENSITY == 5 &&
-                   ADV_TEXGEN_NORMAL_MAP == 5 && ADV_FOG_EXP2 == 3 &&
-                   ADV_FOG_COORD_WINDOW_Z == 2 && ADV_COMPARE_GEQUAL == 7 &&
-                   ADV_COLOR_MATERIAL_EMISSION == 4,
+                   ADV_TEXGEN_NORMAL_MAP == 5 && ADV_FOG_EXP2 == 3 && ADV_FOG_COORD_WINDOW_Z == 2 &&
+                   ADV_COMPARE_GEQUAL == 7 && ADV_COLOR_MATERIAL_EMISSION == 4,
                "classic.vert, classic.frag and classic_lighting.vert assume these values");
 
 static unsigned field(uint64_t key, unsigned shift, unsigned bits)
@@ -73,15 +91,9 @@ static unsigned field(uint64_t key, unsigned shift, unsigned bits)
     return (unsigned)(key >> shift) & ((1u << bits) - 1u);
 }
 
-static unsigned key_lighting(uint64_t key)
-{
-    return field(key, ADV_CLASSIC_KEY_LIGHTING_SHIFT, 2);
-}
+static unsigned key_lighting(uint64_t key) { return field(key, ADV_CLASSIC_KEY_LIGHTING_SHIFT, 2); }
 
-static unsigned key_texture(uint64_t key)
-{
-    return field(key, ADV_CLASSIC_KEY_TEXTURE_SHIFT, 3);
-}
+static unsigned key_texture(uint64_t key) { return field(key, ADV_CLASSIC_KEY_TEXTURE_SHIFT, 3); }
 
 static unsigned key_clip_count(uint64_t key)
 {
@@ -133,8 +145,10 @@ static adv_result compile_variant(adv_classic_variant* v, uint64_t key)
     char label[64];
     snprintf(label, sizeof label, "classic[0x%011llx]", (unsigned long long)key);
     const adv_shader_source* const chunks[] = { &adv_glsl_classic_lighting_glsl };
-    adv_program_desc desc = { .vs = &adv_glsl_classic_vert, .fs = &adv_glsl_classic_frag,
-                              .defines = defines, .label = label };
+    adv_program_desc desc = { .vs = &adv_glsl_classic_vert,
+                              .fs = &adv_glsl_classic_frag,
+                              .defines = defines,
+                              .label = label };
     if (key_lighting(key) != 0) { /* the chunk is only needed when lit */
         desc.chunks = chunks;
         desc.chunk_count = 1;
@@ -269,10 +283,7 @@ static void upload_materials(const GLint* loc, const adv_classic_state* s)
     glUniform4fv(loc[U_LIGHT_MODEL_AMBIENT], 1, s->light_model_ambient);
 }
 
-static float clamp01(float x)
-{
-    return x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x;
-}
+static float clamp01(float x) { return x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; }
 
 static void clamped4(float out[4], const float in[4])
 {
@@ -351,8 +362,8 @@ static void bind_stipple(adv_classic* c, const uint8_t pattern[128])
         adv__gl_unpack saved;
         adv__gl_unpack_begin(&saved, NULL);
         if (fresh)
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, 32, 32, 0, GL_RED_INTEGER,
-                         GL_UNSIGNED_BYTE, texels);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, 32, 32, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                         texels);
         else
             glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 32, 32, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
                             texels);

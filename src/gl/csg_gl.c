@@ -75,7 +75,8 @@ void adv_csg_renderer_destroy(adv_csg_renderer* r)
     adv_free(r->allocator, r);
 }
 
-adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes, size_t count)
+adv_result adv_csg_renderer_set_shapes(adv_csg_renderer* r, const adv_csg_shape* shapes,
+                                       size_t count)
 {
     ADV_ASSERT(r && (shapes || count == 0));
     adv__gl_state saved; /* all of it, but the passes bind textures on units 0 and 1 only */
@@ -148,7 +149,8 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
 {
     size_t n = 0;
     for (size_t i = 0; i < ps->count; i++)
-        n += ps->partials[i].layers < ADV__CSG_MAX_LAYERS ? ps->partials[i].layers : ADV__CSG_MAX_LAYERS;
+        n += ps->partials[i].layers < ADV__CSG_MAX_LAYERS ? ps->partials[i].layers
+                                                          : ADV__CSG_MAX_LAYERS;
     adv_result res = adv__csg_frame_reserve(r, ps, n);
     if (res != ADV_OK)
         return res;
@@ -156,12 +158,15 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
     for (size_t i = 0; i < ps->count; i++) {
         const adv_csg_partial* p = &ps->partials[i];
         ADV_ASSERT(p->target < r->shape_count);
-        adv_csg_rect where = adv_csg_box_rect(&p->bounds, (const float*)r->view_proj, r->width, r->height, true);
+        adv_csg_rect where =
+            adv_csg_box_rect(&p->bounds, (const float*)r->view_proj, r->width, r->height, true);
         long left = adv_csg_rect_is_empty(where) ? -1 : prepare_partial(r, ps, i);
         if (left < 0)
             continue;
         r->stats.partials++;
-        adv__csg_item it = { .partial = p, .partial_index = i, .r = where, .clip = r->extra[i].clip };
+        adv__csg_item it = {
+            .partial = p, .partial_index = i, .r = where, .clip = r->extra[i].clip
+        };
         if (left == 0) {
             adv__csg_draw_target_color(r, &it, false);
             continue;
@@ -194,7 +199,8 @@ static void set_view(adv_csg_renderer* r, const adv_csg_view* v)
         glm_vec3_normalize(r->light);
     memcpy(r->background, v->background, sizeof r->background);
     for (size_t i = 0; i < r->shape_count; i++)
-        r->shape_rects[i] = adv_csg_box_rect(&r->bounds[i], (const float*)r->view_proj, r->width, r->height, false);
+        r->shape_rects[i] =
+            adv_csg_box_rect(&r->bounds[i], (const float*)r->view_proj, r->width, r->height, false);
 }
 
 /* The layers the counter found beyond the declared convexity, each in the tight rectangle
@@ -206,7 +212,11 @@ static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
         const adv__csg_extra* e = &r->extra[i];
         uint32_t count = e->count < ADV__CSG_MAX_LAYERS ? e->count : ADV__CSG_MAX_LAYERS;
         for (uint32_t k = p->layers; k < count && !adv_csg_rect_is_empty(e->r); k++) {
-            adv__csg_item it = { .partial = p, .partial_index = i, .layer = k, .counted = true, .r = e->r,
+            adv__csg_item it = { .partial = p,
+                                 .partial_index = i,
+                                 .layer = k,
+                                 .counted = true,
+                                 .r = e->r,
                                  .clip = e->clip };
             adv__csg_run_batch(r, ps, &it, 1);
             r->stats.extra_layers++;
@@ -216,7 +226,8 @@ static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
 
 /* Everything after the buffers: classify and draw every partial into the output. Items with
  * pairwise disjoint rectangles share one round through S. */
-static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v)
+static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
+                                const adv_csg_view* v)
 {
     set_view(r, v);
     adv__csg_begin_frame(r);
@@ -244,10 +255,11 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
 /* The bound draw framebuffer has a depth and a stencil buffer (what adv_csg_draw needs). */
 static bool has_depth_stencil(GLint fbo)
 {
-    GLenum depth = fbo ? GL_DEPTH_ATTACHMENT : GL_DEPTH, stencil = fbo ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
+    GLenum depth = fbo ? GL_DEPTH_ATTACHMENT : GL_DEPTH,
+           stencil = fbo ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
     GLint depth_bits = 0, stencil_bits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
-                                          &depth_bits);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
     glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil,
                                           GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
     return depth_bits > 0 && stencil_bits >= 8;
@@ -257,12 +269,13 @@ static bool has_depth_stencil(GLint fbo)
 static adv_result check_draw_target(const adv__gl_state* s, const adv_csg_view* v)
 {
     if (!has_depth_stencil(s->draw_fbo)) {
-        adv_logf(ADV_LOG_ERROR, "adv_csg_draw: the bound framebuffer needs a depth and an 8-bit stencil buffer");
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_csg_draw: the bound framebuffer needs a depth and an 8-bit stencil buffer");
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (s->viewport[2] != v->width || s->viewport[3] != v->height) {
-        adv_logf(ADV_LOG_ERROR, "adv_csg_draw: the viewport is %dx%d but the view %dx%d", s->viewport[2],
-                 s->viewport[3], v->width, v->height);
+        adv_logf(ADV_LOG_ERROR, "adv_csg_draw: the viewport is %dx%d but the view %dx%d",
+                 s->viewport[2], s->viewport[3], v->width, v->height);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -270,8 +283,8 @@ static adv_result check_draw_target(const adv__gl_state* s, const adv_csg_view* 
 
 /* One frame around draw_partials, with the caller's state saved and restored: into the
  * result buffers (adv_csg_render), or into the bound framebuffer (adv_csg_draw, `bound`). */
-static adv_result run_frame(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v, bool bound,
-                            adv_csg_stats* stats)
+static adv_result run_frame(adv_csg_renderer* r, const adv_csg_partials* ps, const adv_csg_view* v,
+                            bool bound, adv_csg_stats* stats)
 {
     ADV_ASSERT(r && ps && v);
     r->stats = (adv_csg_stats){ 0 };
@@ -401,10 +414,12 @@ adv_result adv_csg_read_ids(adv_csg_renderer* r, adv_image* out)
 {
     ADV_ASSERT(r && out);
     if (!r->ids) {
-        adv_logf(ADV_LOG_ERROR, "adv_csg_read_ids: the last adv_csg_render did not keep ids (view.ids)");
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_csg_read_ids: the last adv_csg_render did not keep ids (view.ids)");
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    return read_result(r, out, GL_COLOR_ATTACHMENT1, GL_RED_INTEGER, GL_UNSIGNED_SHORT, 2, id_to_float);
+    return read_result(r, out, GL_COLOR_ATTACHMENT1, GL_RED_INTEGER, GL_UNSIGNED_SHORT, 2,
+                       id_to_float);
 }
 
 adv_result adv_csg_read_depth(adv_csg_renderer* r, adv_image* out)

@@ -24,14 +24,14 @@
 
 /* Push target depths away from the eye by this much (factor, units): see csg_gl.c. */
 #define ADV__CSG_TARGET_OFFSET_FACTOR 0.05f
-#define ADV__CSG_TARGET_OFFSET_UNITS 4.0f
-#define ADV__CSG_STENCIL_BITS 8
-#define ADV__CSG_MAX_LAYERS 255 /* the stencil counter saturates at 255 */
-#define ADV__CSG_MAX_BATCH 64
-#define ADV__CSG_MAX_SHAPES 65534 /* ids are 16-bit, 0 means none */
+#define ADV__CSG_TARGET_OFFSET_UNITS  4.0f
+#define ADV__CSG_STENCIL_BITS         8
+#define ADV__CSG_MAX_LAYERS           255 /* the stencil counter saturates at 255 */
+#define ADV__CSG_MAX_BATCH            64
+#define ADV__CSG_MAX_SHAPES           65534 /* ids are 16-bit, 0 means none */
 /* With stencil texturing, a single-layer target with at most this many trimming terms keeps
  * its classification in the stencil: bit 7 marks the drawn pixels, bits 0..6 the parities. */
-#define ADV__CSG_DRAWN_BIT 0x80u
+#define ADV__CSG_DRAWN_BIT          0x80u
 #define ADV__CSG_STENCIL_ROUND_BITS 7
 
 /* A framebuffer of the renderer: S (scratch: depth-stencil only) or R (result: adds the
@@ -70,7 +70,8 @@ typedef struct adv__csg_extra {
 /* The output pass's program: survival by depth, or by stencil bits. */
 typedef struct adv__csg_target_program {
     adv_program program;
-    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want, clip_min, clip_max;
+    GLint vp, scratch, check, size, origin, id, flip, color, eye, light, mask, want, clip_min,
+        clip_max;
 } adv__csg_target_program;
 
 struct adv_csg_renderer {
@@ -78,7 +79,7 @@ struct adv_csg_renderer {
 
     /* programs (csg_gl_resources.c) */
     adv__csg_target_program target[2]; /* [by_stencil] */
-    bool stencil_texturing;             /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
+    bool stencil_texturing;            /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
     adv_program trim, fill, copy;
     GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth;
     adv_fullscreen triangle;
@@ -146,7 +147,8 @@ void adv__csg_begin_frame(adv_csg_renderer* r);
 /* Step 3 alone: the item's target layer lit into the output (check: where it survived in S). */
 void adv__csg_draw_target_color(adv_csg_renderer* r, const adv__csg_item* it, bool check);
 /* Steps 1 to 3 for items with pairwise disjoint rectangles, sharing one round through S. */
-void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch, size_t n);
+void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch,
+                        size_t n);
 /* R's colour and depth into the bound framebuffer at vp: a blit when `blit`, else a
  * full-screen pass reading them on units 0 and 1. */
 void adv__csg_copy_result(adv_csg_renderer* r, const GLint vp[4], bool blit);

@@ -108,7 +108,8 @@ static void count_layers(adv_csg_renderer* r, const adv__csg_item* it)
             uint32_t c = r->counts[(size_t)y * (size_t)w + (size_t)x];
             most = c > most ? c : most;
             if (c > it->partial->layers)
-                more = adv_csg_rect_union(more, (adv_csg_rect){ q.x0 + x, q.y0 + y, q.x0 + x + 1, q.y0 + y + 1 });
+                more = adv_csg_rect_union(
+                    more, (adv_csg_rect){ q.x0 + x, q.y0 + y, q.x0 + x + 1, q.y0 + y + 1 });
         }
     e->count = most;
     e->r = more;
@@ -155,9 +156,9 @@ static void draw_target_depth(adv_csg_renderer* r, const adv__csg_item* it)
 /* ---- step 2: classification ---------------------------------------------------------------- */
 
 typedef struct trim_round {
-    unsigned bits;     /* parity bits in use */
-    GLuint plain_mask; /* bits of intersected primitives: must be 1 (inside) */
-    GLuint comp_mask;  /* bits of subtracted primitives: must be 0 (outside) */
+    unsigned bits;      /* parity bits in use */
+    GLuint plain_mask;  /* bits of intersected primitives: must be 1 (inside) */
+    GLuint comp_mask;   /* bits of subtracted primitives: must be 0 (outside) */
     adv_csg_rect where; /* pixels the bits can be set on */
 } trim_round;
 
@@ -275,10 +276,12 @@ static void sample_scratch(adv_csg_renderer* r, bool stencil)
         return;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r->scratch.depth);
-    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_STENCIL_TEXTURE_MODE, stencil ? GL_STENCIL_INDEX : GL_DEPTH_COMPONENT);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_STENCIL_TEXTURE_MODE,
+                    stencil ? GL_STENCIL_INDEX : GL_DEPTH_COMPONENT);
 }
 
-void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch, size_t n)
+void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch,
+                        size_t n)
 {
     bind_scratch(r);
     for (size_t i = 0; i < n; i++) {
@@ -360,8 +363,8 @@ void adv__csg_copy_result(adv_csg_renderer* r, const GLint vp[4], bool blit)
     if (blit) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, r->result.fbo);
         glReadBuffer(GL_COLOR_ATTACHMENT0);
-        glBlitFramebuffer(0, 0, r->width, r->height, vp[0], vp[1], vp[0] + r->width, vp[1] + r->height,
-                          GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(0, 0, r->width, r->height, vp[0], vp[1], vp[0] + r->width,
+                          vp[1] + r->height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
         return;
     }
     plain_fragments();

@@ -101,18 +101,20 @@ adv_result adv__csg_buffers_ensure(adv_csg_renderer* r, int w, int h, bool resul
 
 /* ---- programs ------------------------------------------------------------------------------ */
 
-static adv_result make_program(adv_program* p, const adv_shader_source* vs, const adv_shader_source* fs,
-                               const char* label)
+static adv_result make_program(adv_program* p, const adv_shader_source* vs,
+                               const adv_shader_source* fs, const char* label)
 {
     return adv_program_init(p, &(adv_program_desc){ .vs = vs, .fs = fs, .label = label });
 }
 
 static adv_result init_target_program(adv__csg_target_program* t, bool by_stencil)
 {
-    adv_result res = adv_program_init(&t->program, &(adv_program_desc){
-        .vs = &adv_glsl_csg_target_vert, .fs = &adv_glsl_csg_target_frag,
-        .defines = by_stencil ? "#define STENCIL_SURVIVAL 1\n" : NULL,
-        .label = by_stencil ? "csg target (stencil survival)" : "csg target" });
+    adv_result res = adv_program_init(
+        &t->program, &(adv_program_desc){
+                         .vs = &adv_glsl_csg_target_vert,
+                         .fs = &adv_glsl_csg_target_frag,
+                         .defines = by_stencil ? "#define STENCIL_SURVIVAL 1\n" : NULL,
+                         .label = by_stencil ? "csg target (stencil survival)" : "csg target" });
     if (res != ADV_OK)
         return res;
     const adv_program* p = &t->program;
@@ -135,16 +137,19 @@ static adv_result init_target_program(adv__csg_target_program* t, bool by_stenci
 
 adv_result adv__csg_programs_init(adv_csg_renderer* r)
 {
-    r->stencil_texturing = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_stencil_texturing");
+    r->stencil_texturing =
+        epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_stencil_texturing");
     adv_result res = init_target_program(&r->target[0], false);
     if (res == ADV_OK && r->stencil_texturing)
         res = init_target_program(&r->target[1], true);
     if (res == ADV_OK)
         res = make_program(&r->trim, &adv_glsl_csg_trim_vert, &adv_glsl_csg_trim_frag, "csg trim");
     if (res == ADV_OK)
-        res = make_program(&r->fill, &adv_glsl_csg_fill_vert, &adv_glsl_csg_trim_frag, "csg discard");
+        res =
+            make_program(&r->fill, &adv_glsl_csg_fill_vert, &adv_glsl_csg_trim_frag, "csg discard");
     if (res == ADV_OK)
-        res = make_program(&r->copy, &adv_glsl_fullscreen_vert, &adv_glsl_csg_copy_frag, "csg copy");
+        res =
+            make_program(&r->copy, &adv_glsl_fullscreen_vert, &adv_glsl_csg_copy_frag, "csg copy");
     if (res == ADV_OK)
         res = adv_fullscreen_init(&r->triangle);
     if (res != ADV_OK)
@@ -204,8 +209,8 @@ static adv_result check_shape(const adv_csg_shape* s, size_t i)
         return ADV_ERR_INVALID_ARGUMENT;
     for (size_t f = 0; f < s->mesh->face_count; f++) {
         if (adv_mesh_face_size(s->mesh, f) != 3) {
-            adv_logf(ADV_LOG_ERROR, "CSG shape %zu: face %zu has %u vertices; triangulate first", i, f,
-                     adv_mesh_face_size(s->mesh, f));
+            adv_logf(ADV_LOG_ERROR, "CSG shape %zu: face %zu has %u vertices; triangulate first", i,
+                     f, adv_mesh_face_size(s->mesh, f));
             return ADV_ERR_INVALID_ARGUMENT;
         }
     }
@@ -232,9 +237,13 @@ static bool find_planes(adv_csg_renderer* r, const adv_mesh* m, size_t i)
 static adv_result upload_shape(adv_csg_renderer* r, const adv_csg_shape* s, size_t i)
 {
     const adv_mesh* m = s->mesh;
-    adv_result res = adv_gl_mesh_init(&r->meshes[i], &(adv_gl_mesh_desc){
-        .positions = m->positions, .normals = m->normals, .vertex_count = m->vertex_count,
-        .indices = m->indices, .index_count = m->face_offsets[m->face_count], .label = "csg shape" });
+    adv_result res = adv_gl_mesh_init(
+        &r->meshes[i], &(adv_gl_mesh_desc){ .positions = m->positions,
+                                            .normals = m->normals,
+                                            .vertex_count = m->vertex_count,
+                                            .indices = m->indices,
+                                            .index_count = m->face_offsets[m->face_count],
+                                            .label = "csg shape" });
     r->shape_count = i + 1; /* so adv__csg_shapes_free releases what was made */
     adv_mesh_bounds(m, r->bounds[i].min, r->bounds[i].max);
     r->convex[i] = find_planes(r, m, i);
@@ -282,7 +291,8 @@ adv_result adv__csg_shapes_set(adv_csg_renderer* r, const adv_csg_shape* shapes,
 /* In *out, room for n elements of size bytes: `array` itself when its *capacity suffices,
  * else a fresh block and array freed (contents are not kept: every frame fills them anew).
  * false when out of memory, array then kept. */
-static bool reserve(const adv_allocator* a, void* array, size_t* capacity, size_t n, size_t size, void** out)
+static bool reserve(const adv_allocator* a, void* array, size_t* capacity, size_t n, size_t size,
+                    void** out)
 {
     *out = array;
     if (n <= *capacity)

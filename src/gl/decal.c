@@ -24,14 +24,18 @@ static adv_result check_framebuffer(adv_decal_method method, unsigned bit)
     if (method == ADV_DECAL_PLAIN)
         return ADV_OK;
     if (adv__gl_draw_attachment_bits(false) == 0) {
-        adv_logf(ADV_LOG_ERROR, "adv_decal_draw: the %s method needs a depth buffer; draw "
-                 "framebuffer %d has none", method_name(method), (int)fbo);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_decal_draw: the %s method needs a depth buffer; draw "
+                 "framebuffer %d has none",
+                 method_name(method), (int)fbo);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     int bits = adv__gl_draw_attachment_bits(true);
     if (method == ADV_DECAL_STENCIL && (bits >= 31 ? 0 : bit >> bits) != 0) {
-        adv_logf(ADV_LOG_ERROR, "adv_decal_draw: the stencil method uses stencil bit 0x%x; "
-                 "draw framebuffer %d has %d stencil bits", bit, (int)fbo, bits);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_decal_draw: the stencil method uses stencil bit 0x%x; "
+                 "draw framebuffer %d has %d stencil bits",
+                 bit, (int)fbo, bits);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;

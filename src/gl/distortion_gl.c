@@ -10,8 +10,8 @@
 
 static adv_result program(adv_program* p, const adv_shader_source* vs, const char* label)
 {
-    return adv_program_init(p, &(adv_program_desc){ .vs = vs, .fs = &adv_glsl_distortion_warp_frag,
-                                                    .label = label });
+    return adv_program_init(
+        p, &(adv_program_desc){ .vs = vs, .fs = &adv_glsl_distortion_warp_frag, .label = label });
 }
 
 adv_result adv_distortion_warp_init(adv_distortion_warp* w)
@@ -50,8 +50,8 @@ adv_result adv_distortion_grid_upload(adv_gl_mesh* dst, const adv_mesh* grid)
 }
 
 /* What a pass changes: program, unit 0, per-fragment tests, blending and rasterisation. */
-#define PASS_GROUPS                                                                             \
-    (ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL |   \
+#define PASS_GROUPS                                                                                \
+    (ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL |     \
      ADV__GL_BLEND | ADV__GL_RASTER)
 
 /* Save the state, switch off what would interfere with a plain textured pass, bind the
@@ -111,7 +111,9 @@ void adv_distortion_warp_draw_projected(const adv_distortion_warp* w, GLuint pro
 {
     ADV_ASSERT(w && surface && unlit);
     /* NDC -1..1 to texture 0..1: the projector's image as a projective texture. */
-    mat4 bias = { { 0.5f, 0, 0, 0 }, { 0, 0.5f, 0, 0 }, { 0, 0, 0.5f, 0 }, { 0.5f, 0.5f, 0.5f, 1 } };
+    mat4 bias = {
+        { 0.5f, 0, 0, 0 }, { 0, 0.5f, 0, 0 }, { 0, 0, 0.5f, 0 }, { 0.5f, 0.5f, 0.5f, 1 }
+    };
     mat4 projector_matrix;
     glm_mat4_mul(bias, projector_view_projection, projector_matrix);
     float outside[4] = { unlit[0], unlit[1], unlit[2], unlit[3] < 0 ? 0 : unlit[3] };

@@ -58,9 +58,11 @@ static adv_result check_indices(const adv_gl_mesh_desc* d)
     for (size_t i = 0; i < d->index_count; i++) {
         uint32_t v = d->indices[i];
         if (v != ADV_PRIMITIVE_RESTART && v >= d->vertex_count) {
-            adv_logf(ADV_LOG_ERROR, "adv_gl_mesh_init%s%s: index %u at position %zu is out of "
-                     "range (vertex_count %zu)", d->label ? " " : "", d->label ? d->label : "",
-                     (unsigned)v, i, d->vertex_count);
+            adv_logf(ADV_LOG_ERROR,
+                     "adv_gl_mesh_init%s%s: index %u at position %zu is out of "
+                     "range (vertex_count %zu)",
+                     d->label ? " " : "", d->label ? d->label : "", (unsigned)v, i,
+                     d->vertex_count);
             return ADV_ERR_INVALID_ARGUMENT;
         }
     }

@@ -36,10 +36,7 @@ static void sb_append(strbuf* b, const char* s, size_t n)
     b->p[b->len] = '\0';
 }
 
-static void sb_puts(strbuf* b, const char* s)
-{
-    sb_append(b, s, strlen(s));
-}
+static void sb_puts(strbuf* b, const char* s) { sb_append(b, s, strlen(s)); }
 
 static void sb_printf(strbuf* b, const char* fmt, ...) ADV_PRINTF(2, 3);
 static void sb_printf(strbuf* b, const char* fmt, ...)
@@ -231,7 +228,7 @@ char* adv__glsl_rewrite_log(const char* name, const char* source, const char* lo
  * 1..n, the defines n + 1 (which come first in the text, before the chunks). */
 typedef struct assembly {
     const adv_shader_source* file;
-    const char* defines;                    /* NULL or "" for none */
+    const char* defines; /* NULL or "" for none */
     const adv_shader_source* const* chunks;
     size_t chunk_count;
 } assembly;
@@ -270,8 +267,7 @@ static char* assemble(const assembly* a)
     if (head > 0 && text[head - 1] != '\n')
         sb_puts(&b, "\n");
     if (a->defines && a->defines[0]) {
-        sb_printf(&b, "#line %zu %zu\n", (a->chunk_count + 1) * LINE_BASE + 1,
-                  a->chunk_count + 1);
+        sb_printf(&b, "#line %zu %zu\n", (a->chunk_count + 1) * LINE_BASE + 1, a->chunk_count + 1);
         sb_put_block(&b, a->defines);
     }
     for (size_t i = 0; i < a->chunk_count; i++) {
@@ -289,8 +285,8 @@ static char* rewrite_compile_log(const assembly* a, const char* log)
     enum { MAX_STACK_SOURCES = 16 };
     adv_shader_source stack[MAX_STACK_SOURCES];
     size_t count = a->chunk_count + 2;
-    adv_shader_source* sources = count <= MAX_STACK_SOURCES ? stack
-                                                            : malloc(count * sizeof *sources);
+    adv_shader_source* sources =
+        count <= MAX_STACK_SOURCES ? stack : malloc(count * sizeof *sources);
     if (!sources)
         return NULL;
     sources[0] = *a->file;
@@ -355,8 +351,8 @@ static adv_result compile(GLenum stage, const assembly* a, const char* label, GL
     char* nice = log ? rewrite_compile_log(a, log) : NULL;
     const char* shown = nice ? nice : log ? log : "(empty info log)";
     if (!ok) {
-        adv_logf(ADV_LOG_ERROR, "%s: %s shader %s failed to compile:\n%s", label,
-                 stage_name(stage), src->name, shown);
+        adv_logf(ADV_LOG_ERROR, "%s: %s shader %s failed to compile:\n%s", label, stage_name(stage),
+                 src->name, shown);
         glDeleteShader(shader);
     } else if (log) {
         adv_logf(ADV_LOG_DEBUG, "%s: %s shader %s:\n%s", label, stage_name(stage), src->name,
@@ -401,7 +397,8 @@ adv_result adv_program_init(adv_program* p, const adv_program_desc* desc)
     const struct {
         GLenum stage;
         const adv_shader_source* src;
-    } stages[] = { { GL_VERTEX_SHADER, desc->vs }, { GL_GEOMETRY_SHADER, desc->gs },
+    } stages[] = { { GL_VERTEX_SHADER, desc->vs },
+                   { GL_GEOMETRY_SHADER, desc->gs },
                    { GL_FRAGMENT_SHADER, desc->fs } };
     GLuint shaders[3] = { 0 };
     adv_result r = ADV_OK;

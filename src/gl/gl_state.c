@@ -14,28 +14,17 @@ static const struct cap {
     GLenum cap;
     unsigned group;
 } caps[] = {
-    { GL_SCISSOR_TEST, ADV__GL_VIEWPORT },
-    { GL_PRIMITIVE_RESTART, ADV__GL_VERTEX },
-    { GL_DEPTH_TEST, ADV__GL_DEPTH },
-    { GL_DEPTH_CLAMP, ADV__GL_DEPTH },
-    { GL_STENCIL_TEST, ADV__GL_STENCIL },
-    { GL_COLOR_LOGIC_OP, ADV__GL_BLEND },
-    { GL_FRAMEBUFFER_SRGB, ADV__GL_BLEND },
-    { GL_DITHER, ADV__GL_BLEND },
-    { GL_CULL_FACE, ADV__GL_RASTER },
-    { GL_POLYGON_OFFSET_FILL, ADV__GL_RASTER },
-    { GL_POLYGON_OFFSET_LINE, ADV__GL_RASTER },
-    { GL_POLYGON_OFFSET_POINT, ADV__GL_RASTER },
-    { GL_LINE_SMOOTH, ADV__GL_RASTER },
-    { GL_POLYGON_SMOOTH, ADV__GL_RASTER },
-    { GL_PROGRAM_POINT_SIZE, ADV__GL_RASTER },
-    { GL_RASTERIZER_DISCARD, ADV__GL_RASTER },
-    { GL_MULTISAMPLE, ADV__GL_RASTER },
-    { GL_SAMPLE_ALPHA_TO_COVERAGE, ADV__GL_RASTER },
-    { GL_SAMPLE_ALPHA_TO_ONE, ADV__GL_RASTER },
-    { GL_SAMPLE_COVERAGE, ADV__GL_RASTER },
-    { GL_SAMPLE_MASK, ADV__GL_RASTER },
-    { GL_TEXTURE_CUBE_MAP_SEAMLESS, ADV__GL_RASTER },
+    { GL_SCISSOR_TEST, ADV__GL_VIEWPORT },      { GL_PRIMITIVE_RESTART, ADV__GL_VERTEX },
+    { GL_DEPTH_TEST, ADV__GL_DEPTH },           { GL_DEPTH_CLAMP, ADV__GL_DEPTH },
+    { GL_STENCIL_TEST, ADV__GL_STENCIL },       { GL_COLOR_LOGIC_OP, ADV__GL_BLEND },
+    { GL_FRAMEBUFFER_SRGB, ADV__GL_BLEND },     { GL_DITHER, ADV__GL_BLEND },
+    { GL_CULL_FACE, ADV__GL_RASTER },           { GL_POLYGON_OFFSET_FILL, ADV__GL_RASTER },
+    { GL_POLYGON_OFFSET_LINE, ADV__GL_RASTER }, { GL_POLYGON_OFFSET_POINT, ADV__GL_RASTER },
+    { GL_LINE_SMOOTH, ADV__GL_RASTER },         { GL_POLYGON_SMOOTH, ADV__GL_RASTER },
+    { GL_PROGRAM_POINT_SIZE, ADV__GL_RASTER },  { GL_RASTERIZER_DISCARD, ADV__GL_RASTER },
+    { GL_MULTISAMPLE, ADV__GL_RASTER },         { GL_SAMPLE_ALPHA_TO_COVERAGE, ADV__GL_RASTER },
+    { GL_SAMPLE_ALPHA_TO_ONE, ADV__GL_RASTER }, { GL_SAMPLE_COVERAGE, ADV__GL_RASTER },
+    { GL_SAMPLE_MASK, ADV__GL_RASTER },         { GL_TEXTURE_CUBE_MAP_SEAMLESS, ADV__GL_RASTER },
 };
 _Static_assert(sizeof caps / sizeof caps[0] <= sizeof(((adv__gl_state*)0)->enabled),
                "adv__gl_state.enabled holds every capability of the table");
@@ -56,8 +45,7 @@ static const GLenum targets[ADV__GL_TEXTURE_TARGETS][2] = {
 };
 
 static const GLenum hints[4] = { GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT,
-                                 GL_TEXTURE_COMPRESSION_HINT,
-                                 GL_FRAGMENT_SHADER_DERIVATIVE_HINT };
+                                 GL_TEXTURE_COMPRESSION_HINT, GL_FRAGMENT_SHADER_DERIVATIVE_HINT };
 
 void adv__gl_set_enabled(GLenum cap, GLboolean on)
 {
@@ -88,16 +76,16 @@ typedef struct store_names {
         buffer_binding, swap_bytes, lsb_first;
 } store_names;
 
-static const store_names pack_names = {
-    GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_PIXELS,
-    GL_PACK_SKIP_ROWS, GL_PACK_SKIP_IMAGES, GL_PIXEL_PACK_BUFFER, GL_PIXEL_PACK_BUFFER_BINDING,
-    GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST
-};
-static const store_names unpack_names = {
-    GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_PIXELS,
-    GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_IMAGES, GL_PIXEL_UNPACK_BUFFER,
-    GL_PIXEL_UNPACK_BUFFER_BINDING, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST
-};
+static const store_names pack_names = { GL_PACK_ALIGNMENT,    GL_PACK_ROW_LENGTH,
+                                        GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_PIXELS,
+                                        GL_PACK_SKIP_ROWS,    GL_PACK_SKIP_IMAGES,
+                                        GL_PIXEL_PACK_BUFFER, GL_PIXEL_PACK_BUFFER_BINDING,
+                                        GL_PACK_SWAP_BYTES,   GL_PACK_LSB_FIRST };
+static const store_names unpack_names = { GL_UNPACK_ALIGNMENT,    GL_UNPACK_ROW_LENGTH,
+                                          GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_PIXELS,
+                                          GL_UNPACK_SKIP_ROWS,    GL_UNPACK_SKIP_IMAGES,
+                                          GL_PIXEL_UNPACK_BUFFER, GL_PIXEL_UNPACK_BUFFER_BINDING,
+                                          GL_UNPACK_SWAP_BYTES,   GL_UNPACK_LSB_FIRST };
 
 static void store_get(const store_names* n, adv__gl_pixel_store* p)
 {
@@ -298,10 +286,7 @@ void adv__gl_state_save_only(adv__gl_state* s, unsigned groups)
         save_textures(s, groups >> 24);
 }
 
-void adv__gl_state_save(adv__gl_state* s)
-{
-    adv__gl_state_save_only(s, ADV__GL_ALL);
-}
+void adv__gl_state_save(adv__gl_state* s) { adv__gl_state_save_only(s, ADV__GL_ALL); }
 
 /* ---- restore ---------------------------------------------------------------------------------- */
 

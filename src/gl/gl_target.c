@@ -64,7 +64,8 @@ static void attach(bool textures, GLuint color, GLuint depth)
     else if (color)
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     if (depth && textures)
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth,
+                               0);
     else if (depth)
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                   depth);
@@ -84,7 +85,8 @@ static adv_result validate(const adv_target_desc* d, int samples)
     if (d->width < 1 || d->height < 1 || d->width > max || d->height > max) {
         adv_logf(ADV_LOG_ERROR,
                  "adv_target_init: size %dx%d outside 1..%d (GL_MAX_RENDERBUFFER_SIZE %d, "
-                 "GL_MAX_TEXTURE_SIZE %d)", d->width, d->height, max, (int)max_rb, (int)max_tex);
+                 "GL_MAX_TEXTURE_SIZE %d)",
+                 d->width, d->height, max, (int)max_rb, (int)max_tex);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (samples < 1 || samples > max_samples) {
@@ -108,10 +110,11 @@ static adv_result build(adv_target* t)
 {
     color_format_info ci = color_info(t->color, t->srgb);
     if (t->color != ADV_COLOR_NONE)
-        t->color_tex = adv__gl_texture_2d(ci.internal, GL_RGBA, ci.type, GL_LINEAR, t->width, t->height);
+        t->color_tex =
+            adv__gl_texture_2d(ci.internal, GL_RGBA, ci.type, GL_LINEAR, t->width, t->height);
     if (t->depth != ADV_DEPTH_NONE)
-        t->depth_tex = adv__gl_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8,
-                                    GL_NEAREST, t->width, t->height);
+        t->depth_tex = adv__gl_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL,
+                                          GL_UNSIGNED_INT_24_8, GL_NEAREST, t->width, t->height);
     glGenFramebuffers(1, &t->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, t->fbo);
     attach(true, t->color_tex, t->depth_tex);
@@ -231,8 +234,8 @@ adv_result adv_target_read(const adv_target* t, adv_image* img, adv_pixel_type t
     return adv_gl_read_pixels(img, t->fbo, 0, 0, t->width, t->height, type);
 }
 
-adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width,
-                              int height, adv_pixel_type type)
+adv_result adv_gl_read_pixels(adv_image* img, GLuint fbo, int x, int y, int width, int height,
+                              adv_pixel_type type)
 {
     ADV_ASSERT(img);
     *img = (adv_image){ 0 };

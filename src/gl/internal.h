@@ -87,11 +87,11 @@ adv__gl_upload_format adv__gl_image_format(const adv_image* img);
  * the struct), ADV__GL_MAX_DRAW_BUFFERS draw buffers, ADV__GL_MAX_CLIP_DISTANCES clip distances
  * (GL 3.3's minimum, what drivers report), ADV__GL_MAX_ATTRIBS attributes. Each save asks the
  * context for its own counts (no global cache). */
-#define ADV__GL_MAX_TEXTURE_UNITS 192
-#define ADV__GL_TEXTURE_TARGETS 10
-#define ADV__GL_MAX_DRAW_BUFFERS 8
+#define ADV__GL_MAX_TEXTURE_UNITS  192
+#define ADV__GL_TEXTURE_TARGETS    10
+#define ADV__GL_MAX_DRAW_BUFFERS   8
 #define ADV__GL_MAX_CLIP_DISTANCES 8
-#define ADV__GL_MAX_ATTRIBS 16
+#define ADV__GL_MAX_ATTRIBS        16
 
 enum {
     ADV__GL_FRAMEBUFFERS = 1u << 0,
@@ -122,7 +122,8 @@ typedef adv__gl_pixel_store adv__gl_unpack;
 
 typedef struct adv__gl_stencil_face {
     GLint func, ref, fail, zfail, zpass;
-    GLuint value_mask, write_mask; /* read 64-bit: glGetIntegerv clamps GL's initial ~0u to INT_MAX */
+    GLuint value_mask,
+        write_mask; /* read 64-bit: glGetIntegerv clamps GL's initial ~0u to INT_MAX */
 } adv__gl_stencil_face;
 
 /* Saved state; the fields of a group are valid when `groups` has it. */
@@ -185,7 +186,7 @@ GLint adv__gl_int(GLenum name);
 
 /* What adv_classic_begin changes (program, current attributes, clip distances, units 0 and 1):
  * the groups a caller of begin saves to give the caller's state back. */
-#define ADV__GL_CLASSIC_GROUPS \
+#define ADV__GL_CLASSIC_GROUPS                                                                     \
     (ADV__GL_PROGRAM | ADV__GL_ATTRIBS | ADV__GL_RASTER | ADV__GL_TEXTURES | ADV__GL_UNITS(2))
 
 /* The rasterisation a library pass of its own (a full-screen triangle, a copy, a label) needs,

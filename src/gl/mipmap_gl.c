@@ -41,10 +41,13 @@ static adv_result check_level0(GLuint texture, const char* fn, bool drawn, level
         glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
     out->immutable = immutable != 0;
     if (compressed || depth_bits > 0 || red_type == GL_INT || red_type == GL_UNSIGNED_INT) {
-        adv_logf(ADV_LOG_ERROR, "%s: texture %u has internal format 0x%04X, which is %s; "
-                 "drawing levels needs a colour-renderable normalised or float format", fn,
-                 (unsigned)texture, (unsigned)out->internal_format,
-                 compressed ? "compressed" : depth_bits > 0 ? "a depth format" : "an integer format");
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: texture %u has internal format 0x%04X, which is %s; "
+                 "drawing levels needs a colour-renderable normalised or float format",
+                 fn, (unsigned)texture, (unsigned)out->internal_format,
+                 compressed       ? "compressed"
+                 : depth_bits > 0 ? "a depth format"
+                                  : "an integer format");
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -133,9 +136,11 @@ static adv_result draw_level(GLuint texture, const level0_info* l, uint32_t k)
                            (GLint)k);
     GLenum status = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        adv_logf(ADV_LOG_ERROR, "adv_gpu_mipmap_draw: level %u of texture %u (format 0x%04X) "
-                 "cannot be drawn into: %s", (unsigned)k, (unsigned)texture,
-                 (unsigned)l->internal_format, adv_gl_enum_name(status));
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_gpu_mipmap_draw: level %u of texture %u (format 0x%04X) "
+                 "cannot be drawn into: %s",
+                 (unsigned)k, (unsigned)texture, (unsigned)l->internal_format,
+                 adv_gl_enum_name(status));
         return ADV_ERR_GL;
     }
     glViewport(0, 0, (GLsizei)w, (GLsizei)h);
@@ -149,9 +154,10 @@ adv_result adv_gpu_mipmap_init(adv_gpu_mipmap* g)
 {
     ADV_ASSERT(g);
     *g = (adv_gpu_mipmap){ 0 };
-    adv_result r = adv_program_init(&g->program, &(adv_program_desc){
-        .vs = &adv_glsl_fullscreen_vert, .fs = &adv_glsl_gpu_mipmap_frag,
-        .label = "adv_gpu_mipmap" });
+    adv_result r =
+        adv_program_init(&g->program, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                           .fs = &adv_glsl_gpu_mipmap_frag,
+                                                           .label = "adv_gpu_mipmap" });
     if (r == ADV_OK)
         r = adv_fullscreen_init(&g->triangle);
     if (r != ADV_OK) {
@@ -210,8 +216,7 @@ adv_result adv_gpu_mipmap_draw(adv_gpu_mipmap* g, GLuint texture, uint32_t* leve
     if (levels_made)
         *levels_made = 0;
     if (!glIsTexture(texture)) {
-        adv_logf(ADV_LOG_ERROR, "adv_gpu_mipmap_draw: %u is not a texture name",
-                 (unsigned)texture);
+        adv_logf(ADV_LOG_ERROR, "adv_gpu_mipmap_draw: %u is not a texture name", (unsigned)texture);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv__gl_state saved;
@@ -231,8 +236,10 @@ adv_result adv_gpu_mipmap_draw_texture(adv_gpu_mipmap* g, const adv_texture* t,
     if (t->target != GL_TEXTURE_2D) {
         if (levels_made)
             *levels_made = 0;
-        adv_logf(ADV_LOG_ERROR, "adv_gpu_mipmap_draw_texture: texture %u has target 0x%04X, "
-                 "not GL_TEXTURE_2D", (unsigned)t->id, (unsigned)t->target);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_gpu_mipmap_draw_texture: texture %u has target 0x%04X, "
+                 "not GL_TEXTURE_2D",
+                 (unsigned)t->id, (unsigned)t->target);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return adv_gpu_mipmap_draw(g, t->id, levels_made);

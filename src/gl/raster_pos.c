@@ -36,8 +36,7 @@ void adv_raster_pos(adv_raster* r, float x, float y, float z, float w, mat4 mode
 void adv_raster_window_pos(adv_raster* r, float x, float y, float z)
 {
     ADV_ASSERT(r);
-    *r = (adv_raster){ .valid = true, .x = x, .y = y, .z = fminf(fmaxf(z, 0.0f), 1.0f),
-                       .w = 1.0f };
+    *r = (adv_raster){ .valid = true, .x = x, .y = y, .z = fminf(fmaxf(z, 0.0f), 1.0f), .w = 1.0f };
 }
 
 void adv_raster_move(adv_raster* r, float dx, float dy)
@@ -54,8 +53,8 @@ void adv_raster_move(adv_raster* r, float dx, float dy)
 /* One axis: n texels from window coordinate origin at zoom, clipped to [lo, lo + size). The
  * visible pixels are those whose centre p + 0.5 lies in [min edge, max edge); the texel of
  * pixel p is floor((p + 0.5 - origin) / zoom). False when none is visible. */
-static bool footprint_axis(double origin, double zoom, uint32_t n, int lo, int size,
-                           int* pixel0, int* pixels, uint32_t* texel0, uint32_t* texels)
+static bool footprint_axis(double origin, double zoom, uint32_t n, int lo, int size, int* pixel0,
+                           int* pixels, uint32_t* texel0, uint32_t* texels)
 {
     double e0 = origin, e1 = origin + zoom * n;
     double a = fmin(e0, e1), b = fmax(e0, e1);
@@ -74,10 +73,7 @@ static bool footprint_axis(double origin, double zoom, uint32_t n, int lo, int s
     return true;
 }
 
-static float zoom_or_one(float z)
-{
-    return z == 0.0f ? 1.0f : z;
-}
+static float zoom_or_one(float z) { return z == 0.0f ? 1.0f : z; }
 
 bool adv_pixel_footprint_compute(adv_pixel_footprint* f, const adv_raster* r, uint32_t width,
                                  uint32_t height, const adv_draw_pixels_desc* desc,
@@ -89,11 +85,9 @@ bool adv_pixel_footprint_compute(adv_pixel_footprint* f, const adv_raster* r, ui
     adv_pixel_footprint out = { 0 };
     bool visible = r->valid && clip[2] > 0 && clip[3] > 0 &&
                    footprint_axis(r->x, zoom_or_one(d.zoom_x), width, clip[0], clip[2],
-                                  &out.window[0], &out.window[2], &out.texels[0],
-                                  &out.texels[2]) &&
+                                  &out.window[0], &out.window[2], &out.texels[0], &out.texels[2]) &&
                    footprint_axis(r->y, zoom_or_one(d.zoom_y), height, clip[1], clip[3],
-                                  &out.window[1], &out.window[3], &out.texels[1],
-                                  &out.texels[3]);
+                                  &out.window[1], &out.window[3], &out.texels[1], &out.texels[3]);
     if (visible)
         *f = out;
     return visible;
@@ -105,9 +99,10 @@ adv_result adv_pixels_init(adv_pixels* p)
 {
     ADV_ASSERT(p);
     *p = (adv_pixels){ 0 };
-    adv_result res = adv_program_init(&p->program, &(adv_program_desc){
-        .vs = &adv_glsl_fullscreen_vert, .fs = &adv_glsl_draw_pixels_frag,
-        .label = "adv_draw_pixels" });
+    adv_result res =
+        adv_program_init(&p->program, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                           .fs = &adv_glsl_draw_pixels_frag,
+                                                           .label = "adv_draw_pixels" });
     if (res == ADV_OK)
         res = adv_fullscreen_init(&p->fullscreen);
     if (res != ADV_OK) {
@@ -144,7 +139,8 @@ static void upload_texels(const adv_pixels* p, const adv_image* img, const adv_p
 {
     adv__gl_upload_format u = adv__gl_image_format(img);
     uint32_t top_row = img->height - f->texels[1] - f->texels[3];
-    adv__gl_unpack_set(&(adv__gl_unpack){ .alignment = 1, .row_length = (GLint)img->width,
+    adv__gl_unpack_set(&(adv__gl_unpack){ .alignment = 1,
+                                          .row_length = (GLint)img->width,
                                           .skip_pixels = (GLint)f->texels[0],
                                           .skip_rows = (GLint)top_row });
     glBindTexture(GL_TEXTURE_2D, p->texture);
@@ -174,15 +170,17 @@ static adv_result check_texture_size(const adv_pixel_footprint* f)
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
     if (f->texels[2] <= (uint32_t)max && f->texels[3] <= (uint32_t)max)
         return ADV_OK;
-    adv_logf(ADV_LOG_ERROR, "adv_draw_pixels: %ux%u visible texels exceed GL_MAX_TEXTURE_SIZE "
-             "(%d); use a zoom closer to 1", f->texels[2], f->texels[3], max);
+    adv_logf(ADV_LOG_ERROR,
+             "adv_draw_pixels: %ux%u visible texels exceed GL_MAX_TEXTURE_SIZE "
+             "(%d); use a zoom closer to 1",
+             f->texels[2], f->texels[3], max);
     return ADV_ERR_LIMIT;
 }
 
 /* What a draw changes: viewport, program, VAO, unit 0, rasterisation and the unpack state;
  * the per-fragment state is the caller's. */
-#define PIXELS_GROUPS                                                                           \
-    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | \
+#define PIXELS_GROUPS                                                                              \
+    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) |   \
      ADV__GL_RASTER | ADV__GL_PIXEL_STORE)
 
 /* One pass: the viewport is the visible pixels, covered by the full-screen triangle. */
@@ -238,10 +236,11 @@ adv_result adv_wide_guard_begin(adv_wide_guard* g, float widest, mat4 projection
     GLint max[2];
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max);
     if (window.width > (uint32_t)max[0] || window.height > (uint32_t)max[1]) {
-        adv_logf(ADV_LOG_ERROR, "adv_wide_guard_begin: a %gx%g viewport grown by %u pixels for "
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_wide_guard_begin: a %gx%g viewport grown by %u pixels for "
                  "%g-pixel primitives exceeds GL_MAX_VIEWPORT_DIMS (%dx%d)",
-                 (double)g->viewport[2], (double)g->viewport[3], g->margin, (double)widest,
-                 max[0], max[1]);
+                 (double)g->viewport[2], (double)g->viewport[3], g->margin, (double)widest, max[0],
+                 max[1]);
         glm_mat4_copy(projection, guarded);
         return ADV_ERR_LIMIT;
     }

@@ -27,11 +27,14 @@ static adv_result upload(adv_gl_mesh* m, adv_shape_counts need, build_fn build, 
     uint32_t* idx = malloc(need.indices * sizeof(uint32_t));
     adv_result r = ADV_ERR_OUT_OF_MEMORY;
     if (pos && nrm && uv && idx) {
-        adv_shape_counts n = build(&(adv_shape_buffers){ pos, nrm, uv, need.vertices, idx,
-                                                         need.indices }, desc);
-        r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos, .normals = nrm,
-                                                     .texcoords = uv, .vertex_count = n.vertices,
-                                                     .indices = idx, .index_count = n.indices,
+        adv_shape_counts n =
+            build(&(adv_shape_buffers){ pos, nrm, uv, need.vertices, idx, need.indices }, desc);
+        r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos,
+                                                     .normals = nrm,
+                                                     .texcoords = uv,
+                                                     .vertex_count = n.vertices,
+                                                     .indices = idx,
+                                                     .index_count = n.indices,
                                                      .label = label });
     } else {
         adv_logf(ADV_LOG_ERROR, "%s: out of memory for %zu vertices", label, need.vertices);
@@ -56,9 +59,12 @@ adv_result adv_gl_mesh_init_square(adv_gl_mesh* m, float repeat)
     const float nrm[] = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
     const float uv[] = { 0, 0, repeat, 0, repeat, repeat, 0, repeat };
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
-    return adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos, .normals = nrm,
-                                                    .texcoords = uv, .vertex_count = 4,
-                                                    .indices = idx, .index_count = 6,
+    return adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos,
+                                                    .normals = nrm,
+                                                    .texcoords = uv,
+                                                    .vertex_count = 4,
+                                                    .indices = idx,
+                                                    .index_count = 6,
                                                     .label = "square" });
 }
 
@@ -99,7 +105,8 @@ static void newell(const adv_mesh* m, size_t f, float out[3])
 }
 
 /* Copy vertex v of src into slot k of the expanded arrays. */
-static void copy_vertex(const adv_mesh* src, uint32_t v, size_t k, float* pos, float* nrm, float* uv)
+static void copy_vertex(const adv_mesh* src, uint32_t v, size_t k, float* pos, float* nrm,
+                        float* uv)
 {
     memcpy(pos + 3 * k, src->positions + 3 * v, 3 * sizeof(float));
     if (src->normals)
@@ -133,9 +140,12 @@ static adv_result upload_coloured(adv_gl_mesh* m, const adv_mesh* src, const flo
                 }
             }
         }
-        r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos, .normals = nrm,
-                                                     .texcoords = uv, .colors = col,
-                                                     .vertex_count = n, .label = "mesh" });
+        r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos,
+                                                     .normals = nrm,
+                                                     .texcoords = uv,
+                                                     .colors = col,
+                                                     .vertex_count = n,
+                                                     .label = "mesh" });
     }
     free(pos), free(nrm), free(uv), free(col);
     return r;
@@ -152,10 +162,14 @@ adv_result adv_gl_mesh_init_from_mesh(adv_gl_mesh* m, const adv_mesh* src, const
     uint32_t* idx = fan_indices(src, &count);
     if (!idx)
         return ADV_ERR_OUT_OF_MEMORY;
-    adv_result r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){
-        .positions = src->positions, .normals = src->normals, .texcoords = src->texcoords,
-        .colors = src->colors, .vertex_count = src->vertex_count, .indices = idx,
-        .index_count = count, .label = "mesh" });
+    adv_result r = adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = src->positions,
+                                                            .normals = src->normals,
+                                                            .texcoords = src->texcoords,
+                                                            .colors = src->colors,
+                                                            .vertex_count = src->vertex_count,
+                                                            .indices = idx,
+                                                            .index_count = count,
+                                                            .label = "mesh" });
     free(idx);
     return r;
 }

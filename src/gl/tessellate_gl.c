@@ -25,7 +25,7 @@ typedef struct tess_state {
     size_t face;
     uint32_t* tris; /* output triangle indices */
     size_t tri_len, tri_cap;
-    float* pos;     /* vertices made by combine, after the source's */
+    float* pos; /* vertices made by combine, after the source's */
     float* nrm;
     float* uv;
     float* col;
@@ -119,10 +119,7 @@ static void GLAPIENTRY on_vertex(void* vertex, void* user)
     push_index(t, *(const uint32_t*)vertex);
 }
 
-static void GLAPIENTRY on_end(void* user)
-{
-    (void)user;
-}
+static void GLAPIENTRY on_end(void* user) { (void)user; }
 
 static void GLAPIENTRY on_error(GLenum error, void* user)
 {
@@ -133,8 +130,8 @@ static void GLAPIENTRY on_error(GLenum error, void* user)
 
 /* A vertex where edges cross (or where vertices coincide): coincident ones are merged onto
  * an existing vertex; a crossing gets a new vertex with interpolated attributes. */
-static void GLAPIENTRY on_combine(GLdouble coords[3], void* data[4], GLfloat weight[4],
-                                  void** out, void* user)
+static void GLAPIENTRY on_combine(GLdouble coords[3], void* data[4], GLfloat weight[4], void** out,
+                                  void* user)
 {
     tess_state* t = user;
     const adv_mesh* s = t->src;
@@ -180,8 +177,10 @@ static void GLAPIENTRY on_combine(GLdouble coords[3], void* data[4], GLfloat wei
         memcpy(t->uv + 2 * k, uv, sizeof uv);
     if (s->colors)
         memcpy(t->col + 4 * k, col, sizeof col);
-    adv_logf(ADV_LOG_DEBUG, "adv_mesh_triangulate: face %zu intersects itself at (%g, %g, %g): "
-             "new vertex %u", t->face, (double)p[0], (double)p[1], (double)p[2], *slot);
+    adv_logf(ADV_LOG_DEBUG,
+             "adv_mesh_triangulate: face %zu intersects itself at (%g, %g, %g): "
+             "new vertex %u",
+             t->face, (double)p[0], (double)p[1], (double)p[2], *slot);
     *out = slot;
 }
 
@@ -196,9 +195,9 @@ static GLUtesselator* tess_create(const adv_triangulate_desc* d)
     gluTessCallback(tess, GLU_TESS_END_DATA, (_GLUfuncptr)on_end);
     gluTessCallback(tess, GLU_TESS_ERROR_DATA, (_GLUfuncptr)on_error);
     gluTessCallback(tess, GLU_TESS_COMBINE_DATA, (_GLUfuncptr)on_combine);
-    gluTessProperty(tess, GLU_TESS_WINDING_RULE, d->winding == ADV_WINDING_NONZERO
-                                                     ? GLU_TESS_WINDING_NONZERO
-                                                     : GLU_TESS_WINDING_ODD);
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE,
+                    d->winding == ADV_WINDING_NONZERO ? GLU_TESS_WINDING_NONZERO
+                                                      : GLU_TESS_WINDING_ODD);
     gluTessProperty(tess, GLU_TESS_BOUNDARY_ONLY, GL_FALSE);
     return tess;
 }
@@ -263,8 +262,8 @@ static void fix_flat_triangles(tess_state* t, size_t begin)
 }
 
 /* One polygon through GLU. coords and ids have room for its vertices. */
-static adv_result tessellate_face(tess_state* t, GLUtesselator* tess, const uint32_t* q,
-                                  uint32_t n, GLdouble* coords, uint32_t* ids)
+static adv_result tessellate_face(tess_state* t, GLUtesselator* tess, const uint32_t* q, uint32_t n,
+                                  GLdouble* coords, uint32_t* ids)
 {
     const adv_mesh* s = t->src;
     float normal[3];
@@ -286,13 +285,15 @@ static adv_result tessellate_face(tess_state* t, GLUtesselator* tess, const uint
     if (t->out_of_memory)
         return ADV_ERR_OUT_OF_MEMORY;
     if (t->error) {
-        adv_logf(ADV_LOG_ERROR, "adv_mesh_triangulate: face %zu (%u vertices): GLU: %s",
-                 t->face, (unsigned)n, (const char*)gluErrorString(t->error));
+        adv_logf(ADV_LOG_ERROR, "adv_mesh_triangulate: face %zu (%u vertices): GLU: %s", t->face,
+                 (unsigned)n, (const char*)gluErrorString(t->error));
         return ADV_ERR_FORMAT;
     }
     if (t->crossed && t->reject_crossings) {
-        adv_logf(ADV_LOG_ERROR, "adv_mesh_triangulate: face %zu (%u vertices) intersects "
-                 "itself", t->face, (unsigned)n);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_mesh_triangulate: face %zu (%u vertices) intersects "
+                 "itself",
+                 t->face, (unsigned)n);
         return ADV_ERR_FORMAT;
     }
     fix_flat_triangles(t, begin);
@@ -307,8 +308,9 @@ static bool split_simple(tess_state* t, const uint32_t* q, uint32_t n, adv_quad_
     if (n > 3 && !adv_polygon_is_convex(p, q, n))
         return false;
     if (n == 4) {
-        adv_quad_diagonal diag = adv_quad_choose_diagonal(p + 3 * (size_t)q[0],
-            p + 3 * (size_t)q[1], p + 3 * (size_t)q[2], p + 3 * (size_t)q[3], method);
+        adv_quad_diagonal diag =
+            adv_quad_choose_diagonal(p + 3 * (size_t)q[0], p + 3 * (size_t)q[1],
+                                     p + 3 * (size_t)q[2], p + 3 * (size_t)q[3], method);
         uint32_t o = diag == ADV_QUAD_DIAGONAL_13 ? 1u : 0u;
         uint32_t tri[6] = { q[o], q[o + 1], q[(o + 2) & 3], q[o], q[(o + 2) & 3], q[(o + 3) & 3] };
         for (int i = 0; i < 6; i++)
@@ -327,14 +329,19 @@ static adv_result build_output(adv_mesh* dst, const tess_state* t)
 {
     const adv_mesh* s = t->src;
     size_t v = s->vertex_count, k = t->new_count;
-    adv_result r = adv_mesh_init(dst, v + k, adv_mesh_attribs_of(s), t->tri_len / 3, t->tri_len,
-                                 t->a);
+    adv_result r =
+        adv_mesh_init(dst, v + k, adv_mesh_attribs_of(s), t->tri_len / 3, t->tri_len, t->a);
     if (r != ADV_OK)
         return r;
     adv_mesh_set_uniform_faces(dst, 3);
     if (t->tri_len)
         memcpy(dst->indices, t->tris, t->tri_len * sizeof(uint32_t));
-    struct { float* d; const float* s; const float* n; int w; } arrays[] = {
+    struct {
+        float* d;
+        const float* s;
+        const float* n;
+        int w;
+    } arrays[] = {
         { dst->positions, s->positions, t->pos, 3 },
         { dst->normals, s->normals, t->nrm, 3 },
         { dst->texcoords, s->texcoords, t->uv, 2 },
@@ -361,7 +368,8 @@ adv_result adv_mesh_triangulate(adv_mesh* dst, const adv_mesh* src,
     if (r != ADV_OK)
         return r;
 
-    tess_state t = { .src = src, .a = d.allocator,
+    tess_state t = { .src = src,
+                     .a = d.allocator,
                      .reject_crossings = d.reject_self_intersections };
     uint32_t max_n = 3;
     for (size_t f = 0; f < src->face_count; f++) {

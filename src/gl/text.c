@@ -10,8 +10,10 @@ adv_result adv_text_init(adv_text* t)
 {
     ADV_ASSERT(t);
     *t = (adv_text){ 0 };
-    adv_result r = adv_program_init(&t->program, &(adv_program_desc){
-        .vs = &adv_glsl_fullscreen_vert, .fs = &adv_glsl_text_frag, .label = "adv_text" });
+    adv_result r =
+        adv_program_init(&t->program, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                           .fs = &adv_glsl_text_frag,
+                                                           .label = "adv_text" });
     if (r == ADV_OK)
         r = adv_fullscreen_init(&t->triangle);
     if (r != ADV_OK)
@@ -53,8 +55,8 @@ static adv_result render_label(adv_image* img, const char* text, const adv_text_
     int pad = st->scale;
     int w = adv_plot_text_width(text, st->scale) + 2 * pad;
     int h = line_count(text) * ADV_PLOT_FONT_LINE * st->scale + 2 * pad - st->scale;
-    adv_result r = adv_image_init(img, (uint32_t)(w > 1 ? w : 1), (uint32_t)h, 4, ADV_PIXEL_U8,
-                                  NULL);
+    adv_result r =
+        adv_image_init(img, (uint32_t)(w > 1 ? w : 1), (uint32_t)h, 4, ADV_PIXEL_U8, NULL);
     if (r != ADV_OK)
         return r;
     if (!st->background_none && st->background[3] > 0)
@@ -91,13 +93,13 @@ static void upload(adv_text* t, const adv_image* img)
     }
     glBindTexture(GL_TEXTURE_2D, t->texture);
     adv__gl_unpack_set(NULL);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)img->width, (GLsizei)img->height, 0,
-                 GL_RGBA, GL_UNSIGNED_BYTE, img->pixels);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)img->width, (GLsizei)img->height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, img->pixels);
 }
 
 /* What a label changes: no framebuffer, clear value, attribute, and of the units only 0. */
-#define LABEL_GROUPS                                                                            \
-    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | \
+#define LABEL_GROUPS                                                                               \
+    (ADV__GL_VIEWPORT | ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES | ADV__GL_UNITS(1) |   \
      ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND | ADV__GL_RASTER | ADV__GL_PIXEL_STORE)
 
 adv_result adv_text_draw(adv_text* t, int x, int y, const char* text, const adv_text_style* style)

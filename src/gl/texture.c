@@ -6,8 +6,9 @@
 adv__gl_upload_format adv__gl_image_format(const adv_image* img)
 {
     bool f = img->type == ADV_PIXEL_F32;
-    adv__gl_upload_format u = { 0, 0, f ? GL_FLOAT : GL_UNSIGNED_BYTE,
-                                { GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA } };
+    adv__gl_upload_format u = {
+        0, 0, f ? GL_FLOAT : GL_UNSIGNED_BYTE, { GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA }
+    };
     switch (img->channels) {
     case 1:
         u.internal = f ? GL_R32F : GL_R8, u.format = GL_RED;
@@ -29,8 +30,7 @@ static bool same_shape(const adv_image* a, const adv_image* b)
            a->type == b->type;
 }
 
-static void upload(GLenum target, const adv_image* images, size_t n,
-                   const adv__gl_upload_format* u)
+static void upload(GLenum target, const adv_image* images, size_t n, const adv__gl_upload_format* u)
 {
     const adv_image* im = &images[0];
     GLsizei w = (GLsizei)im->width, h = (GLsizei)im->height;
@@ -49,9 +49,7 @@ static void upload(GLenum target, const adv_image* images, size_t n,
             glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)face, 0, u->internal, w, h, 0,
                          u->format, u->type, images[face].pixels);
         break;
-    default:
-        glTexImage2D(target, 0, u->internal, w, h, 0, u->format, u->type, im->pixels);
-        break;
+    default: glTexImage2D(target, 0, u->internal, w, h, 0, u->format, u->type, im->pixels); break;
     }
 }
 
@@ -82,8 +80,7 @@ static adv_result check_images(GLenum target, const adv_image* images, size_t n,
     }
     if (d->srgb && (images[0].type != ADV_PIXEL_U8 || images[0].channels < 3)) {
         adv_logf(ADV_LOG_ERROR, "%s: srgb needs a U8 RGB or RGBA image, not %s with %u channels",
-                 name, images[0].type == ADV_PIXEL_U8 ? "U8" : "F32",
-                 (unsigned)images[0].channels);
+                 name, images[0].type == ADV_PIXEL_U8 ? "U8" : "F32", (unsigned)images[0].channels);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -160,7 +157,8 @@ adv_texture_filter adv_texture_filter_get(const adv_texture* t)
 
 void adv_texture_filter_set(const adv_texture* t, adv_texture_filter f)
 {
-    ADV_ASSERT(t && t->id && valid_min_filter(f.min) && (f.mag == GL_NEAREST || f.mag == GL_LINEAR));
+    ADV_ASSERT(t && t->id && valid_min_filter(f.min) &&
+               (f.mag == GL_NEAREST || f.mag == GL_LINEAR));
     adv__gl_state saved; /* leaves unit 0 active */
     adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     glBindTexture(t->target, t->id);

@@ -61,9 +61,10 @@ static GLenum proxy_of(GLenum target)
 static GLint max_size_of(GLenum target)
 {
     GLint m = 0;
-    glGetIntegerv(target == GL_TEXTURE_3D     ? GL_MAX_3D_TEXTURE_SIZE
+    glGetIntegerv(target == GL_TEXTURE_3D         ? GL_MAX_3D_TEXTURE_SIZE
                   : target == GL_TEXTURE_CUBE_MAP ? GL_MAX_CUBE_MAP_TEXTURE_SIZE
-                                                  : GL_MAX_TEXTURE_SIZE, &m);
+                                                  : GL_MAX_TEXTURE_SIZE,
+                  &m);
     return m;
 }
 
@@ -72,8 +73,7 @@ static void specify(GLenum proxy, const adv_tex_format* f, GLint level, GLsizei 
                     GLsizei d)
 {
     if (proxy == GL_PROXY_TEXTURE_3D)
-        glTexImage3D(proxy, level, (GLint)f->internal_format, w, h, d, 0, f->format, f->type,
-                     NULL);
+        glTexImage3D(proxy, level, (GLint)f->internal_format, w, h, d, 0, f->format, f->type, NULL);
     else
         glTexImage2D(proxy, level, (GLint)f->internal_format, w, h, 0, f->format, f->type, NULL);
 }
@@ -115,14 +115,18 @@ static adv_result check_target_and_format(GLenum target, GLenum internal_format,
                                           const adv_tex_format** f)
 {
     if (!proxy_of(target)) {
-        adv_logf(ADV_LOG_ERROR, "texture limits: target 0x%04X is not GL_TEXTURE_2D, "
-                 "GL_TEXTURE_3D or GL_TEXTURE_CUBE_MAP", (unsigned)target);
+        adv_logf(ADV_LOG_ERROR,
+                 "texture limits: target 0x%04X is not GL_TEXTURE_2D, "
+                 "GL_TEXTURE_3D or GL_TEXTURE_CUBE_MAP",
+                 (unsigned)target);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     *f = adv_tex_format_find(internal_format);
     if (!*f) {
-        adv_logf(ADV_LOG_ERROR, "texture limits: internal format 0x%04X is not one the "
-                 "queries know (see adv_tex_format_find)", (unsigned)internal_format);
+        adv_logf(ADV_LOG_ERROR,
+                 "texture limits: internal format 0x%04X is not one the "
+                 "queries know (see adv_tex_format_find)",
+                 (unsigned)internal_format);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -152,13 +156,12 @@ adv_result adv_tex_proxy_fits(const adv_tex_proxy_desc* desc, bool* fits)
         return r;
     int w = desc->width, h = desc->height ? desc->height : w, d = desc->depth ? desc->depth : w;
     if (w < 1 || h < 1 || d < 1) {
-        adv_logf(ADV_LOG_ERROR, "texture limits: size %d x %d x %d: every edge must be >= 1",
-                 w, h, d);
+        adv_logf(ADV_LOG_ERROR, "texture limits: size %d x %d x %d: every edge must be >= 1", w, h,
+                 d);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (target == GL_TEXTURE_CUBE_MAP && w != h) {
-        adv_logf(ADV_LOG_ERROR, "texture limits: cube map faces must be square, not %d x %d",
-                 w, h);
+        adv_logf(ADV_LOG_ERROR, "texture limits: cube map faces must be square, not %d x %d", w, h);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     *fits = fits_unbound(target, f, w, h, d, desc->mipmapped);

@@ -47,8 +47,11 @@ static GLint halve(GLint size, int32_t times)
 
 adv_texture_lod adv_texture_lod_default(void)
 {
-    return (adv_texture_lod){ .base_level = 0, .max_level = 1000, .min_lod = -1000.0f,
-                              .max_lod = 1000.0f, .lod_bias = 0.0f };
+    return (adv_texture_lod){ .base_level = 0,
+                              .max_level = 1000,
+                              .min_lod = -1000.0f,
+                              .max_lod = 1000.0f,
+                              .lod_bias = 0.0f };
 }
 
 static adv_result check_numbers(const adv_texture_lod* lod)
@@ -68,10 +71,11 @@ static adv_result check_numbers(const adv_texture_lod* lod)
         bad = "|lod_bias| is above GL_MAX_TEXTURE_LOD_BIAS";
     if (!bad)
         return ADV_OK;
-    adv_logf(ADV_LOG_ERROR, "adv_texture_lod_set: %s (base_level %d, max_level %d, min_lod %g, "
-             "max_lod %g, lod_bias %g; GL_MAX_TEXTURE_LOD_BIAS %g)", bad, (int)lod->base_level,
-             (int)lod->max_level, (double)lod->min_lod, (double)lod->max_lod,
-             (double)lod->lod_bias, (double)max_bias);
+    adv_logf(ADV_LOG_ERROR,
+             "adv_texture_lod_set: %s (base_level %d, max_level %d, min_lod %g, "
+             "max_lod %g, lod_bias %g; GL_MAX_TEXTURE_LOD_BIAS %g)",
+             bad, (int)lod->base_level, (int)lod->max_level, (double)lod->min_lod,
+             (double)lod->max_lod, (double)lod->lod_bias, (double)max_bias);
     return ADV_ERR_INVALID_ARGUMENT;
 }
 
@@ -87,8 +91,10 @@ static adv_result check_levels(GLenum target, GLuint texture, const adv_texture_
 {
     level_info base = level_of(target, lod->base_level);
     if (base.width < 1) {
-        adv_logf(ADV_LOG_ERROR, "adv_texture_lod_set: base_level %d is not a level texture %u "
-                 "defines", (int)lod->base_level, (unsigned)texture);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_texture_lod_set: base_level %d is not a level texture %u "
+                 "defines",
+                 (int)lod->base_level, (unsigned)texture);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     GLint min_filter = 0;
@@ -107,9 +113,10 @@ static adv_result check_levels(GLenum target, GLuint texture, const adv_texture_
         bool depth_ok = target != GL_TEXTURE_3D || have.depth == halve(base.depth, d);
         if (have.width != halve(base.width, d) || have.height != halve(base.height, d) ||
             !depth_ok || have.format != base.format) {
-            adv_logf(ADV_LOG_ERROR, "adv_texture_lod_set: texture %u would be incomplete: level "
-                     "%d (needed for base_level %d .. %d) is %s", (unsigned)texture, (int)k,
-                     (int)lod->base_level, (int)last,
+            adv_logf(ADV_LOG_ERROR,
+                     "adv_texture_lod_set: texture %u would be incomplete: level "
+                     "%d (needed for base_level %d .. %d) is %s",
+                     (unsigned)texture, (int)k, (int)lod->base_level, (int)last,
                      have.width < 1 ? "not defined" : "of the wrong size or format");
             return ADV_ERR_INVALID_ARGUMENT;
         }
@@ -120,8 +127,8 @@ static adv_result check_levels(GLenum target, GLuint texture, const adv_texture_
 static adv_result check_texture(const char* fn, GLenum target, GLuint texture)
 {
     if (!known_target(target)) {
-        adv_logf(ADV_LOG_ERROR, "%s: target 0x%04X is not GL_TEXTURE_1D, 2D, 3D or CUBE_MAP",
-                 fn, (unsigned)target);
+        adv_logf(ADV_LOG_ERROR, "%s: target 0x%04X is not GL_TEXTURE_1D, 2D, 3D or CUBE_MAP", fn,
+                 (unsigned)target);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (!glIsTexture(texture)) {
@@ -208,9 +215,11 @@ static adv_result check_chain(const adv_mip_chain* c)
     const adv_image* l0 = &c->levels[0];
     uint32_t want = adv_mip_level_count(l0->width, l0->height);
     if (c->level_count != want) {
-        adv_logf(ADV_LOG_ERROR, "adv_texture_loader_init: the chain has %u levels; a %ux%u "
-                 "level 0 needs %u", (unsigned)c->level_count, (unsigned)l0->width,
-                 (unsigned)l0->height, (unsigned)want);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_texture_loader_init: the chain has %u levels; a %ux%u "
+                 "level 0 needs %u",
+                 (unsigned)c->level_count, (unsigned)l0->width, (unsigned)l0->height,
+                 (unsigned)want);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     GLint max_size = 0;
@@ -240,9 +249,10 @@ static adv_result check_desc(const adv_texture_loader_desc* d, const adv_image* 
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (d->srgb && (l0->type != ADV_PIXEL_U8 || l0->channels < 3)) {
-        adv_logf(ADV_LOG_ERROR, "adv_texture_loader_init: srgb needs a U8 RGB or RGBA chain, "
-                 "not %u channels of %s", (unsigned)l0->channels,
-                 l0->type == ADV_PIXEL_U8 ? "U8" : "F32");
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_texture_loader_init: srgb needs a U8 RGB or RGBA chain, "
+                 "not %u channels of %s",
+                 (unsigned)l0->channels, l0->type == ADV_PIXEL_U8 ? "U8" : "F32");
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -272,9 +282,9 @@ static void upload_span(const adv_texture_loader* l, uint32_t level, size_t firs
         size_t y = first / w, x = first % w;
         size_t cols = x == 0 && count >= w ? w : (count < w - x ? count : w - x);
         size_t rows = x == 0 && count >= w ? count / w : 1;
-        adv_result r = adv_texture_subload_level(&l->texture, level, (uint32_t)x, (uint32_t)y, im,
-                                                 (uint32_t)x, (uint32_t)y, (uint32_t)cols,
-                                                 (uint32_t)rows, NULL);
+        adv_result r =
+            adv_texture_subload_level(&l->texture, level, (uint32_t)x, (uint32_t)y, im, (uint32_t)x,
+                                      (uint32_t)y, (uint32_t)cols, (uint32_t)rows, NULL);
         ADV_ASSERT(r == ADV_OK); /* the chain was checked against the texture at init */
         (void)r;
         first += cols * rows;
@@ -322,8 +332,8 @@ static void define_texture(adv_texture_loader* l, const adv__gl_upload_format* u
 {
     for (uint32_t k = 0; k < l->level_count; k++) {
         const adv_image* im = &l->chain->levels[k];
-        glTexImage2D(GL_TEXTURE_2D, (GLint)k, u->internal, (GLsizei)im->width,
-                     (GLsizei)im->height, 0, u->format, u->type, NULL);
+        glTexImage2D(GL_TEXTURE_2D, (GLint)k, u->internal, (GLsizei)im->width, (GLsizei)im->height,
+                     0, u->format, u->type, NULL);
     }
     GLint wrap = d->wrap ? (GLint)d->wrap : GL_REPEAT;
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, u->swizzle);
@@ -357,8 +367,9 @@ adv_result adv_texture_loader_init(adv_texture_loader* l, const adv_mip_chain* c
     l->lod_ramp = d.lod_ramp;
     for (uint32_t k = 0; k < l->level_count; k++)
         l->texels_total += level_texels(l, k);
-    l->texture = (adv_texture){ .target = GL_TEXTURE_2D, .width = l0->width,
-                                .height = l0->height, .depth = 1 };
+    l->texture = (adv_texture){
+        .target = GL_TEXTURE_2D, .width = l0->width, .height = l0->height, .depth = 1
+    };
     glGenTextures(1, &l->texture.id);
     adv__gl_state s;
     upload_begin(&s, l->texture.id);

@@ -12,9 +12,11 @@ static adv_result check_origin(const adv_roaming_texture* rt, int64_t x, int64_t
     const adv_roam_source* s = &rt->source;
     if (window_fits(s, x, y, rt->window.width, rt->window.height))
         return ADV_OK;
-    adv_logf(ADV_LOG_ERROR, "roaming texture: a %u x %u window at (%lld, %lld) leaves the "
-             "%llu x %llu image", rt->window.width, rt->window.height, (long long)x,
-             (long long)y, (unsigned long long)s->width, (unsigned long long)s->height);
+    adv_logf(ADV_LOG_ERROR,
+             "roaming texture: a %u x %u window at (%lld, %lld) leaves the "
+             "%llu x %llu image",
+             rt->window.width, rt->window.height, (long long)x, (long long)y,
+             (unsigned long long)s->width, (unsigned long long)s->height);
     return ADV_ERR_INVALID_ARGUMENT;
 }
 
@@ -61,9 +63,12 @@ static adv_result make_quad(adv_gl_mesh* quad)
     static const float positions[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     static const float texcoords[] = { 0, 1, 1, 1, 1, 0, 0, 0 };
     static const uint32_t indices[] = { 0, 1, 2, 0, 2, 3 };
-    return adv_gl_mesh_init(quad, &(adv_gl_mesh_desc){
-        .positions = positions, .texcoords = texcoords, .vertex_count = 4, .indices = indices,
-        .index_count = 6, .label = "roaming texture quad" });
+    return adv_gl_mesh_init(quad, &(adv_gl_mesh_desc){ .positions = positions,
+                                                       .texcoords = texcoords,
+                                                       .vertex_count = 4,
+                                                       .indices = indices,
+                                                       .index_count = 6,
+                                                       .label = "roaming texture quad" });
 }
 
 static adv_result check_size(uint32_t w, uint32_t h)
@@ -71,8 +76,10 @@ static adv_result check_size(uint32_t w, uint32_t h)
     GLint max = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
     if (w > (uint32_t)max || h > (uint32_t)max) {
-        adv_logf(ADV_LOG_ERROR, "roaming texture: a %u x %u window exceeds GL_MAX_TEXTURE_SIZE "
-                 "%d", w, h, max);
+        adv_logf(ADV_LOG_ERROR,
+                 "roaming texture: a %u x %u window exceeds GL_MAX_TEXTURE_SIZE "
+                 "%d",
+                 w, h, max);
         return ADV_ERR_LIMIT;
     }
     return ADV_OK;
@@ -84,8 +91,7 @@ adv_result adv_roaming_texture_init(adv_roaming_texture* rt, const adv_roam_sour
     ADV_ASSERT(rt && source && source->read && source->channels >= 1 && source->channels <= 4);
     adv_roaming_texture_desc d = desc ? *desc : (adv_roaming_texture_desc){ 0 };
     uint32_t w = d.width ? d.width : 1024, h = d.height ? d.height : w;
-    *rt = (adv_roaming_texture){ .source = *source,
-                                 .window = { .width = w, .height = h } };
+    *rt = (adv_roaming_texture){ .source = *source, .window = { .width = w, .height = h } };
     adv_result r = check_size(w, h);
     if (r == ADV_OK)
         r = check_origin(rt, x, y);
@@ -93,8 +99,9 @@ adv_result adv_roaming_texture_init(adv_roaming_texture* rt, const adv_roam_sour
     if (r == ADV_OK)
         r = adv_image_init(&rt->scratch, w, h, source->channels, ADV_PIXEL_U8, NULL);
     if (r == ADV_OK)
-        r = adv_texture_init(&rt->texture, &rt->scratch, &(adv_texture_desc){
-            .nearest = d.nearest, .wrap = GL_REPEAT, .label = d.label });
+        r = adv_texture_init(
+            &rt->texture, &rt->scratch,
+            &(adv_texture_desc){ .nearest = d.nearest, .wrap = GL_REPEAT, .label = d.label });
     if (r == ADV_OK)
         r = make_quad(&rt->quad);
     if (r == ADV_OK)
@@ -124,8 +131,8 @@ adv_result adv_roaming_texture_draw(const adv_roaming_texture* rt, adv_classic* 
     s.texture = rt->texture.id;
     s.texenv = ADV_TEXENV_REPLACE;
     static const adv_texture_base base[] = { ADV_TEXTURE_BASE_LUMINANCE,
-                                             ADV_TEXTURE_BASE_LUMINANCE_ALPHA,
-                                             ADV_TEXTURE_BASE_RGB, ADV_TEXTURE_BASE_RGBA };
+                                             ADV_TEXTURE_BASE_LUMINANCE_ALPHA, ADV_TEXTURE_BASE_RGB,
+                                             ADV_TEXTURE_BASE_RGBA };
     s.texture_base = base[rt->source.channels - 1];
     /* The course's texture-matrix translate by origin / size. */
     adv_roam_texture_matrix(&rt->window, x, y, w, h, (float*)s.texture_matrix);

@@ -14,12 +14,15 @@ static adv_result make_grid(adv_texture_tile_grid* g, const adv_image* image,
     uint32_t tw = desc->tile_width ? desc->tile_width : (uint32_t)max_size - border;
     uint32_t th = desc->tile_height ? desc->tile_height : tw;
     if ((uint64_t)tw + border > (uint64_t)max_size || (uint64_t)th + border > (uint64_t)max_size) {
-        adv_logf(ADV_LOG_ERROR, "tiled texture: tiles of %ux%u with their border exceed "
-                 "GL_MAX_TEXTURE_SIZE %d", tw, th, max_size);
+        adv_logf(ADV_LOG_ERROR,
+                 "tiled texture: tiles of %ux%u with their border exceed "
+                 "GL_MAX_TEXTURE_SIZE %d",
+                 tw, th, max_size);
         return ADV_ERR_LIMIT;
     }
-    adv_texture_tiles_desc td = { .tile_width = tw, .tile_height = th,
-                                  .no_border = desc->no_border, .edge = desc->edge };
+    adv_texture_tiles_desc td = {
+        .tile_width = tw, .tile_height = th, .no_border = desc->no_border, .edge = desc->edge
+    };
     return adv_texture_tile_grid_init(g, image->width, image->height, &td);
 }
 
@@ -35,8 +38,8 @@ static adv_result upload_tile(adv_tiled_texture* t, const adv_image* image, size
     char label[96];
     snprintf(label, sizeof label, "%s tile %u,%u", desc->label ? desc->label : "tiled texture",
              column, row);
-    r = adv_texture_init(&t->tiles[i], &tile, &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE,
-                                                                    .label = label });
+    r = adv_texture_init(&t->tiles[i], &tile,
+                         &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE, .label = label });
     adv_image_deinit(&tile);
     return r;
 }
@@ -80,8 +83,8 @@ static adv_result check_mesh(const adv_tiled_mesh_desc* d)
 {
     size_t corners = d->indices ? d->index_count : d->vertex_count;
     if (d->vertex_count == 0 || corners % 3 != 0) {
-        adv_logf(ADV_LOG_ERROR, "tiled mesh: %zu %s is not a whole number of triangles",
-                 corners, d->indices ? "indices" : "vertices");
+        adv_logf(ADV_LOG_ERROR, "tiled mesh: %zu %s is not a whole number of triangles", corners,
+                 d->indices ? "indices" : "vertices");
         return ADV_ERR_INVALID_ARGUMENT;
     }
     for (size_t i = 0; d->indices && i < d->index_count; i++)
@@ -99,9 +102,9 @@ static adv_result upload_pieces(adv_tiled_mesh* m, const adv_tiled_texture* t, s
                                 size_t capacity)
 {
     uint32_t column = (uint32_t)(i % t->grid.columns), row = (uint32_t)(i / t->grid.columns);
-    size_t n = adv_texture_tile_clip_mesh(pos, st, capacity, d->positions, d->texcoords,
-                                          d->vertex_count, d->indices, d->index_count, &t->grid,
-                                          column, row);
+    size_t n =
+        adv_texture_tile_clip_mesh(pos, st, capacity, d->positions, d->texcoords, d->vertex_count,
+                                   d->indices, d->index_count, &t->grid, column, row);
     if (n == 0)
         return ADV_OK;
     m->triangle_count += n / 3;

@@ -9,7 +9,7 @@
 /* A software rasteriser keeps the target in main memory (colour + depth-stencil: 8 bytes a
  * pixel, and adv_csg_draw adds a scratch depth buffer): at most 1 Mpixel, 1024 wide;
  * measured (bench_tile, 20000^2 on llvmpipe) faster and smaller than 2048 x 2048. */
-#define DEFAULT_MAX_TILE_SIDE 1024u
+#define DEFAULT_MAX_TILE_SIDE   1024u
 #define DEFAULT_MAX_TILE_PIXELS (1u << 20)
 
 /* Everything one render holds. */
@@ -17,8 +17,8 @@ typedef struct tile_run {
     const adv_tile_render_desc* desc;
     adv_tile_grid grid;
     adv_target target;
-    adv_image band;  /* W x tile_height RGBA8; a row of tiles of height h uses its top h rows */
-    mat4 full;       /* ADV_TILE_NDC: the full projection */
+    adv_image band; /* W x tile_height RGBA8; a row of tiles of height h uses its top h rows */
+    mat4 full;      /* ADV_TILE_NDC: the full projection */
     uint64_t done;
 } tile_run;
 
@@ -39,7 +39,8 @@ adv_result adv_tile_default_size(const adv_tile_render_desc* desc, uint32_t* w, 
     ADV_ASSERT(desc && w && h && desc->width > 0 && desc->height > 0);
     int64_t room = (int64_t)largest_target() - 2 * (int64_t)desc->margin;
     if (room < 1) {
-        adv_logf(ADV_LOG_ERROR, "tiles: a margin of %u pixels leaves no room in a %d pixel render target",
+        adv_logf(ADV_LOG_ERROR,
+                 "tiles: a margin of %u pixels leaves no room in a %d pixel render target",
                  desc->margin, largest_target());
         return ADV_ERR_INVALID_ARGUMENT;
     }
@@ -83,14 +84,17 @@ static adv_result run_init(tile_run* run, const adv_tile_render_desc* d)
     int64_t th_m = (int64_t)run->grid.tile_height + 2 * (int64_t)d->margin;
     int limit = largest_target();
     if (tw_m > limit || th_m > limit) {
-        adv_logf(ADV_LOG_ERROR, "tiles: %ux%u with a margin of %u need a %lldx%lld render target; the largest is %dx%d",
-                 run->grid.tile_width, run->grid.tile_height, d->margin, (long long)tw_m,
-                 (long long)th_m, limit, limit);
+        adv_logf(
+            ADV_LOG_ERROR,
+            "tiles: %ux%u with a margin of %u need a %lldx%lld render target; the largest is %dx%d",
+            run->grid.tile_width, run->grid.tile_height, d->margin, (long long)tw_m,
+            (long long)th_m, limit, limit);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (d->projection)
         memcpy(run->full, d->projection, sizeof run->full);
-    adv_result r = adv_target_init(&run->target, &(adv_target_desc){ .width = (int)tw_m, .height = (int)th_m });
+    adv_result r = adv_target_init(&run->target,
+                                   &(adv_target_desc){ .width = (int)tw_m, .height = (int)th_m });
     if (r != ADV_OK)
         return r;
     return adv_image_init(&run->band, d->width, run->grid.tile_height, 4, ADV_PIXEL_U8, NULL);
@@ -157,7 +161,8 @@ static adv_result read_tile(tile_run* run, const adv_tile_view* v)
 static adv_result render_tile(tile_run* run, uint32_t column, uint32_t row)
 {
     adv_tile_view v = { .tile = adv_tile_grid_tile(&run->grid, column, row),
-                        .index = run->done, .count = adv_tile_grid_count(&run->grid) };
+                        .index = run->done,
+                        .count = adv_tile_grid_count(&run->grid) };
     v.window = adv_tile_expand(v.tile, run->desc->margin);
     v.viewport[2] = (int)v.window.width;
     v.viewport[3] = (int)v.window.height;

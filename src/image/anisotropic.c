@@ -15,10 +15,7 @@ static uint32_t axis_size(uint32_t size, uint32_t k)
     return n ? n : 1;
 }
 
-static uint32_t axis_count(uint32_t size)
-{
-    return adv_mip_level_count(size, 1);
-}
+static uint32_t axis_count(uint32_t size) { return adv_mip_level_count(size, 1); }
 
 /* Where cell k of an axis starts: the sizes before it, each with its two gutter texels. */
 static uint32_t axis_start(uint32_t size, uint32_t k)
@@ -33,8 +30,10 @@ adv_ripmap_rect adv_ripmap_rect_of(uint32_t width, uint32_t height, uint32_t i, 
 {
     ADV_ASSERT(width >= 1 && height >= 1);
     ADV_ASSERT(i < axis_count(width) && j < axis_count(height));
-    return (adv_ripmap_rect){ .x = axis_start(width, i) + 1, .y = axis_start(height, j) + 1,
-                              .width = axis_size(width, i), .height = axis_size(height, j) };
+    return (adv_ripmap_rect){ .x = axis_start(width, i) + 1,
+                              .y = axis_start(height, j) + 1,
+                              .width = axis_size(width, i),
+                              .height = axis_size(height, j) };
 }
 
 void adv_ripmap_atlas_size(uint32_t width, uint32_t height, uint32_t* atlas_width,
@@ -45,8 +44,8 @@ void adv_ripmap_atlas_size(uint32_t width, uint32_t height, uint32_t* atlas_widt
     *atlas_height = axis_start(height, axis_count(height));
 }
 
-void adv_ripmap_texture_matrix(float m[16], uint32_t width, uint32_t height, uint32_t i,
-                               uint32_t j, float s0, float t0)
+void adv_ripmap_texture_matrix(float m[16], uint32_t width, uint32_t height, uint32_t i, uint32_t j,
+                               float s0, float t0)
 {
     ADV_ASSERT(m);
     adv_ripmap_rect r = adv_ripmap_rect_of(width, height, i, j);
@@ -210,8 +209,7 @@ adv_result adv_ripmap_generate(adv_ripmap* rm, const adv_image* level0, const ad
     rm->count_t = axis_count(rm->height);
     uint32_t aw, ah;
     adv_ripmap_atlas_size(rm->width, rm->height, &aw, &ah);
-    adv_result r = adv_image_init(&rm->atlas, aw, ah, level0->channels, level0->type,
-                                  d.allocator);
+    adv_result r = adv_image_init(&rm->atlas, aw, ah, level0->channels, level0->type, d.allocator);
     if (r == ADV_OK)
         r = fill_atlas(rm, level0, &d);
     if (r != ADV_OK)
@@ -265,7 +263,8 @@ adv_aniso_choice adv_aniso_choose(const double d[4], uint32_t width, uint32_t he
         rt = NAN;
     adv_aniso_choice c = { .i = axis_choice(rs, axis_count(width)),
                            .j = axis_choice(rt, axis_count(height)),
-                           .rho_s = (float)rs, .rho_t = (float)rt };
+                           .rho_s = (float)rs,
+                           .rho_t = (float)rt };
     uint32_t limit = desc ? desc->max_ratio_log2 : 0;
     if (limit && c.i > c.j + limit)
         c.j = c.i - limit;
@@ -275,8 +274,8 @@ adv_aniso_choice adv_aniso_choose(const double d[4], uint32_t width, uint32_t he
 }
 
 typedef struct window_vertex {
-    double x, y;      /* window position */
-    double f[3];      /* s / w, t / w, 1 / w: affine over the window */
+    double x, y; /* window position */
+    double f[3]; /* s / w, t / w, 1 / w: affine over the window */
 } window_vertex;
 
 static bool project(window_vertex* out, const float* p, const float* st, const float* m,
@@ -360,8 +359,8 @@ size_t adv_aniso_choose_polygons(adv_aniso_choice* out, const float* positions,
     size_t measured = 0, n = vertices_per_polygon;
     for (size_t p = 0; p < polygon_count; p++) {
         double d[4];
-        if (adv_aniso_polygon_derivatives(d, positions + 3 * n * p, texcoords + 2 * n * p, n,
-                                          mvp, viewport)) {
+        if (adv_aniso_polygon_derivatives(d, positions + 3 * n * p, texcoords + 2 * n * p, n, mvp,
+                                          viewport)) {
             out[p] = adv_aniso_choose(d, width, height, desc);
             measured++;
         } else {
@@ -373,10 +372,7 @@ size_t adv_aniso_choose_polygons(adv_aniso_choice* out, const float* positions,
 
 /* ---- the runway --------------------------------------------------------------------------- */
 
-static bool in_band(double u, double lo, double hi)
-{
-    return u >= lo && u < hi;
-}
+static bool in_band(double u, double lo, double hi) { return u >= lo && u < hi; }
 
 /* The runway tile at (u, v) in [0, 1): grey level and whether it is paint. */
 static float runway_value(double u, double v, uint32_t size)
@@ -409,8 +405,8 @@ adv_result adv_aniso_runway_texture(adv_image* img, uint32_t size)
     return r;
 }
 
-void adv_aniso_runway_quads(float* positions, float* texcoords, uint32_t segments,
-                            float half_width, float segment_length, uint32_t per_repeat)
+void adv_aniso_runway_quads(float* positions, float* texcoords, uint32_t segments, float half_width,
+                            float segment_length, uint32_t per_repeat)
 {
     ADV_ASSERT(positions && texcoords && per_repeat >= 1);
     static const float corner_u[4] = { 0, 1, 1, 0 }, corner_v[4] = { 0, 0, 1, 1 };

@@ -54,8 +54,13 @@ adv_result adv_image_init(adv_image* img, uint32_t width, uint32_t height, uint3
                  (unsigned long long)(row_bytes * height));
         return ADV_ERR_OUT_OF_MEMORY;
     }
-    *img = (adv_image){ .width = width, .height = height, .channels = channels, .type = type,
-                        .stride = stride, .pixels = pixels_mem, .allocator = allocator };
+    *img = (adv_image){ .width = width,
+                        .height = height,
+                        .channels = channels,
+                        .type = type,
+                        .stride = stride,
+                        .pixels = pixels_mem,
+                        .allocator = allocator };
     return ADV_OK;
 }
 
@@ -135,8 +140,8 @@ static void store(adv_image* img, void* row, uint32_t x, const float* v)
 }
 
 /* One pixel through the channel rules of image.h. */
-static void convert_pixel(adv_image* dst, void* dst_row, const adv_image* src,
-                          const void* src_row, uint32_t x)
+static void convert_pixel(adv_image* dst, void* dst_row, const adv_image* src, const void* src_row,
+                          uint32_t x)
 {
     float rgba[4];
     load_rgba(src, src_row, x, rgba);
@@ -148,9 +153,7 @@ static void convert_pixel(adv_image* dst, void* dst_row, const adv_image* src,
         out[0] = src->channels <= 2 ? rgba[0] : luma(rgba);
         out[1] = rgba[3];
         break;
-    default:
-        memcpy(out, rgba, sizeof rgba);
-        break;
+    default: memcpy(out, rgba, sizeof rgba); break;
     }
     store(dst, dst_row, x, out);
 }

@@ -92,10 +92,10 @@ adv_result adv_image_compare(adv_image_comparison* out, const adv_image* a, cons
 static double grey_of(const adv_image* img, const void* row, uint32_t x)
 {
     size_t i = (size_t)x * img->channels;
-    double v = img->channels <= 2 ? sample(img, row, i)
-                                  : 0.2126 * sample(img, row, i) +
-                                        0.7152 * sample(img, row, i + 1) +
-                                        0.0722 * sample(img, row, i + 2);
+    double v = img->channels <= 2
+                   ? sample(img, row, i)
+                   : 0.2126 * sample(img, row, i) + 0.7152 * sample(img, row, i + 1) +
+                         0.0722 * sample(img, row, i + 2);
     return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; /* NaN -> 0 */
 }
 
@@ -108,8 +108,7 @@ static uint8_t red_for(double d)
     return (uint8_t)(128.0 + 127.0 * (t - 0.125) / 0.875 + 0.5);
 }
 
-adv_result adv_image_diff(adv_image* dst, const adv_image* a, const adv_image* b,
-                          double tolerance)
+adv_result adv_image_diff(adv_image* dst, const adv_image* a, const adv_image* b, double tolerance)
 {
     ADV_ASSERT(dst && a && b && a->pixels && b->pixels && dst != a && dst != b);
     ADV_ASSERT(tolerance >= 0.0);

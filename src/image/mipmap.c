@@ -28,10 +28,7 @@ static inline v4f load4(const float* p)
     return v;
 }
 
-static inline void store4(float* p, v4f v)
-{
-    memcpy(p, &v, sizeof v);
-}
+static inline void store4(float* p, v4f v) { memcpy(p, &v, sizeof v); }
 
 /* BOX works in double, two at a time. */
 typedef double v2d __attribute__((vector_size(16)));
@@ -45,17 +42,14 @@ static inline v2d load2d(const double* p)
     return v;
 }
 
-static inline void store2d(double* p, v2d v)
-{
-    memcpy(p, &v, sizeof v);
-}
+static inline void store2d(double* p, v2d v) { memcpy(p, &v, sizeof v); }
 
 /* ---- the kernels ------------------------------------------------------------------------- */
 
 typedef struct kernel {
     adv_mip_filter filter;
-    double b, c;      /* CUBIC */
-    double radius;    /* in level-k texels: 1 (LINEAR) or 2 (CUBIC) */
+    double b, c;   /* CUBIC */
+    double radius; /* in level-k texels: 1 (LINEAR) or 2 (CUBIC) */
 } kernel;
 
 static double mitchell(double b, double c, double u)
@@ -66,7 +60,8 @@ static double mitchell(double b, double c, double u)
                6.0;
     if (u < 2.0)
         return ((-b - 6 * c) * u * u * u + (6 * b + 30 * c) * u * u + (-12 * b - 48 * c) * u +
-                (8 * b + 24 * c)) / 6.0;
+                (8 * b + 24 * c)) /
+               6.0;
     return 0.0;
 }
 
@@ -83,7 +78,7 @@ static double kernel_eval(const kernel* k, double u)
  * with those weights, which sum to 1. Indices are inside the source (the wrap mode already
  * applied) and each appears at most once per output. */
 typedef struct taps {
-    uint32_t* first;  /* output count + 1 */
+    uint32_t* first; /* output count + 1 */
     uint32_t* index;
     float* weight;
     uint32_t max_taps; /* the most any output reads */
@@ -146,8 +141,10 @@ static adv_result kernel_taps(taps* t, uint32_t src, uint32_t dst, const kernel*
         total += (size_t)(hi - lo + 1 < (int64_t)src ? hi - lo + 1 : (int64_t)src);
     }
     if (total > UINT32_MAX) {
-        adv_logf(ADV_LOG_ERROR, "mipmap: the weights from %u to %u texels are %zu taps, over "
-                 "the limit of 2^32", src, dst, total);
+        adv_logf(ADV_LOG_ERROR,
+                 "mipmap: the weights from %u to %u texels are %zu taps, over "
+                 "the limit of 2^32",
+                 src, dst, total);
         return ADV_ERR_LIMIT;
     }
     adv_result r = taps_alloc(t, dst, total, a);
@@ -276,8 +273,8 @@ static void add_rows_u8(float* restrict acc, const uint8_t* const* rows, const f
 
 /* dst[0, len) = the sum over taps [a, b) of weight * source row index, from sample x0 on,
  * four rows at a time. */
-static void sum_rows(float* dst, const plane* src, const taps* t, uint32_t a, uint32_t b,
-                     size_t x0, size_t len)
+static void sum_rows(float* dst, const plane* src, const taps* t, uint32_t a, uint32_t b, size_t x0,
+                     size_t len)
 {
     memset(dst, 0, len * sizeof *dst);
     for (uint32_t k = a; k < b; k += 4) {
@@ -349,8 +346,8 @@ static void horizontal(float* out, const float* row, const taps* t, uint32_t out
 {
     if (t->max_taps <= BLOCK) {
         for (uint32_t o = 0; o < outputs; o++)
-            store4(out + (size_t)o * channels, dot_taps(row, t, t->first[o], t->first[o + 1],
-                                                        channels));
+            store4(out + (size_t)o * channels,
+                   dot_taps(row, t, t->first[o], t->first[o + 1], channels));
         return;
     }
     for (uint32_t o = 0; o < outputs; o++) {
@@ -381,8 +378,7 @@ static void to_u8_row(uint8_t* out, const float* v, size_t n)
 {
     size_t i = 0;
 #if defined(__SSE2__)
-    const __m128 scale = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f),
-                 limit = _mm_set1_ps(256.0f);
+    const __m128 scale = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f), limit = _mm_set1_ps(256.0f);
     for (; i + 16 <= n; i += 16) {
         __m128i q[4];
         for (int k = 0; k < 4; k++) {
@@ -405,8 +401,7 @@ static uint32_t alpha_channel(uint32_t channels)
 }
 
 /* Write one float row (linear values) into row y of dst, encoding to sRGB when asked. */
-static void store_row(adv_image* dst, uint32_t y, const float* v, bool srgb,
-                      const float* threshold)
+static void store_row(adv_image* dst, uint32_t y, const float* v, bool srgb, const float* threshold)
 {
     uint32_t ch = dst->channels, alpha = srgb ? alpha_channel(ch) : 0;
     size_t n = (size_t)dst->width * ch;
@@ -451,14 +446,14 @@ typedef struct box_axis {
  * child row reads) and makes the next level's rows as soon as their parent rows exist, so no
  * level is held in full. */
 typedef struct box_level {
-    box_axis x, y;   /* from the level above */
-    double* ring;    /* the last 3 rows */
-    uint32_t next;   /* rows made so far */
-    adv_image* dst;  /* where the rows are stored, or NULL */
+    box_axis x, y;  /* from the level above */
+    double* ring;   /* the last 3 rows */
+    uint32_t next;  /* rows made so far */
+    adv_image* dst; /* where the rows are stored, or NULL */
 } box_level;
 
 typedef struct job {
-    adv_mip_desc desc;    /* defaults applied */
+    adv_mip_desc desc; /* defaults applied */
     kernel kernel;
     const adv_allocator* alloc;
     uint32_t width, height, channels;
@@ -468,8 +463,8 @@ typedef struct job {
     float* row;           /* the vertical pass's output: width * channels + 4 */
     float* out;           /* a float row to store: level-1 width * channels + 4 */
     vscratch vs;
-    double* fold;         /* max(width, height), zeroed */
-    double* box_row;      /* BOX's vertical pass: width * channels */
+    double* fold;                      /* max(width, height), zeroed */
+    double* box_row;                   /* BOX's vertical pass: width * channels */
     box_level box[ADV_MIP_MAX_LEVELS]; /* BOX: [k] for level k */
 } job;
 
@@ -486,7 +481,8 @@ static adv_result resolve_desc(adv_mip_desc* d, const adv_mip_desc* in)
     }
     if (d->filter != ADV_MIP_FILTER_CUBIC)
         return ADV_OK;
-    if (!(d->cubic_b >= 0.0f && d->cubic_b <= 1.0f) || !(d->cubic_c >= 0.0f && d->cubic_c <= 1.0f)) {
+    if (!(d->cubic_b >= 0.0f && d->cubic_b <= 1.0f) ||
+        !(d->cubic_c >= 0.0f && d->cubic_c <= 1.0f)) {
         adv_logf(ADV_LOG_ERROR, "mipmap: cubic_b %g and cubic_c %g must be numbers in [0, 1]",
                  (double)d->cubic_b, (double)d->cubic_c);
         return ADV_ERR_INVALID_ARGUMENT;
@@ -589,19 +585,27 @@ static adv_result box_init(job* j, uint32_t last)
     }
     if (ok)
         return ADV_OK;
-    adv_logf(ADV_LOG_ERROR, "mipmap: out of memory for the box filter's rows of a %u x %u "
-             "image", j->width, j->height);
+    adv_logf(ADV_LOG_ERROR,
+             "mipmap: out of memory for the box filter's rows of a %u x %u "
+             "image",
+             j->width, j->height);
     return ADV_ERR_OUT_OF_MEMORY;
 }
 
 /* Scratch for levels 1 .. last of level0. */
 static adv_result job_init(job* j, const adv_image* level0, const adv_mip_desc* d, uint32_t last)
 {
-    *j = (job){ .desc = *d, .alloc = d->allocator, .width = level0->width,
-                .height = level0->height, .channels = level0->channels };
-    j->kernel = (kernel){ .filter = d->filter, .b = d->cubic_b, .c = d->cubic_c,
+    *j = (job){ .desc = *d,
+                .alloc = d->allocator,
+                .width = level0->width,
+                .height = level0->height,
+                .channels = level0->channels };
+    j->kernel = (kernel){ .filter = d->filter,
+                          .b = d->cubic_b,
+                          .c = d->cubic_c,
                           .radius = d->filter == ADV_MIP_FILTER_LINEAR ? 1.0 : 2.0 };
-    j->level0 = (plane){ .base = level0->pixels, .stride = level0->stride,
+    j->level0 = (plane){ .base = level0->pixels,
+                         .stride = level0->stride,
                          .u8 = level0->type == ADV_PIXEL_U8 };
     const adv_allocator* a = j->alloc;
     size_t samples = (size_t)j->width * j->height * j->channels; /* fits: adv_image checked */
@@ -793,8 +797,7 @@ static adv_result init_level(adv_image* dst, const job* j, uint32_t k, adv_pixel
     return adv_image_init(dst, w, h, j->channels, type, j->alloc);
 }
 
-adv_result adv_mip_generate(adv_mip_chain* chain, const adv_image* level0,
-                            const adv_mip_desc* desc)
+adv_result adv_mip_generate(adv_mip_chain* chain, const adv_image* level0, const adv_mip_desc* desc)
 {
     ADV_ASSERT(chain);
     assert_valid_image(level0);
@@ -836,8 +839,8 @@ adv_result adv_mip_level(adv_image* dst, const adv_image* level0, uint32_t level
         return r;
     uint32_t count = adv_mip_level_count(level0->width, level0->height);
     if (level >= count) {
-        adv_logf(ADV_LOG_ERROR, "mipmap: level %u of a %u x %u image: it has levels 0 to %u",
-                 level, level0->width, level0->height, count - 1);
+        adv_logf(ADV_LOG_ERROR, "mipmap: level %u of a %u x %u image: it has levels 0 to %u", level,
+                 level0->width, level0->height, count - 1);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (level == 0)

@@ -102,10 +102,7 @@ static bool clip_segment(double s[4], double x0, double y0, double x1, double y1
 /* Coordinates beyond this many pixels are dropped rather than risk overflow in the math. */
 #define COORD_LIMIT 1e150
 
-static bool usable(double v)
-{
-    return isfinite(v) && fabs(v) < COORD_LIMIT;
-}
+static bool usable(double v) { return isfinite(v) && fabs(v) < COORD_LIMIT; }
 
 /* ---- anti-aliased strokes ----------------------------------------------------------------- */
 
@@ -194,8 +191,8 @@ adv_result adv_plot_polyline(adv_image* img, const double* xs, const double* ys,
 {
     check_image(img);
     ADV_ASSERT(isfinite(width) && width > 0.0 && (count == 0 || (xs && ys)));
-    stroke_target t = { img, polyline_box(xs, ys, count, width * 0.5 + 1.0,
-                                          clip_box(img, clip)), NULL, color };
+    stroke_target t = { img, polyline_box(xs, ys, count, width * 0.5 + 1.0, clip_box(img, clip)),
+                        NULL, color };
     if (t.clip.x0 >= t.clip.x1 || t.clip.y0 >= t.clip.y1)
         return ADV_OK;
     size_t w = (size_t)(t.clip.x1 - t.clip.x0), h = (size_t)(t.clip.y1 - t.clip.y0);
@@ -345,10 +342,7 @@ static const uint8_t font[95][8] = {
     { 0x00, 0x00, 0x08, 0x15, 0x02, 0x00, 0x00, 0x00 }, /* ~ */
 };
 
-static const uint8_t* glyph(unsigned char c)
-{
-    return font[(c >= 32 && c <= 126 ? c : '?') - 32];
-}
+static const uint8_t* glyph(unsigned char c) { return font[(c >= 32 && c <= 126 ? c : '?') - 32]; }
 
 /* Calls put(ctx, gx, gy) for the top-left corner of every lit font pixel of text, in
  * unturned text coordinates at scale 1 (gx to the right, gy down, origin at the first cell). */
@@ -384,8 +378,9 @@ static void put_text_pixel(void* p, long long gx, long long gy)
     /* Turned 90 degrees counter-clockwise: x <- y, y <- (height - 1 - x). */
     long long px = t->turned_height ? gy : gx;
     long long py = t->turned_height ? t->turned_height - 1 - gx : gy;
-    fill_box(t->img, (box){ t->x + px * s, t->y + py * s, t->x + (px + 1) * s,
-                            t->y + (py + 1) * s }, t->color);
+    fill_box(t->img,
+             (box){ t->x + px * s, t->y + py * s, t->x + (px + 1) * s, t->y + (py + 1) * s },
+             t->color);
 }
 
 int adv_plot_text_width(const char* text, int scale)
@@ -406,8 +401,7 @@ int adv_plot_text_width(const char* text, int scale)
     return (int)min_ll(w, 1 << 30);
 }
 
-int adv_plot_text(adv_image* img, int x, int y, const char* text, int scale,
-                  adv_plot_color color)
+int adv_plot_text(adv_image* img, int x, int y, const char* text, int scale, adv_plot_color color)
 {
     check_image(img);
     ADV_ASSERT(text && scale >= 1);
@@ -431,8 +425,7 @@ void adv_plot_text_up(adv_image* img, int x, int y, const char* text, int scale,
 /* ---- plots: layout ------------------------------------------------------------------------- */
 
 static const adv_plot_color ink = { 30, 30, 30, 255 }, frame_color = { 80, 80, 80, 255 },
-                            grid_color = { 226, 226, 226, 255 },
-                            white = { 255, 255, 255, 255 };
+                            grid_color = { 226, 226, 226, 255 }, white = { 255, 255, 255, 255 };
 
 #define MAX_TICKS 1000
 
@@ -552,8 +545,10 @@ static adv_result make_layout(layout* L, adv_plot_rect area, const adv_plot_desc
     L->inner = (adv_plot_rect){ area.x + left, area.y + top, area.w - left - right,
                                 area.h - top - bottom };
     if (area.w < 120 * L->s || area.h < 90 * L->s || L->inner.w < 16 || L->inner.h < 16) {
-        adv_logf(ADV_LOG_ERROR, "adv_plot_draw: area %d x %d is too small for the plot's "
-                 "margins (at least 120 x 90 at text scale %d)", area.w, area.h, L->s);
+        adv_logf(ADV_LOG_ERROR,
+                 "adv_plot_draw: area %d x %d is too small for the plot's "
+                 "margins (at least 120 x 90 at text scale %d)",
+                 area.w, area.h, L->s);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
@@ -600,8 +595,8 @@ static void draw_grid_and_ticks(adv_image* img, const layout* L, const adv_plot_
             tick_label(buf, sizeof buf, &d->y, L->yt.value[i]);
             int top = py - 3 * L->s;
             if (top + L->line <= free_y) {
-                adv_plot_text(img, x0 - len - 3 * L->s - adv_plot_text_width(buf, L->s), top,
-                              buf, L->s, ink);
+                adv_plot_text(img, x0 - len - 3 * L->s - adv_plot_text_width(buf, L->s), top, buf,
+                              L->s, ink);
                 free_y = top - L->s;
             }
         }
@@ -640,10 +635,7 @@ static void draw_labels(adv_image* img, const layout* L, const adv_plot_desc* d)
                          d->y.label, L->s, ink);
 }
 
-static double series_width(const adv_plot_series* s)
-{
-    return s->width > 0.0 ? s->width : 1.75;
-}
+static double series_width(const adv_plot_series* s) { return s->width > 0.0 ? s->width : 1.75; }
 
 /* One series, mapped to pixels and stroked inside the plot area. */
 static adv_result draw_series(adv_image* img, const layout* L, const adv_plot_desc* d,
@@ -662,8 +654,7 @@ static adv_result draw_series(adv_image* img, const layout* L, const adv_plot_de
         px[i] = pixel_x(L, axis_fraction(&d->x, s->x[i]));
         py[i] = pixel_y(L, axis_fraction(&d->y, s->y[i]));
     }
-    adv_result r = adv_plot_polyline(img, px, py, s->count, series_width(s), s->color,
-                                     &L->inner);
+    adv_result r = adv_plot_polyline(img, px, py, s->count, series_width(s), s->color, &L->inner);
     adv_free(NULL, px);
     return r;
 }
@@ -680,10 +671,10 @@ static void draw_legend(adv_image* img, const layout* L, const adv_plot_desc* d)
     if (n == 0 || d->legend == ADV_PLOT_LEGEND_NONE)
         return;
     int w = 6 * s + sample + 6 * s + label_w + 6 * s, h = n * row + 6 * s;
-    bool right = d->legend == ADV_PLOT_LEGEND_BOTTOM_RIGHT ||
-                 d->legend == ADV_PLOT_LEGEND_TOP_RIGHT;
-    bool bottom = d->legend == ADV_PLOT_LEGEND_BOTTOM_RIGHT ||
-                  d->legend == ADV_PLOT_LEGEND_BOTTOM_LEFT;
+    bool right =
+        d->legend == ADV_PLOT_LEGEND_BOTTOM_RIGHT || d->legend == ADV_PLOT_LEGEND_TOP_RIGHT;
+    bool bottom =
+        d->legend == ADV_PLOT_LEGEND_BOTTOM_RIGHT || d->legend == ADV_PLOT_LEGEND_BOTTOM_LEFT;
     int x = right ? L->inner.x + L->inner.w - L->pad - w : L->inner.x + L->pad;
     int y = bottom ? L->inner.y + L->inner.h - L->pad - h : L->inner.y + L->pad;
     adv_plot_fill_rect(img, (adv_plot_rect){ x, y, w, h }, white);

@@ -11,10 +11,7 @@ static uint32_t floor_mod(int64_t a, uint32_t m)
     return (uint32_t)(r < 0 ? r + (int64_t)m : r);
 }
 
-static uint64_t abs64(int64_t v)
-{
-    return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
-}
+static uint64_t abs64(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
 static bool is_jump(const adv_roam_window* w, int64_t x, int64_t y)
 {
@@ -38,17 +35,21 @@ static void cut_strip(adv_roam_strip* s, const adv_roam_window* w)
     s->piece_count = 0;
     for (uint32_t j = 0; j < ny; j++)
         for (uint32_t i = 0; i < nx; i++)
-            s->pieces[s->piece_count++] = (adv_roam_piece){
-                .strip_x = xs[i][0], .strip_y = ys[j][0], .tex_x = xs[i][1], .tex_y = ys[j][1],
-                .width = xs[i][2], .height = ys[j][2] };
+            s->pieces[s->piece_count++] = (adv_roam_piece){ .strip_x = xs[i][0],
+                                                            .strip_y = ys[j][0],
+                                                            .tex_x = xs[i][1],
+                                                            .tex_y = ys[j][1],
+                                                            .width = xs[i][2],
+                                                            .height = ys[j][2] };
 }
 
 static void add_strip(adv_roam_update* u, const adv_roam_window* w, adv_roam_strip_kind kind,
                       int64_t x, int64_t y, uint64_t width, uint64_t height)
 {
     adv_roam_strip* s = &u->strips[u->strip_count++];
-    *s = (adv_roam_strip){ .kind = kind, .x = x, .y = y, .width = (uint32_t)width,
-                           .height = (uint32_t)height };
+    *s = (adv_roam_strip){
+        .kind = kind, .x = x, .y = y, .width = (uint32_t)width, .height = (uint32_t)height
+    };
     cut_strip(s, w);
     u->texels += width * height;
 }
@@ -65,8 +66,7 @@ void adv_roam_update_compute(adv_roam_update* u, const adv_roam_window* w, int64
     uint64_t adx = abs64(dx), ady = abs64(dy);
     /* The new columns over the whole new height. */
     if (dx != 0)
-        add_strip(u, w, ADV_ROAM_STRIP_COLUMNS, dx > 0 ? w->x + w->width : x, y, adx,
-                  w->height);
+        add_strip(u, w, ADV_ROAM_STRIP_COLUMNS, dx > 0 ? w->x + w->width : x, y, adx, w->height);
     /* The new rows over the columns both windows share (the column strip has the rest). */
     if (dy != 0)
         add_strip(u, w, ADV_ROAM_STRIP_ROWS, dx > 0 ? x : w->x, dy > 0 ? w->y + w->height : y,
@@ -82,8 +82,7 @@ uint64_t adv_roam_exposed_area(const adv_roam_window* w, int64_t x, int64_t y)
     return adx * w->height + ady * (w->width - adx);
 }
 
-void adv_roam_texel_of(const adv_roam_window* w, int64_t ix, int64_t iy, uint32_t* tx,
-                       uint32_t* ty)
+void adv_roam_texel_of(const adv_roam_window* w, int64_t ix, int64_t iy, uint32_t* tx, uint32_t* ty)
 {
     ADV_ASSERT(w && tx && ty && w->width >= 1 && w->height >= 1);
     *tx = floor_mod(ix, w->width);

@@ -21,11 +21,14 @@ adv_result adv_texture_tile_grid_init(adv_texture_tile_grid* g, uint32_t image_w
         return ADV_ERR_INVALID_ARGUMENT;
     }
     *g = (adv_texture_tile_grid){
-        .image_width = image_width, .image_height = image_height,
-        .tile_width = tw, .tile_height = th,
+        .image_width = image_width,
+        .image_height = image_height,
+        .tile_width = tw,
+        .tile_height = th,
         .columns = image_width / tw + (image_width % tw != 0),
         .rows = image_height / th + (image_height % th != 0),
-        .border = desc->no_border ? 0u : 1u, .edge = desc->edge,
+        .border = desc->no_border ? 0u : 1u,
+        .edge = desc->edge,
     };
     return ADV_OK;
 }

@@ -4,7 +4,7 @@
 
 #include <string.h>
 
-#define MAX_FLOATS 16
+#define MAX_FLOATS   16
 #define MAX_VERTICES 64
 
 /* One side of the rectangle: keep the vertices whose coordinate `axis` (0 s, 1 t) is
@@ -73,8 +73,9 @@ size_t adv_st_clip_polygon(float* dst, size_t dst_capacity, const float* src, si
     ADV_ASSERT(src_count <= MAX_VERTICES && floats_per_vertex <= MAX_FLOATS);
     ADV_ASSERT(st_offset + 2 <= floats_per_vertex);
     ADV_ASSERT(dst_capacity >= ADV_ST_CLIP_BOUND(src_count));
-    const clip_side sides[4] = { { 0, rect->s0, 1.0f }, { 0, rect->s1, -1.0f },
-                                 { 1, rect->t0, 1.0f }, { 1, rect->t1, -1.0f } };
+    const clip_side sides[4] = {
+        { 0, rect->s0, 1.0f }, { 0, rect->s1, -1.0f }, { 1, rect->t0, 1.0f }, { 1, rect->t1, -1.0f }
+    };
     /* Each side adds at most one vertex to a convex polygon. */
     float buf[2][(MAX_VERTICES + 4) * MAX_FLOATS];
     size_t n = floats_per_vertex, count = src_count;

@@ -22,8 +22,7 @@ static char* copy_string(const char* s)
 /* Six characters of [A-Za-z0-9] from a 64-bit value. */
 static void fill_suffix(char* out, uint64_t v)
 {
-    static const char alphabet[] =
-        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
     for (int i = 0; i < 6; i++) {
         out[i] = alphabet[v % 62];
         v /= 62;
@@ -80,7 +79,8 @@ static int open_special(adv_atomic_file* f, const char* path, adv_result* r)
     f->path = copy_string(path);
     f->fp = f->path ? fopen(path, "wb") : NULL;
     if (!f->fp) {
-        adv_logf(ADV_LOG_ERROR, "%s: cannot open for writing: %s", path, f->path ? strerror(errno) : "out of memory");
+        adv_logf(ADV_LOG_ERROR, "%s: cannot open for writing: %s", path,
+                 f->path ? strerror(errno) : "out of memory");
         release(f);
         *r = ADV_ERR_IO;
         return 1;

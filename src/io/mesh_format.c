@@ -12,8 +12,9 @@ adv_result adv__mesh_alloc(adv_mesh* m, const char* name, uint64_t vertex_count,
         index_count > SIZE_MAX / 4)
         return adv__fail_at(ADV_ERR_LIMIT, name, 0,
                             "%llu vertices, %llu faces and %llu indices exceed the limit of "
-                            "%llu each", (unsigned long long)vertex_count,
-                            (unsigned long long)face_count, (unsigned long long)index_count,
+                            "%llu each",
+                            (unsigned long long)vertex_count, (unsigned long long)face_count,
+                            (unsigned long long)index_count,
                             (unsigned long long)ADV__MESH_MAX_COUNT);
     /* Not adv_mesh_init: its messages do not name the file. The same arrays, zeroed. */
     size_t v = (size_t)vertex_count;
@@ -26,8 +27,8 @@ adv_result adv__mesh_alloc(adv_mesh* m, const char* name, uint64_t vertex_count,
         if (v && (i == 0 || (attribs & bits[i])) && ok)
             ok = (*arrays[i] = adv_calloc(allocator, v, widths[i] * sizeof(float))) != NULL;
     if (ok)
-        ok = (m->face_offsets = adv_calloc(allocator, (size_t)face_count + 1,
-                                           sizeof(uint32_t))) != NULL;
+        ok = (m->face_offsets = adv_calloc(allocator, (size_t)face_count + 1, sizeof(uint32_t))) !=
+             NULL;
     if (ok && index_count)
         ok = (m->indices = adv_calloc(allocator, (size_t)index_count, sizeof(uint32_t))) != NULL;
     if (!ok) {

@@ -24,10 +24,10 @@
 typedef struct adv__mesh_source {
     const char* data;
     size_t size;
-    const char* name;                /* for messages */
-    const char* path;                /* the file's path (glTF buffers beside it); NULL: memory */
-    uint64_t max_file_size;          /* resolved default */
-    const adv_allocator* allocator;  /* the mesh arrays and scratch */
+    const char* name;               /* for messages */
+    const char* path;               /* the file's path (glTF buffers beside it); NULL: memory */
+    uint64_t max_file_size;         /* resolved default */
+    const adv_allocator* allocator; /* the mesh arrays and scratch */
 } adv__mesh_source;
 
 /* A writer, adv__save_<format>(fp, m, path, ...), gets a valid m and writes to fp only (the

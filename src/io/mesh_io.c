@@ -20,9 +20,8 @@
 
 /* ==== formats and names ======================================================================= */
 
-static const char* const format_names[ADV_MESH_FORMAT_COUNT] = {
-    "auto", "obj", "ply", "stl", "off", "gltf", "glb", "assimp"
-};
+static const char* const format_names[ADV_MESH_FORMAT_COUNT] = { "auto", "obj",  "ply", "stl",
+                                                                 "off",  "gltf", "glb", "assimp" };
 
 const char* adv_mesh_format_name(adv_mesh_format format)
 {
@@ -130,9 +129,10 @@ static adv_result load_source(const adv__mesh_source* src, adv_mesh_format forma
         r = adv_mesh_validate(out, src->name);
     if (r == ADV_OK && d->join_identical_vertices) {
         adv_mesh joined;
-        r = adv_mesh_weld(&joined, out, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT,
-                                                              .allocator = src->allocator,
-                                                              .label = src->name },
+        r = adv_mesh_weld(&joined, out,
+                          &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT,
+                                                 .allocator = src->allocator,
+                                                 .label = src->name },
                           NULL);
         if (r == ADV_OK) {
             adv_mesh_deinit(out);
@@ -167,8 +167,12 @@ adv_result adv_mesh_load(adv_mesh* out, const char* path, const adv_mesh_load_de
     adv_result r = adv__read_file(path, path, d.max_file_size, d.allocator, &data, &size);
     if (r != ADV_OK)
         return r;
-    adv__mesh_source src = { .data = data, .size = size, .name = path, .path = path,
-                             .max_file_size = d.max_file_size, .allocator = d.allocator };
+    adv__mesh_source src = { .data = data,
+                             .size = size,
+                             .name = path,
+                             .path = path,
+                             .max_file_size = d.max_file_size,
+                             .allocator = d.allocator };
     adv__c_locale loc;
     adv__c_locale_begin(&loc);
     r = load_source(&src, load_format(&d, path), &d, out);
@@ -190,13 +194,16 @@ adv_result adv_mesh_load_memory(adv_mesh* out, const void* data, size_t size, co
     /* A copy with a 0 after it, the guarantee that the text readers rely on. */
     char* copy = adv_alloc(d.allocator, size + 1);
     if (!copy)
-        return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory for %zu bytes",
-                            size);
+        return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory for %zu bytes", size);
     if (size)
         memcpy(copy, data, size);
     copy[size] = 0;
-    adv__mesh_source src = { .data = copy, .size = size, .name = name, .path = NULL,
-                             .max_file_size = d.max_file_size, .allocator = d.allocator };
+    adv__mesh_source src = { .data = copy,
+                             .size = size,
+                             .name = name,
+                             .path = NULL,
+                             .max_file_size = d.max_file_size,
+                             .allocator = d.allocator };
     adv__c_locale loc;
     adv__c_locale_begin(&loc);
     adv_result r = load_source(&src, load_format(&d, name), &d, out);
@@ -217,7 +224,8 @@ adv_result adv_mesh_save(const char* path, const adv_mesh* m, const adv_mesh_sav
         return adv__fail_at(ADV_ERR_UNSUPPORTED, path, 0,
                             "cannot tell the mesh format from the extension '%s' (advgl "
                             "writes .obj .ply .stl .off .gltf .glb; or set "
-                            "adv_mesh_save_desc.format)", extension_of(path));
+                            "adv_mesh_save_desc.format)",
+                            extension_of(path));
     if (format == ADV_MESH_FORMAT_ASSIMP)
         return adv__fail_at(ADV_ERR_UNSUPPORTED, path, 0,
                             "advgl writes obj, ply, stl, off, gltf and glb, not other "

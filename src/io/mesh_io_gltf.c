@@ -20,9 +20,9 @@
 
 #define MAX_JSON_DEPTH 64
 #define MAX_NODE_DEPTH 256
-#define GLB_HEADER 12u
+#define GLB_HEADER     12u
 #define GLB_CHUNK_JSON 0x4e4f534au
-#define GLB_CHUNK_BIN 0x004e4942u
+#define GLB_CHUNK_BIN  0x004e4942u
 
 _Static_assert(sizeof(ai_real) == sizeof(float), "assimp built with float ai_real");
 _Static_assert(sizeof(struct aiMatrix4x4) == 16 * sizeof(float), "aiMatrix4x4 is 16 floats");
@@ -34,8 +34,8 @@ static pthread_mutex_t assimp_lock = PTHREAD_MUTEX_INITIALIZER;
 
 typedef struct json_scan {
     const adv__mesh_source* src;
-    uint64_t byte_lengths;   /* sum of every "byteLength" */
-    uint64_t largest_count;  /* the largest "count" */
+    uint64_t byte_lengths;  /* sum of every "byteLength" */
+    uint64_t largest_count; /* the largest "count" */
 } json_scan;
 
 /* A data: URI seen one decoded character at a time: is its base64 payload well formed
@@ -54,8 +54,8 @@ typedef struct uri_check {
 
 static bool is_base64(char c)
 {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-           c == '+' || c == '/';
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
+           c == '/';
 }
 
 static void uri_feed(uri_check* u, char c)
@@ -105,8 +105,12 @@ static const char* scan_string(const char* p, const char* end, char* key, size_t
             if (p == end)
                 return NULL;
             char e = *p++;
-            c = e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b'
-                : e == 'f' ? '\f' : e;
+            c = e == 'n'   ? '\n'
+                : e == 't' ? '\t'
+                : e == 'r' ? '\r'
+                : e == 'b' ? '\b'
+                : e == 'f' ? '\f'
+                           : e;
             if (e == 'u') {
                 unsigned v = 0;
                 for (int i = 0; i < 4; i++, p++) {
@@ -145,12 +149,11 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
         char c = *p++;
         if (c == '{' || c == '[') {
             if (++depth > MAX_JSON_DEPTH)
-                return adv__fail_at(ADV_ERR_FORMAT, name, 0,
-                                    "JSON nested deeper than %d levels", MAX_JSON_DEPTH);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "JSON nested deeper than %d levels",
+                                    MAX_JSON_DEPTH);
         } else if (c == '}' || c == ']') {
             if (--depth < 0)
-                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "malformed JSON (unbalanced '%c')",
-                                    c);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "malformed JSON (unbalanced '%c')", c);
         } else if (c == '"') {
             char key[32];
             bool bad_base64;
@@ -161,7 +164,8 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
             if (bad_base64)
                 return adv__fail_at(ADV_ERR_FORMAT, name, 0,
                                     "malformed data: URI (bad base64, or a header over %d "
-                                    "characters)", MAX_URI_HEADER);
+                                    "characters)",
+                                    MAX_URI_HEADER);
             const char* q = p;
             while (q < end && (*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))
                 q++;
@@ -190,8 +194,7 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
             num[n] = 0;
             double v = strtod(num, NULL);
             if (!(v >= 0.0))
-                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "\"%s\" is negative (%s)", key,
-                                    num);
+                return adv__fail_at(ADV_ERR_FORMAT, name, 0, "\"%s\" is negative (%s)", key, num);
             if (stride && v > 252.0)
                 return adv__fail_at(ADV_ERR_FORMAT, name, 0,
                                     "\"byteStride\" %s is more than glTF's 252", num);
@@ -248,12 +251,13 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "not a GLB file (no glTF magic)");
     uint32_t version = adv__le32(d + 4), length = adv__le32(d + 8);
     if (version != 2)
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
-                            "GLB version %lu is not 2 (glTF 2.0)", (unsigned long)version);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "GLB version %lu is not 2 (glTF 2.0)",
+                            (unsigned long)version);
     if (length != n)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
                             "GLB header declares %lu bytes, but the file has %zu "
-                            "(truncated file?)", (unsigned long)length, n);
+                            "(truncated file?)",
+                            (unsigned long)length, n);
     size_t at = GLB_HEADER;
     for (int chunk = 0; at < n; chunk++) {
         if (n - at < 8)
@@ -263,10 +267,10 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
         if (len > n - at - 8)
             return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
                                 "GLB chunk %d declares %lu bytes, more than the %zu left "
-                                "(truncated file?)", chunk, (unsigned long)len, n - at - 8);
+                                "(truncated file?)",
+                                chunk, (unsigned long)len, n - at - 8);
         if (chunk == 0 && type != GLB_CHUNK_JSON)
-            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
-                                "the first GLB chunk is not JSON");
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "the first GLB chunk is not JSON");
         if (chunk == 0) {
             adv_result r = check_json(s, src->data + at + 8, src->data + at + 8 + len);
             if (r != ADV_OK)
@@ -285,8 +289,8 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
 
 typedef struct io_ctx {
     const adv__mesh_source* src;
-    const char* main_path;   /* what assimp is asked to import */
-    uint64_t budget;         /* external bytes still allowed */
+    const char* main_path; /* what assimp is asked to import */
+    uint64_t budget;       /* external bytes still allowed */
 } io_ctx;
 
 typedef struct io_file {
@@ -316,15 +320,9 @@ static size_t io_write(struct aiFile* f, const char* buf, size_t size, size_t co
     return 0;
 }
 
-static size_t io_tell(struct aiFile* f)
-{
-    return ((io_file*)f->UserData)->pos;
-}
+static size_t io_tell(struct aiFile* f) { return ((io_file*)f->UserData)->pos; }
 
-static size_t io_size(struct aiFile* f)
-{
-    return ((io_file*)f->UserData)->size;
-}
+static size_t io_size(struct aiFile* f) { return ((io_file*)f->UserData)->size; }
 
 static enum aiReturn io_seek(struct aiFile* f, size_t offset, enum aiOrigin origin)
 {
@@ -336,10 +334,7 @@ static enum aiReturn io_seek(struct aiFile* f, size_t offset, enum aiOrigin orig
     return aiReturn_SUCCESS;
 }
 
-static void io_flush(struct aiFile* f)
-{
-    (void)f;
-}
+static void io_flush(struct aiFile* f) { (void)f; }
 
 /* An external file (a .bin buffer): regular, within the budget, read whole. */
 static char* read_external(io_ctx* ctx, const char* path, size_t* size)
@@ -349,8 +344,7 @@ static char* read_external(io_ctx* ctx, const char* path, size_t* size)
         return NULL;
     struct stat st;
     char* data = NULL;
-    if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) &&
-        (uint64_t)st.st_size <= ctx->budget) {
+    if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) && (uint64_t)st.st_size <= ctx->budget) {
         size_t n = (size_t)st.st_size;
         data = malloc(n + 1);
         if (data && fread(data, 1, n, fp) != n) {
@@ -431,7 +425,7 @@ typedef struct merge {
     const adv__mesh_source* src;
     const struct aiScene* scene;
     uint64_t vertices, faces, indices, skipped_faces;
-    bool normals, texcoords, colors;        /* every instance has them */
+    bool normals, texcoords, colors; /* every instance has them */
     bool any_normals, any_texcoords, any_colors;
     adv_mesh* out;
     size_t v_at, f_at, i_at; /* fill cursors */
@@ -466,17 +460,16 @@ static adv_result visit(merge* g, const struct aiNode* node, const struct aiMatr
                         int depth, bool fill)
 {
     if (depth > MAX_NODE_DEPTH)
-        return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0,
-                            "node hierarchy deeper than %d levels", MAX_NODE_DEPTH);
+        return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0, "node hierarchy deeper than %d levels",
+                            MAX_NODE_DEPTH);
     struct aiMatrix4x4 world;
     mat_mul(parent, &node->mTransformation, &world);
     float w[16];
     memcpy(w, &world, sizeof w);
     for (unsigned i = 0; i < node->mNumMeshes; i++) {
         if (node->mMeshes[i] >= g->scene->mNumMeshes)
-            return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0,
-                                "a node refers to mesh %u of %u", node->mMeshes[i],
-                                g->scene->mNumMeshes);
+            return adv__fail_at(ADV_ERR_FORMAT, g->src->name, 0, "a node refers to mesh %u of %u",
+                                node->mMeshes[i], g->scene->mNumMeshes);
         const struct aiMesh* m = g->scene->mMeshes[node->mMeshes[i]];
         if (!fill) {
             g->vertices += m->mNumVertices;
@@ -529,8 +522,7 @@ static adv_result visit(merge* g, const struct aiNode* node, const struct aiMatr
                 }
                 /* cof = det x inverse^T: the direction, with the sign of det; the length of
                  * the file's normal is kept (1 for a valid glTF). */
-                double keep = sqrt((double)n->x * n->x + (double)n->y * n->y +
-                                   (double)n->z * n->z);
+                double keep = sqrt((double)n->x * n->x + (double)n->y * n->y + (double)n->z * n->z);
                 double scale = len > 0.0 ? keep / sqrt(len) * (det < 0.0 ? -1.0 : 1.0) : 0.0;
                 for (int r = 0; r < 3; r++) /* + 0.0: no -0 */
                     out->normals[3 * g->v_at + r] = to_float(t[r] * scale + 0.0);
@@ -585,8 +577,8 @@ static adv_result merge_scene(const adv__mesh_source* src, const struct aiScene*
     if (r != ADV_OK)
         return r;
     if (g.skipped_faces)
-        adv_logf(ADV_LOG_WARN, "%s: %llu point and line primitives skipped (not faces)",
-                 src->name, (unsigned long long)g.skipped_faces);
+        adv_logf(ADV_LOG_WARN, "%s: %llu point and line primitives skipped (not faces)", src->name,
+                 (unsigned long long)g.skipped_faces);
     const bool some[3] = { g.any_normals && !g.normals, g.any_texcoords && !g.texcoords,
                            g.any_colors && !g.colors };
     static const char* const what[3] = { "normals", "texture coordinates", "colours" };
@@ -634,8 +626,7 @@ adv_result adv__load_assimp(const adv__mesh_source* src, adv_mesh_format format,
     const char* ext = format == ADV_MESH_FORMAT_GLB ? ".glb" : ".gltf";
     const char* base = src->path ? src->path : src->name;
     size_t n = strlen(base);
-    bool add_ext = format != ADV_MESH_FORMAT_ASSIMP &&
-                   adv_mesh_format_from_path(base) != format;
+    bool add_ext = format != ADV_MESH_FORMAT_ASSIMP && adv_mesh_format_from_path(base) != format;
     char* main_path = malloc(n + 6);
     if (!main_path)
         return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, 0, "out of memory");
@@ -643,7 +634,8 @@ adv_result adv__load_assimp(const adv__mesh_source* src, adv_mesh_format format,
     if (add_ext)
         memcpy(main_path + n, ext, strlen(ext) + 1);
 
-    io_ctx ctx = { .src = src, .main_path = main_path,
+    io_ctx ctx = { .src = src,
+                   .main_path = main_path,
                    .budget = src->max_file_size > src->size ? src->max_file_size - src->size : 0 };
     struct aiFileIO io = { io_open, io_close, (char*)&ctx };
     log_sink sink = { .name = src->name };
@@ -653,13 +645,14 @@ adv_result adv__load_assimp(const adv__mesh_source* src, adv_mesh_format format,
     aiAttachLogStream(&stream);
     struct aiPropertyStore* props = aiCreatePropertyStore();
     aiSetImportPropertyInteger(props, AI_CONFIG_IMPORT_NO_SKELETON_MESHES, 1);
-    const struct aiScene* scene = aiImportFileExWithProperties(
-        main_path, aiProcess_ValidateDataStructure, &io, props);
+    const struct aiScene* scene =
+        aiImportFileExWithProperties(main_path, aiProcess_ValidateDataStructure, &io, props);
     if (!scene) {
         const char* why = aiGetErrorString();
         r = adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "assimp: %s",
-                         why && *why ? why : sink.last_error[0] ? sink.last_error
-                                                                : "import failed");
+                         why && *why          ? why
+                         : sink.last_error[0] ? sink.last_error
+                                              : "import failed");
     } else {
         r = merge_scene(src, scene, out);
         aiReleaseImport(scene);
@@ -761,23 +754,27 @@ static bool write_json(adv__vec* j, const adv_mesh* m, size_t triangles, const v
         if (present[a])
             ok = ok && json_printf(j, ",\"%s\":%d", semantic[a], accessor++);
     ok = ok && json_printf(j, "},\"indices\":%d,\"mode\":4}]}],\"accessors\":[", accessor);
-    ok = ok && json_printf(j, "{\"bufferView\":0,\"componentType\":5126,\"count\":%zu,"
-                              "\"type\":\"VEC3\",\"min\":[%.9g,%.9g,%.9g],"
-                              "\"max\":[%.9g,%.9g,%.9g]}",
+    ok = ok && json_printf(j,
+                           "{\"bufferView\":0,\"componentType\":5126,\"count\":%zu,"
+                           "\"type\":\"VEC3\",\"min\":[%.9g,%.9g,%.9g],"
+                           "\"max\":[%.9g,%.9g,%.9g]}",
                            m->vertex_count, (double)lo[0], (double)lo[1], (double)lo[2],
                            (double)hi[0], (double)hi[1], (double)hi[2]);
     int view_at = 1;
     for (int a = 0; a < 3; a++)
         if (present[a])
-            ok = ok && json_printf(j, ",{\"bufferView\":%d,\"componentType\":5126,"
-                                      "\"count\":%zu,\"type\":\"%s\"}",
+            ok = ok && json_printf(j,
+                                   ",{\"bufferView\":%d,\"componentType\":5126,"
+                                   "\"count\":%zu,\"type\":\"%s\"}",
                                    view_at++, m->vertex_count, type[a]);
-    ok = ok && json_printf(j, ",{\"bufferView\":%d,\"componentType\":5125,\"count\":%zu,"
-                              "\"type\":\"SCALAR\"}],\"bufferViews\":[",
+    ok = ok && json_printf(j,
+                           ",{\"bufferView\":%d,\"componentType\":5125,\"count\":%zu,"
+                           "\"type\":\"SCALAR\"}],\"bufferViews\":[",
                            view_at, 3 * triangles);
     for (int v = 0; v <= view_at; v++)
-        ok = ok && json_printf(j, "%s{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu,"
-                                  "\"target\":%d}",
+        ok = ok && json_printf(j,
+                               "%s{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu,"
+                               "\"target\":%d}",
                                v ? "," : "", views[v].offset, views[v].length,
                                v == view_at ? 34963 : 34962);
     ok = ok && json_printf(j, "],\"buffers\":[{\"byteLength\":%zu%s", buffer_size,

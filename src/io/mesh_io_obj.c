@@ -23,8 +23,8 @@ typedef struct obj_data {
 
 static void obj_free(obj_data* o)
 {
-    adv__vec* all[] = { &o->pos, &o->col, &o->tex, &o->nrm, &o->corners, &o->face_sizes,
-                        &o->face_lines };
+    adv__vec* all[] = { &o->pos,     &o->col,        &o->tex,       &o->nrm,
+                        &o->corners, &o->face_sizes, &o->face_lines };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         adv__vec_free(all[i]);
 }
@@ -69,8 +69,8 @@ static adv_result oom(const adv__mesh_source* src, size_t line)
 }
 
 /* Up to max numbers of the rest of the line into v; their count in *n. */
-static adv_result read_numbers(const adv__mesh_source* src, adv__text* t, float* v, int max,
-                               int* n, const char* what)
+static adv_result read_numbers(const adv__mesh_source* src, adv__text* t, float* v, int max, int* n,
+                               const char* what)
 {
     *n = 0;
     for (;;) {
@@ -116,8 +116,8 @@ static adv_result resolve_index(const adv__mesh_source* src, size_t line, const 
         return ADV_OK;
     }
     return adv__fail_at(ADV_ERR_FORMAT, src->name, line,
-                        "%s index '%s' is out of range (%zu so far)", what,
-                        adv__quote(tok, len, q), count);
+                        "%s index '%s' is out of range (%zu so far)", what, adv__quote(tok, len, q),
+                        count);
 }
 
 static adv_result read_corner(const adv__mesh_source* src, const obj_data* o, size_t line,
@@ -151,8 +151,8 @@ static adv_result read_corner(const adv__mesh_source* src, const obj_data* o, si
                                     "face corner without a vertex index");
             continue; /* "1//3": no texture coordinate */
         }
-        adv_result r = resolve_index(src, line, part[k], plen[k], counts[k]->count, what[k],
-                                     dst[k]);
+        adv_result r =
+            resolve_index(src, line, part[k], plen[k], counts[k]->count, what[k], dst[k]);
         if (r != ADV_OK)
             return r;
     }
@@ -202,8 +202,7 @@ static adv_result read_line(const adv__mesh_source* src, adv__text* t, obj_data*
             return r;
         if (n != 3 && n != 4 && n != 6 && n != 7)
             return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                                "vertex has %d values; expected x y z [w] or x y z r g b [a]",
-                                n);
+                                "vertex has %d values; expected x y z [w] or x y z r g b [a]", n);
         float* p = adv__vec_push(&o->pos, 1);
         float* c = adv__vec_push(&o->col, 1);
         if (!p || !c)
@@ -294,8 +293,8 @@ static adv_result check_corners(const adv__mesh_source* src, const obj_data* o)
             for (int a = 0; a < 3; a++)
                 if (idx[a] != NONE && idx[a] >= count[a])
                     return adv__fail_at(ADV_ERR_FORMAT, src->name, lines[f],
-                                        "%s index %llu is out of range (%zu in the file)",
-                                        what[a], (unsigned long long)idx[a] + 1, count[a]);
+                                        "%s index %llu is out of range (%zu in the file)", what[a],
+                                        (unsigned long long)idx[a] + 1, count[a]);
         }
     return ADV_OK;
 }
@@ -313,8 +312,10 @@ static adv_result build(const adv__mesh_source* src, obj_data* o, adv_mesh* out)
         all_n &= c[k].n != NONE;
     }
     if (any_t && !all_t)
-        adv_logf(ADV_LOG_WARN, "%s: some face corners have no texture coordinate; texture "
-                 "coordinates are not loaded", src->name);
+        adv_logf(ADV_LOG_WARN,
+                 "%s: some face corners have no texture coordinate; texture "
+                 "coordinates are not loaded",
+                 src->name);
     if (any_n && !all_n)
         adv_logf(ADV_LOG_WARN, "%s: some face corners have no normal; normals are not loaded",
                  src->name);
@@ -415,8 +416,7 @@ adv_result adv__load_obj(const adv__mesh_source* src, adv_mesh* out)
             adv__text_next_line(&t);
     }
     if (r == ADV_OK && (o.pos.count > ADV__MESH_MAX_COUNT || o.corners.count > ADV__MESH_MAX_COUNT))
-        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0,
-                         "more than %llu vertices or face corners",
+        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "more than %llu vertices or face corners",
                          (unsigned long long)ADV__MESH_MAX_COUNT);
     if (r == ADV_OK)
         r = check_corners(src, &o);

@@ -62,19 +62,17 @@ static size_t next_token(adv__text* t, const char** tok)
     }
 }
 
-static adv_result read_count(const adv__mesh_source* src, adv__text* t, const char* tok,
-                             size_t len, const char* what, uint64_t* out)
+static adv_result read_count(const adv__mesh_source* src, adv__text* t, const char* tok, size_t len,
+                             const char* what, uint64_t* out)
 {
     int64_t v;
     adv__num_status s = adv__parse_int(tok, len, &v);
     if (len == 0)
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                            "truncated header (no %s)", what);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "truncated header (no %s)", what);
     if (s == ADV__NUM_OUT_OF_RANGE || (s == ADV__NUM_OK && v > (int64_t)ADV__MESH_MAX_COUNT)) {
         char q[48];
         return adv__fail_at(ADV_ERR_LIMIT, src->name, t->line, "%s %s exceeds the limit of %llu",
-                            what, adv__quote(tok, len, q),
-                            (unsigned long long)ADV__MESH_MAX_COUNT);
+                            what, adv__quote(tok, len, q), (unsigned long long)ADV__MESH_MAX_COUNT);
     }
     if (s != ADV__NUM_OK || v < 0) {
         char q[48];
@@ -106,8 +104,8 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
             len = next_token(t, &tok);
         }
     } else if (tok[0] < '0' || tok[0] > '9') {
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                            "not an OFF file (header '%s')", adv__quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "not an OFF file (header '%s')",
+                            adv__quote(tok, len, q));
     }
     if (h->flags.ndim) {
         uint64_t dim;
@@ -134,8 +132,7 @@ static adv_result read_header(const adv__mesh_source* src, adv__text* t, off_hea
         return r;
     /* Each vertex takes at least "0 0 0\n" and each face "3 0 1 2\n". */
     uint64_t avail = (uint64_t)(t->end - t->p) + 1;
-    if (h->vertices > avail / 6 || h->faces > avail / 8 ||
-        h->vertices * 6 + h->faces * 8 > avail)
+    if (h->vertices > avail / 6 || h->faces > avail / 8 || h->vertices * 6 + h->faces * 8 > avail)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
                             "the header declares %llu vertices and %llu faces, more than the "
                             "%llu bytes after it can hold (truncated file?)",
@@ -203,8 +200,8 @@ static adv_result read_vertex(const adv__mesh_source* src, adv__text* t, const o
     return ADV_OK;
 }
 
-static adv_result read_face(const adv__mesh_source* src, adv__text* t, size_t f,
-                            uint64_t vertices, adv__vec* indices, uint32_t* offsets)
+static adv_result read_face(const adv__mesh_source* src, adv__text* t, size_t f, uint64_t vertices,
+                            adv__vec* indices, uint32_t* offsets)
 {
     const char* tok;
     size_t len = next_token(t, &tok);
@@ -215,13 +212,11 @@ static adv_result read_face(const adv__mesh_source* src, adv__text* t, size_t f,
     char q[48];
     adv__num_status s = adv__parse_int(tok, len, &n);
     if (s != ADV__NUM_OK)
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                            "face %zu size '%s' is not a count", f,
-                            adv__quote(tok, len, q));
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "face %zu size '%s' is not a count",
+                            f, adv__quote(tok, len, q));
     if (n < 3)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                            "face %zu has %lld vertices; a face needs at least 3", f,
-                            (long long)n);
+                            "face %zu has %lld vertices; a face needs at least 3", f, (long long)n);
     if ((uint64_t)n > (uint64_t)(t->end - t->p) / 2)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
                             "truncated file (face %zu declares %lld vertices)", f, (long long)n);
@@ -235,8 +230,8 @@ static adv_result read_face(const adv__mesh_source* src, adv__text* t, size_t f,
         len = adv__text_token(t, &tok);
         if (len == 0)
             return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                                "face %zu has %lld of its %lld vertex indices", f,
-                                (long long)i, (long long)n);
+                                "face %zu has %lld of its %lld vertex indices", f, (long long)i,
+                                (long long)n);
         s = adv__parse_int(tok, len, &idx);
         if (s == ADV__NUM_NOT_A_NUMBER)
             return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #define MAX_PROPERTIES 1024 /* per element; real files have a dozen */
-#define MAX_ELEMENTS 1024
+#define MAX_ELEMENTS   1024
 
 typedef enum ply_kind { PLY_INT, PLY_UINT, PLY_FLOAT } ply_kind;
 
@@ -20,15 +20,30 @@ typedef struct ply_type {
 } ply_type;
 
 static const ply_type types[] = {
-    { "char", "int8", 1, PLY_INT },      { "uchar", "uint8", 1, PLY_UINT },
-    { "short", "int16", 2, PLY_INT },    { "ushort", "uint16", 2, PLY_UINT },
-    { "int", "int32", 4, PLY_INT },      { "uint", "uint32", 4, PLY_UINT },
+    { "char", "int8", 1, PLY_INT },       { "uchar", "uint8", 1, PLY_UINT },
+    { "short", "int16", 2, PLY_INT },     { "ushort", "uint16", 2, PLY_UINT },
+    { "int", "int32", 4, PLY_INT },       { "uint", "uint32", 4, PLY_UINT },
     { "float", "float32", 4, PLY_FLOAT }, { "double", "float64", 8, PLY_FLOAT },
 };
 
 /* What a vertex property means to a mesh. */
-enum role { R_OTHER, R_X, R_Y, R_Z, R_NX, R_NY, R_NZ, R_U, R_V, R_RED, R_GREEN, R_BLUE, R_ALPHA,
-            R_INDICES, R_COUNT };
+enum role {
+    R_OTHER,
+    R_X,
+    R_Y,
+    R_Z,
+    R_NX,
+    R_NY,
+    R_NZ,
+    R_U,
+    R_V,
+    R_RED,
+    R_GREEN,
+    R_BLUE,
+    R_ALPHA,
+    R_INDICES,
+    R_COUNT
+};
 
 typedef struct ply_property {
     const ply_type* type;       /* the value type (the item type of a list) */
@@ -39,8 +54,8 @@ typedef struct ply_property {
 typedef struct ply_element {
     char name[48];
     uint64_t count;
-    size_t line;                /* of its header line */
-    ply_property* props;        /* from the props vec of the header */
+    size_t line;         /* of its header line */
+    ply_property* props; /* from the props vec of the header */
     size_t prop_count;
 } ply_element;
 
@@ -76,13 +91,27 @@ static enum role vertex_role(const char* tok, size_t len)
         const char* name;
         enum role role;
     } names[] = {
-        { "x", R_X },        { "y", R_Y },           { "z", R_Z },
-        { "nx", R_NX },      { "ny", R_NY },         { "nz", R_NZ },
-        { "u", R_U },        { "v", R_V },           { "s", R_U },
-        { "t", R_V },        { "texture_u", R_U },   { "texture_v", R_V },
-        { "texture_s", R_U }, { "texture_t", R_V },  { "red", R_RED },
-        { "green", R_GREEN }, { "blue", R_BLUE },    { "alpha", R_ALPHA },
-        { "diffuse_red", R_RED }, { "diffuse_green", R_GREEN }, { "diffuse_blue", R_BLUE },
+        { "x", R_X },
+        { "y", R_Y },
+        { "z", R_Z },
+        { "nx", R_NX },
+        { "ny", R_NY },
+        { "nz", R_NZ },
+        { "u", R_U },
+        { "v", R_V },
+        { "s", R_U },
+        { "t", R_V },
+        { "texture_u", R_U },
+        { "texture_v", R_V },
+        { "texture_s", R_U },
+        { "texture_t", R_V },
+        { "red", R_RED },
+        { "green", R_GREEN },
+        { "blue", R_BLUE },
+        { "alpha", R_ALPHA },
+        { "diffuse_red", R_RED },
+        { "diffuse_green", R_GREEN },
+        { "diffuse_blue", R_BLUE },
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (token_is(tok, len, names[i].name))
@@ -105,7 +134,7 @@ typedef struct ply_header {
     adv__vec elements; /* ply_element */
     adv__vec props;    /* ply_property, all elements' in order */
     size_t data_offset;
-    size_t data_line;  /* line of the first data byte (ASCII messages) */
+    size_t data_line; /* line of the first data byte (ASCII messages) */
 } ply_header;
 
 static adv_result header_error(const adv__mesh_source* src, size_t line, const char* what)
@@ -129,8 +158,9 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
         len = adv__text_token(&t, &tok);
         if (token_is(tok, len, "end_header")) {
             if (!adv__text_at_eol(&t) || t.p == t.end)
-                return header_error(src, t.line, "truncated header (end_header without a "
-                                                 "newline)");
+                return header_error(src, t.line,
+                                    "truncated header (end_header without a "
+                                    "newline)");
             adv__text_next_line(&t);
             break;
         }
@@ -145,8 +175,8 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             else if (token_is(tok, len, "binary_big_endian"))
                 h->big_endian = true;
             else if (!token_is(tok, len, "binary_little_endian"))
-                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                                    "unknown PLY format '%s'", adv__quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line, "unknown PLY format '%s'",
+                                    adv__quote(tok, len, q));
             len = adv__text_token(&t, &tok);
             if (!token_is(tok, len, "1.0"))
                 return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
@@ -155,8 +185,8 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             have_format = true;
         } else if (token_is(tok, len, "element")) {
             if (h->elements.count == MAX_ELEMENTS)
-                return adv__fail_at(ADV_ERR_LIMIT, src->name, t.line,
-                                    "more than %d elements", MAX_ELEMENTS);
+                return adv__fail_at(ADV_ERR_LIMIT, src->name, t.line, "more than %d elements",
+                                    MAX_ELEMENTS);
             ply_element* e = adv__vec_push(&h->elements, 1);
             if (!e)
                 return adv__fail_at(ADV_ERR_OUT_OF_MEMORY, src->name, t.line, "out of memory");
@@ -205,8 +235,8 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
             }
             p->type = find_type(tok, len);
             if (!p->type)
-                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                                    "unknown property type '%s'", adv__quote(tok, len, q));
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line, "unknown property type '%s'",
+                                    adv__quote(tok, len, q));
             len = adv__text_token(&t, &tok);
             if (len == 0)
                 return header_error(src, t.line, "property without a name");
@@ -221,8 +251,8 @@ static adv_result read_header(const adv__mesh_source* src, ply_header* h)
                 p->role = R_INDICES;
             }
         } else {
-            return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                                "unknown header line '%s'", adv__quote(tok, len, q));
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, t.line, "unknown header line '%s'",
+                                adv__quote(tok, len, q));
         }
         if (!adv__text_at_eol(&t)) {
             len = adv__text_token(&t, &tok);
@@ -257,14 +287,14 @@ static adv_result check_counts(const adv__mesh_source* src, const ply_header* h)
         const ply_element* e = &es[i];
         bool mesh_element = strcmp(e->name, "vertex") == 0 || strcmp(e->name, "face") == 0;
         if (mesh_element && e->count > ADV__MESH_MAX_COUNT)
-            return adv__fail_at(ADV_ERR_LIMIT, src->name, e->line,
-                                "%llu %s elements exceed the limit of %llu",
-                                (unsigned long long)e->count, e->name,
-                                (unsigned long long)ADV__MESH_MAX_COUNT);
+            return adv__fail_at(
+                ADV_ERR_LIMIT, src->name, e->line, "%llu %s elements exceed the limit of %llu",
+                (unsigned long long)e->count, e->name, (unsigned long long)ADV__MESH_MAX_COUNT);
         uint64_t min = 0; /* bytes */
         for (size_t k = 0; k < e->prop_count; k++)
-            min += h->ascii ? 2 : (e->props[k].count_type ? e->props[k].count_type->size
-                                                         : e->props[k].type->size);
+            min += h->ascii ? 2
+                            : (e->props[k].count_type ? e->props[k].count_type->size
+                                                      : e->props[k].type->size);
         uint64_t bytes = mul_add_sat(e->count, min, 0);
         need = need + bytes < need ? UINT64_MAX : need + bytes;
         /* An ASCII file's last value needs no separator after it. */
@@ -273,8 +303,8 @@ static adv_result check_counts(const adv__mesh_source* src, const ply_header* h)
                                 "the header declares %llu %s elements (at least %llu bytes "
                                 "each), more than the %llu bytes after the header can hold "
                                 "(truncated file?)",
-                                (unsigned long long)e->count, e->name,
-                                (unsigned long long)min, (unsigned long long)avail);
+                                (unsigned long long)e->count, e->name, (unsigned long long)min,
+                                (unsigned long long)avail);
     }
     return ADV_OK;
 }
@@ -338,9 +368,8 @@ static adv_result read_value(ply_reader* rd, const ply_type* ty, ply_value* v, c
         return ADV_OK;
     }
     if ((size_t)(rd->end - rd->p) < ty->size)
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
-                            "truncated file (%s %llu is cut off)", elem,
-                            (unsigned long long)index);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "truncated file (%s %llu is cut off)",
+                            elem, (unsigned long long)index);
     uint64_t bits = load_uint(rd->p, ty->size, rd->big_endian);
     rd->p += ty->size;
     if (ty->kind == PLY_FLOAT) {
@@ -387,8 +416,7 @@ static adv_result read_list_count(ply_reader* rd, const ply_property* p, const c
 
 /* A float for the mesh from a value of a float or integer property (integers as numbers,
  * not scaled: a coordinate stored as int is that many units). */
-static adv_result mesh_float(ply_reader* rd, double d, float* out, const char* elem,
-                             uint64_t index)
+static adv_result mesh_float(ply_reader* rd, double d, float* out, const char* elem, uint64_t index)
 {
     if (fabs(d) > FLT_MAX && isfinite(d))
         return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
@@ -422,8 +450,7 @@ static vertex_layout layout_of(const ply_element* e)
                             .alpha = seen[R_ALPHA] };
 }
 
-static adv_result skip_list(ply_reader* rd, const ply_property* p, const char* elem,
-                            uint64_t index)
+static adv_result skip_list(ply_reader* rd, const ply_property* p, const char* elem, uint64_t index)
 {
     uint64_t n;
     adv_result r = read_list_count(rd, p, elem, index, &n);
@@ -457,14 +484,18 @@ static adv_result read_vertices(ply_reader* rd, const ply_element* e, adv_mesh* 
             float* dst = NULL;
             double scale = 1.0;
             switch (p->role) {
-            case R_X: case R_Y: case R_Z: dst = pos + (p->role - R_X); break;
-            case R_NX: case R_NY: case R_NZ:
-                dst = lay.normals ? m->normals + 3 * i + (p->role - R_NX) : NULL;
-                break;
-            case R_U: case R_V:
-                dst = lay.texcoords ? m->texcoords + 2 * i + (p->role - R_U) : NULL;
-                break;
-            case R_RED: case R_GREEN: case R_BLUE: case R_ALPHA:
+            case R_X:
+            case R_Y:
+            case R_Z: dst = pos + (p->role - R_X); break;
+            case R_NX:
+            case R_NY:
+            case R_NZ: dst = lay.normals ? m->normals + 3 * i + (p->role - R_NX) : NULL; break;
+            case R_U:
+            case R_V: dst = lay.texcoords ? m->texcoords + 2 * i + (p->role - R_U) : NULL; break;
+            case R_RED:
+            case R_GREEN:
+            case R_BLUE:
+            case R_ALPHA:
                 dst = lay.colors ? m->colors + 4 * i + (p->role - R_RED) : NULL;
                 scale = colour_scale(p->type);
                 break;
@@ -514,8 +545,7 @@ static adv_result read_faces(ply_reader* rd, const ply_element* e, adv__vec* ind
                 if ((r = read_value(rd, p->type, &v, "face", i)) != ADV_OK)
                     return r;
                 if (v.i < 0 || (uint64_t)v.i > UINT32_MAX)
-                    return adv__fail_at(ADV_ERR_FORMAT, rd->src->name,
-                                        rd->ascii ? rd->t.line : 0,
+                    return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, rd->ascii ? rd->t.line : 0,
                                         "face %llu has a vertex index of %lld",
                                         (unsigned long long)i, (long long)v.i);
                 dst[j] = (uint32_t)v.i; /* against the vertex count: adv_mesh_validate */
@@ -540,17 +570,16 @@ static adv_result skip_element(ply_reader* rd, const ply_element* e)
         if (e->count > (uint64_t)(rd->end - rd->p) / size)
             return adv__fail_at(ADV_ERR_FORMAT, rd->src->name, 0,
                                 "truncated file (%llu %s elements of %llu bytes do not fit)",
-                                (unsigned long long)e->count, e->name,
-                                (unsigned long long)size);
+                                (unsigned long long)e->count, e->name, (unsigned long long)size);
         rd->p += e->count * size;
         return ADV_OK;
     }
     for (uint64_t i = 0; i < e->count; i++)
         for (size_t k = 0; k < e->prop_count; k++) {
             ply_value v;
-            adv_result r = e->props[k].count_type ? skip_list(rd, &e->props[k], e->name, i)
-                                                  : read_value(rd, e->props[k].type, &v,
-                                                               e->name, i);
+            adv_result r = e->props[k].count_type
+                               ? skip_list(rd, &e->props[k], e->name, i)
+                               : read_value(rd, e->props[k].type, &v, e->name, i);
             if (r != ADV_OK)
                 return r;
         }
@@ -568,8 +597,8 @@ static adv_result read_body(const adv__mesh_source* src, const ply_header* h, ad
         if (!slot)
             continue;
         if (*slot)
-            return adv__fail_at(ADV_ERR_FORMAT, src->name, es[i].line,
-                                "a second %s element", es[i].name);
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, es[i].line, "a second %s element",
+                                es[i].name);
         *slot = &es[i];
     }
     if (!ve)
@@ -596,16 +625,18 @@ static adv_result read_body(const adv__mesh_source* src, const ply_header* h, ad
     uint64_t faces = fe ? fe->count : 0;
     /* The vertex arrays now, at their final size; the indices once they are counted. */
     adv_mesh verts;
-    adv_result r = adv__mesh_alloc(&verts, src->name, ve->count, attribs, faces, 0,
-                                   src->allocator);
+    adv_result r = adv__mesh_alloc(&verts, src->name, ve->count, attribs, faces, 0, src->allocator);
     if (r != ADV_OK)
         return r;
     adv__vec indices = adv__vec_make(sizeof(uint32_t), src->allocator);
-    ply_reader rd = { .src = src, .ascii = h->ascii, .big_endian = h->big_endian,
-                      .p = (const unsigned char*)src->data + h->data_offset,
-                      .end = (const unsigned char*)src->data + src->size,
-                      .t = { .p = src->data + h->data_offset, .end = src->data + src->size,
-                             .line = h->data_line } };
+    ply_reader rd = {
+        .src = src,
+        .ascii = h->ascii,
+        .big_endian = h->big_endian,
+        .p = (const unsigned char*)src->data + h->data_offset,
+        .end = (const unsigned char*)src->data + src->size,
+        .t = { .p = src->data + h->data_offset, .end = src->data + src->size, .line = h->data_line }
+    };
     for (size_t i = 0; r == ADV_OK && i < h->elements.count; i++) {
         if (&es[i] == ve)
             r = read_vertices(&rd, ve, &verts, lay);
@@ -681,7 +712,8 @@ adv_result adv__save_ply(FILE* fp, const adv_mesh* m, const char* path, bool asc
         fputs("property float s\nproperty float t\n", fp);
     if (m->colors)
         fputs("property uchar red\nproperty uchar green\nproperty uchar blue\n"
-              "property uchar alpha\n", fp);
+              "property uchar alpha\n",
+              fp);
     fprintf(fp, "element face %zu\nproperty list %s uint vertex_indices\nend_header\n",
             m->face_count, wide ? "uint" : "uchar");
     for (size_t v = 0; v < m->vertex_count; v++) {

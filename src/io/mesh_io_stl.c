@@ -7,7 +7,7 @@
 #include <string.h>
 
 #define HEADER_SIZE 84u
-#define FACET_SIZE 50u
+#define FACET_SIZE  50u
 
 static bool word_is(const char* tok, size_t len, const char* word)
 {
@@ -58,21 +58,20 @@ static adv_result load_binary(const adv__mesh_source* src, adv_mesh* out)
 {
     if (src->size < HEADER_SIZE)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
-                            "truncated binary STL (%zu bytes; the header alone is 84)",
-                            src->size);
+                            "truncated binary STL (%zu bytes; the header alone is 84)", src->size);
     const unsigned char* d = (const unsigned char*)src->data;
     uint32_t n = adv__le32(d + 80);
     uint64_t expect = HEADER_SIZE + (uint64_t)FACET_SIZE * n;
     if (expect != src->size)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
                             "binary STL header declares %lu triangles (%llu bytes), but the "
-                            "file has %zu bytes", (unsigned long)n, (unsigned long long)expect,
-                            src->size);
+                            "file has %zu bytes",
+                            (unsigned long)n, (unsigned long long)expect, src->size);
     if (3 * (uint64_t)n > ADV__MESH_MAX_COUNT)
         return adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "%lu triangles exceed the limit",
                             (unsigned long)n);
-    adv_result r = adv__mesh_alloc(out, src->name, 3 * (uint64_t)n, 0, n, 3 * (uint64_t)n,
-                                   src->allocator);
+    adv_result r =
+        adv__mesh_alloc(out, src->name, 3 * (uint64_t)n, 0, n, 3 * (uint64_t)n, src->allocator);
     if (r != ADV_OK)
         return r;
     for (uint32_t t = 0; t < n; t++) {
@@ -107,11 +106,11 @@ static adv_result expect_word(const adv__mesh_source* src, adv__text* t, const c
     if (word_is(tok, len, word))
         return ADV_OK;
     if (len == 0)
-        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line,
-                            "truncated file (expected '%s' %s)", word, context);
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "truncated file (expected '%s' %s)",
+                            word, context);
     char q[48];
-    return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "expected '%s' %s, found '%s'",
-                        word, context, adv__quote(tok, len, q));
+    return adv__fail_at(ADV_ERR_FORMAT, src->name, t->line, "expected '%s' %s, found '%s'", word,
+                        context, adv__quote(tok, len, q));
 }
 
 static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
@@ -127,14 +126,13 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
         len = next_token(&t, &tok);
         if (len == 0) {
             if (in_solid)
-                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                                 "truncated file (no endsolid)");
+                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line, "truncated file (no endsolid)");
             break;
         }
         if (!in_solid) {
             if (!word_is(tok, len, "solid")) {
-                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                                 "expected 'solid', found '%s'", adv__quote(tok, len, q));
+                r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line, "expected 'solid', found '%s'",
+                                 adv__quote(tok, len, q));
                 break;
             }
             in_solid = true;
@@ -148,8 +146,7 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
         }
         if (!word_is(tok, len, "facet")) {
             r = adv__fail_at(ADV_ERR_FORMAT, src->name, t.line,
-                             "expected 'facet' or 'endsolid', found '%s'",
-                             adv__quote(tok, len, q));
+                             "expected 'facet' or 'endsolid', found '%s'", adv__quote(tok, len, q));
             break;
         }
         size_t facet_line = t.line;
@@ -209,8 +206,7 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
         memcpy(dst, v, 9 * sizeof(float));
     }
     if (r == ADV_OK && 3 * (uint64_t)xyz.count > ADV__MESH_MAX_COUNT)
-        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "%zu triangles exceed the limit",
-                         xyz.count);
+        r = adv__fail_at(ADV_ERR_LIMIT, src->name, 0, "%zu triangles exceed the limit", xyz.count);
     if (r == ADV_OK)
         r = fill_triangles(src, xyz.data, xyz.count, out);
     adv__vec_free(&xyz);
@@ -219,10 +215,10 @@ static adv_result load_ascii(const adv__mesh_source* src, adv_mesh* out)
 
 adv_result adv__load_stl(const adv__mesh_source* src, adv_mesh* out)
 {
-    bool binary_size = src->size >= HEADER_SIZE &&
-                       HEADER_SIZE + (uint64_t)FACET_SIZE *
-                                         adv__le32((const unsigned char*)src->data + 80) ==
-                           src->size;
+    bool binary_size =
+        src->size >= HEADER_SIZE &&
+        HEADER_SIZE + (uint64_t)FACET_SIZE * adv__le32((const unsigned char*)src->data + 80) ==
+            src->size;
     if (!binary_size && looks_ascii(src->data, src->size))
         return load_ascii(src, out);
     return load_binary(src, out);
@@ -276,8 +272,8 @@ adv_result adv__save_stl(FILE* fp, const adv_mesh* m, const char* path, bool asc
                 fprintf(fp, "  facet normal %.9g %.9g %.9g\n    outer loop\n", (double)n[0],
                         (double)n[1], (double)n[2]);
                 for (int k = 0; k < 3; k++)
-                    fprintf(fp, "      vertex %.9g %.9g %.9g\n", (double)p[k][0],
-                            (double)p[k][1], (double)p[k][2]);
+                    fprintf(fp, "      vertex %.9g %.9g %.9g\n", (double)p[k][0], (double)p[k][1],
+                            (double)p[k][2]);
                 fputs("    endloop\n  endfacet\n", fp);
                 continue;
             }

@@ -9,14 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEFAULT_MAX_PIXELS ((uint64_t)1 << 28)
+#define DEFAULT_MAX_PIXELS    ((uint64_t)1 << 28)
 #define DEFAULT_MAX_DIMENSION ((uint32_t)1 << 20)
-#define PNG_MAX_DIMENSION 0x7fffffffu /* 2^31 - 1, the PNG specification's limit */
+#define PNG_MAX_DIMENSION     0x7fffffffu /* 2^31 - 1, the PNG specification's limit */
 
 /* Ancillary chunks (text, ICC profiles, Exif) are kept by libspng; these bounds keep a file
  * of huge or highly compressed ones from costing more than a few tens of megabytes. Larger
  * chunks are skipped by libspng; decompressed data beyond the cache is ADV_ERR_LIMIT. */
-#define CHUNK_SIZE_LIMIT ((size_t)16 << 20)
+#define CHUNK_SIZE_LIMIT  ((size_t)16 << 20)
 #define CHUNK_CACHE_LIMIT ((size_t)64 << 20)
 
 static const uint8_t png_signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
@@ -179,8 +179,8 @@ static adv_result report_spng_error(const char* name, const source* src, int err
     case SPNG_EUSER_WIDTH:
     case SPNG_EUSER_HEIGHT:
         raw_dimensions(src, &w, &h);
-        snprintf(msg, sizeof msg, "dimensions %u x %u exceed the limit of %u pixels per side", w,
-                 h, lim->max_dimension);
+        snprintf(msg, sizeof msg, "dimensions %u x %u exceed the limit of %u pixels per side", w, h,
+                 lim->max_dimension);
         r = ADV_ERR_LIMIT;
         break;
     case SPNG_EWIDTH:
@@ -212,16 +212,12 @@ static adv_result report_spng_error(const char* name, const source* src, int err
     case SPNG_EIDAT_TOO_SHORT:
         snprintf(msg, sizeof msg, "truncated image data (IDAT stream too short)");
         break;
-    case SPNG_EFILTER:
-        snprintf(msg, sizeof msg, "bad scanline filter type");
-        break;
+    case SPNG_EFILTER: snprintf(msg, sizeof msg, "bad scanline filter type"); break;
     case SPNG_EZLIB:
     case SPNG_EIDAT_STREAM:
         snprintf(msg, sizeof msg, "bad zlib data (%s)", spng_strerror(err));
         break;
-    default:
-        snprintf(msg, sizeof msg, "malformed PNG (%s)", spng_strerror(err));
-        break;
+    default: snprintf(msg, sizeof msg, "malformed PNG (%s)", spng_strerror(err)); break;
     }
     adv_logf(ADV_LOG_ERROR, "%s: %s", name, msg);
     return r;
@@ -281,8 +277,7 @@ static decode_plan plan_decode(const struct spng_ihdr* ihdr, bool has_trns)
         if (has_trns) /* a grey key colour becomes an alpha channel */
             return (decode_plan){ wide ? SPNG_FMT_GA16 : SPNG_FMT_GA8, trns, 2, wide };
         return (decode_plan){ wide ? SPNG_FMT_PNG : SPNG_FMT_G8, 0, 1, wide };
-    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
-        return (decode_plan){ SPNG_FMT_PNG, 0, 2, wide };
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: return (decode_plan){ SPNG_FMT_PNG, 0, 2, wide };
     case SPNG_COLOR_TYPE_TRUECOLOR:
         if (has_trns)
             return (decode_plan){ wide ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8, trns, 4, wide };
@@ -317,9 +312,8 @@ static int decode_wide(spng_ctx* ctx, adv_image* img, const decode_plan* plan, s
 
 /* After the header: limits, allocation, the image data, then the chunks up to IEND (which
  * is where libspng checks the last IDAT's CRC and notices a missing IEND). */
-static adv_result decode_body(spng_ctx* ctx, const char* name, const source* src,
-                              adv_image* img, const read_limits* lim,
-                              const adv_allocator* allocator)
+static adv_result decode_body(spng_ctx* ctx, const char* name, const source* src, adv_image* img,
+                              const read_limits* lim, const adv_allocator* allocator)
 {
     struct spng_ihdr ihdr;
     int err = spng_get_ihdr(ctx, &ihdr);
@@ -328,8 +322,8 @@ static adv_result decode_body(spng_ctx* ctx, const char* name, const source* src
     if (err)
         return report_spng_error(name, src, err, lim);
     uint64_t pixels = (uint64_t)ihdr.width * ihdr.height;
-    uint64_t max_pixels = lim->max_pixels < ADV_IMAGE_MAX_PIXELS ? lim->max_pixels
-                                                                 : ADV_IMAGE_MAX_PIXELS;
+    uint64_t max_pixels =
+        lim->max_pixels < ADV_IMAGE_MAX_PIXELS ? lim->max_pixels : ADV_IMAGE_MAX_PIXELS;
     if (pixels > max_pixels) {
         adv_logf(ADV_LOG_ERROR, "%s: dimensions %u x %u exceed the limit of %llu pixels", name,
                  ihdr.width, ihdr.height, (unsigned long long)max_pixels);
@@ -453,9 +447,9 @@ struct adv_png_writer {
     spng_ctx* ctx;
     uint32_t width, height, channels, bit_depth;
     uint32_t rows;
-    adv_result error;   /* first failure; once set, the writer only cleans up */
+    adv_result error; /* first failure; once set, the writer only cleans up */
     size_t row_bytes;
-    uint8_t* row;       /* one encoded row: the only buffer that grows with the image */
+    uint8_t* row; /* one encoded row: the only buffer that grows with the image */
 };
 
 static adv_result encoder_error(adv_png_writer* w, int err, const char* stage)
@@ -503,8 +497,7 @@ static void encode_row_samples(adv_png_writer* w, const adv_image* src, uint32_t
 }
 
 static const uint8_t color_types[5] = { 0, SPNG_COLOR_TYPE_GRAYSCALE,
-                                        SPNG_COLOR_TYPE_GRAYSCALE_ALPHA,
-                                        SPNG_COLOR_TYPE_TRUECOLOR,
+                                        SPNG_COLOR_TYPE_GRAYSCALE_ALPHA, SPNG_COLOR_TYPE_TRUECOLOR,
                                         SPNG_COLOR_TYPE_TRUECOLOR_ALPHA };
 
 static adv_result validate_write(const char* path, uint32_t width, uint32_t height,
@@ -537,7 +530,8 @@ static adv_result start_encoder(adv_png_writer* w, int level)
         adv_logf(ADV_LOG_ERROR, "%s: out of memory creating the PNG encoder", w->file.path);
         return ADV_ERR_OUT_OF_MEMORY;
     }
-    struct spng_ihdr ihdr = { .width = w->width, .height = w->height,
+    struct spng_ihdr ihdr = { .width = w->width,
+                              .height = w->height,
                               .bit_depth = (uint8_t)w->bit_depth,
                               .color_type = color_types[w->channels] };
     int err = spng_set_png_file(w->ctx, w->file.fp);
@@ -545,7 +539,9 @@ static adv_result start_encoder(adv_png_writer* w, int level)
         err = spng_set_ihdr(w->ctx, &ihdr);
     if (!err)
         err = spng_set_option(w->ctx, SPNG_IMG_COMPRESSION_LEVEL,
-                              level == 0 ? 6 : level < 0 ? 0 : level);
+                              level == 0  ? 6
+                              : level < 0 ? 0
+                                          : level);
     if (!err)
         err = spng_encode_image(w->ctx, NULL, 0, SPNG_FMT_PNG,
                                 SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE);
@@ -560,8 +556,7 @@ static void free_writer(adv_png_writer* w)
 }
 
 adv_result adv_png_writer_open(adv_png_writer** out, const char* path, uint32_t width,
-                               uint32_t height, uint32_t channels,
-                               const adv_png_write_desc* desc)
+                               uint32_t height, uint32_t channels, const adv_png_write_desc* desc)
 {
     ADV_ASSERT(out && path);
     *out = NULL;
@@ -605,9 +600,10 @@ adv_result adv_png_writer_write_rows(adv_png_writer* w, const adv_image* strip)
     if (w->error != ADV_OK)
         return w->error;
     if (strip->width != w->width || strip->channels != w->channels) {
-        adv_logf(ADV_LOG_ERROR, "%s: strip of %u x %u x %u does not match the %u-wide, "
-                 "%u-channel image", w->file.path, strip->width, strip->height,
-                 strip->channels, w->width, w->channels);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: strip of %u x %u x %u does not match the %u-wide, "
+                 "%u-channel image",
+                 w->file.path, strip->width, strip->height, strip->channels, w->width, w->channels);
         return w->error = ADV_ERR_INVALID_ARGUMENT;
     }
     if (strip->height > w->height - w->rows) {

@@ -9,11 +9,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define LATTICE 32u          /* the height field is interpolated between these texels */
-#define GRID_FINE 256u
-#define GRID_LABEL 1024u
-#define SECTOR 4096u
-#define FILE_VERSION 1       /* bump when the picture changes: it names the cache file */
+#define LATTICE         32u /* the height field is interpolated between these texels */
+#define GRID_FINE       256u
+#define GRID_LABEL      1024u
+#define SECTOR          4096u
+#define FILE_VERSION    1     /* bump when the picture changes: it names the cache file */
 #define CACHE_EXTENSION "tif" /* the format; an older cache (.advtile) is not looked at */
 
 typedef struct rgb {
@@ -21,8 +21,8 @@ typedef struct rgb {
 } rgb;
 
 /* Height bands, low to high: deep sea .. snow, and the height where each ends. */
-static const rgb band_color[] = { { 28, 58, 128 },  { 46, 96, 168 },  { 92, 152, 204 },
-                                  { 222, 206, 150 }, { 124, 182, 92 }, { 62, 132, 64 },
+static const rgb band_color[] = { { 28, 58, 128 },   { 46, 96, 168 },   { 92, 152, 204 },
+                                  { 222, 206, 150 }, { 124, 182, 92 },  { 62, 132, 64 },
                                   { 146, 132, 92 },  { 132, 122, 116 }, { 242, 242, 242 } };
 static const float band_top[] = { 0.34f, 0.42f, 0.47f, 0.50f, 0.63f, 0.73f, 0.81f, 0.89f, 2.0f };
 
@@ -43,8 +43,8 @@ static float value_noise(uint32_t x, uint32_t y, uint32_t cell, uint32_t seed)
     fy = fy * fy * (3 - 2 * fy);
     float v[4];
     for (int k = 0; k < 4; k++)
-        v[k] = (float)(hash2(i + (uint32_t)(k & 1), j + (uint32_t)(k >> 1), seed) >> 8) /
-               16777216.0f;
+        v[k] =
+            (float)(hash2(i + (uint32_t)(k & 1), j + (uint32_t)(k >> 1), seed) >> 8) / 16777216.0f;
     float top = v[0] + (v[1] - v[0]) * fx, bottom = v[2] + (v[3] - v[2]) * fx;
     return top + (bottom - top) * fy;
 }
@@ -132,8 +132,8 @@ static void column_name(uint32_t k, char* out)
 }
 
 /* Text at image texel (tx, ty), drawn into img whose top-left is image texel (x, y). */
-static void text_at(adv_image* img, uint32_t x, uint32_t y, int64_t tx, int64_t ty,
-                    const char* s, int scale, adv_plot_color color)
+static void text_at(adv_image* img, uint32_t x, uint32_t y, int64_t tx, int64_t ty, const char* s,
+                    int scale, adv_plot_color color)
 {
     int64_t px = tx - x, py = ty - y;
     int64_t wide = (int64_t)adv_plot_text_width(s, scale), tall = 9 * scale;
@@ -148,8 +148,10 @@ static void fill_labels(adv_image* img, uint32_t x, uint32_t y)
     char s[48];
     /* Coordinates at each labelled crossing: a label is at most ~200 texels wide. */
     uint32_t cx0 = x / GRID_LABEL, cy0 = y / GRID_LABEL;
-    for (uint32_t cy = cy0 ? cy0 - 1 : 0; (uint64_t)cy * GRID_LABEL < (uint64_t)y + img->height; cy++)
-        for (uint32_t cx = cx0 ? cx0 - 1 : 0; (uint64_t)cx * GRID_LABEL < (uint64_t)x + img->width; cx++) {
+    for (uint32_t cy = cy0 ? cy0 - 1 : 0; (uint64_t)cy * GRID_LABEL < (uint64_t)y + img->height;
+         cy++)
+        for (uint32_t cx = cx0 ? cx0 - 1 : 0; (uint64_t)cx * GRID_LABEL < (uint64_t)x + img->width;
+             cx++) {
             snprintf(s, sizeof s, "%u,%u", cx * GRID_LABEL, cy * GRID_LABEL);
             text_at(img, x, y, (int64_t)cx * GRID_LABEL + 6, (int64_t)cy * GRID_LABEL + 6, s, 2,
                     ink);
@@ -224,10 +226,16 @@ adv_result adv_roamgen_write(const char* path, const adv_roamgen_desc* desc)
         return ADV_ERR_INVALID_ARGUMENT;
     }
     adv_tiled_image_writer* w;
-    adv_result r = adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-        .width = d.size, .height = d.size, .channels = 3, .tile_size = d.tile_size,
-        .level = 1, .threads = d.threads, .progress = d.progress,
-        .progress_user = d.progress_user });
+    adv_result r = adv_tiled_image_writer_open(
+        &w, path,
+        &(adv_tiled_image_write_desc){ .width = d.size,
+                                       .height = d.size,
+                                       .channels = 3,
+                                       .tile_size = d.tile_size,
+                                       .level = 1,
+                                       .threads = d.threads,
+                                       .progress = d.progress,
+                                       .progress_user = d.progress_user });
     if (r != ADV_OK)
         return r;
     /* The tiles are made on the writer's threads: adv_roamgen_fill is a pure function. */
@@ -314,8 +322,10 @@ adv_result adv_roamgen_cached(char* path, size_t capacity, const adv_roamgen_des
     if (cache_valid(path, &d, &present))
         return ADV_OK;
     if (present)
-        adv_logf(ADV_LOG_WARN, "%s: damaged or not the expected map (ADVGL_LOG=debug says "
-                 "why); making it again", path);
+        adv_logf(ADV_LOG_WARN,
+                 "%s: damaged or not the expected map (ADVGL_LOG=debug says "
+                 "why); making it again",
+                 path);
     adv_logf(ADV_LOG_INFO, "%s: generating the %u x %u roam map (once)", path, d.size, d.size);
     adv_result r = adv_roamgen_write(path, &d);
     if (r == ADV_OK && generated)

@@ -20,7 +20,7 @@
 #include <sys/stat.h>
 
 #define MESH_MAX_FILE_SIZE ((uint64_t)1 << 30) /* adv_mesh_load's default */
-#define MARGIN 1.05                            /* framing: 5% around the bounding sphere */
+#define MARGIN             1.05                /* framing: 5% around the bounding sphere */
 
 static const float default_background[4] = { 0.1f, 0.1f, 0.12f, 1.0f };
 
@@ -99,8 +99,10 @@ void adv_scene_default_camera(const adv_scene* s, adv_scene_camera* out)
     const double dir[3] = { 1.0, 0.8, 1.3 };
     double len = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
     double dist = MARGIN * r / sin(glm_rad(20.0f));
-    *out = (adv_scene_camera){ .up = { 0.0f, 1.0f, 0.0f }, .projection = ADV_SCENE_PERSPECTIVE,
-                               .fovy = 40.0f, .height = (float)(2.0 * MARGIN * r) };
+    *out = (adv_scene_camera){ .up = { 0.0f, 1.0f, 0.0f },
+                               .projection = ADV_SCENE_PERSPECTIVE,
+                               .fovy = 40.0f,
+                               .height = (float)(2.0 * MARGIN * r) };
     for (int i = 0; i < 3; i++) {
         out->center[i] = (float)c[i];
         out->eye[i] = (float)(c[i] + dir[i] / len * dist);
@@ -217,8 +219,8 @@ static adv_result load_mesh(const adv__scene_ctx* c, const adv_scene_primitive* 
         return adv_mesh_load(out, p->mesh_path, &d);
     char* data;
     size_t size;
-    adv_result r = adv__read_file(p->mesh_path, label, MESH_MAX_FILE_SIZE, c->allocator, &data,
-                                  &size);
+    adv_result r =
+        adv__read_file(p->mesh_path, label, MESH_MAX_FILE_SIZE, c->allocator, &data, &size);
     if (r == ADV_OK)
         r = adv_mesh_load_memory(out, data, size, label, &d);
     adv_free(c->allocator, data);
@@ -234,15 +236,17 @@ static adv_result prepare_mesh(const adv__scene_ctx* c, const char* label, adv_m
         uint32_t n = adv_mesh_face_size(m, f);
         triangles = triangles && n == 3;
         if (n > 4 && !adv_polygon_is_convex(m->positions, adv_mesh_face(m, f), n)) {
-            adv_logf(ADV_LOG_ERROR, "%s: face %zu (%u vertices) is not convex; a scene takes "
-                     "triangles, quads and convex polygons", label, f, (unsigned)n);
+            adv_logf(ADV_LOG_ERROR,
+                     "%s: face %zu (%u vertices) is not convex; a scene takes "
+                     "triangles, quads and convex polygons",
+                     label, f, (unsigned)n);
             return ADV_ERR_FORMAT;
         }
     }
     adv_mesh t;
     if (!triangles) {
-        adv_result r = adv_mesh_split_quads(&t, m, &(adv_triangulate_desc){
-                                                       .allocator = c->allocator });
+        adv_result r =
+            adv_mesh_split_quads(&t, m, &(adv_triangulate_desc){ .allocator = c->allocator });
         if (r != ADV_OK)
             return r;
         adv_mesh_deinit(m);
@@ -251,7 +255,8 @@ static adv_result prepare_mesh(const adv__scene_ctx* c, const char* label, adv_m
     /* Files may be inside out (whole or in part): CSG and capping tell the outside by the
      * winding. Flipped faces make the file's normals wrong too: they are recomputed. */
     adv_mesh_orient_report report = { 0 };
-    adv_result orient = adv_mesh_orient(m, &(adv_mesh_orient_desc){ .allocator = c->allocator }, &report);
+    adv_result orient =
+        adv_mesh_orient(m, &(adv_mesh_orient_desc){ .allocator = c->allocator }, &report);
     if (orient != ADV_OK)
         return orient;
     if (report.faces_flipped > 0 && m->normals) {
@@ -363,14 +368,16 @@ static void printable(char* s)
 static adv_result parse(const char* json, size_t size, const adv__scene_ctx* c, adv_scene* s)
 {
     if (size > ADV__SCENE_MAX_FILE_SIZE)
-        return adv__scene_fail(c, ADV_ERR_LIMIT, "", "%zu bytes exceed the limit of %zu for a "
-                               "scene file", size, ADV__SCENE_MAX_FILE_SIZE);
+        return adv__scene_fail(c, ADV_ERR_LIMIT, "",
+                               "%zu bytes exceed the limit of %zu for a "
+                               "scene file",
+                               size, ADV__SCENE_MAX_FILE_SIZE);
     json_error_t e;
     json_t* root = json_loadb(json, size, JSON_REJECT_DUPLICATES, &e);
     if (!root) {
         printable(e.text);
         adv_result r = json_error_code(&e) == json_error_out_of_memory ? ADV_ERR_OUT_OF_MEMORY
-                                                                      : ADV_ERR_FORMAT;
+                                                                       : ADV_ERR_FORMAT;
         return adv__scene_fail(c, r, "", "line %d column %d: JSON syntax: %s", e.line, e.column,
                                e.text);
     }
@@ -412,9 +419,10 @@ adv_result adv_scene_load(adv_scene* out, const char* path, const adv_allocator*
     struct stat st;
     if (stat(path, &st) == 0 && S_ISREG(st.st_mode) &&
         (uint64_t)st.st_size > ADV__SCENE_MAX_FILE_SIZE)
-        return adv__scene_fail(&c, ADV_ERR_LIMIT, "", "%llu bytes exceed the limit of %zu for "
-                               "a scene file", (unsigned long long)st.st_size,
-                               ADV__SCENE_MAX_FILE_SIZE);
+        return adv__scene_fail(&c, ADV_ERR_LIMIT, "",
+                               "%llu bytes exceed the limit of %zu for "
+                               "a scene file",
+                               (unsigned long long)st.st_size, ADV__SCENE_MAX_FILE_SIZE);
     char* data;
     size_t size;
     adv_result r = adv__read_file(path, path, ADV__SCENE_MAX_FILE_SIZE, allocator, &data, &size);

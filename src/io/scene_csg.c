@@ -44,9 +44,11 @@ static adv_result check_closed(const adv_scene* s, const adv_csg_tree* t)
     adv_result r = ADV_OK;
     for (size_t i = 0; i < s->primitive_count && r == ADV_OK; i++) {
         if (used[i] && !s->primitives[i].closed) {
-            adv_logf(ADV_LOG_ERROR,
-                     "%s: primitives[%zu] '%s' is not a closed solid (CSG needs closed, consistently "
-                     "oriented meshes; try advgl mesh repair)", s->path, i, s->primitives[i].name);
+            adv_logf(
+                ADV_LOG_ERROR,
+                "%s: primitives[%zu] '%s' is not a closed solid (CSG needs closed, consistently "
+                "oriented meshes; try advgl mesh repair)",
+                s->path, i, s->primitives[i].name);
             r = ADV_ERR_FORMAT;
         }
     }
@@ -72,7 +74,7 @@ static adv_result fill_shapes(adv_scene_csg* c, const adv_scene* s, const float*
     adv_result r = alloc_shapes(c, n);
     if (r != ADV_OK)
         return r;
-    float (*colors)[4] = (float (*)[4])c->colors;
+    float(*colors)[4] = (float(*)[4])c->colors;
     for (size_t i = 0; i < s->primitive_count; i++) {
         const adv_scene_primitive* p = &s->primitives[i];
         c->meshes[i] = &p->mesh;

@@ -9,9 +9,9 @@
 #include <jansson.h>
 
 #define ADV__SCENE_MAX_PRIMITIVES 100000
-#define ADV__SCENE_MAX_SEGMENTS 4096
-#define ADV__SCENE_MAX_NAME 255
-#define ADV__SCENE_MAX_FILE_SIZE ((size_t)64 << 20)
+#define ADV__SCENE_MAX_SEGMENTS   4096
+#define ADV__SCENE_MAX_NAME       255
+#define ADV__SCENE_MAX_FILE_SIZE  ((size_t)64 << 20)
 
 /* One load: the label of every message and where "mesh" paths are resolved. */
 typedef struct adv__scene_ctx {
@@ -21,8 +21,8 @@ typedef struct adv__scene_ctx {
 } adv__scene_ctx;
 
 /* Log "NAME: PATH: message" ("NAME: message" for the empty path) at error level; returns r. */
-adv_result adv__scene_fail(const adv__scene_ctx* c, adv_result r, const char* path,
-                           const char* fmt, ...) ADV_PRINTF(4, 5);
+adv_result adv__scene_fail(const adv__scene_ctx* c, adv_result r, const char* path, const char* fmt,
+                           ...) ADV_PRINTF(4, 5);
 
 /* The camera keys the file gave (a mask of these), for the defaults that depend on the
  * scene's bounds. */
@@ -38,7 +38,7 @@ enum {
 
 /* What the file said beyond the adv_scene fields themselves. */
 typedef struct adv__scene_given {
-    unsigned camera;  /* ADV__CAM_* */
+    unsigned camera; /* ADV__CAM_* */
     bool light;
 } adv__scene_given;
 

@@ -38,8 +38,8 @@ static jpath index_path(const char* parent, size_t i)
     return p;
 }
 
-adv_result adv__scene_fail(const adv__scene_ctx* c, adv_result r, const char* path,
-                           const char* fmt, ...)
+adv_result adv__scene_fail(const adv__scene_ctx* c, adv_result r, const char* path, const char* fmt,
+                           ...)
 {
     char msg[512];
     va_list ap;
@@ -103,7 +103,8 @@ static adv_result check_keys(const adv__scene_ctx* c, const json_t* obj, const c
 {
     const char* key;
     json_t* value;
-    json_object_foreach((json_t*)obj, key, value) {
+    json_object_foreach((json_t*)obj, key, value)
+    {
         bool known = false;
         for (const char* const* k = allowed; *k && !known; k++)
             known = strcmp(*k, key) == 0;
@@ -149,8 +150,7 @@ static adv_result get_floats(const adv__scene_ctx* c, const json_t* v, const cha
                                expected, type_name(v));
     size_t count = json_array_size(v);
     if (count < min_n || count > max_n)
-        return adv__scene_fail(c, ADV_ERR_FORMAT, path, "expected %s, found %zu", expected,
-                               count);
+        return adv__scene_fail(c, ADV_ERR_FORMAT, path, "expected %s, found %zu", expected, count);
     for (size_t i = 0; i < count; i++) {
         adv_result r = get_float(c, json_array_get(v, i), index_path(path, i).s, &out[i]);
         if (r != ADV_OK)
@@ -178,8 +178,8 @@ static adv_result get_uint(const adv__scene_ctx* c, const json_t* v, const char*
 }
 
 /* A number > 0 (positive), or in (0, hi) when hi > 0. */
-static adv_result get_positive(const adv__scene_ctx* c, const json_t* v, const char* path,
-                               float hi, float* out)
+static adv_result get_positive(const adv__scene_ctx* c, const json_t* v, const char* path, float hi,
+                               float* out)
 {
     float f = 0.0f;
     adv_result r = get_float(c, v, path, &f);
@@ -276,14 +276,15 @@ static adv_result read_camera_key(const adv__scene_ctx* c, const char* key, cons
 static adv_result read_camera(const adv__scene_ctx* c, const json_t* v, adv_scene* s,
                               unsigned* given)
 {
-    static const char* const keys[] = { "eye", "center", "up", "projection", "fovy",
-                                        "height", "near", "far", NULL };
+    static const char* const keys[] = { "eye",    "center", "up",  "projection", "fovy",
+                                        "height", "near",   "far", NULL };
     adv_result r = expect_object(c, v, "camera");
     if (r == ADV_OK)
         r = check_keys(c, v, "camera", keys);
     const char* key;
     json_t* value;
-    json_object_foreach((json_t*)v, key, value) {
+    json_object_foreach((json_t*)v, key, value)
+    {
         if (r != ADV_OK)
             break;
         r = read_camera_key(c, key, value, &s->camera, given);
@@ -313,8 +314,7 @@ static adv_result read_light(const adv__scene_ctx* c, const json_t* v, adv_scene
 
 /* ---- transforms ------------------------------------------------------------------------- */
 
-static adv_result read_translate(const adv__scene_ctx* c, const json_t* v, const char* path,
-                                 mat4 m)
+static adv_result read_translate(const adv__scene_ctx* c, const json_t* v, const char* path, mat4 m)
 {
     vec3 t;
     adv_result r = get_floats(c, v, path, 3, 3, t, NULL);
@@ -529,7 +529,8 @@ static adv_result read_mesh_path(const adv__scene_ctx* c, const json_t* v, const
     if (rel[0] == '/' || has_parent_component(rel))
         return adv__scene_fail(c, ADV_ERR_FORMAT, path,
                                "'%s' is outside the scene's directory (paths are relative to "
-                               "it, without '..')", adv__quote(rel, len, q));
+                               "it, without '..')",
+                               adv__quote(rel, len, q));
     size_t dir = strlen(c->base_dir);
     p->mesh_path = adv_alloc(c->allocator, dir + len + 2);
     if (!p->mesh_path)
@@ -602,7 +603,8 @@ static adv_result read_options(const adv__scene_ctx* c, const json_t* v, const c
 {
     const char* key;
     json_t* value;
-    json_object_foreach((json_t*)v, key, value) {
+    json_object_foreach((json_t*)v, key, value)
+    {
         jpath k = key_path(path, key);
         if (!shape_takes(p->shape, key))
             return adv__scene_fail(c, ADV_ERR_FORMAT, k.s, "does not apply to a %s",
@@ -629,8 +631,9 @@ static adv_result read_options(const adv__scene_ctx* c, const json_t* v, const c
 static adv_result read_primitive(const adv__scene_ctx* c, const json_t* v, adv_scene* s, size_t i,
                                  name_set* names)
 {
-    static const char* const keys[] = { "name", "shape", "mesh", "slices", "stacks", "major",
-                                        "minor", "color", "convexity", "transform", NULL };
+    static const char* const keys[] = { "name",      "shape",     "mesh",  "slices",
+                                        "stacks",    "major",     "minor", "color",
+                                        "convexity", "transform", NULL };
     jpath path = index_path("primitives", i);
     adv_scene_primitive* p = &s->primitives[i];
     static const float white[4] = { 0.8f, 0.8f, 0.8f, 1.0f };
@@ -696,8 +699,9 @@ static adv_result read_csg(const adv__scene_ctx* c, const json_t* v, adv_scene* 
 adv_result adv__scene_read_json(const adv__scene_ctx* c, const json_t* root, adv_scene* s,
                                 adv__scene_given* given)
 {
-    static const char* const keys[] = { "camera", "primitives", "csg", "background", "light",
-                                        NULL };
+    static const char* const keys[] = {
+        "camera", "primitives", "csg", "background", "light", NULL
+    };
     adv_result r = json_is_object(root) ? ADV_OK : wrong_type(c, "", "an object", root);
     if (r == ADV_OK)
         r = check_keys(c, root, "", keys);

@@ -47,7 +47,7 @@ adv_result adv__bad_number(const char* name, size_t line, adv__num_status s, con
     char q[48];
     if (len == 0)
         return adv__fail_at(ADV_ERR_FORMAT, name, line, "%s is missing", what);
-    const char* why = s == ADV__NUM_NOT_FINITE    ? "is not finite"
+    const char* why = s == ADV__NUM_NOT_FINITE     ? "is not finite"
                       : s == ADV__NUM_OUT_OF_RANGE ? "is out of range"
                                                    : "is not a number";
     return adv__fail_at(ADV_ERR_FORMAT, name, line, "%s '%s' %s", what, adv__quote(tok, len, q),
@@ -64,8 +64,8 @@ adv_result adv__too_large(const char* name, uint64_t size, uint64_t cap)
                         (unsigned long long)size, (unsigned long long)cap);
 }
 
-adv_result adv__read_file(const char* path, const char* name, uint64_t cap,
-                          const adv_allocator* a, char** data, size_t* size)
+adv_result adv__read_file(const char* path, const char* name, uint64_t cap, const adv_allocator* a,
+                          char** data, size_t* size)
 {
     *data = NULL;
     *size = 0;
@@ -116,8 +116,7 @@ adv_result adv__read_file(const char* path, const char* name, uint64_t cap,
             }
             if (got < 65536) {
                 if (ferror(fp))
-                    r = adv__fail_at(ADV_ERR_IO, name, 0, "read failed: %s",
-                                     strerror(errno));
+                    r = adv__fail_at(ADV_ERR_IO, name, 0, "read failed: %s", strerror(errno));
                 else if (!adv__vec_push(&buf, 1))
                     r = adv__fail_at(ADV_ERR_OUT_OF_MEMORY, name, 0, "out of memory");
                 else

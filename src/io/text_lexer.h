@@ -31,8 +31,8 @@ const char* adv__quote(const char* s, size_t len, char out[48]);
 /* The whole file at path into a buffer (through a) with a 0 after it, refusing more than cap
  * bytes (ADV_ERR_LIMIT, naming adv_mesh_load_desc.max_file_size); failures are logged as
  * "NAME: cannot open: reason" (name: the label for messages, usually path). */
-adv_result adv__read_file(const char* path, const char* name, uint64_t cap,
-                          const adv_allocator* a, char** data, size_t* size);
+adv_result adv__read_file(const char* path, const char* name, uint64_t cap, const adv_allocator* a,
+                          char** data, size_t* size);
 
 /* The message of an input of size bytes over the cap (ADV_ERR_LIMIT). */
 adv_result adv__too_large(const char* name, uint64_t size, uint64_t cap);

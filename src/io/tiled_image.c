@@ -16,7 +16,7 @@
 #include <zlib.h>
 
 #define DEFAULT_CACHE_TILES 16u
-#define DEFAULT_MAX_PIXELS ((uint64_t)1 << 32)
+#define DEFAULT_MAX_PIXELS  ((uint64_t)1 << 32)
 /* The largest single allocation libtiff may make for one file: the tile offsets of 2^22 tiles
  * as 64-bit values are 32 MiB; a crafted directory asking for more is refused by libtiff. */
 #define LIBTIFF_MAX_ALLOC ((tmsize_t)96 << 20)
@@ -44,9 +44,10 @@ adv_result adv__tiled_check_shape(const char* name, uint32_t width, uint32_t hei
     }
     uint64_t tiles = (uint64_t)adv__div_up(width, tile) * adv__div_up(height, tile);
     if (tiles > ADV_TILED_IMAGE_MAX_TILES) {
-        adv_logf(level, "%s: %llu tiles exceed the limit of %u (tile size %u too small for "
-                 "%u x %u)", name, (unsigned long long)tiles, ADV_TILED_IMAGE_MAX_TILES, tile,
-                 width, height);
+        adv_logf(level,
+                 "%s: %llu tiles exceed the limit of %u (tile size %u too small for "
+                 "%u x %u)",
+                 name, (unsigned long long)tiles, ADV_TILED_IMAGE_MAX_TILES, tile, width, height);
         return ADV_ERR_LIMIT;
     }
     return ADV_OK;
@@ -114,37 +115,34 @@ int adv__tiff_no_map(thandle_t h, void** base, toff_t* size)
     return 0;
 }
 
-void adv__tiff_no_unmap(thandle_t h, void* base, toff_t size)
-{
-    (void)h, (void)base, (void)size;
-}
+void adv__tiff_no_unmap(thandle_t h, void* base, toff_t size) { (void)h, (void)base, (void)size; }
 
 /* ==== the reader ========================================================================= */
 
 typedef struct cache_slot {
-    uint32_t tile;              /* UINT32_MAX: empty */
+    uint32_t tile; /* UINT32_MAX: empty */
     uint64_t last_use;
-    uint8_t* texels;            /* tile_bytes */
+    uint8_t* texels; /* tile_bytes */
 } cache_slot;
 
 struct adv_tiled_image {
     adv_tiled_image_info info;
     char* name;
-    int fd;                     /* -1 for a memory image */
+    int fd; /* -1 for a memory image */
     const uint8_t* data;
-    uint64_t size;              /* of the file or buffer */
-    uint64_t position;          /* libtiff's read position */
-    int read_errno;             /* an OS error a read met (then ADV_ERR_IO), or 0 */
+    uint64_t size;     /* of the file or buffer */
+    uint64_t position; /* libtiff's read position */
+    int read_errno;    /* an OS error a read met (then ADV_ERR_IO), or 0 */
     TIFF* tif;
-    adv__tiff_log log;          /* libtiff's messages; log.error its first error since reset */
+    adv__tiff_log log; /* libtiff's messages; log.error its first error since reset */
     uint16_t compression;
-    bool own_inflate;           /* deflate: inflated here with zlib, every stream check ours */
-    bool predictor;             /* undo horizontal differencing (Predictor 2) after inflating */
+    bool own_inflate; /* deflate: inflated here with zlib, every stream check ours */
+    bool predictor;   /* undo horizontal differencing (Predictor 2) after inflating */
     uint32_t tile_count;
-    size_t tile_bytes;          /* one whole tile (TIFF stores the edge tiles whole too) */
-    uint64_t* offsets;          /* per tile, from TileOffsets and TileByteCounts */
+    size_t tile_bytes; /* one whole tile (TIFF stores the edge tiles whole too) */
+    uint64_t* offsets; /* per tile, from TileOffsets and TileByteCounts */
     uint64_t* sizes;
-    uint8_t* compressed;        /* scratch for one tile's bytes */
+    uint8_t* compressed; /* scratch for one tile's bytes */
     size_t compressed_capacity;
     cache_slot* cache;
     uint32_t cache_count;
@@ -196,9 +194,11 @@ static adv_result source_read(adv_tiled_image* t, uint64_t offset, void* buf, si
         return ADV_ERR_IO;
     }
     if ((size_t)got != n) {
-        adv_logf(t->failure_level, "%s: truncated file: %s needs bytes [%llu, %llu), the file has "
-                 "%llu", t->name, what, (unsigned long long)offset,
-                 (unsigned long long)(offset + n), (unsigned long long)t->size);
+        adv_logf(t->failure_level,
+                 "%s: truncated file: %s needs bytes [%llu, %llu), the file has "
+                 "%llu",
+                 t->name, what, (unsigned long long)offset, (unsigned long long)(offset + n),
+                 (unsigned long long)t->size);
         return ADV_ERR_FORMAT;
     }
     return ADV_OK;
@@ -237,10 +237,7 @@ static int tiff_close(thandle_t h)
     return 0; /* the descriptor is closed by adv_tiled_image_close */
 }
 
-static toff_t tiff_size(thandle_t h)
-{
-    return ((adv_tiled_image*)h)->size;
-}
+static toff_t tiff_size(thandle_t h) { return ((adv_tiled_image*)h)->size; }
 
 /* ---- the directory ----------------------------------------------------------------------- */
 
@@ -255,16 +252,13 @@ static bool codec_accepted(uint16_t c)
 {
     switch (c) {
     case COMPRESSION_ADOBE_DEFLATE:
-    case COMPRESSION_DEFLATE:
-        return true;
+    case COMPRESSION_DEFLATE: return true;
     case COMPRESSION_NONE:
     case COMPRESSION_LZW:
     case COMPRESSION_PACKBITS:
     case COMPRESSION_ZSTD:
-    case COMPRESSION_LZMA:
-        return TIFFIsCODECConfigured(c) != 0;
-    default:
-        return false;
+    case COMPRESSION_LZMA: return TIFFIsCODECConfigured(c) != 0;
+    default: return false;
     }
 }
 
@@ -276,16 +270,11 @@ static uint32_t codec_max_ratio(uint16_t c)
 {
     switch (c) {
     case COMPRESSION_ADOBE_DEFLATE:
-    case COMPRESSION_DEFLATE:
-        return 1040;
-    case COMPRESSION_LZW:
-        return 3700;
-    case COMPRESSION_PACKBITS:
-        return 64;
-    case COMPRESSION_NONE:
-        return 1;
-    default:
-        return 0;
+    case COMPRESSION_DEFLATE: return 1040;
+    case COMPRESSION_LZW: return 3700;
+    case COMPRESSION_PACKBITS: return 64;
+    case COMPRESSION_NONE: return 1;
+    default: return 0;
     }
 }
 
@@ -320,36 +309,52 @@ static adv_result check_layout(adv_tiled_image* t)
     TIFFGetField(tif, TIFFTAG_TILEWIDTH, &tw);
     TIFFGetField(tif, TIFFTAG_TILELENGTH, &th);
     if (!TIFFIsTiled(tif))
-        return refuse(t, ADV_ERR_FORMAT, "stored in strips, not tiles: advgl reads tiled TIFF "
+        return refuse(t, ADV_ERR_FORMAT,
+                      "stored in strips, not tiles: advgl reads tiled TIFF "
                       "(`tiffcp -t -w 256 -l 256 IN OUT` converts one)");
     if (bits != 8)
-        return refuse(t, ADV_ERR_FORMAT, "BitsPerSample %u unsupported: advgl reads 8-bit "
-                      "samples", bits);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "BitsPerSample %u unsupported: advgl reads 8-bit "
+                      "samples",
+                      bits);
     if (format != SAMPLEFORMAT_UINT)
-        return refuse(t, ADV_ERR_FORMAT, "SampleFormat %u unsupported: advgl reads unsigned "
-                      "integers (1)", format);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "SampleFormat %u unsupported: advgl reads unsigned "
+                      "integers (1)",
+                      format);
     if (planar != PLANARCONFIG_CONTIG && spp > 1)
-        return refuse(t, ADV_ERR_FORMAT, "PlanarConfiguration %u unsupported: advgl reads "
-                      "interleaved samples (1)", planar);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "PlanarConfiguration %u unsupported: advgl reads "
+                      "interleaved samples (1)",
+                      planar);
     bool grey = spp <= 2 && photometric == PHOTOMETRIC_MINISBLACK;
     bool rgb = (spp == 3 || spp == 4) && photometric == PHOTOMETRIC_RGB;
     if (spp >= 1 && spp <= 4 && !grey && !rgb)
-        return refuse(t, ADV_ERR_FORMAT, "PhotometricInterpretation %u with %u samples per "
+        return refuse(t, ADV_ERR_FORMAT,
+                      "PhotometricInterpretation %u with %u samples per "
                       "texel unsupported: advgl reads grey (MinIsBlack, 1 or 2 samples) or RGB "
-                      "(3 or 4)", photometric, spp);
+                      "(3 or 4)",
+                      photometric, spp);
     if (orientation != ORIENTATION_TOPLEFT)
-        return refuse(t, ADV_ERR_FORMAT, "Orientation %u unsupported: advgl reads top-left "
-                      "(1) only", orientation);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "Orientation %u unsupported: advgl reads top-left "
+                      "(1) only",
+                      orientation);
     if (!codec_accepted(compression))
-        return refuse(t, ADV_ERR_FORMAT, "Compression %u (%s) unsupported: advgl reads "
-                      "deflate, none, LZW, PackBits, ZSTD or LZMA tiles", compression,
-                      codec_name(compression));
+        return refuse(t, ADV_ERR_FORMAT,
+                      "Compression %u (%s) unsupported: advgl reads "
+                      "deflate, none, LZW, PackBits, ZSTD or LZMA tiles",
+                      compression, codec_name(compression));
     if (predictor != 1 && predictor != 2)
-        return refuse(t, ADV_ERR_FORMAT, "Predictor %u unsupported: advgl reads none (1) or "
-                      "horizontal differencing (2)", predictor);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "Predictor %u unsupported: advgl reads none (1) or "
+                      "horizontal differencing (2)",
+                      predictor);
     if (tw != th)
-        return refuse(t, ADV_ERR_FORMAT, "tiles of %u x %u (TileWidth x TileLength) are not "
-                      "square: advgl reads square tiles", tw, th);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "tiles of %u x %u (TileWidth x TileLength) are not "
+                      "square: advgl reads square tiles",
+                      tw, th);
     t->compression = compression;
     t->own_inflate = compression == COMPRESSION_ADOBE_DEFLATE || compression == COMPRESSION_DEFLATE;
     t->predictor = predictor == 2;
@@ -373,7 +378,10 @@ static adv_result check_directory(adv_tiled_image* t, const adv_tiled_image_read
     if ((uint64_t)w * h > max_pixels)
         return refuse(t, ADV_ERR_LIMIT, "%u x %u exceeds the limit of %llu pixels", w, h,
                       (unsigned long long)max_pixels);
-    t->info = (adv_tiled_image_info){ .width = w, .height = h, .channels = c, .tile_size = tile,
+    t->info = (adv_tiled_image_info){ .width = w,
+                                      .height = h,
+                                      .channels = c,
+                                      .tile_size = tile,
                                       .columns = adv__div_up(w, tile),
                                       .rows = adv__div_up(h, tile),
                                       .compression = t->compression,
@@ -484,8 +492,7 @@ static adv_result read_tile_table(adv_tiled_image* t)
     t->offsets = adv_calloc(t->allocator, t->tile_count, sizeof *t->offsets);
     t->sizes = adv_calloc(t->allocator, t->tile_count, sizeof *t->sizes);
     if (!t->offsets || !t->sizes)
-        return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for %u tile offsets",
-                      t->tile_count);
+        return refuse(t, ADV_ERR_OUT_OF_MEMORY, "out of memory for %u tile offsets", t->tile_count);
     uint64_t dir_start, dir_end;
     adv_result r = directory_span(t, &dir_start, &dir_end);
     for (uint32_t i = 0; r == ADV_OK && i < t->tile_count; i++) {
@@ -494,10 +501,12 @@ static adv_result read_tile_table(adv_tiled_image* t)
         t->offsets[i] = TIFFGetStrileOffsetWithErr(t->tif, i, &bad_offset);
         t->sizes[i] = TIFFGetStrileByteCountWithErr(t->tif, i, &bad_size);
         if (bad_offset || bad_size)
-            return refuse(t, t->read_errno ? ADV_ERR_IO : ADV_ERR_FORMAT, "the tile offsets "
+            return refuse(t, t->read_errno ? ADV_ERR_IO : ADV_ERR_FORMAT,
+                          "the tile offsets "
                           "(TileOffsets, TileByteCounts) cannot be read: %s",
-                          t->read_errno ? strerror(t->read_errno)
-                          : t->log.error[0] ? t->log.error : "no such entry");
+                          t->read_errno     ? strerror(t->read_errno)
+                          : t->log.error[0] ? t->log.error
+                                            : "no such entry");
         const char* what = tile_entry_problem(t, t->offsets[i], t->sizes[i], dir_start, dir_end);
         if (what)
             return refuse_tile(t, i, what);
@@ -514,9 +523,8 @@ static adv_result open_tiff(adv_tiled_image* t)
         return ADV_ERR_OUT_OF_MEMORY;
     /* r: read; m: no memory mapping; D: the tile offsets are loaded when first asked for, so
      * the directory's sizes are checked before an array sized by them is allocated. */
-    t->tif = TIFFClientOpenExt(t->name, "rmD", (thandle_t)t, tiff_read, tiff_no_write,
-                               tiff_seek, tiff_close, tiff_size, adv__tiff_no_map,
-                               adv__tiff_no_unmap, o);
+    t->tif = TIFFClientOpenExt(t->name, "rmD", (thandle_t)t, tiff_read, tiff_no_write, tiff_seek,
+                               tiff_close, tiff_size, adv__tiff_no_map, adv__tiff_no_unmap, o);
     TIFFOpenOptionsFree(o);
     if (t->tif)
         return ADV_OK;
@@ -575,8 +583,8 @@ adv_result adv_tiled_image_open(adv_tiled_image** out, const char* path,
     struct stat st;
     t->fd = open(path, O_RDONLY | O_CLOEXEC);
     const char* why = t->fd < 0 || fstat(t->fd, &st) != 0 ? strerror(errno)
-                      : !S_ISREG(st.st_mode)                ? "not a regular file"
-                                                            : NULL;
+                      : !S_ISREG(st.st_mode)              ? "not a regular file"
+                                                          : NULL;
     if (why) {
         adv_logf(t->failure_level, "%s: cannot open: %s", path, why);
         adv_tiled_image_close(t);
@@ -672,9 +680,10 @@ static adv_result inflate_tile(adv_tiled_image* t, uint32_t i, uint8_t* dst)
     size_t produced = raw - z.avail_out;
     inflateEnd(&z);
     if (what)
-        return refuse(t, ADV_ERR_FORMAT, "tile %u (column %u, row %u): bad deflate data: %s (%zu "
-                      "of %zu bytes)", i, i % t->info.columns, i / t->info.columns, what,
-                      produced, raw);
+        return refuse(t, ADV_ERR_FORMAT,
+                      "tile %u (column %u, row %u): bad deflate data: %s (%zu "
+                      "of %zu bytes)",
+                      i, i % t->info.columns, i / t->info.columns, what, produced, raw);
     return ADV_OK;
 }
 
@@ -797,6 +806,9 @@ static adv_result roam_read(void* user, uint64_t x, uint64_t y, adv_image* dst)
 adv_roam_source adv_tiled_image_roam_source(adv_tiled_image* t)
 {
     ADV_ASSERT(t);
-    return (adv_roam_source){ .read = roam_read, .user = t, .width = t->info.width,
-                              .height = t->info.height, .channels = t->info.channels };
+    return (adv_roam_source){ .read = roam_read,
+                              .user = t,
+                              .width = t->info.width,
+                              .height = t->info.height,
+                              .channels = t->info.channels };
 }

@@ -8,10 +8,7 @@
 #include <stddef.h>
 #include <tiffio.h>
 
-static inline uint32_t adv__div_up(uint32_t a, uint32_t b)
-{
-    return a / b + (a % b != 0);
-}
+static inline uint32_t adv__div_up(uint32_t a, uint32_t b) { return a / b + (a % b != 0); }
 
 /* The shape checks shared by the writer's desc and the reader's directory: dimensions,
  * channels, tile size (16..4096, a multiple of 16), tile count. Logs one message naming `name`
@@ -23,9 +20,9 @@ adv_result adv__tiled_check_shape(const char* name, uint32_t width, uint32_t hei
 
 /* Where libtiff's messages about one file go. */
 typedef struct adv__tiff_log {
-    const char* name;             /* the file, for messages */
-    adv_log_level warning_level;  /* of libtiff's warnings: WARN, or DEBUG for a probe */
-    char error[320];              /* libtiff's first error since the caller reset it, or "" */
+    const char* name;            /* the file, for messages */
+    adv_log_level warning_level; /* of libtiff's warnings: WARN, or DEBUG for a probe */
+    char error[320];             /* libtiff's first error since the caller reset it, or "" */
 } adv__tiff_log;
 
 /* Open options whose handlers take libtiff's messages about one file: errors kept in

@@ -22,32 +22,32 @@
 #include <tiffio.h>
 #include <unistd.h>
 
-#define DEFAULT_TILE 256u
-#define DEFAULT_LEVEL 6
+#define DEFAULT_TILE         256u
+#define DEFAULT_LEVEL        6
 #define DEFAULT_BUFFER_BYTES ((size_t)48 << 20)
-#define MAX_THREADS 64u
-#define MAX_STRIPS 4u
-#define CLASSIC_TIFF_LIMIT ((uint64_t)UINT32_MAX) /* classic TIFF's offsets are 32-bit */
+#define MAX_THREADS          64u
+#define MAX_STRIPS           4u
+#define CLASSIC_TIFF_LIMIT   ((uint64_t)UINT32_MAX) /* classic TIFF's offsets are 32-bit */
 
 typedef struct tile_result {
-    uint8_t* data;              /* the tile's zlib stream (malloc), or NULL after a failure */
+    uint8_t* data; /* the tile's zlib stream (malloc), or NULL after a failure */
     size_t size;
     bool ready;
 } tile_result;
 
 /* One row of tiles of the image, filled by write_rows. */
 typedef struct strip {
-    uint8_t* rows;              /* tile_size image rows */
-    uint32_t filled;            /* rows copied in so far */
-    uint32_t pending;           /* its tiles not yet deflated; 0: free to fill again */
+    uint8_t* rows;    /* tile_size image rows */
+    uint32_t filled;  /* rows copied in so far */
+    uint32_t pending; /* its tiles not yet deflated; 0: free to fill again */
 } strip;
 
 typedef struct worker {
     adv_tiled_image_writer* w;
     pthread_t thread;
     struct libdeflate_compressor* deflater;
-    uint8_t* texels;            /* one whole tile (TIFF stores the edge tiles whole) */
-    uint8_t* out;               /* deflate's bound for a tile */
+    uint8_t* texels; /* one whole tile (TIFF stores the edge tiles whole) */
+    uint8_t* out;    /* deflate's bound for a tile */
 } worker;
 
 typedef enum writer_mode { MODE_NONE, MODE_ROWS, MODE_FILL } writer_mode;
@@ -59,37 +59,34 @@ struct adv_tiled_image_writer {
     uint32_t tile_count;
     size_t tile_bytes, row_bytes, bound; /* a whole tile, an image row, deflate's tile bound */
     TIFF* tif;
-    adv__tiff_log log;          /* libtiff's messages; log.error its first error since reset */
+    adv__tiff_log log; /* libtiff's messages; log.error its first error since reset */
     writer_mode mode;
     strip strips[MAX_STRIPS];
     uint32_t strip_count;
-    uint32_t next_row;          /* image rows received by write_rows */
+    uint32_t next_row; /* image rows received by write_rows */
     adv_tiled_image_fill_fn fill;
     void* fill_user;
     void (*progress)(void* user, uint64_t done, uint64_t count);
     void* progress_user;
     /* The jobs (one per tile, in index order), under lock. */
     pthread_mutex_t lock;
-    pthread_cond_t work, done;  /* for the workers; for the calling thread */
-    uint32_t jobs_end;          /* tiles [0, jobs_end) may be made */
+    pthread_cond_t work, done; /* for the workers; for the calling thread */
+    uint32_t jobs_end;         /* tiles [0, jobs_end) may be made */
     uint32_t next_job, next_write;
     uint32_t window;
-    tile_result* results;       /* window slots: tile i in slot i % window */
-    adv_result error;           /* the first failure */
+    tile_result* results; /* window slots: tile i in slot i % window */
+    adv_result error;     /* the first failure */
     uint32_t error_tile;
     const char* error_what;
     bool error_logged, quit;
-    worker* workers;            /* allocated; worker_count of them run as threads */
+    worker* workers;                  /* allocated; worker_count of them run as threads */
     uint32_t allocated, worker_count; /* worker_count 0: the jobs run in the calling thread */
-    bool sync_ready;            /* lock and conditions initialised */
+    bool sync_ready;                  /* lock and conditions initialised */
 };
 
 /* ---- libtiff over the atomic file -------------------------------------------------------- */
 
-static FILE* fp_of(thandle_t h)
-{
-    return ((adv_tiled_image_writer*)h)->file.fp;
-}
+static FILE* fp_of(thandle_t h) { return ((adv_tiled_image_writer*)h)->file.fp; }
 
 static tmsize_t tiff_read(thandle_t h, void* buf, tmsize_t n)
 {
@@ -126,7 +123,9 @@ static toff_t tiff_size(thandle_t h)
 static adv_result tiff_failed(adv_tiled_image_writer* w, const char* what)
 {
     adv_logf(ADV_LOG_ERROR, "%s: cannot %s: %s", w->path, what,
-             w->log.error[0] ? w->log.error : errno ? strerror(errno) : "libtiff failed");
+             w->log.error[0] ? w->log.error
+             : errno         ? strerror(errno)
+                             : "libtiff failed");
     return ADV_ERR_IO;
 }
 
@@ -136,8 +135,8 @@ static adv_result open_tiff(adv_tiled_image_writer* w, bool bigtiff)
     TIFFOpenOptions* o = adv__tiff_options(&w->log, 0);
     if (!o)
         return ADV_ERR_OUT_OF_MEMORY;
-    w->tif = TIFFClientOpenExt(w->path, bigtiff ? "w8" : "w", (thandle_t)w, tiff_read,
-                               tiff_write, tiff_seek, tiff_close, tiff_size, adv__tiff_no_map,
+    w->tif = TIFFClientOpenExt(w->path, bigtiff ? "w8" : "w", (thandle_t)w, tiff_read, tiff_write,
+                               tiff_seek, tiff_close, tiff_size, adv__tiff_no_map,
                                adv__tiff_no_unmap, o);
     TIFFOpenOptionsFree(o);
     if (!w->tif)
@@ -179,8 +178,12 @@ static adv_result make_tile(adv_tiled_image_writer* w, worker* k, uint32_t i, ti
             memcpy(k->texels + j * tile_row, s->rows + j * w->row_bytes + (size_t)x * c,
                    (size_t)tw * c);
     } else {
-        adv_image view = { .width = tw, .height = th, .channels = c, .type = ADV_PIXEL_U8,
-                           .stride = tile_row, .pixels = k->texels };
+        adv_image view = { .width = tw,
+                           .height = th,
+                           .channels = c,
+                           .type = ADV_PIXEL_U8,
+                           .stride = tile_row,
+                           .pixels = k->texels };
         adv_result r = w->fill(w->fill_user, &view, x, y);
         if (r != ADV_OK) {
             *what = "making its texels failed";
@@ -462,8 +465,10 @@ adv_result adv_tiled_image_writer_open(adv_tiled_image_writer** out, const char*
         return ADV_ERR_OUT_OF_MEMORY;
     }
     w->log = (adv__tiff_log){ .name = w->path, .warning_level = ADV_LOG_WARN };
-    w->info = (adv_tiled_image_info){ .width = d.width, .height = d.height,
-                                      .channels = d.channels, .tile_size = d.tile_size,
+    w->info = (adv_tiled_image_info){ .width = d.width,
+                                      .height = d.height,
+                                      .channels = d.channels,
+                                      .tile_size = d.tile_size,
                                       .columns = adv__div_up(d.width, d.tile_size),
                                       .rows = adv__div_up(d.height, d.tile_size) };
     if ((r = writer_setup(w, &d)) != ADV_OK) {
@@ -477,8 +482,8 @@ adv_result adv_tiled_image_writer_open(adv_tiled_image_writer** out, const char*
 static bool choose_mode(adv_tiled_image_writer* w, writer_mode mode)
 {
     if (w->mode != MODE_NONE && w->mode != mode) {
-        adv_logf(ADV_LOG_ERROR, "%s: %s after %s", w->path,
-                 mode == MODE_FILL ? "fill" : "rows", mode == MODE_FILL ? "rows" : "the fill");
+        adv_logf(ADV_LOG_ERROR, "%s: %s after %s", w->path, mode == MODE_FILL ? "fill" : "rows",
+                 mode == MODE_FILL ? "rows" : "the fill");
         return false;
     }
     if (mode == MODE_FILL && w->mode == MODE_FILL) {
@@ -505,9 +510,11 @@ adv_result adv_tiled_image_writer_write_rows(adv_tiled_image_writer* w, const ad
     ADV_ASSERT(w && rows && (rows->pixels || rows->height == 0));
     if (rows->type != ADV_PIXEL_U8 || rows->channels != w->info.channels ||
         rows->width != w->info.width || rows->height > w->info.height - w->next_row) {
-        adv_logf(ADV_LOG_ERROR, "%s: rows must be U8 %u wide with %u channels, at most %u of "
-                 "them left, not %u x %u with %u", w->path, w->info.width, w->info.channels,
-                 w->info.height - w->next_row, rows->width, rows->height, rows->channels);
+        adv_logf(ADV_LOG_ERROR,
+                 "%s: rows must be U8 %u wide with %u channels, at most %u of "
+                 "them left, not %u x %u with %u",
+                 w->path, w->info.width, w->info.channels, w->info.height - w->next_row,
+                 rows->width, rows->height, rows->channels);
         return ADV_ERR_INVALID_ARGUMENT;
     }
     if (!choose_mode(w, MODE_ROWS))
@@ -526,11 +533,11 @@ adv_result adv_tiled_image_writer_write_rows(adv_tiled_image_writer* w, const ad
                 return ADV_ERR_OUT_OF_MEMORY;
             }
         }
-        uint32_t take = height - s->filled < rows->height - j ? height - s->filled
-                                                                : rows->height - j;
+        uint32_t take =
+            height - s->filled < rows->height - j ? height - s->filled : rows->height - j;
         for (uint32_t k = 0; k < take; k++)
-            memcpy(s->rows + (size_t)(s->filled + k) * w->row_bytes,
-                   adv_image_row_u8(rows, j + k), w->row_bytes);
+            memcpy(s->rows + (size_t)(s->filled + k) * w->row_bytes, adv_image_row_u8(rows, j + k),
+                   w->row_bytes);
         s->filled += take;
         j += take;
         w->next_row += take;

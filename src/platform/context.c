@@ -147,10 +147,7 @@ static int pin_if_mesa_driver(struct dl_phdr_info* info, size_t size, void* data
     return 0;
 }
 
-static void pin_gl_driver(void)
-{
-    dl_iterate_phdr(pin_if_mesa_driver, NULL);
-}
+static void pin_gl_driver(void) { dl_iterate_phdr(pin_if_mesa_driver, NULL); }
 
 /* One context current per thread: EGL and GLX (GLFW) contexts do not mix on a thread. Before
  * the EGL backend makes a context current, any GLFW context of this thread is released, and
@@ -163,7 +160,6 @@ static void release_other_backend(adv_platform p)
     else
         adv__glfw_release_current();
 }
-
 
 static void copy_string(char* dst, size_t cap, GLenum name)
 {

@@ -127,12 +127,19 @@ static void teardown(adv_context* ctx)
 static bool choose_config(EGLDisplay dpy, bool pbuffer, EGLConfig* out, adv__reasons* why,
                           const char* who)
 {
-    const EGLint attribs[] = {
-        EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-        EGL_SURFACE_TYPE, pbuffer ? EGL_PBUFFER_BIT : 0,
-        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-        EGL_NONE
-    };
+    const EGLint attribs[] = { EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
+                               EGL_SURFACE_TYPE,
+                               pbuffer ? EGL_PBUFFER_BIT : 0,
+                               EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_NONE };
     EGLint n = 0;
     if (!eglChooseConfig(dpy, attribs, out, 1, &n)) {
         adv__reason_add(why, "%seglChooseConfig: %s", who, adv__egl_error_name(eglGetError()));
@@ -150,13 +157,15 @@ static EGLContext create_gl_context(EGLDisplay dpy, EGLConfig config, bool debug
 {
     /* 3.3 core, not forward-compatible: forward-compatible contexts reject glLineWidth > 1,
      * and the course draws wide lines. */
-    EGLint attribs[] = {
-        EGL_CONTEXT_MAJOR_VERSION_KHR, 3,
-        EGL_CONTEXT_MINOR_VERSION_KHR, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK_KHR, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT_KHR,
-        EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR,
-        EGL_NONE
-    };
+    EGLint attribs[] = { EGL_CONTEXT_MAJOR_VERSION_KHR,
+                         3,
+                         EGL_CONTEXT_MINOR_VERSION_KHR,
+                         3,
+                         EGL_CONTEXT_OPENGL_PROFILE_MASK_KHR,
+                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT_KHR,
+                         EGL_CONTEXT_FLAGS_KHR,
+                         EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR,
+                         EGL_NONE };
     if (!debug)
         attribs[6] = EGL_NONE; /* no flags at all: the plainest request */
     return eglCreateContext(dpy, config, EGL_NO_CONTEXT, attribs);
@@ -190,8 +199,8 @@ static adv_result try_display(adv_context* ctx, EGLDisplay dpy, const adv_contex
         goto fail;
     }
     bool surfaceless = has_ext(exts, "EGL_KHR_surfaceless_context");
-    bool no_config = has_ext(exts, "EGL_KHR_no_config_context") ||
-                     has_ext(exts, "EGL_MESA_configless_context");
+    bool no_config =
+        has_ext(exts, "EGL_KHR_no_config_context") || has_ext(exts, "EGL_MESA_configless_context");
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if ((!no_config || !surfaceless) && !choose_config(dpy, !surfaceless, &config, why, who))
         goto fail;
@@ -233,7 +242,8 @@ static void device_name(EGLDeviceEXT dev, int i, bool can_query, char* buf, size
 {
     const char* exts = can_query ? eglQueryDeviceStringEXT(dev, EGL_EXTENSIONS) : NULL;
     const char* file = has_ext(exts, "EGL_EXT_device_drm")
-                           ? eglQueryDeviceStringEXT(dev, EGL_DRM_DEVICE_FILE_EXT) : NULL;
+                           ? eglQueryDeviceStringEXT(dev, EGL_DRM_DEVICE_FILE_EXT)
+                           : NULL;
     if (file)
         snprintf(buf, cap, "device %d (%s): ", i, file);
     else if (has_ext(exts, "EGL_MESA_device_software"))
@@ -263,7 +273,8 @@ static adv_result try_devices(adv_context* ctx, const char* client, const adv_co
         adv__reason_add(why, "no EGL devices");
         return ADV_ERR_NO_CONTEXT;
     }
-    bool can_query = has_ext(client, "EGL_EXT_device_query") || has_ext(client, "EGL_EXT_device_base");
+    bool can_query =
+        has_ext(client, "EGL_EXT_device_query") || has_ext(client, "EGL_EXT_device_base");
     for (EGLint i = 0; i < count; i++) {
         char who[128];
         device_name(devices[i], (int)i, can_query, who, sizeof who);
@@ -300,15 +311,12 @@ adv_result adv__egl_create(adv_context* ctx, adv_platform platform, const adv_co
         adv__reason_add(why, "EGL_MESA_platform_surfaceless missing");
         return ADV_ERR_NO_CONTEXT;
     }
-    EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                              NULL);
+    EGLDisplay dpy =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
     return try_display(ctx, dpy, desc, why, "");
 }
 
-void adv__egl_destroy(adv_context* ctx)
-{
-    teardown(ctx);
-}
+void adv__egl_destroy(adv_context* ctx) { teardown(ctx); }
 
 void adv__egl_make_current(adv_context* ctx)
 {

@@ -80,7 +80,9 @@ adv_result adv__glfw_create(adv_context* ctx, const adv_context_desc* desc, adv_
     windows++;
     glfwMakeContextCurrent(win);
     /* swap_interval: 0 means the default (vsync), -1 means none. */
-    glfwSwapInterval(desc->swap_interval == 0 ? 1 : desc->swap_interval < 0 ? 0 : desc->swap_interval);
+    glfwSwapInterval(desc->swap_interval == 0  ? 1
+                     : desc->swap_interval < 0 ? 0
+                                               : desc->swap_interval);
     ctx->window = win;
     GLboolean stereo = GL_FALSE;
     glGetBooleanv(GL_STEREO, &stereo);
@@ -105,15 +107,9 @@ void adv__glfw_destroy(adv_context* ctx)
     pthread_mutex_unlock(&glfw_lock);
 }
 
-void adv__glfw_make_current(adv_context* ctx)
-{
-    glfwMakeContextCurrent(ctx->window);
-}
+void adv__glfw_make_current(adv_context* ctx) { glfwMakeContextCurrent(ctx->window); }
 
-void adv__glfw_swap(adv_context* ctx)
-{
-    glfwSwapBuffers(ctx->window);
-}
+void adv__glfw_swap(adv_context* ctx) { glfwSwapBuffers(ctx->window); }
 
 void adv__glfw_release_current(void)
 {

@@ -12,19 +12,19 @@
 #include <stdarg.h>
 
 struct adv_context {
-    adv_platform platform;       /* the platform that worked */
+    adv_platform platform; /* the platform that worked */
     /* EGL platforms */
     EGLDisplay egl_display;
     EGLContext egl_context;
-    EGLSurface egl_surface;      /* a 1x1 pbuffer only without EGL_KHR_surfaceless_context */
+    EGLSurface egl_surface; /* a 1x1 pbuffer only without EGL_KHR_surfaceless_context */
     /* GLFW */
-    void* window;                /* GLFWwindow* */
-    bool stereo;                 /* the window's visual is quad-buffered stereo */
+    void* window; /* GLFWwindow* */
+    bool stereo;  /* the window's visual is quad-buffered stereo */
     /* errors */
-    uint32_t error_count;        /* KHR_debug errors + drained glGetError codes */
-    uint32_t debug_errors;       /* KHR_debug errors only */
+    uint32_t error_count;          /* KHR_debug errors + drained glGetError codes */
+    uint32_t debug_errors;         /* KHR_debug errors only */
     uint32_t debug_errors_checked; /* debug_errors at the previous adv_context_check_errors */
-    char strings[4][256];        /* GL_VENDOR, GL_RENDERER, GL_VERSION, GLSL version */
+    char strings[4][256];          /* GL_VENDOR, GL_RENDERER, GL_VERSION, GLSL version */
 };
 
 /* Why each platform failed, collected for the one error message of adv_context_create. */

@@ -25,10 +25,7 @@ static void capture(adv_log_level level, const char* msg, void* user)
     }
 }
 
-void adv_test_log_capture(void)
-{
-    adv_log_set_callback(capture, NULL);
-}
+void adv_test_log_capture(void) { adv_log_set_callback(capture, NULL); }
 
 void adv_test_log_clear(void)
 {
@@ -175,10 +172,7 @@ adv_allocator adv_test_failing_allocator(adv_test_failing* f)
     return (adv_allocator){ failing_alloc, failing_free, f };
 }
 
-static bool is_dot_entry(const char* n)
-{
-    return n[0] == '.' && (!n[1] || (n[1] == '.' && !n[2]));
-}
+static bool is_dot_entry(const char* n) { return n[0] == '.' && (!n[1] || (n[1] == '.' && !n[2])); }
 
 char* adv_test_fresh_dir(const char* group, const char* name)
 {

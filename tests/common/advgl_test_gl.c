@@ -37,7 +37,4 @@ int adv_test_gl_teardown(void** state)
     return 0;
 }
 
-adv_context* adv_test_ctx(void)
-{
-    return group_ctx;
-}
+adv_context* adv_test_ctx(void) { return group_ctx; }

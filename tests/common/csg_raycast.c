@@ -285,7 +285,8 @@ static int poly_sign_changes(const double* c, int n, double lo, double hi, doubl
  * arc length s from its point nearest the centre, so the quartic's coefficients are of the
  * shape's size whatever the ray's scale, and only |s| <= R + r (the bounding sphere) is
  * searched. Pieces between sign changes are classified by their midpoints. */
-static int torus_spans(const double o[3], const double d[3], double R, double r, double out[2 * MAX_PRIM_SPANS])
+static int torus_spans(const double o[3], const double d[3], double R, double r,
+                       double out[2 * MAX_PRIM_SPANS])
 {
     double dd = dot3(d, d);
     if (!(dd > 0))
@@ -302,8 +303,10 @@ static int torus_spans(const double o[3], const double d[3], double R, double r,
     double h = sqrt(rho * rho - aa);
     /* k(s) = |a + s u|^2 + R^2 - r^2 and g(s) = x^2 + y^2, both quadratics in s */
     double k[3] = { aa + R * R - r * r, 2 * dot3(a, u), 1 };
-    double g[3] = { a[0] * a[0] + a[1] * a[1], 2 * (a[0] * u[0] + a[1] * u[1]), u[0] * u[0] + u[1] * u[1] };
-    double f[5] = { k[0] * k[0], 2 * k[0] * k[1], k[1] * k[1] + 2 * k[0] * k[2], 2 * k[1] * k[2], k[2] * k[2] };
+    double g[3] = { a[0] * a[0] + a[1] * a[1], 2 * (a[0] * u[0] + a[1] * u[1]),
+                    u[0] * u[0] + u[1] * u[1] };
+    double f[5] = { k[0] * k[0], 2 * k[0] * k[1], k[1] * k[1] + 2 * k[0] * k[2], 2 * k[1] * k[2],
+                    k[2] * k[2] };
     for (int i = 0; i < 3; i++)
         f[i] -= 4 * R * R * g[i];
     double breaks[6];
@@ -347,14 +350,8 @@ static bool op_inside(adv_csg_op op, bool in_a, bool in_b)
 }
 
 /* Event e of a list: even e the start of span e/2, odd its end. */
-static double event_t(const span* s, size_t e)
-{
-    return e & 1 ? s[e / 2].t1 : s[e / 2].t0;
-}
-static uint32_t event_p(const span* s, size_t e)
-{
-    return e & 1 ? s[e / 2].p1 : s[e / 2].p0;
-}
+static double event_t(const span* s, size_t e) { return e & 1 ? s[e / 2].t1 : s[e / 2].t0; }
+static uint32_t event_p(const span* s, size_t e) { return e & 1 ? s[e / 2].p1 : s[e / 2].p0; }
 
 /* a (op) b by one sweep over both lists' ends; writes at most na + nb spans. Each result end
  * keeps the primitive of the input end it came from. Zero-length pieces are dropped and
@@ -399,7 +396,7 @@ typedef struct prim {
     double lo[3], hi[3]; /* world-space box */
     rect screen;         /* pixels whose rays can meet the world box */
     double major, minor;
-    bool ready;          /* set up (only the primitives the tree uses are) */
+    bool ready; /* set up (only the primitives the tree uses are) */
 } prim;
 
 /* A pixel's line o + t d (t = 0 near, 1 far), with 1 / d for the slab tests. */
@@ -443,10 +440,7 @@ static bool rect_contains(const rect* r, int x, int y)
     return x >= r->x0 && x <= r->x1 && y >= r->y0 && y <= r->y1;
 }
 
-static bool rect_empty(rect r)
-{
-    return r.x0 > r.x1 || r.y0 > r.y1;
-}
+static bool rect_empty(rect r) { return r.x0 > r.x1 || r.y0 > r.y1; }
 
 static rect rect_union(rect a, rect b)
 {
@@ -477,10 +471,7 @@ static void shape_extent(const adv_scene_primitive* p, double e[3])
 }
 
 /* v as a pixel index, clamped to [-2, size + 1] (so huge projected values convert safely). */
-static int pixel_index(double v, int size)
-{
-    return (int)fmin(fmax(v, -2), (double)size + 1);
-}
+static int pixel_index(double v, int size) { return (int)fmin(fmax(v, -2), (double)size + 1); }
 
 /* The pixels whose rays can meet the world box: the bounds of its projected corners, widened
  * by a pixel; every pixel when a corner is not in front of the eye (the projection of the
@@ -489,7 +480,8 @@ static rect screen_rect(const caster* c, const double lo[3], const double hi[3])
 {
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     for (int i = 0; i < 8; i++) {
-        double p[4] = { i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2], 1 }, q[4];
+        double p[4] = { i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2], 1 },
+               q[4];
         mat_apply4(c->pv, p, q);
         if (!(q[3] > 1e-9))
             return everywhere;
@@ -497,8 +489,10 @@ static rect screen_rect(const caster* c, const double lo[3], const double hi[3])
         x0 = fmin(x0, px), x1 = fmax(x1, px), y0 = fmin(y0, py), y1 = fmax(y1, py);
     }
     /* pixel x is covered when x + 0.5 lies in [x0, x1] */
-    return (rect){ pixel_index(floor(x0 - 0.5) - 1, c->width), pixel_index(floor(y0 - 0.5) - 1, c->height),
-                   pixel_index(ceil(x1 - 0.5) + 1, c->width), pixel_index(ceil(y1 - 0.5) + 1, c->height) };
+    return (rect){ pixel_index(floor(x0 - 0.5) - 1, c->width),
+                   pixel_index(floor(y0 - 0.5) - 1, c->height),
+                   pixel_index(ceil(x1 - 0.5) + 1, c->width),
+                   pixel_index(ceil(y1 - 0.5) + 1, c->height) };
 }
 
 static adv_result prim_setup(caster* c, const adv_scene* scene, size_t i)
@@ -508,7 +502,8 @@ static adv_result prim_setup(caster* c, const adv_scene* scene, size_t i)
     if (sp->shape == ADV_SCENE_MESH) {
         adv_logf(ADV_LOG_ERROR,
                  "csg_raycast: %s: primitive '%s' is a mesh; the ray caster intersects only box, "
-                 "sphere, cylinder, cone and torus", scene->path ? scene->path : "scene", sp->name);
+                 "sphere, cylinder, cone and torus",
+                 scene->path ? scene->path : "scene", sp->name);
         return ADV_ERR_UNSUPPORTED;
     }
     double m[16];
@@ -526,7 +521,9 @@ static adv_result prim_setup(caster* c, const adv_scene* scene, size_t i)
     for (int k = 0; k < 3; k++)
         p->lo[k] = INFINITY, p->hi[k] = -INFINITY;
     for (int corner = 0; corner < 8; corner++) {
-        double q[3] = { corner & 1 ? e[0] : -e[0], corner & 2 ? e[1] : -e[1], corner & 4 ? e[2] : -e[2] }, w[3];
+        double q[3] = { corner & 1 ? e[0] : -e[0], corner & 2 ? e[1] : -e[1],
+                        corner & 4 ? e[2] : -e[2] },
+               w[3];
         mat_point(m, q, w);
         for (int k = 0; k < 3; k++)
             p->lo[k] = fmin(p->lo[k], w[k]), p->hi[k] = fmax(p->hi[k], w[k]);
@@ -662,7 +659,8 @@ static size_t leaf_spans(caster* c, uint32_t p, const line* l, span* out)
 {
     if (c->stamp[p] != c->ray) {
         c->stamp[p] = c->ray;
-        c->prim_count[p] = (uint8_t)primitive_spans(&c->prims[p], p, l, &c->prim_spans[p * MAX_PRIM_SPANS]);
+        c->prim_count[p] =
+            (uint8_t)primitive_spans(&c->prims[p], p, l, &c->prim_spans[p * MAX_PRIM_SPANS]);
     }
     memcpy(out, &c->prim_spans[p * MAX_PRIM_SPANS], c->prim_count[p] * sizeof *out);
     return c->prim_count[p];
@@ -689,8 +687,8 @@ static size_t eval_line(caster* c, int x, int y, const line* l, const span** res
         i += c->subtree[i];
         while (nops > 0 && ++c->ops[nops - 1].done == 2) {
             segment b = c->segs[--nseg], a = c->segs[--nseg];
-            size_t m = combine(c->ops[--nops].op, c->arena + a.start, a.count, c->arena + b.start, b.count,
-                               c->arena + top);
+            size_t m = combine(c->ops[--nops].op, c->arena + a.start, a.count, c->arena + b.start,
+                               b.count, c->arena + top);
             memmove(c->arena + a.start, c->arena + top, m * sizeof *c->arena);
             top = a.start + m;
             c->segs[nseg++] = (segment){ a.start, m };
@@ -708,7 +706,8 @@ static void unproject(const double inv_pv[16], double nx, double ny, double nz, 
         out[i] = w[i] / w[3];
 }
 
-static void pixel_ray(const double inv_pv[16], int width, int height, double x, double y, double o[3], double d[3])
+static void pixel_ray(const double inv_pv[16], int width, int height, double x, double y,
+                      double o[3], double d[3])
 {
     double nx = 2 * (x + 0.5) / width - 1, ny = 1 - 2 * (y + 0.5) / height;
     double far_point[3];
@@ -727,8 +726,8 @@ static bool make_pv(const float view[16], const float proj[16], double pv[16], d
     return mat_invert(inv_pv, pv);
 }
 
-bool csg_raycast_pixel_ray(const float view[16], const float proj[16], int width, int height, double x, double y,
-                           double origin[3], double dir[3])
+bool csg_raycast_pixel_ray(const float view[16], const float proj[16], int width, int height,
+                           double x, double y, double origin[3], double dir[3])
 {
     double pv[16], inv_pv[16];
     if (!make_pv(view, proj, pv, inv_pv))
@@ -755,7 +754,8 @@ static void cast_pixel(caster* c, int x, int y, float* id, float* depth)
             continue;
         if (s[i].t0 > 1)
             return;
-        double p[4] = { o[0] + s[i].t0 * d[0], o[1] + s[i].t0 * d[1], o[2] + s[i].t0 * d[2], 1 }, q[4];
+        double p[4] = { o[0] + s[i].t0 * d[0], o[1] + s[i].t0 * d[1], o[2] + s[i].t0 * d[2], 1 },
+               q[4];
         mat_apply4(c->pv, p, q);
         *id = (float)(s[i].p0 + 1) / 65535.0f;
         *depth = (float)((q[2] / q[3] + 1) * 0.5);
@@ -769,11 +769,13 @@ static adv_result build_tree(const adv_scene* scene, const char* expr, adv_csg_t
     if (!expr)
         expr = scene->csg;
     if (expr)
-        return adv_csg_parse(t, expr, adv_scene_names(scene), scene->primitive_count, "csg_raycast", NULL);
+        return adv_csg_parse(t, expr, adv_scene_names(scene), scene->primitive_count, "csg_raycast",
+                             NULL);
     adv_csg_tree_init(t, NULL);
     for (size_t i = 0; i < scene->primitive_count; i++) {
         uint32_t leaf = adv_csg_add_primitive(t, (uint32_t)i);
-        uint32_t root = i == 0 || leaf == ADV_CSG_NONE ? leaf : adv_csg_add_op(t, ADV_CSG_UNION, t->root, leaf);
+        uint32_t root =
+            i == 0 || leaf == ADV_CSG_NONE ? leaf : adv_csg_add_op(t, ADV_CSG_UNION, t->root, leaf);
         if (root == ADV_CSG_NONE)
             return ADV_ERR_OUT_OF_MEMORY;
         t->root = root;
@@ -781,7 +783,8 @@ static adv_result build_tree(const adv_scene* scene, const char* expr, adv_csg_t
     return ADV_OK;
 }
 
-static adv_result caster_init(caster* c, const adv_scene* scene, const adv_csg_tree* tree, const csg_raycast_desc* d)
+static adv_result caster_init(caster* c, const adv_scene* scene, const adv_csg_tree* tree,
+                              const csg_raycast_desc* d)
 {
     c->tree = tree;
     c->width = d->width;
@@ -822,8 +825,8 @@ static adv_result init_outputs(const csg_raycast_desc* d, adv_image* ids, adv_im
     return r;
 }
 
-adv_result csg_raycast(const adv_scene* scene, const char* expr, const csg_raycast_desc* d, adv_image* ids,
-                       adv_image* depth)
+adv_result csg_raycast(const adv_scene* scene, const char* expr, const csg_raycast_desc* d,
+                       adv_image* ids, adv_image* depth)
 {
     ADV_ASSERT(scene && d && d->width >= 1 && d->height >= 1);
     ADV_ASSERT((d->view == NULL) == (d->proj == NULL));
@@ -832,7 +835,8 @@ adv_result csg_raycast(const adv_scene* scene, const char* expr, const csg_rayca
     if (depth)
         memset(depth, 0, sizeof *depth);
     if (scene->primitive_count > 65535) {
-        adv_logf(ADV_LOG_ERROR, "csg_raycast: %zu primitives; ids hold at most 65535", scene->primitive_count);
+        adv_logf(ADV_LOG_ERROR, "csg_raycast: %zu primitives; ids hold at most 65535",
+                 scene->primitive_count);
         return ADV_ERR_LIMIT;
     }
     adv_csg_tree tree;
@@ -881,14 +885,16 @@ static bool away_from_silhouettes(const adv_image* ref, uint32_t x, uint32_t y, 
     return true;
 }
 
-static void record_mismatch(csg_raycast_score* s, uint32_t x, uint32_t y, long ref_id, long id, float ref_z, float z)
+static void record_mismatch(csg_raycast_score* s, uint32_t x, uint32_t y, long ref_id, long id,
+                            float ref_z, float z)
 {
     if (s->mismatch_count < CSG_RAYCAST_MISMATCHES)
         s->mismatches[s->mismatch_count++] = (csg_raycast_mismatch){ x, y, ref_id, id, ref_z, z };
 }
 
 void csg_raycast_compare(const adv_image* ids_ref, const adv_image* depth_ref, const adv_image* ids,
-                         const adv_image* depth, int margin, float depth_tol, csg_raycast_score* out)
+                         const adv_image* depth, int margin, float depth_tol,
+                         csg_raycast_score* out)
 {
     ADV_ASSERT(ids_ref && ids && out && margin >= 0);
     ADV_ASSERT(ids->width == ids_ref->width && ids->height == ids_ref->height);
@@ -902,7 +908,8 @@ void csg_raycast_compare(const adv_image* ids_ref, const adv_image* depth_ref, c
                 continue;
             out->considered++;
             long rid = csg_raycast_id_at(ids_ref, x, y), id = csg_raycast_id_at(ids, x, y);
-            float rz = depth ? adv_image_get(depth_ref, x, y, 0) : 1, z = depth ? adv_image_get(depth, x, y, 0) : 1;
+            float rz = depth ? adv_image_get(depth_ref, x, y, 0) : 1,
+                  z = depth ? adv_image_get(depth, x, y, 0) : 1;
             bool depth_ok = fabsf(z - rz) <= depth_tol;
             out->id_match += rid == id;
             out->depth_match += rid == id && depth_ok;

@@ -36,9 +36,9 @@
 #include <advgl/scene.h>
 
 typedef struct csg_raycast_desc {
-    int width, height;  /* picture size in pixels, >= 1 */
-    const float* view;  /* column-major view matrix; NULL (with proj NULL): the scene camera's */
-    const float* proj;  /* column-major projection; NULL: adv_scene_camera_matrices(&scene->camera,
+    int width, height; /* picture size in pixels, >= 1 */
+    const float* view; /* column-major view matrix; NULL (with proj NULL): the scene camera's */
+    const float* proj; /* column-major projection; NULL: adv_scene_camera_matrices(&scene->camera,
                            width / height) */
 } csg_raycast_desc;
 
@@ -71,14 +71,14 @@ enum { CSG_RAYCAST_MISMATCHES = 8 };
 
 typedef struct csg_raycast_mismatch {
     uint32_t x, y;
-    long ref_id, id;           /* 1-based primitive indices, 0 none */
-    float ref_depth, depth;    /* 1 when no depth image was given */
+    long ref_id, id;        /* 1-based primitive indices, 0 none */
+    float ref_depth, depth; /* 1 when no depth image was given */
 } csg_raycast_mismatch;
 
 typedef struct csg_raycast_score {
-    size_t considered;   /* pixels away from silhouettes (see csg_raycast_compare) */
-    size_t id_match;     /* of those, the ones whose id equals the reference's */
-    size_t depth_match;  /* of the id matches, those with |depth - ref| <= depth_tol */
+    size_t considered;     /* pixels away from silhouettes (see csg_raycast_compare) */
+    size_t id_match;       /* of those, the ones whose id equals the reference's */
+    size_t depth_match;    /* of the id matches, those with |depth - ref| <= depth_tol */
     double id_fraction;    /* id_match / considered; 0 when nothing was considered */
     double depth_fraction; /* depth_match / id_match; 0 when no id matched */
     size_t mismatch_count; /* mismatches recorded in `mismatches` (id or depth; the first ones
@@ -94,7 +94,8 @@ typedef struct csg_raycast_score {
  * out. Depth images may both be NULL (then every id match is a depth match).
  */
 void csg_raycast_compare(const adv_image* ids_ref, const adv_image* depth_ref, const adv_image* ids,
-                         const adv_image* depth, int margin, float depth_tol, csg_raycast_score* out);
+                         const adv_image* depth, int margin, float depth_tol,
+                         csg_raycast_score* out);
 
 /* The primitive index stored in an id image's pixel (lroundf(v * 65535)): 1-based, 0 none. */
 long csg_raycast_id_at(const adv_image* ids, uint32_t x, uint32_t y);

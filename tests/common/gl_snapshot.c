@@ -57,11 +57,11 @@ static void enabled(adv_test_gl_snapshot* s, const char* name, GLenum cap)
     push(s, name, 'b', 1)->v[0] = glIsEnabled(cap) ? 1 : 0;
 }
 
-#define INT(p) ints(s, #p, p, 1, 'i')
-#define ENUM(p) ints(s, #p, p, 1, 'e')
-#define OP(p) ints(s, #p, p, 1, 'z') /* an enum whose 0 is GL_ZERO, not GL_NONE */
-#define BOOL(p) ints(s, #p, p, 1, 'b')
-#define FLOAT(p) doubles(s, #p, p, 1)
+#define INT(p)     ints(s, #p, p, 1, 'i')
+#define ENUM(p)    ints(s, #p, p, 1, 'e')
+#define OP(p)      ints(s, #p, p, 1, 'z') /* an enum whose 0 is GL_ZERO, not GL_NONE */
+#define BOOL(p)    ints(s, #p, p, 1, 'b')
+#define FLOAT(p)   doubles(s, #p, p, 1)
 #define ENABLED(p) enabled(s, #p, p)
 
 static GLint limit(GLenum pname)
@@ -302,8 +302,7 @@ void adv_test_gl_snapshot_free(adv_test_gl_snapshot* s)
     *s = (adv_test_gl_snapshot){ 0 };
 }
 
-const adv_test_gl_value* adv_test_gl_snapshot_find(const adv_test_gl_snapshot* s,
-                                                   const char* name)
+const adv_test_gl_value* adv_test_gl_snapshot_find(const adv_test_gl_snapshot* s, const char* name)
 {
     for (size_t i = 0; i < s->count; i++)
         if (strcmp(s->values[i].name, name) == 0)
@@ -324,26 +323,84 @@ bool adv_test_gl_name_allowed(const char* name, const char* const* patterns)
 
 /* ---- messages ------------------------------------------------------------------------------ */
 
-#define E(x) { x, #x }
+#define E(x)                                                                                       \
+    {                                                                                              \
+        x, #x                                                                                      \
+    }
 static const struct {
     GLenum e;
     const char* name;
 } enums[] = {
-    E(GL_NONE), E(GL_KEEP), E(GL_REPLACE), E(GL_INCR), E(GL_DECR), E(GL_INVERT),
-    E(GL_INCR_WRAP), E(GL_DECR_WRAP), E(GL_NEVER), E(GL_LESS), E(GL_EQUAL), E(GL_LEQUAL),
-    E(GL_GREATER), E(GL_NOTEQUAL), E(GL_GEQUAL), E(GL_ALWAYS), E(GL_POINT), E(GL_LINE),
-    E(GL_FILL), E(GL_FRONT), E(GL_BACK), E(GL_FRONT_AND_BACK), E(GL_FRONT_LEFT), E(GL_BACK_LEFT),
-    E(GL_CW), E(GL_CCW), E(GL_ONE), E(GL_SRC_COLOR), E(GL_ONE_MINUS_SRC_COLOR), E(GL_SRC_ALPHA),
-    E(GL_ONE_MINUS_SRC_ALPHA), E(GL_DST_ALPHA), E(GL_ONE_MINUS_DST_ALPHA), E(GL_DST_COLOR),
-    E(GL_ONE_MINUS_DST_COLOR), E(GL_SRC_ALPHA_SATURATE), E(GL_CONSTANT_COLOR),
-    E(GL_ONE_MINUS_CONSTANT_COLOR), E(GL_CONSTANT_ALPHA), E(GL_ONE_MINUS_CONSTANT_ALPHA),
-    E(GL_FUNC_ADD), E(GL_FUNC_SUBTRACT), E(GL_FUNC_REVERSE_SUBTRACT), E(GL_MIN), E(GL_MAX),
-    E(GL_CLEAR), E(GL_AND), E(GL_COPY), E(GL_XOR), E(GL_OR), E(GL_NOOP), E(GL_SET),
-    E(GL_COPY_INVERTED), E(GL_FIRST_VERTEX_CONVENTION), E(GL_LAST_VERTEX_CONVENTION),
-    E(GL_LOWER_LEFT), E(GL_UPPER_LEFT), E(GL_DONT_CARE), E(GL_FASTEST), E(GL_NICEST),
-    E(GL_FIXED_ONLY), E(GL_TRUE), E(GL_COLOR_ATTACHMENT0), E(GL_COLOR_ATTACHMENT1),
-    E(GL_COLOR_ATTACHMENT2), E(GL_COLOR_ATTACHMENT3), E(GL_COLOR_ATTACHMENT4),
-    E(GL_COLOR_ATTACHMENT5), E(GL_COLOR_ATTACHMENT6), E(GL_COLOR_ATTACHMENT7),
+    E(GL_NONE),
+    E(GL_KEEP),
+    E(GL_REPLACE),
+    E(GL_INCR),
+    E(GL_DECR),
+    E(GL_INVERT),
+    E(GL_INCR_WRAP),
+    E(GL_DECR_WRAP),
+    E(GL_NEVER),
+    E(GL_LESS),
+    E(GL_EQUAL),
+    E(GL_LEQUAL),
+    E(GL_GREATER),
+    E(GL_NOTEQUAL),
+    E(GL_GEQUAL),
+    E(GL_ALWAYS),
+    E(GL_POINT),
+    E(GL_LINE),
+    E(GL_FILL),
+    E(GL_FRONT),
+    E(GL_BACK),
+    E(GL_FRONT_AND_BACK),
+    E(GL_FRONT_LEFT),
+    E(GL_BACK_LEFT),
+    E(GL_CW),
+    E(GL_CCW),
+    E(GL_ONE),
+    E(GL_SRC_COLOR),
+    E(GL_ONE_MINUS_SRC_COLOR),
+    E(GL_SRC_ALPHA),
+    E(GL_ONE_MINUS_SRC_ALPHA),
+    E(GL_DST_ALPHA),
+    E(GL_ONE_MINUS_DST_ALPHA),
+    E(GL_DST_COLOR),
+    E(GL_ONE_MINUS_DST_COLOR),
+    E(GL_SRC_ALPHA_SATURATE),
+    E(GL_CONSTANT_COLOR),
+    E(GL_ONE_MINUS_CONSTANT_COLOR),
+    E(GL_CONSTANT_ALPHA),
+    E(GL_ONE_MINUS_CONSTANT_ALPHA),
+    E(GL_FUNC_ADD),
+    E(GL_FUNC_SUBTRACT),
+    E(GL_FUNC_REVERSE_SUBTRACT),
+    E(GL_MIN),
+    E(GL_MAX),
+    E(GL_CLEAR),
+    E(GL_AND),
+    E(GL_COPY),
+    E(GL_XOR),
+    E(GL_OR),
+    E(GL_NOOP),
+    E(GL_SET),
+    E(GL_COPY_INVERTED),
+    E(GL_FIRST_VERTEX_CONVENTION),
+    E(GL_LAST_VERTEX_CONVENTION),
+    E(GL_LOWER_LEFT),
+    E(GL_UPPER_LEFT),
+    E(GL_DONT_CARE),
+    E(GL_FASTEST),
+    E(GL_NICEST),
+    E(GL_FIXED_ONLY),
+    E(GL_TRUE),
+    E(GL_COLOR_ATTACHMENT0),
+    E(GL_COLOR_ATTACHMENT1),
+    E(GL_COLOR_ATTACHMENT2),
+    E(GL_COLOR_ATTACHMENT3),
+    E(GL_COLOR_ATTACHMENT4),
+    E(GL_COLOR_ATTACHMENT5),
+    E(GL_COLOR_ATTACHMENT6),
+    E(GL_COLOR_ATTACHMENT7),
 };
 #undef E
 
@@ -367,7 +424,7 @@ static void format_value(char* out, size_t size, const adv_test_gl_value* v)
     out[0] = '\0';
     for (int i = 0; i < v->count && n < size; i++) {
         const char* sep = i == 0 ? (v->count > 1 ? "(" : "") : ", ";
-        const char* name = v->kind == 'z' && v->v[i] == 0 ? "GL_ZERO"
+        const char* name = v->kind == 'z' && v->v[i] == 0     ? "GL_ZERO"
                            : v->kind == 'e' || v->kind == 'z' ? adv_test_gl_enum((GLenum)v->v[i])
                                                               : NULL;
         int k;
@@ -386,8 +443,8 @@ static void format_value(char* out, size_t size, const adv_test_gl_value* v)
 }
 
 size_t adv_test_gl_snapshot_diff(const adv_test_gl_snapshot* before,
-                                 const adv_test_gl_snapshot* after,
-                                 const char* const* allowed, char* report, size_t report_size)
+                                 const adv_test_gl_snapshot* after, const char* const* allowed,
+                                 char* report, size_t report_size)
 {
     if (before->count != after->count)
         fail_msg("gl snapshot: %zu values before, %zu after", before->count, after->count);
@@ -398,8 +455,8 @@ size_t adv_test_gl_snapshot_diff(const adv_test_gl_snapshot* before,
             fail_msg("gl snapshot: value %zu is %s before, %s after", i, a->name, b->name);
         if (memcmp(a->v, b->v, sizeof a->v) == 0 || adv_test_gl_name_allowed(a->name, allowed))
             continue;
-        if (a->parent >= 0 && memcmp(before->values[a->parent].v, after->values[a->parent].v,
-                                     sizeof a->v) != 0)
+        if (a->parent >= 0 &&
+            memcmp(before->values[a->parent].v, after->values[a->parent].v, sizeof a->v) != 0)
             continue; /* another object's value: its binding is what changed */
         leaks++;
         if (!report || used >= report_size)
@@ -407,8 +464,8 @@ size_t adv_test_gl_snapshot_diff(const adv_test_gl_snapshot* before,
         char va[96], vb[96];
         format_value(va, sizeof va, a);
         format_value(vb, sizeof vb, b);
-        int k = snprintf(report + used, report_size - used, "  %s: before %s, after %s\n",
-                         a->name, va, vb);
+        int k = snprintf(report + used, report_size - used, "  %s: before %s, after %s\n", a->name,
+                         va, vb);
         used += k > 0 ? (size_t)k : 0;
     }
     return leaks;

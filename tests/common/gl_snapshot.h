@@ -12,11 +12,11 @@
 
 typedef struct adv_test_gl_value {
     char name[64];
-    char kind;     /* 'e' an enum (printed by name), 'z' one whose 0 is GL_ZERO (stencil
+    char kind; /* 'e' an enum (printed by name), 'z' one whose 0 is GL_ZERO (stencil
                       operations, blend factors), 'i' an integer, 'b' a boolean, 'f' a float */
-    int count;     /* values in v */
+    int count; /* values in v */
     double v[4];
-    int parent;    /* the index of the binding whose object holds this value (the draw
+    int parent; /* the index of the binding whose object holds this value (the draw
                       buffers of the bound draw framebuffer, the arrays of the bound VAO), or
                       -1: compared only where that binding is unchanged */
 } adv_test_gl_value;
@@ -32,8 +32,7 @@ void adv_test_gl_snapshot_take(adv_test_gl_snapshot* s);
 void adv_test_gl_snapshot_free(adv_test_gl_snapshot* s);
 
 /* The value called name, or NULL. */
-const adv_test_gl_value* adv_test_gl_snapshot_find(const adv_test_gl_snapshot* s,
-                                                   const char* name);
+const adv_test_gl_value* adv_test_gl_snapshot_find(const adv_test_gl_snapshot* s, const char* name);
 
 /* True when name is allowed by one of the patterns (NULL-terminated; may be NULL): equal to
  * it, or, for a pattern ending in '*', beginning with what comes before the '*'. */
@@ -45,8 +44,8 @@ bool adv_test_gl_name_allowed(const char* name, const char* const* patterns);
  * of an object (parent >= 0) is not compared when the binding of its object changed: the
  * binding itself is reported, or allowed. */
 size_t adv_test_gl_snapshot_diff(const adv_test_gl_snapshot* before,
-                                 const adv_test_gl_snapshot* after,
-                                 const char* const* allowed, char* report, size_t report_size);
+                                 const adv_test_gl_snapshot* after, const char* const* allowed,
+                                 char* report, size_t report_size);
 
 /* "GL_KEEP", "GL_COLOR_ATTACHMENT1", ... for the enums the snapshot holds; NULL if unknown. */
 const char* adv_test_gl_enum(GLenum e);

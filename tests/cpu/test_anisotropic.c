@@ -45,7 +45,8 @@ static double ref_kernel(adv_mip_filter f, double u)
                6;
     if (u < 2)
         return ((-b - 6 * c) * u * u * u + (6 * b + 30 * c) * u * u + (-12 * b - 48 * c) * u +
-                (8 * b + 24 * c)) / 6;
+                (8 * b + 24 * c)) /
+               6;
     return 0;
 }
 
@@ -145,8 +146,8 @@ static double ref_error(const adv_ripmap* rm, const adv_image* src, uint32_t i, 
             for (long x = 0; x < wi; x++) {
                 double ref = fmin(1, fmax(0, out[y * wi + x]));
                 ref = colour ? encode_srgb(ref) : ref;
-                worst = fmax(worst, fabs(adv_image_get(&img, (uint32_t)x, (uint32_t)y,
-                                                       (uint32_t)c) - ref));
+                worst = fmax(
+                    worst, fabs(adv_image_get(&img, (uint32_t)x, (uint32_t)y, (uint32_t)c) - ref));
             }
     }
     adv_image_deinit(&img);
@@ -167,8 +168,8 @@ static void check_set(uint32_t w, uint32_t h, uint32_t channels, const adv_mip_d
     for (uint32_t i = 0; i < rm.count_s; i++)
         for (uint32_t j = 0; j < rm.count_t; j++)
             worst = fmax(worst, ref_error(&rm, &src, i, j, d));
-    print_message("%ux%ux%u filter %d wrap %d: worst %.3f/255\n", w, h, channels,
-                  (int)d->filter, (int)d->wrap, worst * 255);
+    print_message("%ux%ux%u filter %d wrap %d: worst %.3f/255\n", w, h, channels, (int)d->filter,
+                  (int)d->wrap, worst * 255);
     assert_true(worst <= 0.5 / 255.0 + 1e-5); /* rounded once */
     adv_ripmap_deinit(&rm);
     adv_image_deinit(&src);
@@ -182,8 +183,7 @@ static void test_set_against_reference(void** state)
         for (int f = ADV_MIP_FILTER_BOX; f <= ADV_MIP_FILTER_CUBIC; f++)
             for (int wr = ADV_MIP_WRAP_REPEAT; wr <= ADV_MIP_WRAP_CLAMP; wr++)
                 check_set(shapes[k][0], shapes[k][1], shapes[k][2],
-                          &(adv_mip_desc){ .filter = (adv_mip_filter)f,
-                                           .wrap = (adv_mip_wrap)wr });
+                          &(adv_mip_desc){ .filter = (adv_mip_filter)f, .wrap = (adv_mip_wrap)wr });
 }
 
 /* sRGB: filtered in linear light, each axis decoded and encoded again in float, stored once. */
@@ -307,8 +307,8 @@ static void test_choose(void** state)
 {
     (void)state;
     /* 256 x 256: 1 texel per pixel across, 16 along: image (0, 4). */
-    adv_aniso_choice c = adv_aniso_choose((double[4]){ 1.0 / 256, 0, 0, -16.0 / 256 }, 256, 256,
-                                          NULL);
+    adv_aniso_choice c =
+        adv_aniso_choose((double[4]){ 1.0 / 256, 0, 0, -16.0 / 256 }, 256, 256, NULL);
     assert_int_equal(c.i, 0);
     assert_int_equal(c.j, 4);
     assert_float_equal(c.rho_t, 16, 1e-4);
@@ -338,8 +338,8 @@ static void test_footprint_of_a_facing_quad(void** state)
     const float st[] = { 0, 0, 1, 0, 1, 1, 0, 1 };
     mat4 id = GLM_MAT4_IDENTITY_INIT;
     double d[4];
-    assert_true(adv_aniso_polygon_derivatives(d, pos, st, 4, (float*)id,
-                                              (float[4]){ 10, 20, 100, 50 }));
+    assert_true(
+        adv_aniso_polygon_derivatives(d, pos, st, 4, (float*)id, (float[4]){ 10, 20, 100, 50 }));
     assert_float_equal(d[0], 1.0 / 100, 1e-12);
     assert_float_equal(d[1], 0, 1e-12);
     assert_float_equal(d[2], 0, 1e-12);
@@ -363,8 +363,7 @@ static void test_footprint_in_perspective(void** state)
     double f = H / 2 / tan(glm_rad(20.0)); /* focal length in pixels */
     for (int k = 1; k < SEGMENTS; k++) {
         double d[4];
-        assert_true(adv_aniso_polygon_derivatives(d, pos + 12 * k, st + 8 * k, 4, (float*)mvp,
-                                                  vp));
+        assert_true(adv_aniso_polygon_derivatives(d, pos + 12 * k, st + 8 * k, 4, (float*)mvp, vp));
         /* The mean window y of the quad's corners. */
         double y = 0;
         for (int c = 0; c < 4; c++) {
@@ -387,8 +386,8 @@ static void test_footprint_in_perspective(void** state)
     assert_false(adv_aniso_polygon_derivatives(d, pos, st, 4, (float*)mvp, vp));
     assert_true(d[0] == 0 && d[3] == 0);
     adv_aniso_choice ch[SEGMENTS];
-    size_t measured = adv_aniso_choose_polygons(ch, pos, st, SEGMENTS, 4, (float*)mvp, vp, 64,
-                                                64, NULL);
+    size_t measured =
+        adv_aniso_choose_polygons(ch, pos, st, SEGMENTS, 4, (float*)mvp, vp, 64, 64, NULL);
     assert_true(measured > 0 && measured < SEGMENTS);
     assert_int_equal(ch[0].i, 0);
     assert_int_equal(ch[0].j, 0);
@@ -445,9 +444,10 @@ static void test_errors(void** state)
     assert_true(adv_test_log_contains("wrap 7"));
     assert_null(rm.atlas.pixels);
     adv_test_log_clear();
-    assert_int_equal(adv_ripmap_generate(&rm, &src, &(adv_mip_desc){
-                         .filter = ADV_MIP_FILTER_CUBIC, .cubic_b = 2 }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_ripmap_generate(&rm, &src,
+                            &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC, .cubic_b = 2 }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("cubic_b"));
     assert_null(rm.atlas.pixels);
     adv_ripmap_deinit(&rm);
@@ -462,8 +462,10 @@ static void test_allocator_and_out_of_memory(void** state)
     adv_test_counting n = { 0 };
     adv_allocator counting = adv_test_counting_allocator(&n);
     adv_ripmap rm;
-    assert_int_equal(adv_ripmap_generate(&rm, &src, &(adv_mip_desc){
-                         .filter = ADV_MIP_FILTER_LINEAR, .allocator = &counting }), ADV_OK);
+    assert_int_equal(
+        adv_ripmap_generate(
+            &rm, &src, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_LINEAR, .allocator = &counting }),
+        ADV_OK);
     assert_true(n.allocs > 1);
     adv_ripmap_deinit(&rm);
     assert_int_equal(n.allocs, n.frees);
@@ -471,8 +473,8 @@ static void test_allocator_and_out_of_memory(void** state)
     for (int budget = 0; budget < n.allocs; budget++) {
         adv_test_failing f = { .budget = budget };
         adv_allocator failing = adv_test_failing_allocator(&f);
-        adv_result r = adv_ripmap_generate(&rm, &src, &(adv_mip_desc){
-            .filter = ADV_MIP_FILTER_LINEAR, .allocator = &failing });
+        adv_result r = adv_ripmap_generate(
+            &rm, &src, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_LINEAR, .allocator = &failing });
         assert_int_equal(r, ADV_ERR_OUT_OF_MEMORY);
         assert_null(rm.atlas.pixels);
         assert_int_equal(f.live, 0);

@@ -122,8 +122,9 @@ static void check_sop_shape(const adv_csg_sop* s)
             size_t matched = 0;
             for (size_t i = 0; i < pr->count; i++)
                 for (size_t j = 0; j < o->count; j++)
-                    matched += s->terms[pr->first + i].primitive == s->terms[o->first + j].primitive &&
-                               s->terms[pr->first + i].complement == s->terms[o->first + j].complement;
+                    matched +=
+                        s->terms[pr->first + i].primitive == s->terms[o->first + j].primitive &&
+                        s->terms[pr->first + i].complement == s->terms[o->first + j].complement;
             if (matched == pr->count)
                 fail_msg("products %zu and %zu of '%s' are the same", q, p, sop_text(s, abc));
         }
@@ -143,10 +144,7 @@ static adv_box3 box(float x0, float y0, float z0, float x1, float y1, float z1)
     return (adv_box3){ { x0, y0, z0 }, { x1, y1, z1 } };
 }
 
-static adv_box3 cube(float lo, float hi)
-{
-    return box(lo, lo, lo, hi, hi, hi);
-}
+static adv_box3 cube(float lo, float hi) { return box(lo, lo, lo, hi, hi, hi); }
 
 static void assert_box_equal(const adv_box3* a, const adv_box3* b)
 {
@@ -228,25 +226,38 @@ static void test_parse_errors(void** st)
     (void)st;
     setup_log();
     static const parse_error_case cases[] = {
-        { "", ADV_ERR_FORMAT, "test: column 1: expected a primitive name or '(' but found end of expression" },
-        { "   ", ADV_ERR_FORMAT, "test: column 4: expected a primitive name or '(' but found end of expression" },
+        { "", ADV_ERR_FORMAT,
+          "test: column 1: expected a primitive name or '(' but found end of expression" },
+        { "   ", ADV_ERR_FORMAT,
+          "test: column 4: expected a primitive name or '(' but found end of expression" },
         { ")", ADV_ERR_FORMAT, "test: column 1: expected a primitive name or '(' but found ')'" },
-        { "(())", ADV_ERR_FORMAT, "test: column 3: expected a primitive name or '(' but found ')'" },
-        { "a--b", ADV_ERR_FORMAT, "test: column 3: expected a primitive name or '(' but found '-'" },
-        { "a&&b", ADV_ERR_FORMAT, "test: column 3: expected a primitive name or '(' but found '&'" },
+        { "(())", ADV_ERR_FORMAT,
+          "test: column 3: expected a primitive name or '(' but found ')'" },
+        { "a--b", ADV_ERR_FORMAT,
+          "test: column 3: expected a primitive name or '(' but found '-'" },
+        { "a&&b", ADV_ERR_FORMAT,
+          "test: column 3: expected a primitive name or '(' but found '&'" },
         { "| a", ADV_ERR_FORMAT, "test: column 1: expected a primitive name or '(' but found '|'" },
-        { "a |", ADV_ERR_FORMAT, "test: column 4: expected a primitive name or '(' but found end of expression" },
+        { "a |", ADV_ERR_FORMAT,
+          "test: column 4: expected a primitive name or '(' but found end of expression" },
         { "1a", ADV_ERR_FORMAT, "test: column 1: expected a primitive name or '(' but found '1'" },
-        { "a - \x01", ADV_ERR_FORMAT, "test: column 5: expected a primitive name or '(' but found byte 0x01" },
-        { "(a", ADV_ERR_FORMAT, "test: column 3: expected ')' to close the '(' at column 1 but found end of expression" },
-        { "a | (b & c", ADV_ERR_FORMAT, "test: column 11: expected ')' to close the '(' at column 5 but found end of expression" },
-        { "(a b)", ADV_ERR_FORMAT, "test: column 4: expected ')' to close the '(' at column 1 but found 'b'" },
+        { "a - \x01", ADV_ERR_FORMAT,
+          "test: column 5: expected a primitive name or '(' but found byte 0x01" },
+        { "(a", ADV_ERR_FORMAT,
+          "test: column 3: expected ')' to close the '(' at column 1 but found end of expression" },
+        { "a | (b & c", ADV_ERR_FORMAT,
+          "test: column 11: expected ')' to close the '(' at column 5 but found end of "
+          "expression" },
+        { "(a b)", ADV_ERR_FORMAT,
+          "test: column 4: expected ')' to close the '(' at column 1 but found 'b'" },
         { "a)", ADV_ERR_FORMAT, "test: column 2: unexpected ')' after a complete expression" },
         { "a b", ADV_ERR_FORMAT, "test: column 3: unexpected 'b' after a complete expression" },
         { "a # b", ADV_ERR_FORMAT, "test: column 3: unexpected '#' after a complete expression" },
-        { "a \xc3\xa9", ADV_ERR_FORMAT, "test: column 3: unexpected byte 0xC3 after a complete expression" },
+        { "a \xc3\xa9", ADV_ERR_FORMAT,
+          "test: column 3: unexpected byte 0xC3 after a complete expression" },
         { "foo", ADV_ERR_FORMAT, "test: column 1: unknown primitive 'foo' (primitives: a, b, c)" },
-        { "a | x1.y", ADV_ERR_FORMAT, "test: column 5: unknown primitive 'x1.y' (primitives: a, b, c)" },
+        { "a | x1.y", ADV_ERR_FORMAT,
+          "test: column 5: unknown primitive 'x1.y' (primitives: a, b, c)" },
         { "a & d", ADV_ERR_FORMAT, "test: column 5: unknown primitive 'd' (primitives: a, b, c)" },
         { "ab", ADV_ERR_FORMAT, "test: column 1: unknown primitive 'ab' (primitives: a, b, c)" },
     };
@@ -258,8 +269,9 @@ static void test_parse_errors(void** st)
     char long_name[400];
     memset(long_name, 'q', sizeof long_name - 1);
     long_name[sizeof long_name - 1] = '\0';
-    check_parse_error(long_name, "test", ADV_ERR_FORMAT,
-                      "test: column 1: unknown primitive 'qqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqq...'");
+    check_parse_error(
+        long_name, "test", ADV_ERR_FORMAT,
+        "test: column 1: unknown primitive 'qqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqq...'");
     /* No names at all. */
     adv_test_log_clear();
     adv_csg_tree t;
@@ -300,10 +312,12 @@ static void test_parse_limits(void** st)
     free(s);
 
     s = nested(1001);
-    check_parse_error(s, "test", ADV_ERR_LIMIT, "test: column 1001: parentheses nested deeper than 1000");
+    check_parse_error(s, "test", ADV_ERR_LIMIT,
+                      "test: column 1001: parentheses nested deeper than 1000");
     free(s);
     s = nested(5000);
-    check_parse_error(s, "test", ADV_ERR_LIMIT, "test: column 1001: parentheses nested deeper than 1000");
+    check_parse_error(s, "test", ADV_ERR_LIMIT,
+                      "test: column 1001: parentheses nested deeper than 1000");
     free(s);
 
     /* 1 MiB is allowed, one byte more is not. */
@@ -312,7 +326,8 @@ static void test_parse_limits(void** st)
     adv_csg_tree_deinit(&t);
     free(s);
     s = repeat("a", " ", 1u << 20, "");
-    check_parse_error(s, "test", ADV_ERR_LIMIT, "test: the expression is longer than 1048576 bytes");
+    check_parse_error(s, "test", ADV_ERR_LIMIT,
+                      "test: the expression is longer than 1048576 bytes");
     free(s);
     adv_test_log_clear();
 }
@@ -323,8 +338,8 @@ static void test_deep_trees(void** st)
     (void)st;
     setup_log();
     static const char* const chains[][2] = {
-        { "-b", "a - b" },   /* a - b - b - ... : one product, b kept once */
-        { "|a", "a" },       /* a | a | ... : duplicates */
+        { "-b", "a - b" }, /* a - b - b - ... : one product, b kept once */
+        { "|a", "a" },     /* a | a | ... : duplicates */
         { "&a", "a" },
     };
     for (size_t c = 0; c < 3; c++) {
@@ -388,7 +403,8 @@ static void test_parse_names(void** st)
     (void)st;
     static const char* const names[] = { "obj_1", "obj_1.part2", "_x", "B2.c_3", "a" };
     adv_csg_tree t;
-    assert_int_equal(adv_csg_parse(&t, "obj_1.part2 & _x | B2.c_3 - obj_1 - a", names, 5, "n", NULL), ADV_OK);
+    assert_int_equal(
+        adv_csg_parse(&t, "obj_1.part2 & _x | B2.c_3 - obj_1 - a", names, 5, "n", NULL), ADV_OK);
     assert_string_equal(tree_text(&t, names), "(obj_1.part2 & _x) | ((B2.c_3 - obj_1) - a)");
     const adv_csg_node* u = &t.nodes[t.root];
     const adv_csg_node* i = &t.nodes[u->left];
@@ -478,7 +494,10 @@ static void test_builders_and_bounds(void** st)
 static void test_is_normal(void** st)
 {
     (void)st;
-    static const struct { const char* expr; bool normal; } cases[] = {
+    static const struct {
+        const char* expr;
+        bool normal;
+    } cases[] = {
         { "((a & b) - c) | (((d & e) & g) - f) | h", true },
         { "a", true },
         { "a - b - c & d", true },
@@ -557,8 +576,8 @@ static void test_normalize_random(void** st)
             if (adv_csg_classify(&norm, in) != want || adv_csg_sop_classify(&sop, in) != want) {
                 char orig[1024];
                 adv_csg_tree_format(&t, abc, orig, sizeof orig);
-                fail_msg("tree %d '%s': normal '%s', sop '%s' differ at memberships %02x", n,
-                         orig, tree_text(&norm, abc), sop_text(&sop, abc), k);
+                fail_msg("tree %d '%s': normal '%s', sop '%s' differ at memberships %02x", n, orig,
+                         tree_text(&norm, abc), sop_text(&sop, abc), k);
             }
         }
         /* The text reads back as the same tree. */
@@ -689,16 +708,16 @@ static void test_prune_examples(void** st)
     /* a and b apart, c overlapping both. */
     adv_box3 boxes[3] = { cube(0, 1), cube(5, 6), box(0.5f, 0.5f, 0.5f, 5.5f, 5.5f, 5.5f) };
     static const char* const cases[][2] = {
-        { "a & b", "" },                 /* deleted: the empty tree */
-        { "a - b", "a" },                /* the left child */
-        { "(a & b) | c", "c" },          /* empty | c */
+        { "a & b", "" },        /* deleted: the empty tree */
+        { "a - b", "a" },       /* the left child */
+        { "(a & b) | c", "c" }, /* empty | c */
         { "c | (a & b)", "c" },
-        { "(a & b) - c", "" },           /* empty - c */
-        { "c - (a & b)", "c" },          /* c - empty */
+        { "(a & b) - c", "" },  /* empty - c */
+        { "c - (a & b)", "c" }, /* c - empty */
         { "(a & b) & c", "" },
         { "c & (a | b)", "(c & a) | (c & b)" },
-        { "(a | c) & b", "c & b" },      /* rule 9, then a & b goes */
-        { "(c - a) & b", "c & b" },      /* rule 7, then the subtraction of a goes */
+        { "(a | c) & b", "c & b" }, /* rule 9, then a & b goes */
+        { "(c - a) & b", "c & b" }, /* rule 7, then the subtraction of a goes */
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         adv_csg_tree t;
@@ -737,10 +756,9 @@ static void test_course_example(void** st)
 
     /* Equivalent trees that are not normal give the same sum. */
     static const char* const same[] = {
-        "(A & (B - C)) | (D & ((E & G) - F)) | H",        /* rules 6 and 4 */
+        "(A & (B - C)) | (D & ((E & G) - F)) | H",         /* rules 6 and 4 */
         "((A | A) & B - C) | ((D & E) & (G | G) - F) | H", /* rules 9, 2, 8 and duplicates */
-        "(A & B - C) | (D & (E & G) - F) | H",
-        "((A - C) & B) | ((D & E) - F) & G | H",           /* rule 7 */
+        "(A & B - C) | (D & (E & G) - F) | H", "((A - C) & B) | ((D & E) - F) & G | H", /* rule 7 */
     };
     for (size_t i = 0; i < sizeof same / sizeof same[0]; i++)
         assert_string_equal(sop_of(same[i], N), "A & B - C | D & E & G - F | H");
@@ -881,14 +899,16 @@ static void test_partials_course(void** st)
 /* A prism: the polygon outline[0..n) (counter-clockwise in xy) from z = 0 to 1. caps lists
  * convex pieces of the polygon (as indices into outline, counter-clockwise, -1 ends each)
  * that cover it exactly once, so every edge has two faces. */
-static void prism(adv_mesh* m, const float (*outline)[2], uint32_t n, const int* caps, size_t cap_len)
+static void prism(adv_mesh* m, const float (*outline)[2], uint32_t n, const int* caps,
+                  size_t cap_len)
 {
     size_t cap_faces = 0, cap_indices = 0;
     for (size_t i = 0; i < cap_len; i++) {
         cap_faces += caps[i] < 0;
         cap_indices += caps[i] >= 0;
     }
-    assert_int_equal(adv_mesh_init(m, 2 * n, 0, n + 2 * cap_faces, 4 * n + 2 * cap_indices, NULL), ADV_OK);
+    assert_int_equal(adv_mesh_init(m, 2 * n, 0, n + 2 * cap_faces, 4 * n + 2 * cap_indices, NULL),
+                     ADV_OK);
     for (uint32_t i = 0; i < n; i++) {
         for (int z = 0; z < 2; z++) {
             float* p = m->positions + 3 * (2 * i + (uint32_t)z);
@@ -924,22 +944,32 @@ static void prism(adv_mesh* m, const float (*outline)[2], uint32_t n, const int*
 }
 
 static void shape_mesh(adv_mesh* m, adv_shape_counts (*bound)(const void*),
-                       adv_shape_counts (*build)(const adv_shape_buffers*, const void*), const void* desc)
+                       adv_shape_counts (*build)(const adv_shape_buffers*, const void*),
+                       const void* desc)
 {
     adv_shape_counts need = bound(desc);
-    assert_int_equal(adv_mesh_init(m, need.vertices, 0, need.indices / 3, need.indices, NULL), ADV_OK);
+    assert_int_equal(adv_mesh_init(m, need.vertices, 0, need.indices / 3, need.indices, NULL),
+                     ADV_OK);
     adv_mesh_set_uniform_faces(m, 3);
-    adv_shape_buffers b = { .positions = m->positions, .vertex_capacity = need.vertices,
-                            .indices = m->indices, .index_capacity = need.indices };
+    adv_shape_buffers b = { .positions = m->positions,
+                            .vertex_capacity = need.vertices,
+                            .indices = m->indices,
+                            .index_capacity = need.indices };
     adv_shape_counts got = build(&b, desc);
     assert_int_equal(got.vertices, need.vertices);
     assert_int_equal(got.indices, need.indices);
 }
 
 static adv_shape_counts torus_bound(const void* d) { return adv_shape_torus_bound(d); }
-static adv_shape_counts torus_build(const adv_shape_buffers* b, const void* d) { return adv_shape_torus_build(b, d); }
+static adv_shape_counts torus_build(const adv_shape_buffers* b, const void* d)
+{
+    return adv_shape_torus_build(b, d);
+}
 static adv_shape_counts sphere_bound(const void* d) { return adv_shape_sphere_bound(d); }
-static adv_shape_counts sphere_build(const adv_shape_buffers* b, const void* d) { return adv_shape_sphere_build(b, d); }
+static adv_shape_counts sphere_build(const adv_shape_buffers* b, const void* d)
+{
+    return adv_shape_sphere_build(b, d);
+}
 
 static void test_convexity(void** st)
 {
@@ -985,8 +1015,8 @@ static void test_convexity(void** st)
     static const float e_shape[14][2] = { { 0, 0 }, { 1, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 },
                                           { 1, 2 }, { 3, 2 }, { 3, 3 }, { 1, 3 }, { 1, 4 },
                                           { 3, 4 }, { 3, 5 }, { 1, 5 }, { 0, 5 } };
-    static const int e_caps[] = { 0, 1, 4, 5, 8, 9, 12, 13, -1, 1, 2, 3, 4, -1,
-                                  5, 6, 7, 8, -1, 9, 10, 11, 12, -1 };
+    static const int e_caps[] = { 0, 1,  4, 5, 8, 9, 12, 13, -1, 1,  2,  3,
+                                  4, -1, 5, 6, 7, 8, -1, 9,  10, 11, 12, -1 };
     prism(&m, e_shape, 14, e_caps, sizeof e_caps / sizeof e_caps[0]);
     assert_int_equal(adv_mesh_convexity(&m), 3);
     adv_mesh_deinit(&m);
@@ -1018,7 +1048,9 @@ static void test_convexity_timing(void** st)
     assert_int_equal(c, 1);
     adv_mesh_deinit(&m);
 
-    adv_torus_desc torus = { .major_radius = 1.0f, .minor_radius = 0.4f, .rings = 400, .sides = 125 };
+    adv_torus_desc torus = {
+        .major_radius = 1.0f, .minor_radius = 0.4f, .rings = 400, .sides = 125
+    };
     shape_mesh(&m, torus_bound, torus_build, &torus);
     t0 = adv_time_seconds();
     c = adv_mesh_convexity(&m);
@@ -1162,24 +1194,15 @@ static void test_out_of_memory(void** st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_parse_precedence),
-        cmocka_unit_test(test_parse_errors),
-        cmocka_unit_test(test_parse_limits),
-        cmocka_unit_test(test_parse_names),
-        cmocka_unit_test(test_deep_trees),
-        cmocka_unit_test(test_builders_and_bounds),
-        cmocka_unit_test(test_is_normal),
-        cmocka_unit_test(test_rules),
-        cmocka_unit_test(test_normalize_random),
-        cmocka_unit_test(test_prune_random),
-        cmocka_unit_test(test_prune_examples),
-        cmocka_unit_test(test_course_example),
-        cmocka_unit_test(test_redundancy),
-        cmocka_unit_test(test_partials_course),
-        cmocka_unit_test(test_convexity),
-        cmocka_unit_test(test_convexity_timing),
-        cmocka_unit_test(test_normalize_limit),
-        cmocka_unit_test(test_out_of_memory),
+        cmocka_unit_test(test_parse_precedence), cmocka_unit_test(test_parse_errors),
+        cmocka_unit_test(test_parse_limits),     cmocka_unit_test(test_parse_names),
+        cmocka_unit_test(test_deep_trees),       cmocka_unit_test(test_builders_and_bounds),
+        cmocka_unit_test(test_is_normal),        cmocka_unit_test(test_rules),
+        cmocka_unit_test(test_normalize_random), cmocka_unit_test(test_prune_random),
+        cmocka_unit_test(test_prune_examples),   cmocka_unit_test(test_course_example),
+        cmocka_unit_test(test_redundancy),       cmocka_unit_test(test_partials_course),
+        cmocka_unit_test(test_convexity),        cmocka_unit_test(test_convexity_timing),
+        cmocka_unit_test(test_normalize_limit),  cmocka_unit_test(test_out_of_memory),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

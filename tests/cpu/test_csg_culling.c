@@ -43,7 +43,8 @@ static adv_box3 random_box(float c, float h0, float h1)
 /* ---- reference: point in a closed triangle mesh by ray parity ------------------------------ */
 
 /* Whether the ray from o along d crosses triangle (a, b, c) at t > 0 (Moller-Trumbore, double). */
-static bool ray_hits(const double o[3], const double d[3], const float* a, const float* b, const float* c)
+static bool ray_hits(const double o[3], const double d[3], const float* a, const float* b,
+                     const float* c)
 {
     double e1[3], e2[3], p[3], s[3], q[3];
     for (int k = 0; k < 3; k++) {
@@ -84,8 +85,8 @@ static bool inside_mesh(const adv_mesh* m, const float pt[3])
 
 static double plane_distance(const adv_csg_plane* p, const float pt[3])
 {
-    return (double)p->normal[0] * pt[0] + (double)p->normal[1] * pt[1] + (double)p->normal[2] * pt[2] -
-           p->offset;
+    return (double)p->normal[0] * pt[0] + (double)p->normal[1] * pt[1] +
+           (double)p->normal[2] * pt[2] - p->offset;
 }
 
 /* ---- adv_csg_convex_planes ----------------------------------------------------------------- */
@@ -122,7 +123,8 @@ static void check_convex(const char* name, const adv_mesh* m)
         inside += ref;
         outside += !ref;
     }
-    printf("# %-10s %zu planes; %d sampled points inside, %d outside agree\n", name, count, inside, outside);
+    printf("# %-10s %zu planes; %d sampled points inside, %d outside agree\n", name, count, inside,
+           outside);
     assert_true(inside > 200 && outside > 200); /* both sides tested */
 }
 
@@ -134,7 +136,8 @@ static void test_convex_planes_describe_the_solid(void** state)
     assert_int_equal(adv_solid_sphere(&sphere, 24, 12, NULL), ADV_OK);
     assert_int_equal(adv_solid_cylinder(&cylinder, 20, NULL), ADV_OK);
     assert_int_equal(adv_solid_cone(&cone, 16, NULL), ADV_OK);
-    const float tilt[16] = { 0.8f, 0.6f, 0, 0, -0.6f, 0.8f, 0, 0, 0, 0, 2.0f, 0, 0.5f, -1.0f, 3.0f, 1 };
+    const float tilt[16] = { 0.8f, 0.6f, 0,    0, -0.6f, 0.8f,  0,    0,
+                             0,    0,    2.0f, 0, 0.5f,  -1.0f, 3.0f, 1 };
     assert_int_equal(adv_mesh_transform(&cylinder, tilt), ADV_OK); /* rotated, stretched, moved */
     check_convex("box", &box);
     check_convex("sphere", &sphere);
@@ -240,7 +243,8 @@ static void test_box_inside_matches_corners(void** state)
         bool got = adv_csg_box_inside(&b, planes, count, tol);
         bool ref = corners_inside(&b, planes, count, tol);
         /* Corners within 1e-6 of the tolerance may go either way in float. */
-        bool near = corners_inside(&b, planes, count, tol - 2e-6f) != corners_inside(&b, planes, count, tol + 2e-6f);
+        bool near = corners_inside(&b, planes, count, tol - 2e-6f) !=
+                    corners_inside(&b, planes, count, tol + 2e-6f);
         if (!near)
             assert_int_equal(got, ref);
         if (got)
@@ -265,7 +269,8 @@ static void test_box_inside_matches_corners(void** state)
  * near 0.5, far 20), in double for the reference and float for the call. */
 static void make_view_proj(float out[16], double ref[16], float eye_z, int w, int h)
 {
-    double f = 1.0 / tan(30.0 * 3.14159265358979 / 180.0), aspect = (double)w / h, n = 0.5, fa = 20.0;
+    double f = 1.0 / tan(30.0 * 3.14159265358979 / 180.0), aspect = (double)w / h, n = 0.5,
+           fa = 20.0;
     double m[16] = { 0 };
     m[0] = f / aspect;
     m[5] = f;
@@ -314,7 +319,8 @@ static void check_rect(const adv_box3* b, int w, int h, bool expect_points)
             continue;
         landed++;
         if (!(px >= r.x0 && px <= r.x1 && py >= r.y0 && py <= r.y1))
-            fail_msg("point at pixel %.2f,%.2f outside the rectangle %d,%d..%d,%d", px, py, r.x0, r.y0, r.x1, r.y1);
+            fail_msg("point at pixel %.2f,%.2f outside the rectangle %d,%d..%d,%d", px, py, r.x0,
+                     r.y0, r.x1, r.y1);
     }
     if (expect_points) {
         assert_true(landed > 0);
@@ -356,7 +362,10 @@ static void test_box_rect_covers_the_projection(void** state)
 
 /* ---- rectangles ---------------------------------------------------------------------------- */
 
-static bool has_pixel(adv_csg_rect r, int x, int y) { return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1; }
+static bool has_pixel(adv_csg_rect r, int x, int y)
+{
+    return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
+}
 
 static adv_csg_rect random_rect(void)
 {

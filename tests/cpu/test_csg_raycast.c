@@ -42,10 +42,7 @@ static void parse_in(const char* json, const char* base_dir, adv_scene* s)
     assert_int_equal(r, ADV_OK);
 }
 
-static void parse(const char* json, adv_scene* s)
-{
-    parse_in(json, NULL, s);
-}
+static void parse(const char* json, adv_scene* s) { parse_in(json, NULL, s); }
 
 /* A rendering and the matrices it used. */
 typedef struct shot {
@@ -62,8 +59,8 @@ static void save_ids(const char* name, const adv_image* ids)
 }
 
 /* Cast expr (NULL: the scene's) with the camera cam (NULL: the scene's). */
-static shot cast_camera(const char* name, const adv_scene* s, const char* expr, const adv_scene_camera* cam, int w,
-                        int h)
+static shot cast_camera(const char* name, const adv_scene* s, const char* expr,
+                        const adv_scene_camera* cam, int w, int h)
 {
     shot t = { .w = w, .h = h };
     adv_scene_camera_matrices(cam ? cam : &s->camera, (float)w / (float)h, t.view, t.proj);
@@ -111,7 +108,8 @@ static void project(const shot* t, const double p[3], double clip[4])
     for (int r = 0; r < 4; r++)
         e[r] = t->view[r] * p[0] + t->view[4 + r] * p[1] + t->view[8 + r] * p[2] + t->view[12 + r];
     for (int r = 0; r < 4; r++)
-        clip[r] = t->proj[r] * e[0] + t->proj[4 + r] * e[1] + t->proj[8 + r] * e[2] + t->proj[12 + r] * e[3];
+        clip[r] = t->proj[r] * e[0] + t->proj[4 + r] * e[1] + t->proj[8 + r] * e[2] +
+                  t->proj[12 + r] * e[3];
 }
 
 /* The analytic window depth of a world point under the shot's matrices. */
@@ -146,19 +144,26 @@ static void assert_close(double actual, double expected, double tol, const char*
 static void assert_area(size_t pixels, double expected_pixels, double rel, const char* what)
 {
     if (fabs((double)pixels - expected_pixels) > rel * expected_pixels)
-        fail_msg("%s: %zu pixels, expected %.1f (within %g%%)", what, pixels, expected_pixels, rel * 100);
+        fail_msg("%s: %zu pixels, expected %.1f (within %g%%)", what, pixels, expected_pixels,
+                 rel * 100);
 }
 
-static adv_scene_camera ortho_camera(double ex, double ey, double ez, double ux, double uy, double uz, float height)
+static adv_scene_camera ortho_camera(double ex, double ey, double ez, double ux, double uy,
+                                     double uz, float height)
 {
-    adv_scene_camera c = { .eye = { (float)ex, (float)ey, (float)ez }, .up = { (float)ux, (float)uy, (float)uz },
-                           .projection = ADV_SCENE_ORTHOGRAPHIC, .height = height, .near_z = 1, .far_z = 20,
+    adv_scene_camera c = { .eye = { (float)ex, (float)ey, (float)ez },
+                           .up = { (float)ux, (float)uy, (float)uz },
+                           .projection = ADV_SCENE_ORTHOGRAPHIC,
+                           .height = height,
+                           .near_z = 1,
+                           .far_z = 20,
                            .fovy = 40 };
     return c;
 }
 
-#define CAMERA_Z5 "\"camera\": {\"eye\": [0, 0, 5], \"center\": [0, 0, 0], \"up\": [0, 1, 0], " \
-                  "\"fovy\": 40, \"near\": 1, \"far\": 10}, "
+#define CAMERA_Z5                                                                                  \
+    "\"camera\": {\"eye\": [0, 0, 5], \"center\": [0, 0, 0], \"up\": [0, 1, 0], "                  \
+    "\"fovy\": 40, \"near\": 1, \"far\": 10}, "
 
 static void setup_log(void)
 {
@@ -198,28 +203,56 @@ static void test_ortho_areas(void** state)
     (void)state;
     const double R = 0.8, r = 0.35;
     const area_case cases[] = {
-        { "area_sphere", "{\"name\": \"p\", \"shape\": \"sphere\"}", { 0, 0, 5 }, { 0, 1, 0 }, M_PI },
-        { "area_cylinder_axis", "{\"name\": \"p\", \"shape\": \"cylinder\"}", { 0, 0, 5 }, { 0, 1, 0 }, M_PI },
+        { "area_sphere",
+          "{\"name\": \"p\", \"shape\": \"sphere\"}",
+          { 0, 0, 5 },
+          { 0, 1, 0 },
+          M_PI },
+        { "area_cylinder_axis",
+          "{\"name\": \"p\", \"shape\": \"cylinder\"}",
+          { 0, 0, 5 },
+          { 0, 1, 0 },
+          M_PI },
         /* side views turned about the view axis: axis-aligned edges would count whole rows */
         { "area_cylinder_side",
-          "{\"name\": \"p\", \"shape\": \"cylinder\", \"transform\": [{\"rotate\": [20, 1, 0, 0]}]}",
-          { 5, 0, 0 }, { 0, 0, 1 }, 2.0 },
-        { "area_cone_side", "{\"name\": \"p\", \"shape\": \"cone\", \"transform\": [{\"rotate\": [20, 0, 1, 0]}]}",
-          { 0, -5, 0 }, { 0, 0, 1 }, 1.0 },
-        { "area_cone_below", "{\"name\": \"p\", \"shape\": \"cone\"}", { 0, 0, -5 }, { 0, 1, 0 }, M_PI },
-        { "area_torus_above", "{\"name\": \"p\", \"shape\": \"torus\", \"major\": 0.8, \"minor\": 0.35}",
-          { 0, 0, 5 }, { 0, 1, 0 }, 4 * M_PI * R * r },
+          "{\"name\": \"p\", \"shape\": \"cylinder\", \"transform\": [{\"rotate\": [20, 1, 0, "
+          "0]}]}",
+          { 5, 0, 0 },
+          { 0, 0, 1 },
+          2.0 },
+        { "area_cone_side",
+          "{\"name\": \"p\", \"shape\": \"cone\", \"transform\": [{\"rotate\": [20, 0, 1, 0]}]}",
+          { 0, -5, 0 },
+          { 0, 0, 1 },
+          1.0 },
+        { "area_cone_below",
+          "{\"name\": \"p\", \"shape\": \"cone\"}",
+          { 0, 0, -5 },
+          { 0, 1, 0 },
+          M_PI },
+        { "area_torus_above",
+          "{\"name\": \"p\", \"shape\": \"torus\", \"major\": 0.8, \"minor\": 0.35}",
+          { 0, 0, 5 },
+          { 0, 1, 0 },
+          4 * M_PI * R * r },
         { "area_torus_rotated",
           "{\"name\": \"p\", \"shape\": \"torus\", \"major\": 0.8, \"minor\": 0.35, "
           "\"transform\": [{\"rotate\": [90, 1, 0, 0]}]}",
-          { 0, 5, 0 }, { 0, 0, 1 }, 4 * M_PI * R * r },
+          { 0, 5, 0 },
+          { 0, 0, 1 },
+          4 * M_PI * R * r },
         /* a cube of edge 1 seen along n covers |nx| + |ny| + |nz|: sqrt(3) along a diagonal */
-        { "area_box_diagonal", "{\"name\": \"p\", \"shape\": \"box\", \"transform\": [{\"scale\": [0.5, 0.5, 0.5]}]}",
-          { 3, 3, 3 }, { 0, 1, 0 }, sqrt(3.0) },
+        { "area_box_diagonal",
+          "{\"name\": \"p\", \"shape\": \"box\", \"transform\": [{\"scale\": [0.5, 0.5, 0.5]}]}",
+          { 3, 3, 3 },
+          { 0, 1, 0 },
+          sqrt(3.0) },
         { "area_box_scaled_rotated",
           "{\"name\": \"p\", \"shape\": \"box\", \"transform\": [{\"translate\": [0.2, -0.1, 0]}, "
           "{\"rotate\": [30, 0, 0, 1]}, {\"scale\": [1.2, 0.6, 0.3]}]}",
-          { 0, 0, 5 }, { 0, 1, 0 }, 2.4 * 1.2 },
+          { 0, 0, 5 },
+          { 0, 1, 0 },
+          2.4 * 1.2 },
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const area_case* c = &cases[i];
@@ -227,7 +260,8 @@ static void test_ortho_areas(void** state)
         snprintf(json, sizeof json, "{\"primitives\": [%s]}", c->primitive);
         adv_scene s;
         parse(json, &s);
-        adv_scene_camera cam = ortho_camera(c->eye[0], c->eye[1], c->eye[2], c->up[0], c->up[1], c->up[2], 4);
+        adv_scene_camera cam =
+            ortho_camera(c->eye[0], c->eye[1], c->eye[2], c->up[0], c->up[1], c->up[2], 4);
         shot t = cast_camera(c->name, &s, NULL, &cam, N, N);
         assert_area(count_id(&t, 1), c->area / ortho_pixel_area(&t), 0.01, c->name);
         assert_int_equal(count_id(&t, 1) + count_id(&t, 0), (size_t)N * N);
@@ -242,7 +276,9 @@ static void test_cone_apex_and_cap_depth(void** state)
 {
     (void)state;
     adv_scene s;
-    parse("{\"primitives\": [{\"name\": \"c\", \"shape\": \"cone\"}, {\"name\": \"k\", \"shape\": \"cylinder\"}]}", &s);
+    parse("{\"primitives\": [{\"name\": \"c\", \"shape\": \"cone\"}, {\"name\": \"k\", \"shape\": "
+          "\"cylinder\"}]}",
+          &s);
     adv_scene_camera cam = ortho_camera(0, 0, 5, 0, 1, 0, 4);
     shot t = cast_camera("cone_apex", &s, "c", &cam, N, N);
     assert_int_equal(id_at(&t, MID, MID), 1);
@@ -278,7 +314,8 @@ static void test_cube_minus_sphere(void** state)
     double o[3], d[3];
     assert_true(csg_raycast_pixel_ray(t.view, t.proj, N, N, px, py, o, d));
     double tf = (1 - o[2]) / d[2];
-    assert_close(depth_at(&t, px, py), window_depth(&t, o[0] + tf * d[0], o[1] + tf * d[1], 1), 1e-6, "face depth");
+    assert_close(depth_at(&t, px, py), window_depth(&t, o[0] + tf * d[0], o[1] + tf * d[1], 1),
+                 1e-6, "face depth");
     /* the scene's csg and the same expression given explicitly agree */
     shot e = cast("cube_minus_sphere_explicit", &s, "cube - ball");
     adv_test_assert_images_close("cube_minus_sphere_explicit", &e.ids, &t.ids, 0);
@@ -291,7 +328,8 @@ static void test_torus_from_above(void** state)
 {
     (void)state;
     adv_scene s;
-    parse("{" CAMERA_Z5 "\"primitives\": [{\"name\": \"ring\", \"shape\": \"torus\", \"major\": 0.8, "
+    parse("{" CAMERA_Z5
+          "\"primitives\": [{\"name\": \"ring\", \"shape\": \"torus\", \"major\": 0.8, "
           "\"minor\": 0.35}]}",
           &s);
     shot t = cast("torus_from_above", &s, NULL);
@@ -307,7 +345,8 @@ static void test_torus_from_above(void** state)
     size_t asymmetric = 0;
     for (int y = 0; y < N; y++)
         for (int x = 0; x < N; x++)
-            asymmetric += id_at(&t, x, y) != id_at(&t, N - 1 - x, y) || id_at(&t, x, y) != id_at(&t, x, N - 1 - y);
+            asymmetric += id_at(&t, x, y) != id_at(&t, N - 1 - x, y) ||
+                          id_at(&t, x, y) != id_at(&t, x, N - 1 - y);
     assert_true(asymmetric <= 8);
     shot_free(&t);
     adv_scene_deinit(&s);
@@ -319,18 +358,20 @@ static void test_torus_second_interval(void** state)
 {
     (void)state;
     adv_scene s;
-    parse("{\"camera\": {\"eye\": [5, 0, 0], \"center\": [0, 0, 0], \"up\": [0, 0, 1], \"fovy\": 40, "
-          "\"near\": 1, \"far\": 10}, \"primitives\": [{\"name\": \"ring\", \"shape\": \"torus\", "
-          "\"major\": 0.8, \"minor\": 0.35}, {\"name\": \"cut\", \"shape\": \"box\", "
-          "\"transform\": [{\"translate\": [1.5, 0, 0]}, {\"scale\": [1.5, 1.5, 1.5]}]}]}",
-          &s);
+    parse(
+        "{\"camera\": {\"eye\": [5, 0, 0], \"center\": [0, 0, 0], \"up\": [0, 0, 1], \"fovy\": 40, "
+        "\"near\": 1, \"far\": 10}, \"primitives\": [{\"name\": \"ring\", \"shape\": \"torus\", "
+        "\"major\": 0.8, \"minor\": 0.35}, {\"name\": \"cut\", \"shape\": \"box\", "
+        "\"transform\": [{\"translate\": [1.5, 0, 0]}, {\"scale\": [1.5, 1.5, 1.5]}]}]}",
+        &s);
     shot t = cast("torus_whole", &s, "ring");
     assert_int_equal(id_at(&t, MID, MID), 1);
     assert_close(depth_at(&t, MID, MID), window_depth(&t, 1.15, 0, 0), 1e-6, "near tube");
     shot_free(&t);
     t = cast("torus_cut", &s, "ring - cut");
     assert_int_equal(id_at(&t, MID, MID), 1);
-    assert_close(depth_at(&t, MID, MID), window_depth(&t, -0.45, 0, 0), 1e-6, "far tube's inner wall");
+    assert_close(depth_at(&t, MID, MID), window_depth(&t, -0.45, 0, 0), 1e-6,
+                 "far tube's inner wall");
     /* above the axis at z = 0.2 the ray meets the far tube too (z = 0.23 there) */
     int px, py;
     pixel_of(&t, 0, 0, 0.2, &px, &py);
@@ -345,8 +386,10 @@ static void test_lens(void** state)
 {
     (void)state;
     adv_scene s;
-    parse("{\"primitives\": [{\"name\": \"a\", \"shape\": \"sphere\", \"transform\": [{\"translate\": [-0.5, 0, 0]}]},"
-          " {\"name\": \"b\", \"shape\": \"sphere\", \"transform\": [{\"translate\": [0.5, 0, 0]}]}]}",
+    parse("{\"primitives\": [{\"name\": \"a\", \"shape\": \"sphere\", \"transform\": "
+          "[{\"translate\": [-0.5, 0, 0]}]},"
+          " {\"name\": \"b\", \"shape\": \"sphere\", \"transform\": [{\"translate\": [0.5, 0, "
+          "0]}]}]}",
           &s);
     adv_scene_camera cam = ortho_camera(0, 0, 5, 0, 1, 0, 3);
     shot t = cast_camera("lens", &s, "a & b", &cam, N, N);
@@ -362,8 +405,9 @@ static void test_lens(void** state)
     assert_close(depth_at(&t, MID, MID), window_depth(&t, 0, 0, sqrt(0.75)), 1e-6, "lens front");
     /* the union is the two discs: pi + pi - lens */
     shot u = cast_camera("lens_union", &s, "a | b", &cam, N, N);
-    assert_area(count_id(&u, 1) + count_id(&u, 2), (2 * M_PI - (2 * acos(0.5) - sqrt(3.0) / 2)) / ortho_pixel_area(&u),
-                0.01, "union of discs");
+    assert_area(count_id(&u, 1) + count_id(&u, 2),
+                (2 * M_PI - (2 * acos(0.5) - sqrt(3.0) / 2)) / ortho_pixel_area(&u), 0.01,
+                "union of discs");
     shot_free(&u);
     shot_free(&t);
     adv_scene_deinit(&s);
@@ -377,7 +421,8 @@ static void test_eye_inside_subtracted_sphere(void** state)
 {
     (void)state;
     adv_scene s;
-    parse("{\"camera\": {\"eye\": [0, 0, 0], \"center\": [0, 0, -1], \"up\": [0, 1, 0], \"fovy\": 60, "
+    parse("{\"camera\": {\"eye\": [0, 0, 0], \"center\": [0, 0, -1], \"up\": [0, 1, 0], \"fovy\": "
+          "60, "
           "\"near\": 0.1, \"far\": 10}, \"primitives\": [{\"name\": \"box\", \"shape\": \"box\", "
           "\"transform\": [{\"scale\": [2, 2, 2]}]}, {\"name\": \"ball\", \"shape\": \"sphere\"}]}",
           &s);
@@ -387,7 +432,8 @@ static void test_eye_inside_subtracted_sphere(void** state)
     double o[3], d[3];
     assert_true(csg_raycast_pixel_ray(t.view, t.proj, N, N, 0, 0, o, d));
     double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    assert_close(depth_at(&t, 0, 0), window_depth(&t, d[0] / len, d[1] / len, d[2] / len), 1e-6, "corner wall");
+    assert_close(depth_at(&t, 0, 0), window_depth(&t, d[0] / len, d[1] / len, d[2] / len), 1e-6,
+                 "corner wall");
     shot_free(&t);
     adv_scene_deinit(&s);
 }
@@ -398,10 +444,12 @@ static void test_eye_inside_subtracted_sphere(void** state)
 static void test_near_plane_cuts_box(void** state)
 {
     (void)state;
-    const char* json = "{\"camera\": {\"eye\": [0, 0, 5], \"center\": [0, 0, 0], \"up\": [0, 1, 0], "
-                       "\"fovy\": 40, \"near\": %s, \"far\": 10}, \"primitives\": [{\"name\": \"slab\", "
-                       "\"shape\": \"box\", \"transform\": [{\"translate\": [0, 0, 4]}, {\"scale\": [3, 3, 0.5]}]}, "
-                       "{\"name\": \"ball\", \"shape\": \"sphere\"}], \"csg\": \"slab | ball\"}";
+    const char* json =
+        "{\"camera\": {\"eye\": [0, 0, 5], \"center\": [0, 0, 0], \"up\": [0, 1, 0], "
+        "\"fovy\": 40, \"near\": %s, \"far\": 10}, \"primitives\": [{\"name\": \"slab\", "
+        "\"shape\": \"box\", \"transform\": [{\"translate\": [0, 0, 4]}, {\"scale\": [3, 3, "
+        "0.5]}]}, "
+        "{\"name\": \"ball\", \"shape\": \"sphere\"}], \"csg\": \"slab | ball\"}";
     char buf[1024];
     snprintf(buf, sizeof buf, json, "1");
     adv_scene s;
@@ -409,7 +457,8 @@ static void test_near_plane_cuts_box(void** state)
     shot t = cast("near_cuts_slab", &s, NULL);
     shot ball = cast("near_cuts_ball_only", &s, "ball");
     assert_int_equal(id_at(&t, MID, MID), 2);
-    assert_close(depth_at(&t, MID, MID), window_depth(&t, 0, 0, 1), 1e-6, "ball behind the cut slab");
+    assert_close(depth_at(&t, MID, MID), window_depth(&t, 0, 0, 1), 1e-6,
+                 "ball behind the cut slab");
     assert_int_equal(id_at(&t, 0, 0), 0);
     adv_test_assert_images_close("near_cuts_slab", &t.ids, &ball.ids, 0);
     shot_free(&ball);
@@ -433,7 +482,8 @@ static void test_defaults(void** state)
     (void)state;
     adv_scene s;
     parse("{" CAMERA_Z5 "\"primitives\": [{\"name\": \"a\", \"shape\": \"sphere\", \"transform\": "
-          "[{\"translate\": [-1.2, 0, 0]}, {\"scale\": [0.5, 0.5, 0.5]}]}, {\"name\": \"b\", \"shape\": \"box\", "
+          "[{\"translate\": [-1.2, 0, 0]}, {\"scale\": [0.5, 0.5, 0.5]}]}, {\"name\": \"b\", "
+          "\"shape\": \"box\", "
           "\"transform\": [{\"translate\": [1.2, 0, 0]}, {\"scale\": [0.5, 0.5, 0.5]}]}]}",
           &s);
     adv_image ids, depth;
@@ -489,7 +539,8 @@ static void test_errors(void** state)
 
 static shot sphere_shot(const char* name, adv_scene* s)
 {
-    parse("{" CAMERA_Z5 "\"primitives\": [{\"name\": \"x\", \"shape\": \"box\", \"transform\": [{\"translate\": "
+    parse("{" CAMERA_Z5
+          "\"primitives\": [{\"name\": \"x\", \"shape\": \"box\", \"transform\": [{\"translate\": "
           "[0, 0, -3]}, {\"scale\": [2, 2, 0.2]}]}, {\"name\": \"ball\", \"shape\": \"sphere\"}]}",
           s);
     return cast(name, s, NULL);
@@ -616,9 +667,10 @@ static char* scatter_scene_json(void)
     size_t cap = 1 << 15, len = 0;
     char* json = malloc(cap);
     assert_non_null(json);
-    len += (size_t)snprintf(json + len, cap - len, "{\"camera\": {\"eye\": [0.3, 0.2, 0.8], \"center\": [0, 0, -1], "
-                                                   "\"up\": [0, 1, 0], \"fovy\": 70, \"near\": 0.3, \"far\": 12}, "
-                                                   "\"primitives\": [");
+    len += (size_t)snprintf(json + len, cap - len,
+                            "{\"camera\": {\"eye\": [0.3, 0.2, 0.8], \"center\": [0, 0, -1], "
+                            "\"up\": [0, 1, 0], \"fovy\": 70, \"near\": 0.3, \"far\": 12}, "
+                            "\"primitives\": [");
     uint32_t seed = 777;
     for (int i = 0; i < 40; i++) {
         double v[7];
@@ -628,11 +680,13 @@ static char* scatter_scene_json(void)
         }
         len += (size_t)snprintf(json + len, cap - len,
                                 "%s{\"name\": \"p%d\", \"shape\": \"%s\", %s"
-                                "\"transform\": [{\"translate\": [%.3f, %.3f, %.3f]}, {\"rotate\": [%.1f, 1, %.3f, 0.3]}, "
+                                "\"transform\": [{\"translate\": [%.3f, %.3f, %.3f]}, {\"rotate\": "
+                                "[%.1f, 1, %.3f, 0.3]}, "
                                 "{\"scale\": [%.3f, %.3f, 0.7]}]}",
-                                i ? ", " : "", i, shapes[i % 5], i % 5 == 4 ? "\"major\": 0.8, \"minor\": 0.3, " : "",
-                                (v[0] - 0.5) * 6, (v[1] - 0.5) * 5, (v[2] - 0.7) * 6,
-                                v[3] * 360, v[4], 0.4 + v[5], 0.4 + v[6]);
+                                i ? ", " : "", i, shapes[i % 5],
+                                i % 5 == 4 ? "\"major\": 0.8, \"minor\": 0.3, " : "",
+                                (v[0] - 0.5) * 6, (v[1] - 0.5) * 5, (v[2] - 0.7) * 6, v[3] * 360,
+                                v[4], 0.4 + v[5], 0.4 + v[6]);
     }
     /* (p0 | .. | p23) - (p24 | .. | p31) | (p32 | .. | p35) & (p36 | .. | p39) */
     static const int groups[][2] = { { 0, 24 }, { 24, 32 }, { 32, 36 }, { 36, 40 } };
@@ -641,7 +695,8 @@ static char* scatter_scene_json(void)
     for (int g = 0; g < 4; g++) {
         len += (size_t)snprintf(json + len, cap - len, "%s(", ops[g]);
         for (int i = groups[g][0]; i < groups[g][1]; i++)
-            len += (size_t)snprintf(json + len, cap - len, "%sp%d", i > groups[g][0] ? " | " : "", i);
+            len +=
+                (size_t)snprintf(json + len, cap - len, "%sp%d", i > groups[g][0] ? " | " : "", i);
         len += (size_t)snprintf(json + len, cap - len, ")");
     }
     len += (size_t)snprintf(json + len, cap - len, "\"}");
@@ -664,7 +719,8 @@ static void test_agrees_with_point_classification(void** state)
     parse(json, &s);
     free(json);
     adv_csg_tree tree;
-    assert_int_equal(adv_csg_parse(&tree, s.csg, adv_scene_names(&s), s.primitive_count, "t", NULL), ADV_OK);
+    assert_int_equal(adv_csg_parse(&tree, s.csg, adv_scene_names(&s), s.primitive_count, "t", NULL),
+                     ADV_OK);
     const int w = 128, h = 96, steps = 6000;
     shot t = cast_camera("scatter", &s, NULL, NULL, w, h);
     bool in[40], was[40];
@@ -683,7 +739,8 @@ static void test_agrees_with_point_classification(void** state)
             int k_hit = 0;
             bool ambiguous = false, was_inside = false;
             for (int k = 0; k <= steps && !id && !ambiguous; k++) {
-                double tk = (double)k / steps, p[3] = { o[0] + tk * d[0], o[1] + tk * d[1], o[2] + tk * d[2] };
+                double tk = (double)k / steps,
+                       p[3] = { o[0] + tk * d[0], o[1] + tk * d[1], o[2] + tk * d[2] };
                 int changed = 0;
                 long last = 0;
                 for (size_t i = 0; i < 40; i++) {
@@ -714,11 +771,13 @@ static void test_agrees_with_point_classification(void** state)
                 ok = z >= z0 - 1e-6 && z <= z1 + 1e-6;
             }
             if (!ok)
-                fprintf(stderr, "pixel %d,%d: cast id %ld depth %.6f, marched id %ld at step %d\n", x, y,
-                        id_at(&t, x, y), depth_at(&t, x, y), id, k_hit);
+                fprintf(stderr, "pixel %d,%d: cast id %ld depth %.6f, marched id %ld at step %d\n",
+                        x, y, id_at(&t, x, y), depth_at(&t, x, y), id, k_hit);
             disagree += !ok;
         }
-    fprintf(stderr, "point classification: %zu rays checked, %zu hits, %zu start inside a primitive, %zu disagree\n",
+    fprintf(stderr,
+            "point classification: %zu rays checked, %zu hits, %zu start inside a primitive, %zu "
+            "disagree\n",
             checked, hits, cut, disagree);
     assert_true(checked > 250 && hits > checked / 4 && cut > checked / 10);
     assert_true(disagree <= checked / 50);
@@ -737,23 +796,27 @@ static char* grid_scene_json(void)
     size_t cap = 1 << 17, len = 0;
     char* json = malloc(cap);
     assert_non_null(json);
-    len += (size_t)snprintf(json + len, cap - len, "{\"camera\": {\"eye\": [0, 0, 30], \"center\": [0, 0, 0], "
-                                                   "\"up\": [0, 1, 0], \"fovy\": 40, \"near\": 20, \"far\": 40}, "
-                                                   "\"primitives\": [");
+    len += (size_t)snprintf(json + len, cap - len,
+                            "{\"camera\": {\"eye\": [0, 0, 30], \"center\": [0, 0, 0], "
+                            "\"up\": [0, 1, 0], \"fovy\": 40, \"near\": 20, \"far\": 40}, "
+                            "\"primitives\": [");
     uint32_t seed = 12345;
     for (int i = 0; i < 300; i++) {
         seed = seed * 1664525u + 1013904223u;
         int g = i / 3, k = i % 3;
-        double gx = 1.8 * (g % 10 - 4.5) + (k == 1 ? 0.3 : 0), gy = 1.8 * (g / 10 - 4.5) + (k == 2 ? 0.35 : 0);
+        double gx = 1.8 * (g % 10 - 4.5) + (k == 1 ? 0.3 : 0),
+               gy = 1.8 * (g / 10 - 4.5) + (k == 2 ? 0.35 : 0);
         double angle = (seed >> 8) % 360, s = k == 2 ? 0.35 : 0.6;
         len += (size_t)snprintf(json + len, cap - len,
-                                "%s{\"name\": \"p%d\", \"shape\": \"%s\", \"transform\": [{\"translate\": [%g, %g, 0]}, "
+                                "%s{\"name\": \"p%d\", \"shape\": \"%s\", \"transform\": "
+                                "[{\"translate\": [%g, %g, 0]}, "
                                 "{\"rotate\": [%g, 1, 1, 0]}, {\"scale\": [%g, %g, %g]}]}",
                                 i ? ", " : "", i, shapes[i % 5], gx, gy, angle, s, s, s);
     }
     len += (size_t)snprintf(json + len, cap - len, "], \"csg\": \"");
     for (int g = 0; g < 100; g++)
-        len += (size_t)snprintf(json + len, cap - len, "%s(p%d & p%d - p%d)", g ? " | " : "", 3 * g, 3 * g + 1, 3 * g + 2);
+        len += (size_t)snprintf(json + len, cap - len, "%s(p%d & p%d - p%d)", g ? " | " : "", 3 * g,
+                                3 * g + 1, 3 * g + 2);
     len += (size_t)snprintf(json + len, cap - len, "\"}");
     assert_true(len < cap);
     return json;

@@ -17,17 +17,31 @@ typedef struct pixel {
 
 static adv_dof_desc perspective_camera(void)
 {
-    return (adv_dof_desc){ .projection = ADV_DOF_PERSPECTIVE, .fovy_degrees = 35,
-                           .aspect = (double)WIDTH / HEIGHT, .znear = 0.3, .zfar = 60,
-                           .focus = 5, .aperture = 0.12, .width = WIDTH, .height = HEIGHT };
+    return (adv_dof_desc){ .projection = ADV_DOF_PERSPECTIVE,
+                           .fovy_degrees = 35,
+                           .aspect = (double)WIDTH / HEIGHT,
+                           .znear = 0.3,
+                           .zfar = 60,
+                           .focus = 5,
+                           .aperture = 0.12,
+                           .width = WIDTH,
+                           .height = HEIGHT };
 }
 
 /* An off-axis window, 4:3 like the viewport. */
 static adv_dof_desc frustum_camera(void)
 {
-    return (adv_dof_desc){ .projection = ADV_DOF_FRUSTUM, .left = -0.1, .right = 0.3,
-                           .bottom = -0.12, .top = 0.18, .znear = 0.5, .zfar = 80, .focus = 3,
-                           .aperture = 0.05, .width = WIDTH, .height = HEIGHT };
+    return (adv_dof_desc){ .projection = ADV_DOF_FRUSTUM,
+                           .left = -0.1,
+                           .right = 0.3,
+                           .bottom = -0.12,
+                           .top = 0.18,
+                           .znear = 0.5,
+                           .zfar = 80,
+                           .focus = 3,
+                           .aperture = 0.05,
+                           .width = WIDTH,
+                           .height = HEIGHT };
 }
 
 /* A view that is neither axis-aligned nor at the origin. */
@@ -189,7 +203,8 @@ static void check_spread(const adv_dof_desc* d, double distance)
             spread = fmax(spread, hypot(p[i].x - p[j].x, p[i].y - p[j].y));
     }
     print_message("distance %5.2f: c %.3f px, spread %.3f px (%.2f %%), worst offset error "
-                  "%.2e px\n", distance, c, spread, 100 * (spread / c - 1), worst);
+                  "%.2e px\n",
+                  distance, c, spread, 100 * (spread / c - 1), worst);
     assert_true(c > 1.0);
     assert_true(worst < 1e-3 * fmax(1, c));
     assert_true(fabs(spread / c - 1) < 0.02);
@@ -258,15 +273,13 @@ static void test_bad_parameters(void** st)
     d = perspective_camera(), d.projection = (adv_dof_projection)5;
     expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "projection 5");
     d = perspective_camera();
-    expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d),
-                   "offset");
+    expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d), "offset");
     expect_invalid(adv_dof_coc_pixels(&d, 0, &c), "distance 0");
     expect_invalid(adv_dof_coc_pixels(&d, -3, &c), "distance -3");
     d.width = 0;
     expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "width 0");
     /* A zeroed desc is no camera: refused rather than dividing by zero. */
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }),
-                   "fovy_degrees 0");
+    expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }), "fovy_degrees 0");
     /* Outputs untouched. */
     assert_true(out.eye_x == 7 && c == 7);
 }

@@ -69,9 +69,11 @@ static void test_window_z_values(void** st)
 static void test_inverse_round_trip(void** st)
 {
     (void)st;
-    const adv_depth_desc cases[] = { persp(1, 100, 24), persp(0.01, 1e5, 24),
-                                     { .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 3,
-                                       .zfar = 40 } };
+    const adv_depth_desc cases[] = {
+        persp(1, 100, 24),
+        persp(0.01, 1e5, 24),
+        { .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 3, .zfar = 40 }
+    };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++)
         for (int i = 0; i <= 64; i++) {
             double z = i / 64.0, dist = NAN;
@@ -127,9 +129,11 @@ static void test_matrices_agree(void** st)
 static void test_resolution_is_the_measured_step(void** st)
 {
     (void)st;
-    const adv_depth_desc cases[] = { persp(1, 10, 8), persp(0.5, 50, 6),
-                                     { .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 1,
-                                       .zfar = 5, .bits = 5 } };
+    const adv_depth_desc cases[] = {
+        persp(1, 10, 8),
+        persp(0.5, 50, 6),
+        { .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 1, .zfar = 5, .bits = 5 }
+    };
     enum { samples = 200001 };
     static double lo[256], hi[256];
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
@@ -181,8 +185,9 @@ static void test_resolution_matches_closed_form(void** st)
     adv_depth_desc k = persp(1, 100, 24);
     assert_float_equal(closed_form(&k, 10), 99.0 / 16777215.0, 1e-20);
     /* Orthographic: the same everywhere inside, (f - n) / N, exactly. */
-    adv_depth_desc o = { .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 1, .zfar = 101,
-                         .bits = 16 };
+    adv_depth_desc o = {
+        .projection = ADV_DEPTH_ORTHOGRAPHIC, .znear = 1, .zfar = 101, .bits = 16
+    };
     for (double dist = 2; dist < 100; dist += 7.3) {
         assert_float_equal(resolution(&o, dist), 100.0 / 65535.0, 1e-15);
         assert_float_equal(closed_form(&o, dist), 100.0 / 65535.0, 1e-15);
@@ -231,9 +236,9 @@ static void test_bad_inputs(void** st)
     adv_test_log_clear();
     double out = 42;
     uint32_t k = 7;
-    const adv_depth_desc bad_planes[] = { persp(0, 10, 24), persp(-1, 10, 24), persp(5, 5, 24),
-                                          persp(5, 4, 24), persp(NAN, 10, 24),
-                                          persp(1, INFINITY, 24) };
+    const adv_depth_desc bad_planes[] = { persp(0, 10, 24),   persp(-1, 10, 24),
+                                          persp(5, 5, 24),    persp(5, 4, 24),
+                                          persp(NAN, 10, 24), persp(1, INFINITY, 24) };
     for (size_t i = 0; i < sizeof bad_planes / sizeof bad_planes[0]; i++) {
         expect_invalid(adv_depth_window_z(&out, 2, &bad_planes[i]), "znear");
         expect_invalid(adv_depth_eye_distance(&bad_planes[i], 0.5, &out), "znear");

@@ -26,7 +26,8 @@ static void assert_near(double actual, double expected, double tol)
 
 /* A 0.4 x 0.3 screen in the plane z = -0.6, centred on the z axis, facing +z. */
 static const adv_flat_screen centred_screen = {
-    .lower_left = { -0.2, -0.15, -0.6 }, .lower_right = { 0.2, -0.15, -0.6 },
+    .lower_left = { -0.2, -0.15, -0.6 },
+    .lower_right = { 0.2, -0.15, -0.6 },
     .upper_left = { -0.2, 0.15, -0.6 },
 };
 
@@ -56,8 +57,9 @@ static void test_offaxis_offcentre_formula(void** state)
 {
     (void)state;
     adv_offaxis_view v;
-    adv_offaxis_desc d = { .screen = centred_screen, .eye = { 0.1, 0.05, 0.0 }, .znear = 0.1,
-                           .zfar = 10 };
+    adv_offaxis_desc d = {
+        .screen = centred_screen, .eye = { 0.1, 0.05, 0.0 }, .znear = 0.1, .zfar = 10
+    };
     assert_int_equal(adv_distortion_offaxis(&v, &d), ADV_OK);
     double k = 0.1 / 0.6;
     assert_near(v.left, (-0.2 - 0.1) * k, 1e-12);
@@ -77,8 +79,9 @@ static void test_offaxis_corners_land_on_image_corners(void** state)
     mat4 tilt;
     adv_matrix_rotate(tilt, 10, 1, 0, 0);
     adv_matrix_mul(turn, turn, tilt);
-    const double local[4][3] = { { -0.8, -0.45, -2 }, { 0.8, -0.45, -2 }, { -0.8, 0.45, -2 },
-                                 { 0.8, 0.45, -2 } };
+    const double local[4][3] = {
+        { -0.8, -0.45, -2 }, { 0.8, -0.45, -2 }, { -0.8, 0.45, -2 }, { 0.8, 0.45, -2 }
+    };
     double world[4][3];
     for (int i = 0; i < 4; i++) {
         double p[4];
@@ -107,9 +110,12 @@ static void test_offaxis_corners_land_on_image_corners(void** state)
 static adv_keystone_desc keystone_setup(void)
 {
     return (adv_keystone_desc){
-        .screen = { .lower_left = { -0.8, -0.6, -3 }, .lower_right = { 0.8, -0.6, -3 },
+        .screen = { .lower_left = { -0.8, -0.6, -3 },
+                    .lower_right = { 0.8, -0.6, -3 },
                     .upper_left = { -0.8, 0.6, -3 } },
-        .projector = { .position = { 0.1, 0.8, 0 }, .target = { 0, 0, -3 }, .fovy_degrees = 40,
+        .projector = { .position = { 0.1, 0.8, 0 },
+                       .target = { 0, 0, -3 },
+                       .fovy_degrees = 40,
                        .aspect = 1.333 },
     };
 }
@@ -128,8 +134,8 @@ static void test_keystone_maps_corners_exactly(void** state)
         assert_near(got[1], st[i][1], 1e-6);
         /* The texture matrix is the same map, as textureProj evaluates it. */
         double c[4];
-        transform_point(k.texture_matrix, (double[3]){ k.corners_ndc[i][0], k.corners_ndc[i][1],
-                                                       0.7 }, c);
+        transform_point(k.texture_matrix,
+                        (double[3]){ k.corners_ndc[i][0], k.corners_ndc[i][1], 0.7 }, c);
         assert_true(c[3] > 0);
         assert_near(c[0] / c[3], st[i][0], 1e-5);
         assert_near(c[1] / c[3], st[i][1], 1e-5);
@@ -163,16 +169,24 @@ static void test_keystone_interior_points(void** state)
 
 static adv_curved_screen dome(void)
 {
-    return (adv_curved_screen){ .shape = ADV_SCREEN_DOME, .centre = { 0, 0, 0 }, .radius = 2,
-                                .azimuth_degrees = 140, .elevation_min_degrees = -25,
+    return (adv_curved_screen){ .shape = ADV_SCREEN_DOME,
+                                .centre = { 0, 0, 0 },
+                                .radius = 2,
+                                .azimuth_degrees = 140,
+                                .elevation_min_degrees = -25,
                                 .elevation_max_degrees = 55 };
 }
 
 static adv_curved_screen cylinder(void)
 {
-    return (adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER, .centre = { 0, 0.2, 0 },
-                                .radius = 2.5, .up = { 0, 2, 0 }, .front = { 0.3, 0.2, -1 },
-                                .azimuth_degrees = 120, .height_min = -0.8, .height_max = 1.2 };
+    return (adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER,
+                                .centre = { 0, 0.2, 0 },
+                                .radius = 2.5,
+                                .up = { 0, 2, 0 },
+                                .front = { 0.3, 0.2, -1 },
+                                .azimuth_degrees = 120,
+                                .height_min = -0.8,
+                                .height_max = 1.2 };
 }
 
 /* Distance from the sphere's centre or the cylinder's axis (y through centre). */
@@ -220,11 +234,13 @@ static adv_warp_grid_desc grid_setup(const adv_curved_screen* s)
 {
     return (adv_warp_grid_desc){
         .screen = s,
-        .projector = { .position = { 0, 1.0, 1.2 }, .target = { 0, 0.4, -2 },
-                       .fovy_degrees = 70, .aspect = 1.25 },
-        .observer = { .position = { 0.2, 0, 0.3 }, .target = { 0, 0.3, -2 },
-                      .fovy_degrees = 75 },
-        .columns = 24, .rows = 18,
+        .projector = { .position = { 0, 1.0, 1.2 },
+                       .target = { 0, 0.4, -2 },
+                       .fovy_degrees = 70,
+                       .aspect = 1.25 },
+        .observer = { .position = { 0.2, 0, 0.3 }, .target = { 0, 0.3, -2 }, .fovy_degrees = 75 },
+        .columns = 24,
+        .rows = 18,
     };
 }
 

@@ -58,9 +58,9 @@ static void test_init_invalid_arguments(void** state)
         adv_image img;
         memset(&img, 0xab, sizeof img);
         adv_test_log_clear();
-        assert_int_equal(adv_image_init(&img, shapes[i][0], shapes[i][1], shapes[i][2],
-                                        ADV_PIXEL_U8, NULL),
-                         ADV_ERR_INVALID_ARGUMENT);
+        assert_int_equal(
+            adv_image_init(&img, shapes[i][0], shapes[i][1], shapes[i][2], ADV_PIXEL_U8, NULL),
+            ADV_ERR_INVALID_ARGUMENT);
         assert_null(img.pixels);
         assert_int_equal(img.width, 0);
         assert_int_equal(adv_test_log_error_count(), 1);
@@ -75,11 +75,9 @@ static void test_init_limits_before_allocating(void** state)
     adv_allocator a = adv_test_counting_allocator(&n);
     adv_image img;
     /* 2^32 pixels: over the pixel limit. */
-    assert_int_equal(adv_image_init(&img, 1u << 16, 1u << 16, 1, ADV_PIXEL_U8, &a),
-                     ADV_ERR_LIMIT);
+    assert_int_equal(adv_image_init(&img, 1u << 16, 1u << 16, 1, ADV_PIXEL_U8, &a), ADV_ERR_LIMIT);
     /* 2^31 pixels (allowed) of 16 bytes: 2^35 bytes, over the byte limit. */
-    assert_int_equal(adv_image_init(&img, 1u << 16, 1u << 15, 4, ADV_PIXEL_F32, &a),
-                     ADV_ERR_LIMIT);
+    assert_int_equal(adv_image_init(&img, 1u << 16, 1u << 15, 4, ADV_PIXEL_F32, &a), ADV_ERR_LIMIT);
     assert_int_equal(adv_image_init(&img, UINT32_MAX, UINT32_MAX, 4, ADV_PIXEL_F32, &a),
                      ADV_ERR_LIMIT);
     assert_int_equal(n.allocs, 0);
@@ -113,10 +111,11 @@ static void test_get_set_u8_rounds_and_clamps(void** state)
     const struct {
         float in;
         uint8_t out;
-    } cases[] = { { 0.5f, 128 },          { 1.0f / 255.0f, 1 }, { 0.49f / 255.0f, 0 },
-                  { 0.51f / 255.0f, 1 },  { -1.0f, 0 },         { 2.0f, 255 },
-                  { 254.6f / 255.0f, 255 }, { NAN, 0 },           { INFINITY, 255 },
-                  { -INFINITY, 0 } };
+    } cases[] = {
+        { 0.5f, 128 },     { 1.0f / 255.0f, 1 }, { 0.49f / 255.0f, 0 },    { 0.51f / 255.0f, 1 },
+        { -1.0f, 0 },      { 2.0f, 255 },        { 254.6f / 255.0f, 255 }, { NAN, 0 },
+        { INFINITY, 255 }, { -INFINITY, 0 }
+    };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         adv_image_set(&img, 1, 1, 2, cases[i].in);
         assert_int_equal(adv_image_row_u8(&img, 1)[1 * 4 + 2], cases[i].out);
@@ -170,8 +169,8 @@ static void test_convert_rgb_to_grey_uses_rec709(void** state)
     (void)state;
     adv_image rgba, grey, ga;
     assert_int_equal(adv_image_init(&rgba, 4, 1, 4, ADV_PIXEL_U8, NULL), ADV_OK);
-    fill_u8(&rgba, (const uint8_t[]){ 255, 0, 0, 10, 0, 255, 0, 20, 0, 0, 255, 30, 200, 100,
-                                      50, 40 });
+    fill_u8(&rgba,
+            (const uint8_t[]){ 255, 0, 0, 10, 0, 255, 0, 20, 0, 0, 255, 30, 200, 100, 50, 40 });
     assert_int_equal(adv_image_convert(&grey, &rgba, 1, ADV_PIXEL_U8), ADV_OK);
     assert_int_equal(adv_image_convert(&ga, &rgba, 2, ADV_PIXEL_U8), ADV_OK);
     /* round(255 * 0.2126) = 54, round(255 * 0.7152) = 182, round(255 * 0.0722) = 18,
@@ -456,11 +455,11 @@ static void test_diff_picture(void** state)
     int last_red = 0;
     for (uint32_t x = 1; x < 16; x++) {
         const uint8_t* p = row1 + 4 * x;
-        assert_true(p[0] >= 128);                  /* one step is plainly red */
+        assert_true(p[0] >= 128); /* one step is plainly red */
         assert_int_equal(p[1], 0);
         assert_int_equal(p[2], 0);
         assert_int_equal(p[3], 255);
-        assert_true(p[0] > last_red);              /* brighter as the difference grows */
+        assert_true(p[0] > last_red); /* brighter as the difference grows */
         last_red = p[0];
     }
     /* Within tolerance: grey again. */

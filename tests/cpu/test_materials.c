@@ -18,9 +18,13 @@ static void test_table_rows_in_course_order(void** st)
 {
     (void)st;
     static const char* const names[] = {
-        "brass", "bronze", "polished_bronze", "chrome", "copper", "polished_copper", "gold",
-        "polished_gold", "pewter", "silver", "polished_silver", "emerald", "jade", "obsidian",
-        "pearl", "ruby", "turquoise", "black_plastic", "black_rubber",
+        "brass",        "bronze",          "polished_bronze",
+        "chrome",       "copper",          "polished_copper",
+        "gold",         "polished_gold",   "pewter",
+        "silver",       "polished_silver", "emerald",
+        "jade",         "obsidian",        "pearl",
+        "ruby",         "turquoise",       "black_plastic",
+        "black_rubber",
     };
     size_t n = 0;
     const adv_named_material* t = adv_materials(&n);

@@ -25,8 +25,8 @@ static void make_prism(adv_mesh* m, uint32_t attribs)
         m->positions[3 * v + 1] = pentagon[v % 5][1];
         m->positions[3 * v + 2] = (float)(v / 5);
     }
-    static const uint32_t idx[] = { 4, 3, 2, 1, 0, 5, 6, 7, 8, 9, 0, 1, 6, 5, 1, 2, 7, 6,
-                                    2, 3, 8, 7, 3, 4, 9, 8, 4, 0, 5, 9 };
+    static const uint32_t idx[] = { 4, 3, 2, 1, 0, 5, 6, 7, 8, 9, 0, 1, 6, 5, 1,
+                                    2, 7, 6, 2, 3, 8, 7, 3, 4, 9, 8, 4, 0, 5, 9 };
     memcpy(m->indices, idx, sizeof idx);
     static const uint32_t off[] = { 0, 5, 10, 14, 18, 22, 26, 30 };
     memcpy(m->face_offsets, off, sizeof off);

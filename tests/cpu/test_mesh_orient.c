@@ -38,7 +38,8 @@ static void b_init(builder* b, size_t cap)
 static uint32_t b_vertex(builder* b, double x, double y, double z)
 {
     assert_true(b->nv < b->cap);
-    b->pos[3 * b->nv] = (float)x, b->pos[3 * b->nv + 1] = (float)y, b->pos[3 * b->nv + 2] = (float)z;
+    b->pos[3 * b->nv] = (float)x, b->pos[3 * b->nv + 1] = (float)y,
+               b->pos[3 * b->nv + 2] = (float)z;
     return (uint32_t)b->nv++;
 }
 
@@ -171,8 +172,10 @@ static adv_mesh closed_shape(bool torus)
     adv_shape_counts c = torus ? adv_shape_torus_bound(&td) : adv_shape_sphere_bound(&sd);
     adv_mesh m, w;
     assert_int_equal(adv_mesh_init(&m, c.vertices, 0, c.indices / 3, c.indices, NULL), ADV_OK);
-    adv_shape_buffers buf = { .positions = m.positions, .vertex_capacity = c.vertices,
-                              .indices = m.indices, .index_capacity = c.indices };
+    adv_shape_buffers buf = { .positions = m.positions,
+                              .vertex_capacity = c.vertices,
+                              .indices = m.indices,
+                              .index_capacity = c.indices };
     if (torus)
         adv_shape_torus_build(&buf, &td);
     else
@@ -338,9 +341,9 @@ static void test_consistent_only(void** st)
         reverse(&m, 0); /* make the seed face inverted */
     adv_mesh_orient_component comp;
     adv_mesh_orient_report r = { .components = &comp, .components_capacity = 1 };
-    assert_int_equal(adv_mesh_orient(&m, &(adv_mesh_orient_desc){ .method = ADV_ORIENT_CONSISTENT_ONLY },
-                                     &r),
-                     ADV_OK);
+    assert_int_equal(
+        adv_mesh_orient(&m, &(adv_mesh_orient_desc){ .method = ADV_ORIENT_CONSISTENT_ONLY }, &r),
+        ADV_OK);
     assert_int_equal(misoriented(&m), 0);
     for (size_t f = 0; f < m.face_count; f++)
         assert_false(same_winding(&built, &m, f)); /* all inward, like face 0 */

@@ -35,7 +35,7 @@ static adv_mesh make_mesh(const float* pos, const float* nrm, size_t nv, const u
  * outside: -x +x -y +y -z +z. */
 static const uint32_t cube_quads[6][4] = { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 },
                                            { 2, 6, 7, 3 }, { 0, 2, 3, 1 }, { 4, 5, 7, 6 } };
-static const float cube_normals[6][3] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 },
+static const float cube_normals[6][3] = { { -1, 0, 0 }, { 1, 0, 0 },  { 0, -1, 0 },
                                           { 0, 1, 0 },  { 0, 0, -1 }, { 0, 0, 1 } };
 
 static void corner(uint32_t c, float s, float* p)
@@ -73,9 +73,9 @@ static adv_mesh cube8(float s, float dx)
 static adv_mesh weld(const adv_mesh* m, bool positions_only)
 {
     adv_mesh out;
-    assert_int_equal(adv_mesh_weld(&out, m, &(adv_mesh_weld_desc){ .positions_only = positions_only },
-                                   NULL),
-                     ADV_OK);
+    assert_int_equal(
+        adv_mesh_weld(&out, m, &(adv_mesh_weld_desc){ .positions_only = positions_only }, NULL),
+        ADV_OK);
     return out;
 }
 
@@ -222,11 +222,11 @@ static void test_weld_relative_tolerance(void** st)
         assert_int_equal(out.vertex_count, 24);
         adv_mesh_deinit(&out);
         /* A larger relative tolerance welds it again. */
-        assert_int_equal(adv_mesh_weld(&out, &m,
-                                       &(adv_mesh_weld_desc){ .positions_only = true,
-                                                              .tolerance = 1e-3f },
-                                       NULL),
-                         ADV_OK);
+        assert_int_equal(
+            adv_mesh_weld(&out, &m,
+                          &(adv_mesh_weld_desc){ .positions_only = true, .tolerance = 1e-3f },
+                          NULL),
+            ADV_OK);
         assert_int_equal(out.vertex_count, 8);
         adv_mesh_deinit(&out);
         adv_mesh_deinit(&m);
@@ -257,9 +257,9 @@ static void test_weld_collapsing_faces(void** st)
 {
     (void)st;
     const float pos[] = {
-        0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 1, 1e-9f,          /* quad: 2 and 3 coincide */
-        0, 0, 5, 1, 0, 5, 1e-9f, 0, 5,                  /* triangle: 4 and 6 coincide */
-        5, 0, 0, 6, 0, 0, 7, 1, 0, 6, 2, 0, 5.5f, 1, 0, 6, 0, 1e-9f /* hexagon: 8 ~ 12 */
+        0, 0, 0, 1, 0, 0, 1,     1, 0, 1, 1, 1e-9f, /* quad: 2 and 3 coincide */
+        0, 0, 5, 1, 0, 5, 1e-9f, 0, 5,              /* triangle: 4 and 6 coincide */
+        5, 0, 0, 6, 0, 0, 7,     1, 0, 6, 2, 0,     5.5f, 1, 0, 6, 0, 1e-9f /* hexagon: 8 ~ 12 */
     };
     const uint32_t idx[] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 };
     adv_mesh m;
@@ -294,17 +294,17 @@ static void test_weld_allocator(void** st)
     adv_allocator a = adv_test_counting_allocator(&n);
     adv_mesh m = cube24(1.0f, false);
     adv_mesh out;
-    assert_int_equal(adv_mesh_weld(&out, &m, &(adv_mesh_weld_desc){ .positions_only = true,
-                                                                    .allocator = &a },
+    assert_int_equal(adv_mesh_weld(&out, &m,
+                                   &(adv_mesh_weld_desc){ .positions_only = true, .allocator = &a },
                                    NULL),
                      ADV_OK);
     assert_true(out.allocator == &a);
     adv_mesh_check_report r = { 0 };
     assert_int_equal(adv_mesh_check(&out, &(adv_mesh_check_desc){ .allocator = &a }, &r), ADV_OK);
     adv_mesh fixed;
-    assert_int_equal(adv_mesh_fix_tjunctions(&fixed, &out,
-                                             &(adv_mesh_tjunction_desc){ .allocator = &a }, NULL),
-                     ADV_OK);
+    assert_int_equal(
+        adv_mesh_fix_tjunctions(&fixed, &out, &(adv_mesh_tjunction_desc){ .allocator = &a }, NULL),
+        ADV_OK);
     adv_mesh_deinit(&fixed);
     adv_mesh_deinit(&out);
     assert_true(n.allocs > 10);
@@ -334,8 +334,9 @@ static void test_tjunction_detect(void** st)
         adv_mesh m = big_and_two_small(scales[i]);
         adv_mesh_tjunction tj[4];
         adv_mesh_component_info comp[4];
-        adv_mesh_check_report r = { .tjunctions = tj, .tjunctions_capacity = 4,
-                                    .components = comp, .components_capacity = 4 };
+        adv_mesh_check_report r = {
+            .tjunctions = tj, .tjunctions_capacity = 4, .components = comp, .components_capacity = 4
+        };
         assert_int_equal(adv_mesh_check(&m, NULL, &r), ADV_OK);
         assert_int_equal(r.tjunction_count, 1);
         assert_int_equal(tj[0].vertex, 4);
@@ -463,7 +464,7 @@ static void test_tjunction_repair_closes_box(void** st)
         assert_int_equal(r.tjunction_count, 2);
         assert_int_equal(r.boundary_edge_count, 6); /* each crack: the long edge, two short */
         assert_int_equal(r.closed_component_count, 0);
-        assert_int_equal(r.seam_edge_count, 0);     /* no coincident pair: a T, not a seam */
+        assert_int_equal(r.seam_edge_count, 0); /* no coincident pair: a T, not a seam */
         for (int i = 0; i < 2; i++)
             assert_float_equal(tj[i].t, 0.5, 1e-6);
 
@@ -506,10 +507,10 @@ static void test_tjunction_attributes(void** st)
     assert_int_equal(check(&w).tjunction_count, 2);
     adv_mesh fixed;
     adv_mesh_tjunction_report fr;
-    assert_int_equal(adv_mesh_fix_tjunctions(&fixed, &w,
-                                             &(adv_mesh_tjunction_desc){ .vertex = ADV_TJUNCTION_MATCH },
-                                             &fr),
-                     ADV_OK);
+    assert_int_equal(
+        adv_mesh_fix_tjunctions(&fixed, &w,
+                                &(adv_mesh_tjunction_desc){ .vertex = ADV_TJUNCTION_MATCH }, &fr),
+        ADV_OK);
     assert_int_equal(fr.tjunctions_fixed, 2);
     assert_int_equal(fr.vertices_added, 2);
     assert_int_equal(fixed.vertex_count, w.vertex_count + 2);
@@ -539,8 +540,8 @@ static void test_tjunction_attributes(void** st)
 static void test_tjunction_centroid_fan(void** st)
 {
     (void)st;
-    const float pos[] = { 0, 0, 0, 4, 0, 0, 0, 4, 0,   2, 0, 0, 3, -1, 0, 1, -1, 0,
-                          0, 2, 0, -1, 1, 0, -1, 3, 0, 1, 0, 0 };
+    const float pos[] = { 0, 0,  0, 4, 0, 0, 0,  4, 0, 2,  0, 0, 3, -1, 0,
+                          1, -1, 0, 0, 2, 0, -1, 1, 0, -1, 3, 0, 1, 0,  0 };
     /* Big triangle; one below its bottom edge with a corner at (2,0); one left of its left
      * edge with a corner at (0,2); a second T at (1,0) on the bottom edge. */
     const uint32_t idx[] = { 0, 1, 2, 3, 5, 4, 6, 8, 7, 9, 5, 3 };
@@ -596,7 +597,9 @@ static void test_check_counts(void** st)
     adv_mesh_deinit(&m);
 
     /* A fin: three quads on the edge 0-1. */
-    const float fin[] = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, -1, 0, 0, -1, 0, 1, 0, 1, 0, 0, 1 };
+    const float fin[] = {
+        0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, -1, 0, 0, -1, 0, 1, 0, 1, 0, 0, 1
+    };
     const uint32_t f3[] = { 0, 1, 2, 3, 1, 0, 5, 4, 0, 1, 6, 7 };
     m = make_mesh(fin, NULL, 8, f3, 3, 4);
     adv_mesh_edge_info nm[2];
@@ -632,20 +635,20 @@ static void test_check_counts(void** st)
 static void test_check_degenerate(void** st)
 {
     (void)st;
-    const float pos[] = { 0, 0, 0, 1, 0, 0, 2, 0, 0,  /* collinear */
+    const float pos[] = { 0, 0, 0, 1, 0, 0, 2,    0,     0, /* collinear */
                           0, 0, 1, 1, 0, 1, 0.5f, 1e-9f, 1, /* sliver: height 1e-9 */
                           0, 0, 2, 1, 0, 2, 0.5f, 1e-3f, 2, /* thin but real */
-                          0, 0, 3, 1, 0, 3, 0, 1, 3 };
+                          0, 0, 3, 1, 0, 3, 0,    1,     3 };
     const uint32_t idx[] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 10, 9, 10, 11 };
     adv_mesh m = make_mesh(pos, NULL, 12, idx, 5, 3);
     uint32_t bad[8];
     adv_mesh_check_report r = { .degenerate_faces = bad, .degenerate_faces_capacity = 8 };
-    assert_int_equal(adv_mesh_check(&m, &(adv_mesh_check_desc){ .checks = ADV_CHECK_DEGENERATE }, &r),
-                     ADV_OK);
+    assert_int_equal(
+        adv_mesh_check(&m, &(adv_mesh_check_desc){ .checks = ADV_CHECK_DEGENERATE }, &r), ADV_OK);
     assert_int_equal(r.degenerate_face_count, 3);
     assert_int_equal(bad[0], 0);
     assert_int_equal(bad[1], 1);
-    assert_int_equal(bad[2], 3); /* repeated index */
+    assert_int_equal(bad[2], 3);       /* repeated index */
     assert_int_equal(r.edge_count, 0); /* only what was asked for */
     adv_mesh_deinit(&m);
 }
@@ -663,7 +666,9 @@ static void test_check_components(void** st)
     adv_mesh w = weld(&with_fin, true);
     uint32_t fc[13];
     adv_mesh_component_info comp[3];
-    adv_mesh_check_report r = { .components = comp, .components_capacity = 3, .face_components = fc };
+    adv_mesh_check_report r = { .components = comp,
+                                .components_capacity = 3,
+                                .face_components = fc };
     assert_int_equal(adv_mesh_check(&w, NULL, &r), ADV_OK);
     assert_int_equal(w.face_count, 13);
     assert_int_equal(r.component_count, 3);
@@ -713,8 +718,8 @@ static adv_mesh seamed_cylinder(uint32_t slices, uint32_t stacks, bool caps)
         pos[3 * bottom] = 0, pos[3 * bottom + 1] = 0, pos[3 * bottom + 2] = 0;
         pos[3 * top] = 0, pos[3 * top + 1] = 1, pos[3 * top + 2] = 0;
         for (uint32_t j = 0; j < slices; j++) {
-            uint32_t tb[3] = { bottom, j + 1, j }, tt[3] = { top, stacks * ring + j,
-                                                             stacks * ring + j + 1 };
+            uint32_t tb[3] = { bottom, j + 1, j },
+                     tt[3] = { top, stacks * ring + j, stacks * ring + j + 1 };
             memcpy(idx + t, tb, 12);
             memcpy(idx + t + 3, tt, 12);
             t += 6;
@@ -779,7 +784,9 @@ static adv_mesh shape_mesh(bool torus)
     assert_int_equal(adv_mesh_init(&m, b.vertices, ADV_MESH_NORMALS | ADV_MESH_TEXCOORDS,
                                    b.indices / 3, b.indices, NULL),
                      ADV_OK);
-    adv_shape_buffers buf = { m.positions, m.normals, m.texcoords, b.vertices, m.indices, b.indices };
+    adv_shape_buffers buf = {
+        m.positions, m.normals, m.texcoords, b.vertices, m.indices, b.indices
+    };
     if (torus)
         adv_shape_torus_build(&buf, &td);
     else
@@ -822,10 +829,7 @@ static uint32_t lcg(uint32_t* s)
     return *s >> 8;
 }
 
-static double unit(uint32_t* s)
-{
-    return (double)lcg(s) / 16777216.0;
-}
+static double unit(uint32_t* s) { return (double)lcg(s) / 16777216.0; }
 
 static double dist2(const float* p, const float* q)
 {
@@ -911,8 +915,8 @@ static void test_weld_exact_mode_matches_brute_force(void** st)
 {
     (void)st;
     enum { N = 600, BASE = 150, F = 400 };
-    const float pool[] = { 0.0f, -0.0f, 1.0f, nextafterf(1.0f, 2.0f), 0.25f, nan_with(1),
-                           nan_with(2) };
+    const float pool[] = { 0.0f,  -0.0f,       1.0f,       nextafterf(1.0f, 2.0f),
+                           0.25f, nan_with(1), nan_with(2) };
     const int np = (int)(sizeof pool / sizeof pool[0]);
     uint32_t sizes[F], total = 0;
     for (int f = 0; f < F; f++)
@@ -1064,8 +1068,7 @@ static void test_empty_mesh(void** st)
     assert_int_equal(adv_mesh_weld(&out, &m, NULL, NULL), ADV_OK);
     assert_int_equal(out.vertex_count + out.face_count, 0);
     adv_mesh_deinit(&out);
-    assert_int_equal(adv_mesh_weld(&out, &m, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT },
-                                   NULL),
+    assert_int_equal(adv_mesh_weld(&out, &m, &(adv_mesh_weld_desc){ .mode = ADV_WELD_EXACT }, NULL),
                      ADV_OK);
     assert_int_equal(out.vertex_count + out.face_count, 0);
     adv_mesh_deinit(&out);

@@ -12,7 +12,7 @@
 #include <string.h>
 
 /* What a U8 level may miss the exact value by: half a step of rounding, plus float error. */
-#define U8_TOLERANCE (0.5 / 255.0 + 1e-5)
+#define U8_TOLERANCE  (0.5 / 255.0 + 1e-5)
 #define F32_TOLERANCE 1e-5
 
 static void setup_log(void)
@@ -105,7 +105,8 @@ static double ref_cubic(double x, double b, double c)
         return 0;
     if (a >= 1)
         return ((-b - 6 * c) * a * a * a + (6 * b + 30 * c) * a * a + (-12 * b - 48 * c) * a +
-                8 * b + 24 * c) / 6;
+                8 * b + 24 * c) /
+               6;
     return ((12 - 9 * b - 6 * c) * a * a * a + (-18 + 12 * b + 6 * c) * a * a + 6 - 2 * b) / 6;
 }
 
@@ -172,8 +173,8 @@ static ref_image ref_box_step(const ref_image* parent)
             for (uint32_t q = j * parent->h / h; q <= (j + 1) * parent->h / h && q < parent->h; q++)
                 for (uint32_t p = i * parent->w / w; p <= (i + 1) * parent->w / w && p < parent->w;
                      p++) {
-                    double wt = ref_box_weight(p, i, parent->w, w) *
-                                ref_box_weight(q, j, parent->h, h);
+                    double wt =
+                        ref_box_weight(p, i, parent->w, w) * ref_box_weight(q, j, parent->h, h);
                     for (uint32_t k = 0; wt > 0 && k < parent->c; k++)
                         ref_at(&out, i, j)[k] += wt * ref_at(parent, p, q)[k];
                 }
@@ -181,8 +182,7 @@ static ref_image ref_box_step(const ref_image* parent)
 }
 
 /* Every level's reference, in linear values; levels[0] is level 0. */
-static void ref_chain(ref_image* levels, uint32_t count, const ref_image* l0,
-                      const adv_mip_desc* d)
+static void ref_chain(ref_image* levels, uint32_t count, const ref_image* l0, const adv_mip_desc* d)
 {
     levels[0] = ref_alloc(l0->w, l0->h, l0->c);
     memcpy(levels[0].v, l0->v, (size_t)l0->w * l0->h * l0->c * sizeof(double));
@@ -191,9 +191,9 @@ static void ref_chain(ref_image* levels, uint32_t count, const ref_image* l0,
         b = c = 1.0 / 3.0;
     for (uint32_t k = 1; k < count; k++) {
         uint32_t w = l0->w >> k ? l0->w >> k : 1, h = l0->h >> k ? l0->h >> k : 1;
-        levels[k] = d->filter == ADV_MIP_FILTER_BOX ? ref_box_step(&levels[k - 1])
-                                                    : ref_filtered(l0, w, h, d->filter, d->wrap,
-                                                                   b, c);
+        levels[k] = d->filter == ADV_MIP_FILTER_BOX
+                        ? ref_box_step(&levels[k - 1])
+                        : ref_filtered(l0, w, h, d->filter, d->wrap, b, c);
     }
 }
 
@@ -242,12 +242,11 @@ static void check_chain_within(const adv_image* img, const adv_mip_desc* d, cons
         assert_int_equal(level->type, img->type);
         double e = level_error(level, &levels[k], d->srgb);
         if (!(e <= tolerance))
-            fail_msg("%s: %s wrap %s %s %ux%ux%u%s level %u (%ux%u): off by %g (tolerance %g)",
-                     what, filter_name(d->filter),
-                     d->wrap == ADV_MIP_WRAP_CLAMP ? "clamp" : "repeat",
-                     img->type == ADV_PIXEL_U8 ? "U8" : "F32", img->width, img->height,
-                     img->channels, d->srgb ? " srgb" : "", k, level->width, level->height, e,
-                     tolerance);
+            fail_msg(
+                "%s: %s wrap %s %s %ux%ux%u%s level %u (%ux%u): off by %g (tolerance %g)", what,
+                filter_name(d->filter), d->wrap == ADV_MIP_WRAP_CLAMP ? "clamp" : "repeat",
+                img->type == ADV_PIXEL_U8 ? "U8" : "F32", img->width, img->height, img->channels,
+                d->srgb ? " srgb" : "", k, level->width, level->height, e, tolerance);
         free(levels[k].v);
     }
     free(l0.v);
@@ -319,11 +318,13 @@ static void test_unbounded_f32_and_u8_clamp(void** state)
     for (uint32_t y = 0; y < 16; y++)
         for (uint32_t x = 0; x < 16; x++)
             adv_image_row_f32(&img, y)[x] = x < 8 ? -2.0f : 3.0f;
-    check_chain(&img, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC,
-                                       .wrap = ADV_MIP_WRAP_CLAMP }, "unbounded");
+    check_chain(&img, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC, .wrap = ADV_MIP_WRAP_CLAMP },
+                "unbounded");
     adv_mip_chain chain;
-    assert_int_equal(adv_mip_generate(&chain, &img, &(adv_mip_desc){
-                         .filter = ADV_MIP_FILTER_CUBIC, .wrap = ADV_MIP_WRAP_CLAMP }), ADV_OK);
+    assert_int_equal(adv_mip_generate(&chain, &img,
+                                      &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC,
+                                                       .wrap = ADV_MIP_WRAP_CLAMP }),
+                     ADV_OK);
     /* The negative lobes overshoot near the edge: below -2 on the dark side (texel 2 reads
      * level-0 texels 1 to 8, of which 8 is bright, weight -17/2304), above 3 on the other. */
     assert_true(adv_image_row_f32(&chain.levels[1], 0)[2] < -2.0f);
@@ -336,8 +337,10 @@ static void test_unbounded_f32_and_u8_clamp(void** state)
     for (uint32_t y = 0; y < 16; y++)
         for (uint32_t x = 0; x < 16; x++)
             adv_image_row_u8(&img, y)[x] = x < 8 ? 0 : 255;
-    assert_int_equal(adv_mip_generate(&chain, &img, &(adv_mip_desc){
-                         .filter = ADV_MIP_FILTER_CUBIC, .wrap = ADV_MIP_WRAP_CLAMP }), ADV_OK);
+    assert_int_equal(adv_mip_generate(&chain, &img,
+                                      &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC,
+                                                       .wrap = ADV_MIP_WRAP_CLAMP }),
+                     ADV_OK);
     assert_int_equal(adv_image_row_u8(&chain.levels[1], 0)[2], 0);
     assert_int_equal(adv_image_row_u8(&chain.levels[1], 0)[5], 255);
     adv_mip_chain_deinit(&chain);
@@ -376,8 +379,9 @@ static void test_course_weights(void** state)
     /* Mitchell-Netravali (1/3, 1/3) at x = +-1/4, 3/4, 5/4, 7/4, normalised; worked by hand:
      * 901, 295, -27, -17 (over 2304). */
     first_level_weights(ADV_MIP_FILTER_CUBIC, w);
-    const double cubic[16] = { [3] = -17, [4] = -27, [5] = 295, [6] = 901,
-                               [7] = 901, [8] = 295, [9] = -27, [10] = -17 };
+    const double cubic[16] = {
+        [3] = -17, [4] = -27, [5] = 295, [6] = 901, [7] = 901, [8] = 295, [9] = -27, [10] = -17
+    };
     for (int m = 0; m < 16; m++)
         if (fabs(w[m] - cubic[m] / 2304) > 1e-7)
             fail_msg("cubic weight of texel %d: %.9f, expected %.9f", m, w[m], cubic[m] / 2304);
@@ -393,8 +397,8 @@ static void test_course_weights(void** state)
 static adv_image shifted(const adv_image* img, uint32_t dx, uint32_t dy)
 {
     adv_image out;
-    assert_int_equal(adv_image_init(&out, img->width, img->height, img->channels, img->type,
-                                    NULL), ADV_OK);
+    assert_int_equal(adv_image_init(&out, img->width, img->height, img->channels, img->type, NULL),
+                     ADV_OK);
     size_t px = (size_t)img->channels * adv_pixel_type_size(img->type);
     for (uint32_t y = 0; y < img->height; y++)
         for (uint32_t x = 0; x < img->width; x++)
@@ -437,8 +441,7 @@ static void test_repeat_keeps_periodicity(void** state)
     }
     /* Clamp is not periodic: the same check must see the edges (so it can fail). */
     for (adv_mip_filter f = ADV_MIP_FILTER_LINEAR; f <= ADV_MIP_FILTER_CUBIC; f++) {
-        double e = shift_mismatch(&img, &(adv_mip_desc){ .filter = f,
-                                                         .wrap = ADV_MIP_WRAP_CLAMP });
+        double e = shift_mismatch(&img, &(adv_mip_desc){ .filter = f, .wrap = ADV_MIP_WRAP_CLAMP });
         if (!(e > 1e-3))
             fail_msg("%s, clamp: expected the edges to break the shift, max diff %g",
                      filter_name(f), e);
@@ -451,12 +454,11 @@ static void test_repeat_keeps_periodicity(void** state)
     assert_int_equal(adv_image_init(&tiled, 64, 64, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     for (uint32_t y = 0; y < 64; y++)
         for (uint32_t x = 0; x < 64; x++)
-            memcpy(adv_image_row_u8(&tiled, y) + 3 * x, adv_image_row_u8(&tile, y % 16) +
-                   3 * (x % 16), 3);
+            memcpy(adv_image_row_u8(&tiled, y) + 3 * x,
+                   adv_image_row_u8(&tile, y % 16) + 3 * (x % 16), 3);
     for (adv_mip_filter f = ADV_MIP_FILTER_BOX; f <= ADV_MIP_FILTER_CUBIC; f++) {
         adv_mip_chain chain;
-        assert_int_equal(adv_mip_generate(&chain, &tiled, &(adv_mip_desc){ .filter = f }),
-                         ADV_OK);
+        assert_int_equal(adv_mip_generate(&chain, &tiled, &(adv_mip_desc){ .filter = f }), ADV_OK);
         for (uint32_t k = 1; k <= 4; k++) {
             const adv_image* l = &chain.levels[k];
             uint32_t period = 16u >> k;
@@ -464,8 +466,8 @@ static void test_repeat_keeps_periodicity(void** state)
                 for (uint32_t x = 0; x < 3 * l->width; x++)
                     if (adv_image_row_u8(l, y)[x] !=
                         adv_image_row_u8(l, y % period)[x % (3 * period)])
-                        fail_msg("%s level %u: sample %u,%u breaks the period %u",
-                                 filter_name(f), k, x, y, period);
+                        fail_msg("%s level %u: sample %u,%u breaks the period %u", filter_name(f),
+                                 k, x, y, period);
         }
         adv_mip_chain_deinit(&chain);
     }
@@ -484,8 +486,9 @@ static void test_srgb_against_reference(void** state)
     const adv_image* imgs[] = { &rgba, &grey_alpha, &rgb_f32 };
     for (size_t i = 0; i < 3; i++)
         for (adv_mip_filter f = ADV_MIP_FILTER_BOX; f <= ADV_MIP_FILTER_CUBIC; f++)
-            check_chain(imgs[i], &(adv_mip_desc){ .filter = f, .srgb = true,
-                                                  .wrap = ADV_MIP_WRAP_CLAMP }, "srgb");
+            check_chain(imgs[i],
+                        &(adv_mip_desc){ .filter = f, .srgb = true, .wrap = ADV_MIP_WRAP_CLAMP },
+                        "srgb");
     adv_image_deinit(&rgba);
     adv_image_deinit(&grey_alpha);
     adv_image_deinit(&rgb_f32);
@@ -513,8 +516,7 @@ static void test_srgb_against_reference(void** state)
 
 /* ---- the cubic's parameters ------------------------------------------------------------- */
 
-static double chain_difference(const adv_image* img, const adv_mip_desc* a,
-                               const adv_mip_desc* b)
+static double chain_difference(const adv_image* img, const adv_mip_desc* a, const adv_mip_desc* b)
 {
     adv_mip_chain ca, cb;
     assert_int_equal(adv_mip_generate(&ca, img, a), ADV_OK);
@@ -535,7 +537,9 @@ static void test_cubic_parameters(void** state)
     (void)state;
     adv_image img = random_image(37, 23, 4, ADV_PIXEL_F32, 11);
     adv_mip_desc mitchell = { .filter = ADV_MIP_FILTER_CUBIC };
-    adv_mip_desc third = { .filter = ADV_MIP_FILTER_CUBIC, .cubic_b = 1.0f / 3, .cubic_c = 1.0f / 3 };
+    adv_mip_desc third = { .filter = ADV_MIP_FILTER_CUBIC,
+                           .cubic_b = 1.0f / 3,
+                           .cubic_c = 1.0f / 3 };
     adv_mip_desc catmull = { .filter = ADV_MIP_FILTER_CUBIC, .cubic_c = 0.5f };
     adv_mip_desc bspline = { .filter = ADV_MIP_FILTER_CUBIC, .cubic_b = 1.0f };
     assert_true(chain_difference(&img, &mitchell, &third) == 0);
@@ -652,8 +656,8 @@ static void test_allocator_and_out_of_memory(void** state)
             adv_allocator a = adv_test_failing_allocator(&n);
             adv_mip_chain chain;
             adv_test_log_clear();
-            adv_result r = adv_mip_generate(&chain, &img, &(adv_mip_desc){
-                .filter = f, .srgb = true, .allocator = &a });
+            adv_result r = adv_mip_generate(
+                &chain, &img, &(adv_mip_desc){ .filter = f, .srgb = true, .allocator = &a });
             succeeded = r == ADV_OK;
             if (succeeded) {
                 assert_int_equal(chain.level_count, 6);

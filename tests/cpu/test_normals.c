@@ -195,15 +195,16 @@ static void test_cube(void** state)
 
     /* Pure fans give the same (every corner has three hard edges), and so does the cube
      * split into triangles: the diagonals are soft (0 degrees). */
-    assert_int_equal(adv_mesh_normals(&out, &quads, &(adv_normals_desc){
-                         .crease_ends_smooth = true }), ADV_OK);
+    assert_int_equal(
+        adv_mesh_normals(&out, &quads, &(adv_normals_desc){ .crease_ends_smooth = true }), ADV_OK);
     check_cube(&out, &quads);
     adv_mesh_deinit(&out);
     adv_mesh tris;
     assert_int_equal(adv_mesh_split_quads(&tris, &quads, NULL), ADV_OK);
     for (int w = ADV_NORMAL_WEIGHT_NONE; w <= ADV_NORMAL_WEIGHT_AREA; w++) {
-        assert_int_equal(adv_mesh_normals(&out, &tris, &(adv_normals_desc){
-                             .weight = (adv_normal_weight)w }), ADV_OK);
+        assert_int_equal(
+            adv_mesh_normals(&out, &tris, &(adv_normals_desc){ .weight = (adv_normal_weight)w }),
+            ADV_OK);
         check_cube(&out, &tris);
         adv_mesh_deinit(&out);
     }
@@ -241,7 +242,7 @@ static void make_quad_sphere(adv_mesh* m, uint32_t slices, uint32_t stacks, floa
             q[1] = (float)(-r * cos(ph));
             q[2] = (float)(-r * sin(ph) * sin(u));
         }
-#define RING(j, i) (1 + ((j) - 1) * slices + ((i) % slices))
+#define RING(j, i) (1 + ((j)-1) * slices + ((i) % slices))
     uint32_t* x = m->indices;
     size_t f = 0;
     for (uint32_t i = 0; i < slices; i++) {
@@ -307,8 +308,9 @@ static void test_sphere(void** state)
     adv_sphere_subdivided_desc ico = { .frequency = 1, .radius = 2.0f };
     assert_int_equal(adv_sphere_subdivided_mesh(&m, &ico), ADV_OK);
     for (int w = ADV_NORMAL_WEIGHT_NONE; w <= ADV_NORMAL_WEIGHT_AREA; w++) {
-        assert_int_equal(adv_mesh_normals(&out, &m, &(adv_normals_desc){
-                             .weight = (adv_normal_weight)w }), ADV_OK);
+        assert_int_equal(
+            adv_mesh_normals(&out, &m, &(adv_normals_desc){ .weight = (adv_normal_weight)w }),
+            ADV_OK);
         assert_int_equal(out.vertex_count, 12);
         assert_true(radial_error(&out, 2.0f) < 1e-6);
         adv_mesh_deinit(&out);
@@ -331,11 +333,12 @@ static void test_sphere(void** state)
 
     /* The icosahedron at n = 2: every vertex symmetric (five- or two-fold), radial with
      * every weighting. */
-    assert_int_equal(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                         .frequency = 2 }), ADV_OK);
+    assert_int_equal(
+        adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){ .frequency = 2 }), ADV_OK);
     for (int w = ADV_NORMAL_WEIGHT_NONE; w <= ADV_NORMAL_WEIGHT_AREA; w++) {
-        assert_int_equal(adv_mesh_normals(&out, &m, &(adv_normals_desc){
-                             .weight = (adv_normal_weight)w }), ADV_OK);
+        assert_int_equal(
+            adv_mesh_normals(&out, &m, &(adv_normals_desc){ .weight = (adv_normal_weight)w }),
+            ADV_OK);
         assert_int_equal(out.vertex_count, m.vertex_count);
         assert_true(radial_error(&out, 1.0f) < 1e-6);
         adv_mesh_deinit(&out);
@@ -349,8 +352,8 @@ static void test_soup(void** state)
 {
     (void)state;
     adv_mesh m, soup, a, b;
-    assert_int_equal(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                         .frequency = 3 }), ADV_OK);
+    assert_int_equal(
+        adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){ .frequency = 3 }), ADV_OK);
     size_t ni = m.face_offsets[m.face_count];
     assert_int_equal(adv_mesh_init(&soup, ni, 0, m.face_count, ni, NULL), ADV_OK);
     adv_mesh_set_uniform_faces(&soup, 3);
@@ -401,8 +404,8 @@ static void test_crease_44_46(void** state)
     assert_float_equal(angle_deg(fn[0], fn[1]), 44.0, 1e-3);
     assert_float_equal(angle_deg(fn[1], fn[2]), 46.0, 1e-3);
     for (int ends = 0; ends < 2; ends++) {
-        assert_int_equal(adv_mesh_normals(&out, &m, &(adv_normals_desc){
-                             .crease_ends_smooth = ends }), ADV_OK);
+        assert_int_equal(
+            adv_mesh_normals(&out, &m, &(adv_normals_desc){ .crease_ends_smooth = ends }), ADV_OK);
         /* Only the 46-degree edge's two vertices split: 8 + 2. */
         assert_int_equal(out.vertex_count, 10);
         double soft[3] = { (double)fn[0][0] + fn[1][0], (double)fn[0][1] + fn[1][1],
@@ -412,8 +415,10 @@ static void test_crease_44_46(void** state)
             for (uint32_t k = 0; k < 4; k++) {
                 uint32_t v = adv_mesh_face(&m, (size_t)face)[k], col = v % 4;
                 const float* n = corner_normal(&out, (size_t)face, k);
-                const float* want = col == 0 ? fn[0] : col == 3 ? fn[2]
-                                    : col == 2 ? fn[face] : NULL;
+                const float* want = col == 0   ? fn[0]
+                                    : col == 3 ? fn[2]
+                                    : col == 2 ? fn[face]
+                                               : NULL;
                 if (want)
                     assert_vec_near(n, (double[]){ want[0], want[1], want[2] }, 1e-6);
                 else
@@ -442,9 +447,9 @@ static void make_figure7(adv_mesh* m)
     float pos[21 * 3];
     for (int k = 0; k < 7; k++) {
         double b = bend[k] * M_PI / 180;
-        float* t = pos + 3 * k;          /* top row t_k: 0..6 */
-        float* v = pos + 3 * (7 + k);    /* the line v_k: 7..13 */
-        float* w = pos + 3 * (14 + k);   /* bottom row b_k: 14..20 */
+        float* t = pos + 3 * k;        /* top row t_k: 0..6 */
+        float* v = pos + 3 * (7 + k);  /* the line v_k: 7..13 */
+        float* w = pos + 3 * (14 + k); /* bottom row b_k: 14..20 */
         t[0] = v[0] = w[0] = (float)k;
         t[1] = 1, t[2] = 0;
         v[1] = 0, v[2] = 0;
@@ -537,8 +542,8 @@ static void test_figure7(void** state)
 static void test_weighting(void** state)
 {
     (void)state;
-    const float pos[] = { 0, 0, 0, 3, 0, 0, 0.94f, 0.34f, 0.5f, -0.68f, 1.88f, -0.3f,
-                         -0.64f, -0.77f, 0.8f };
+    const float pos[] = { 0,    0,      0,     3,     0,      0,      0.94f, 0.34f,
+                          0.5f, -0.68f, 1.88f, -0.3f, -0.64f, -0.77f, 0.8f };
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3, 0, 3, 4 };
     const uint32_t off[] = { 0, 3, 6, 9 };
     adv_mesh m;
@@ -587,8 +592,9 @@ static void test_attributes_and_edges(void** state)
     const uint32_t idx[] = { 0, 2, 1, 0, 1, 3, 1, 0, 4 };
     const uint32_t off[] = { 0, 3, 6, 9 };
     adv_mesh m, out;
-    assert_int_equal(adv_mesh_init(&m, 5, ADV_MESH_TEXCOORDS | ADV_MESH_COLORS | ADV_MESH_NORMALS,
-                                   3, 9, NULL), ADV_OK);
+    assert_int_equal(
+        adv_mesh_init(&m, 5, ADV_MESH_TEXCOORDS | ADV_MESH_COLORS | ADV_MESH_NORMALS, 3, 9, NULL),
+        ADV_OK);
     memcpy(m.positions, pos, sizeof pos);
     memcpy(m.indices, idx, sizeof idx);
     memcpy(m.face_offsets, off, sizeof off);

@@ -26,8 +26,8 @@ static void test_stripes_duty(void** st)
     int on = 0;
     for (uint32_t x = 0; x < 256; x++)
         on += adv_image_get(&img, x, 0, 0) > 0.5f;
-    assert_int_equal(on, 64);                       /* 4 stripes of 16 texels */
-    assert_true(adv_image_get(&img, 0, 0, 0) > 0.5f);  /* each period starts with its stripe */
+    assert_int_equal(on, 64);                         /* 4 stripes of 16 texels */
+    assert_true(adv_image_get(&img, 0, 0, 0) > 0.5f); /* each period starts with its stripe */
     assert_true(adv_image_get(&img, 16, 0, 0) < 0.5f);
     assert_true(adv_image_get(&img, 64, 0, 0) > 0.5f);
     adv_image_deinit(&img);

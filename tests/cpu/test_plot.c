@@ -276,9 +276,12 @@ static void test_plot_linear_and_log(void** st)
     /* y = x on linear axes, with points beyond the range (clipped at the frame). */
     double x[5] = { -0.5, 0, 0.5, 1, 1.5 };
     adv_plot_series s = { .x = x, .y = x, .count = 5, .color = red, .width = 1.5 };
-    adv_plot_desc d = { .title = "Title", .x = { .min = 0, .max = 1, .label = "x" },
-                        .y = { .min = 0, .max = 1, .label = "y" }, .series = &s,
-                        .series_count = 1, .legend = ADV_PLOT_LEGEND_NONE };
+    adv_plot_desc d = { .title = "Title",
+                        .x = { .min = 0, .max = 1, .label = "x" },
+                        .y = { .min = 0, .max = 1, .label = "y" },
+                        .series = &s,
+                        .series_count = 1,
+                        .legend = ADV_PLOT_LEGEND_NONE };
     adv_image img = white_image(300, 220);
     assert_int_equal(adv_plot_draw(&img, (adv_plot_rect){ 0, 0, 300, 220 }, &d), ADV_OK);
     frame f = find_frame(&img);
@@ -299,7 +302,9 @@ static void test_plot_linear_and_log(void** st)
         lx[i] = pow(10.0, 3.0 * i / 199.0), ly[i] = log10(lx[i]);
     adv_plot_series ls = { .x = lx, .y = ly, .count = 200, .color = red };
     adv_plot_desc ld = { .x = { .min = 1, .max = 1000, .scale = ADV_PLOT_LOG10 },
-                         .y = { .min = 0, .max = 3 }, .series = &ls, .series_count = 1 };
+                         .y = { .min = 0, .max = 3 },
+                         .series = &ls,
+                         .series_count = 1 };
     img = white_image(320, 240);
     assert_int_equal(adv_plot_draw(&img, (adv_plot_rect){ 0, 0, 320, 240 }, &ld), ADV_OK);
     assert_true(check_red_diagonal(&img, find_frame(&img)) > 150);
@@ -314,9 +319,10 @@ static void test_plot_bad_descs(void** st)
     adv_image img = white_image(200, 150);
     adv_plot_rect all = { 0, 0, 200, 150 };
     const adv_plot_axis good = { .min = 0, .max = 1 };
-    const adv_plot_axis bad[] = { { .min = 1, .max = 1 }, { .min = 2, .max = 1 },
-                                  { .min = NAN, .max = 1 }, { .min = 0, .max = 10,
-                                                              .scale = ADV_PLOT_LOG10 },
+    const adv_plot_axis bad[] = { { .min = 1, .max = 1 },
+                                  { .min = 2, .max = 1 },
+                                  { .min = NAN, .max = 1 },
+                                  { .min = 0, .max = 10, .scale = ADV_PLOT_LOG10 },
                                   { .min = 0, .max = 1, .tick_step = -1 },
                                   { .min = 0, .max = 1, .tick_step = 1e-6 } };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

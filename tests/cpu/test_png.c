@@ -30,21 +30,12 @@ static char* data_path(const char* name)
     return strdup(adv_test_data(rel));
 }
 
-static uint8_t* load_file(const char* path, size_t* size)
-{
-    return adv_test_load_file(path, size);
-}
+static uint8_t* load_file(const char* path, size_t* size) { return adv_test_load_file(path, size); }
 
 /* A fresh, empty directory under the test output dir; returns its path (malloc'd). */
-static char* fresh_dir(const char* name)
-{
-    return adv_test_fresh_dir("png", name);
-}
+static char* fresh_dir(const char* name) { return adv_test_fresh_dir("png", name); }
 
-static int count_entries(const char* dir)
-{
-    return adv_test_count_entries(dir);
-}
+static int count_entries(const char* dir) { return adv_test_count_entries(dir); }
 
 static char* join(const char* dir, const char* name)
 {
@@ -54,10 +45,7 @@ static char* join(const char* dir, const char* name)
     return p;
 }
 
-static bool file_exists(const char* path)
-{
-    return access(path, F_OK) == 0;
-}
+static bool file_exists(const char* path) { return access(path, F_OK) == 0; }
 
 /* Deterministic noise (xorshift), so round trips exercise every filter type. */
 static uint32_t next_random(uint32_t* s)
@@ -186,8 +174,7 @@ static void test_corpus_every_file_has_its_result(void** state)
             continue;
         const corpus_entry* e = find_entry(de->d_name);
         if (!e)
-            fail_msg("%s: in tests/data/png but not in the expectations of test_png.c",
-                     de->d_name);
+            fail_msg("%s: in tests/data/png but not in the expectations of test_png.c", de->d_name);
         seen++;
         char* path = join(dir, de->d_name);
         adv_image img;
@@ -199,8 +186,7 @@ static void test_corpus_every_file_has_its_result(void** state)
         uint8_t* bytes = load_file(path, &size);
         assert_true(bytes || size == 0);
         adv_test_log_clear();
-        check_read(e, adv_png_read_memory(&img, bytes, size, de->d_name, NULL), &img,
-                   de->d_name);
+        check_read(e, adv_png_read_memory(&img, bytes, size, de->d_name, NULL), &img, de->d_name);
         if (e->result == ADV_OK) /* the same pixels both ways */
             assert_images_equal(&img, &from_file);
         adv_image_deinit(&img);
@@ -213,8 +199,8 @@ static void test_corpus_every_file_has_its_result(void** state)
     free(dir);
 }
 
-static void read_valid(const char* name, adv_image* img, uint32_t w, uint32_t h,
-                       uint32_t channels, adv_pixel_type type)
+static void read_valid(const char* name, adv_image* img, uint32_t w, uint32_t h, uint32_t channels,
+                       adv_pixel_type type)
 {
     char* path = data_path(name);
     assert_int_equal(adv_png_read(img, path, NULL), ADV_OK);
@@ -250,8 +236,9 @@ static void test_corpus_valid_pixels(void** state)
     adv_image_deinit(&img);
 
     /* Palette + tRNS: 4 channels; entries 0..2 have alpha 0, 128, 255, entry 3 opaque. */
-    static const uint8_t palette[4][4] = { { 255, 0, 0, 0 }, { 0, 255, 0, 128 },
-                                           { 0, 0, 255, 255 }, { 255, 255, 255, 255 } };
+    static const uint8_t palette[4][4] = {
+        { 255, 0, 0, 0 }, { 0, 255, 0, 128 }, { 0, 0, 255, 255 }, { 255, 255, 255, 255 }
+    };
     read_valid("valid_palette_trns.png", &img, 4, 2, 4, ADV_PIXEL_U8);
     for (uint32_t y = 0; y < 2; y++)
         for (uint32_t x = 0; x < 4; x++)
@@ -357,8 +344,7 @@ static void test_truncations_and_bit_flips(void** state)
     for (size_t n = 0; n < size; n++) {
         adv_image img;
         adv_test_log_clear();
-        assert_int_equal(adv_png_read_memory(&img, bytes, n, "prefix.png", NULL),
-                         ADV_ERR_FORMAT);
+        assert_int_equal(adv_png_read_memory(&img, bytes, n, "prefix.png", NULL), ADV_ERR_FORMAT);
         assert_null(img.pixels);
         assert_int_equal(adv_test_log_error_count(), 1);
         assert_true(adv_test_log_contains("prefix.png: "));
@@ -403,9 +389,9 @@ static void test_read_limits(void** state)
                      ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("valid_rgb8.png: dimensions 4 x 3 exceed the limit of "
                                       "3 pixels per side"));
-    assert_int_equal(adv_png_read(&img, path,
-                                  &(adv_png_read_desc){ .max_pixels = 12, .max_dimension = 4 }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_png_read(&img, path, &(adv_png_read_desc){ .max_pixels = 12, .max_dimension = 4 }),
+        ADV_OK);
     adv_image_deinit(&img);
     free(path);
 }
@@ -539,15 +525,15 @@ static void test_ztxt_bomb_is_limited(void** state)
     assert_non_null(z);
     memcpy(z, "Comment\0\0\x78\x01", 11); /* keyword, method 0, zlib header */
     bits b = { z, 11, 0, 0 };
-    put_bits(&b, 1, 1);       /* BFINAL */
-    put_bits(&b, 1, 2);       /* BTYPE 01: fixed Huffman */
+    put_bits(&b, 1, 1);          /* BFINAL */
+    put_bits(&b, 1, 2);          /* BTYPE 01: fixed Huffman */
     put_code(&b, 0x30 + 'a', 8); /* literal 'a' */
     for (int i = 0; i < REPEATS; i++) {
         put_code(&b, 0xc5, 8); /* length code 285: 258 bytes */
         put_code(&b, 0, 5);    /* distance code 0: distance 1 */
     }
-    put_code(&b, 0, 7); /* end of block */
-    put_bits(&b, 0, 7); /* flush to a byte */
+    put_code(&b, 0, 7);      /* end of block */
+    put_bits(&b, 0, 7);      /* flush to a byte */
     uint32_t s1 = 1, s2 = 0; /* Adler-32 of the inflated data */
     for (size_t i = 0; i < 1 + (size_t)258 * REPEATS; i++) {
         s1 = (s1 + 'a') % 65521;
@@ -638,8 +624,8 @@ static void test_write_f32_clamps_and_rounds(void** state)
     assert_memory_equal(back.pixels, ((const uint8_t[]){ 0, 255, 0, 128, 1, 0, 255 }), 7);
     adv_image_deinit(&back);
     round_trip(&img, &(adv_png_write_desc){ .bit_depth = 16 }, &back);
-    const float want16[7] = { 0.0f, 1.0f, 0.0f, 32768 / 65535.0f, 257 / 65535.0f,
-                              128 / 65535.0f, 1.0f };
+    const float want16[7] = { 0.0f,           1.0f,           0.0f, 32768 / 65535.0f,
+                              257 / 65535.0f, 128 / 65535.0f, 1.0f };
     for (int i = 0; i < 7; i++)
         assert_true(adv_image_row_f32(&back, 0)[i] == want16[i]);
     adv_image_deinit(&back);
@@ -745,8 +731,7 @@ static void test_writer_too_many_rows_and_mismatch(void** state)
 
     const uint32_t shapes[2][2] = { { 9, 2 }, { 8, 3 } }; /* width, channels */
     for (int i = 0; i < 2; i++) {
-        assert_int_equal(adv_image_init(&wrong, shapes[i][0], 1, shapes[i][1], ADV_PIXEL_U8,
-                                        NULL),
+        assert_int_equal(adv_image_init(&wrong, shapes[i][0], 1, shapes[i][1], ADV_PIXEL_U8, NULL),
                          ADV_OK);
         assert_int_equal(adv_png_writer_open(&w, path, 8, 4, 2, NULL), ADV_OK);
         adv_test_log_clear();
@@ -787,8 +772,7 @@ static void test_writer_abort_and_bad_arguments(void** state)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         w = (adv_png_writer*)&w; /* must be reset to NULL */
         adv_test_log_clear();
-        assert_int_equal(adv_png_writer_open(&w, path, bad[i].w, bad[i].h, bad[i].ch,
-                                             &bad[i].desc),
+        assert_int_equal(adv_png_writer_open(&w, path, bad[i].w, bad[i].h, bad[i].ch, &bad[i].desc),
                          ADV_ERR_INVALID_ARGUMENT);
         assert_null(w);
         assert_true(adv_test_log_contains("out.png: cannot write"));

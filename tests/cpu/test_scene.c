@@ -134,8 +134,13 @@ static void test_transform_order(void** st)
 static void test_camera_matrices(void** st)
 {
     (void)st;
-    adv_scene_camera c = { .eye = { 3, 2.5f, 4 }, .center = { 0, 0, 0 }, .up = { 0, 1, 0 },
-                           .fovy = 40, .height = 4, .near_z = 1, .far_z = 10 };
+    adv_scene_camera c = { .eye = { 3, 2.5f, 4 },
+                           .center = { 0, 0, 0 },
+                           .up = { 0, 1, 0 },
+                           .fovy = 40,
+                           .height = 4,
+                           .near_z = 1,
+                           .far_z = 10 };
     float view[16], proj[16];
     adv_scene_camera_matrices(&c, 2.0f, view, proj);
     double o[4];
@@ -270,15 +275,16 @@ typedef struct bad_case {
     const char* message;
 } bad_case;
 
-#define PRIM(extra) "{\"primitives\": [{\"name\": \"a\", \"shape\": \"box\"" extra "}]}"
+#define PRIM(extra)   "{\"primitives\": [{\"name\": \"a\", \"shape\": \"box\"" extra "}]}"
 #define SPHERE(extra) "{\"primitives\": [{\"name\": \"a\", \"shape\": \"sphere\"" extra "}]}"
-#define CAM(extra) \
+#define CAM(extra)                                                                                 \
     "{\"camera\": {" extra "}, \"primitives\": [{\"name\": \"a\", \"shape\": \"box\"}]}"
 
 static const bad_case bad_cases[] = {
     { "{\"primitives\": [\n  {\"name\": \"a\",, }]}", ADV_ERR_FORMAT,
       "t.json: line 2 column 16: JSON syntax: " },
-    { PRIM(", \"name\": \"b\""), ADV_ERR_FORMAT, "t.json: line 1 column 52: JSON syntax: "
+    { PRIM(", \"name\": \"b\""), ADV_ERR_FORMAT,
+      "t.json: line 1 column 52: JSON syntax: "
       "duplicate object key" },
     { "[1, 2]", ADV_ERR_FORMAT, "t.json: expected an object, found an array" },
     { "{\"primitives\": [{\"name\": \"a\", \"shape\": \"box\"},"
@@ -292,8 +298,8 @@ static const bad_case bad_cases[] = {
     { "{\"primitives\": [{\"name\": \"2b\", \"shape\": \"box\"}]}", ADV_ERR_FORMAT,
       "t.json: primitives[0].name: '2b' is not an identifier ([A-Za-z_][A-Za-z0-9_.]*)" },
     { "{\"primitives\": [{\"name\": \"ball\", \"shape\": \"box\"}, {\"name\": \"ball\","
-      " \"shape\": \"sphere\"}]}", ADV_ERR_FORMAT,
-      "t.json: primitives[1].name: 'ball' is already the name of primitives[0]" },
+      " \"shape\": \"sphere\"}]}",
+      ADV_ERR_FORMAT, "t.json: primitives[1].name: 'ball' is already the name of primitives[0]" },
     { "{\"primitives\": [{\"name\": \"a\"}]}", ADV_ERR_FORMAT,
       "t.json: primitives[0]: needs 'shape' or 'mesh'" },
     { PRIM(", \"mesh\": \"cube.obj\""), ADV_ERR_FORMAT,
@@ -334,7 +340,8 @@ static const bad_case bad_cases[] = {
     { PRIM(", \"transform\": [{\"translate\": [1e39, 0, 0]}]"), ADV_ERR_FORMAT,
       "t.json: primitives[0].transform[0].translate[0]: 1e+39 is beyond the range of a float" },
     { PRIM(", \"transform\": [{\"scale\": [1e30, 1, 1]}, {\"scale\": [1e30, 1, 1]}]"),
-      ADV_ERR_FORMAT, "t.json: primitives[0].transform: the composed matrix is singular or not "
+      ADV_ERR_FORMAT,
+      "t.json: primitives[0].transform: the composed matrix is singular or not "
       "finite" },
     { PRIM(", \"transform\": [{\"scale\": [3e38, 1, 1]}]"), ADV_ERR_FORMAT,
       "t.json: primitives[0].transform: the transformed shape exceeds the range of a float" },
@@ -380,8 +387,8 @@ static const bad_case bad_cases[] = {
     { "{\"light\": {\"dir\": [0, 0, 1]}, \"primitives\": [{\"name\": \"a\", \"shape\": \"box\"}]}",
       ADV_ERR_FORMAT, "t.json: light: unknown key 'dir'" },
     { "{\"light\": {\"position\": [0, 0, 0, 0]}, \"primitives\": [{\"name\": \"a\", \"shape\": "
-      "\"box\"}]}", ADV_ERR_FORMAT,
-      "t.json: light.position: a direction (w = 0) must not be zero" },
+      "\"box\"}]}",
+      ADV_ERR_FORMAT, "t.json: light.position: a direction (w = 0) must not be zero" },
     { "{\"primitives\": [{\"name\": \"a\", \"shape\": \"box\", \"slices\": 1e999}]}",
       ADV_ERR_FORMAT, "t.json: line 1 column 61: JSON syntax: real number overflow" },
     { "", ADV_ERR_FORMAT, "t.json: line 1 column 0: JSON syntax: " },
@@ -397,11 +404,10 @@ static void test_error_messages(void** st)
         adv_scene s;
         memset(&s, 0x5a, sizeof s);
         adv_result r = parse_str(b->json, &s);
-        if (r != b->result || !adv_test_log_contains(b->message) ||
-            adv_test_log_error_count() != 1)
+        if (r != b->result || !adv_test_log_contains(b->message) || adv_test_log_error_count() != 1)
             fail_msg("case %zu (%s): got %s, %d messages, expected %s \"%s\"", i, b->json,
-                     adv_result_string(r), adv_test_log_error_count(),
-                     adv_result_string(b->result), b->message);
+                     adv_result_string(r), adv_test_log_error_count(), adv_result_string(b->result),
+                     b->message);
         assert_null(s.primitives); /* zeroed */
         assert_null(s.path);
         assert_int_equal(s.primitive_count, 0);
@@ -511,23 +517,30 @@ static void test_mesh_primitives(void** st)
     assert_non_null(fp);
     fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n", fp);
     fclose(fp);
-    const char* inverted = "{\"primitives\": [{\"name\": \"t\", \"mesh\": \"parts/inverted.obj\"}]}";
+    const char* inverted =
+        "{\"primitives\": [{\"name\": \"t\", \"mesh\": \"parts/inverted.obj\"}]}";
     assert_int_equal(adv_scene_parse(&s, inverted, strlen(inverted), "i.json", dir, NULL), ADV_OK);
     const adv_mesh* tm = &s.primitives[0].mesh;
     double volume = 0;
     for (size_t f = 0; f < tm->face_count; f++) {
         const uint32_t* ix = adv_mesh_face(tm, f);
-        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1], *cc = tm->positions + 3 * ix[2];
-        volume += (a[0] * ((double)b[1] * cc[2] - (double)b[2] * cc[1]) - a[1] * ((double)b[0] * cc[2] - (double)b[2] * cc[0]) +
-                   a[2] * ((double)b[0] * cc[1] - (double)b[1] * cc[0])) / 6.0;
+        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1],
+                    *cc = tm->positions + 3 * ix[2];
+        volume += (a[0] * ((double)b[1] * cc[2] - (double)b[2] * cc[1]) -
+                   a[1] * ((double)b[0] * cc[2] - (double)b[2] * cc[0]) +
+                   a[2] * ((double)b[0] * cc[1] - (double)b[1] * cc[0])) /
+                  6.0;
     }
     assert_float_equal(volume, 1.0 / 6.0, 1e-6);
     /* ...and every face and its vertex normals point away from the centre. */
     for (size_t f = 0; f < tm->face_count; f++) {
         const uint32_t* ix = adv_mesh_face(tm, f);
-        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1], *cc = tm->positions + 3 * ix[2];
-        double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
-        double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+        const float *a = tm->positions + 3 * ix[0], *b = tm->positions + 3 * ix[1],
+                    *cc = tm->positions + 3 * ix[2];
+        double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] },
+               w[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+        double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                        u[0] * w[1] - u[1] * w[0] };
         double out = n[0] * (a[0] - 0.25) + n[1] * (a[1] - 0.25) + n[2] * (a[2] - 0.25);
         assert_true(out > 0);
         for (int k = 0; k < 3; k++) {
@@ -717,8 +730,8 @@ static void test_out_of_memory(void** st)
         adv_allocator a = adv_test_failing_allocator(&f);
         adv_scene s;
         adv_test_log_clear();
-        adv_result r = adv_scene_parse(&s, example, strlen(example), "t.json",
-                                       adv_test_data("mesh"), &a);
+        adv_result r =
+            adv_scene_parse(&s, example, strlen(example), "t.json", adv_test_data("mesh"), &a);
         if (r == ADV_OK) {
             ok_at = budget;
             adv_scene_deinit(&s);
@@ -734,9 +747,8 @@ static void test_out_of_memory(void** st)
     adv_test_counting n = { 0, 0 };
     adv_allocator a = adv_test_counting_allocator(&n);
     adv_scene s;
-    assert_int_equal(adv_scene_parse(&s, example, strlen(example), "t.json",
-                                     adv_test_data("mesh"), &a),
-                     ADV_OK);
+    assert_int_equal(
+        adv_scene_parse(&s, example, strlen(example), "t.json", adv_test_data("mesh"), &a), ADV_OK);
     assert_ptr_equal(s.primitives[0].mesh.allocator, &a);
     adv_scene_deinit(&s);
     assert_true(n.allocs > 10);

@@ -58,10 +58,7 @@ static shape build_sphere(const adv_sphere_desc* d)
     return s;
 }
 
-static void free_shape(shape* s)
-{
-    free(s->pos), free(s->nrm), free(s->uv), free(s->idx);
-}
+static void free_shape(shape* s) { free(s->pos), free(s->nrm), free(s->uv), free(s->idx); }
 
 static void sub3(const float* a, const float* b, double* o)
 {

@@ -88,10 +88,7 @@ static void assert_solid(const adv_mesh* m, double volume, double rel_tol)
 }
 
 /* A regular n-gon inscribed in the unit circle has area n/2 sin(2 pi / n). */
-static double polygon_area(uint32_t n)
-{
-    return 0.5 * n * sin(2.0 * M_PI / n);
-}
+static double polygon_area(uint32_t n) { return 0.5 * n * sin(2.0 * M_PI / n); }
 
 static void test_box(void** st)
 {
@@ -396,12 +393,15 @@ static void test_halfspace(void** state)
 {
     (void)state;
     const adv_box3 box = { { -1, -1, -1 }, { 1, 1, 1 } };
-    const struct { float plane[4]; double volume; } cases[] = {
-        { { 1, 0, 0, -0.3f }, 0.7 * 4.0 },   /* x >= 0.3 */
-        { { 1, 1, 1, 0 }, 4.0 },             /* through the centre: half, by symmetry */
+    const struct {
+        float plane[4];
+        double volume;
+    } cases[] = {
+        { { 1, 0, 0, -0.3f }, 0.7 * 4.0 }, /* x >= 0.3 */
+        { { 1, 1, 1, 0 }, 4.0 },           /* through the centre: half, by symmetry */
         { { 1, 2, 3, 0 }, 4.0 },
-        { { 1, 1, 1, -2 }, 1.0 / 6.0 },      /* the corner tetrahedron at (1, 1, 1) */
-        { { 0, 0, 1, 5 }, 8.0 },             /* keeps all: the box itself */
+        { { 1, 1, 1, -2 }, 1.0 / 6.0 }, /* the corner tetrahedron at (1, 1, 1) */
+        { { 0, 0, 1, 5 }, 8.0 },        /* keeps all: the box itself */
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         adv_mesh m;
@@ -413,10 +413,12 @@ static void test_halfspace(void** state)
     adv_test_log_capture();
     adv_mesh m;
     adv_test_log_clear();
-    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 0, 1 }, NULL), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 0, 1 }, NULL),
+                     ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("must be finite and non-zero"));
     adv_test_log_clear();
-    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 1, -5 }, NULL), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_solid_halfspace(&m, &box, (float[4]){ 0, 0, 1, -5 }, NULL),
+                     ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("keeps nothing"));
 }
 

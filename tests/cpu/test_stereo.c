@@ -15,10 +15,14 @@ enum { WIDTH = 1024, HEIGHT = 768 };
  * the eyes. fusion 0 means the viewer distance (orthostereo). */
 static adv_stereo_desc rig(adv_stereo_method method, double fusion)
 {
-    return (adv_stereo_desc){ .screen_width = 0.4, .screen_height = 0.3,
-                              .viewer_distance = 0.6, .iod = 0.065,
-                              .fusion_distance = fusion > 0 ? fusion : 0.6, .znear = 0.05,
-                              .zfar = 40, .method = method };
+    return (adv_stereo_desc){ .screen_width = 0.4,
+                              .screen_height = 0.3,
+                              .viewer_distance = 0.6,
+                              .iod = 0.065,
+                              .fusion_distance = fusion > 0 ? fusion : 0.6,
+                              .znear = 0.05,
+                              .zfar = 40,
+                              .method = method };
 }
 
 static adv_stereo_view eye_view(const adv_stereo_desc* d, adv_stereo_eye eye)

@@ -68,7 +68,7 @@ static tri_list shuffled(const tri_list* src, uint32_t seed)
         memcpy(l.idx + 3 * j, t, sizeof t);
     }
     for (size_t i = 0; i < l.tris; i++) {
-        uint32_t* t = l.idx + 3 * i, r = rng(&seed) % 3, a = t[0];
+        uint32_t *t = l.idx + 3 * i, r = rng(&seed) % 3, a = t[0];
         if (r == 1)
             t[0] = t[1], t[1] = t[2], t[2] = a;
         else if (r == 2)
@@ -80,8 +80,8 @@ static tri_list shuffled(const tri_list* src, uint32_t seed)
 /* An adv_mesh holding the list's triangles (positions all zero: only indices matter). */
 static void to_mesh(adv_mesh* m, const tri_list* l)
 {
-    assert_int_equal(adv_mesh_init(m, l->vertices ? l->vertices : 1, 0, l->tris, 3 * l->tris,
-                                   NULL), ADV_OK);
+    assert_int_equal(adv_mesh_init(m, l->vertices ? l->vertices : 1, 0, l->tris, 3 * l->tris, NULL),
+                     ADV_OK);
     if (l->tris) {
         adv_mesh_set_uniform_faces(m, 3);
         memcpy(m->indices, l->idx, 3 * l->tris * sizeof *l->idx);
@@ -112,17 +112,14 @@ static int tri_cmp(const void* pa, const void* pb)
     return 0;
 }
 
-static bool is_degenerate(uint32_t a, uint32_t b, uint32_t c)
-{
-    return a == b || b == c || a == c;
-}
+static bool is_degenerate(uint32_t a, uint32_t b, uint32_t c) { return a == b || b == c || a == c; }
 
 typedef struct decoded {
     tri3* tris;
-    size_t count;       /* triangles drawn */
-    size_t degenerate;  /* zero-area triangles skipped */
-    size_t segments;    /* restart-separated pieces */
-    size_t singles;     /* pieces of exactly 3 indices */
+    size_t count;      /* triangles drawn */
+    size_t degenerate; /* zero-area triangles skipped */
+    size_t segments;   /* restart-separated pieces */
+    size_t singles;    /* pieces of exactly 3 indices */
     size_t restarts;
 } decoded;
 
@@ -185,8 +182,8 @@ static void assert_same_triangles(const tri_list* l, decoded* d, const char* wha
         size_t i = 0;
         while (i < ne && i < d->count && !tri_cmp(&e[i], &d->tris[i]))
             i++;
-        fprintf(stderr, "%s: %zu triangles expected, %zu drawn; first difference at %zu\n",
-                what, ne, d->count, i);
+        fprintf(stderr, "%s: %zu triangles expected, %zu drawn; first difference at %zu\n", what,
+                ne, d->count, i);
         fail();
     }
     free(e);
@@ -407,12 +404,11 @@ static tri_list shape_torus(uint32_t rings, uint32_t sides)
 /* An icosahedron subdivided `levels` times: closed, vertices of valence 5 and 6. */
 static tri_list icosphere(int levels)
 {
-    static const uint32_t faces[20][3] = {
-        { 0, 11, 5 }, { 0, 5, 1 },  { 0, 1, 7 },  { 0, 7, 10 }, { 0, 10, 11 },
-        { 1, 5, 9 },  { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
-        { 3, 9, 4 },  { 3, 4, 2 },  { 3, 2, 6 },  { 3, 6, 8 },  { 3, 8, 9 },
-        { 4, 9, 5 },  { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },  { 9, 8, 1 }
-    };
+    static const uint32_t faces[20][3] = { { 0, 11, 5 },  { 0, 5, 1 },  { 0, 1, 7 },  { 0, 7, 10 },
+                                           { 0, 10, 11 }, { 1, 5, 9 },  { 5, 11, 4 }, { 11, 10, 2 },
+                                           { 10, 7, 6 },  { 7, 1, 8 },  { 3, 9, 4 },  { 3, 4, 2 },
+                                           { 3, 2, 6 },   { 3, 6, 8 },  { 3, 8, 9 },  { 4, 9, 5 },
+                                           { 2, 4, 11 },  { 6, 2, 10 }, { 8, 6, 7 },  { 9, 8, 1 } };
     tri_list l = { 0 };
     for (int f = 0; f < 20; f++)
         push_tri(&l, faces[f][0], faces[f][1], faces[f][2]);
@@ -518,9 +514,9 @@ static void test_non_manifold_and_inconsistent(void** st)
     push_tri(&l, 0, 1, 5); /* fourth, wound like the first */
     push_tri(&l, 2, 1, 6);
     push_tri(&l, 7, 8, 9);
-    push_tri(&l, 7, 8, 9); /* duplicate */
-    push_tri(&l, 9, 8, 7); /* flipped twin */
-    push_tri(&l, 9, 10, 11); /* bowtie at vertex 9 */
+    push_tri(&l, 7, 8, 9);    /* duplicate */
+    push_tri(&l, 9, 8, 7);    /* flipped twin */
+    push_tri(&l, 9, 10, 11);  /* bowtie at vertex 9 */
     push_tri(&l, 12, 13, 14); /* isolated */
     check_all(&l, "non-manifold");
     free_list(&l);
@@ -596,8 +592,7 @@ static void test_random_soups(void** st)
     (void)st;
     const struct {
         uint32_t vertices, tris, seed;
-    } soups[] = { { 6, 40, 1 }, { 12, 200, 2 }, { 40, 600, 3 }, { 300, 2000, 4 },
-                  { 4, 30, 5 } };
+    } soups[] = { { 6, 40, 1 }, { 12, 200, 2 }, { 40, 600, 3 }, { 300, 2000, 4 }, { 4, 30, 5 } };
     for (size_t i = 0; i < sizeof soups / sizeof *soups; i++) {
         tri_list l = { 0 };
         uint32_t s = 0x1234567u + soups[i].seed * 7919u;
@@ -744,12 +739,12 @@ static void test_holed_grids(void** st)
             assert_same_triangles(&g, &d, "the rows of figure 10");
             assert_int_equal(nr, g.tris + 3 * d.segments - 1);
             free(d.tris);
-            check_strips(&g, what); /* every mode, shuffled too: exactly the grid */
+            check_strips(&g, what);       /* every mode, shuffled too: exactly the grid */
             for (int m = 0; m < 2; m++) { /* restarts, with and without swaps */
                 adv_strips_stats s = check_strips_mode(&g, &strip_modes[m], what);
                 if (s.indices > nr)
-                    fprintf(stderr, "%s, mode %d: %zu indices, the rows %zu\n", what, m,
-                            s.indices, nr);
+                    fprintf(stderr, "%s, mode %d: %zu indices, the rows %zu\n", what, m, s.indices,
+                            nr);
                 assert_true(s.indices <= nr);
                 tri_list sh = shuffled(&g, 99);
                 s = check_strips_mode(&sh, &strip_modes[m], what);
@@ -820,7 +815,7 @@ static void test_fans_cone_and_polygon(void** st)
     adv_mesh m;
     polygon_mesh(&m, sizes, N + 1, idx, N + 1);
     adv_fans_stats s = check_fans_mesh(&m, "cone");
-    assert_int_equal(s.fans, 2);          /* the ring around the apex and the base */
+    assert_int_equal(s.fans, 2); /* the ring around the apex and the base */
     assert_int_equal(s.indices, (N + 2) + 1 + N);
     assert_int_equal(s.triangles, N + N - 2);
     assert_int_equal(s.singletons, 0);
@@ -843,9 +838,8 @@ static void test_fans_polygons(void** st)
     (void)st;
     /* quads of a grid, a pentagon with a repeated vertex (two degenerate fan triangles
      * dropped, the fan split), a triangle */
-    uint32_t idx[] = { 0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 4, 5, 9, 8,
-                       10, 11, 11, 12, 13, 10, 12, 14,
-                       20, 21, 22 };
+    uint32_t idx[] = { 0, 1, 5,  4,  1,  2,  6,  5,  2,  3,  7,  6,  4, 5,
+                       9, 8, 10, 11, 11, 12, 13, 10, 12, 14, 20, 21, 22 };
     uint32_t sizes[] = { 4, 4, 4, 4, 5, 3, 3 };
     adv_mesh m;
     polygon_mesh(&m, sizes, 7, idx, 23);
@@ -932,8 +926,8 @@ static void test_bounds(void** st)
     assert_int_equal(adv_strips_bound(10, NULL), 40);
     assert_int_equal(adv_strips_bound(10, &(adv_strips_desc){ .join = ADV_STRIPS_JOIN_RESTART }),
                      40);
-    assert_int_equal(
-        adv_strips_bound(10, &(adv_strips_desc){ .join = ADV_STRIPS_JOIN_DEGENERATE }), 60);
+    assert_int_equal(adv_strips_bound(10, &(adv_strips_desc){ .join = ADV_STRIPS_JOIN_DEGENERATE }),
+                     60);
     assert_int_equal(adv_fans_bound(10, NULL), 40);
 }
 
@@ -948,8 +942,8 @@ static void test_allocator(void** st)
     assert_non_null(dst);
     adv_test_counting c = { 0 };
     adv_allocator a = adv_test_counting_allocator(&c);
-    assert_int_equal(adv_strips_build(dst, cap, &m, &(adv_strips_desc){ .allocator = &a }, &n,
-                                      NULL), ADV_OK);
+    assert_int_equal(
+        adv_strips_build(dst, cap, &m, &(adv_strips_desc){ .allocator = &a }, &n, NULL), ADV_OK);
     assert_true(c.allocs > 0);
     assert_int_equal(c.allocs, c.frees);
     c = (adv_test_counting){ 0 };
@@ -981,8 +975,8 @@ static void test_out_of_memory(void** st)
         adv_allocator a = adv_test_failing_allocator(&f);
         adv_test_log_clear();
         n = 1;
-        adv_result r = adv_strips_build(dst, cap, &m, &(adv_strips_desc){ .allocator = &a }, &n,
-                                        NULL);
+        adv_result r =
+            adv_strips_build(dst, cap, &m, &(adv_strips_desc){ .allocator = &a }, &n, NULL);
         assert_int_equal(f.live, 0);
         if (r == ADV_OK) {
             ok_at = budget;
@@ -996,8 +990,7 @@ static void test_out_of_memory(void** st)
     for (int budget = 0; budget < 10; budget++) {
         adv_test_failing f = { .budget = budget };
         adv_allocator a = adv_test_failing_allocator(&f);
-        adv_result r = adv_fans_build(dst, cap, &m, &(adv_fans_desc){ .allocator = &a }, &n,
-                                      NULL);
+        adv_result r = adv_fans_build(dst, cap, &m, &(adv_fans_desc){ .allocator = &a }, &n, NULL);
         assert_int_equal(f.live, 0);
         assert_true(r == ADV_OK || r == ADV_ERR_OUT_OF_MEMORY);
         if (r == ADV_OK)

@@ -27,10 +27,7 @@ static void tri_normal(double out[3], const float* a, const float* b, const floa
     out[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-static double norm(const double v[3])
-{
-    return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
+static double norm(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 static double angle_between(const double a[3], const double b[3])
 {
@@ -194,9 +191,9 @@ static void test_split_mesh(void** state)
 {
     (void)state;
     /* A triangle, the lifted quad, a convex hexagon (a fan), sharing vertex 1. */
-    const float pos[] = { 0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 1, 0, 0.5f, -1, 0, 3, 0, 0,
-                          2.5f, 0.866f, 0, 1.5f, 0.866f, 0, 1.5f, -0.866f, 0, 2.5f, -0.866f, 0,
-                          9, 9, 9 };
+    const float pos[] = { 0,      0,    0,    1,       0, 0,    1,       1,    1,      0, 1,
+                          0,      0.5f, -1,   0,       3, 0,    0,       2.5f, 0.866f, 0, 1.5f,
+                          0.866f, 0,    1.5f, -0.866f, 0, 2.5f, -0.866f, 0,    9,      9, 9 };
     const uint32_t idx[] = { 0, 4, 1, 0, 1, 2, 3, 5, 6, 7, 1, 8, 9 };
     const uint32_t off[] = { 0, 3, 7, 13 };
     adv_mesh m;
@@ -247,14 +244,14 @@ static const adv_sphere_base bases[3] = { ADV_SPHERE_ICOSAHEDRON, ADV_SPHERE_OCT
 
 static size_t expected_vertices(adv_sphere_base b, size_t n)
 {
-    return b == ADV_SPHERE_ICOSAHEDRON ? 10 * n * n + 2
+    return b == ADV_SPHERE_ICOSAHEDRON  ? 10 * n * n + 2
            : b == ADV_SPHERE_OCTAHEDRON ? 4 * n * n + 2
                                         : 8 * n * n - 4 * n + 2;
 }
 
 static size_t expected_triangles(adv_sphere_base b, size_t n)
 {
-    return b == ADV_SPHERE_ICOSAHEDRON ? 20 * n * n
+    return b == ADV_SPHERE_ICOSAHEDRON  ? 20 * n * n
            : b == ADV_SPHERE_OCTAHEDRON ? 8 * n * n
                                         : 16 * n * n - 8 * n;
 }
@@ -393,8 +390,10 @@ static void test_sphere_strips(void** state)
             assert_non_null(pos);
             assert_non_null(idx);
             assert_non_null(strip_tris);
-            adv_shape_buffers dst = { .positions = pos, .vertex_capacity = bound.vertices,
-                                      .indices = idx, .index_capacity = bound.indices };
+            adv_shape_buffers dst = { .positions = pos,
+                                      .vertex_capacity = bound.vertices,
+                                      .indices = idx,
+                                      .index_capacity = bound.indices };
             adv_shape_counts got = adv_sphere_subdivided_strips_build(&dst, &d);
             assert_int_equal(got.vertices, bound.vertices);
             assert_int_equal(got.indices, bound.indices);
@@ -439,8 +438,10 @@ static void test_sphere_area_ratio(void** state)
         double ratio[3];
         for (int b = 0; b < 3; b++) {
             adv_mesh m;
-            assert_int_equal(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                                 .base = bases[b], .frequency = n }), ADV_OK);
+            assert_int_equal(
+                adv_sphere_subdivided_mesh(
+                    &m, &(adv_sphere_subdivided_desc){ .base = bases[b], .frequency = n }),
+                ADV_OK);
             adv_area_stats s = adv_mesh_triangle_area_stats(&m);
             assert_int_equal(s.triangles, m.face_count);
             ratio[b] = s.ratio;
@@ -462,12 +463,14 @@ static void test_sphere_area_ratio(void** state)
     }
     /* Larger n: the icosahedron stays below 2, lat-long keeps growing. */
     adv_mesh m;
-    assert_int_equal(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                         .frequency = 48 }), ADV_OK);
+    assert_int_equal(
+        adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){ .frequency = 48 }), ADV_OK);
     assert_true(adv_mesh_triangle_area_stats(&m).ratio < 2.0);
     adv_mesh_deinit(&m);
-    assert_int_equal(adv_sphere_subdivided_mesh(&m, &(adv_sphere_subdivided_desc){
-                         .base = ADV_SPHERE_LATLONG, .frequency = 48 }), ADV_OK);
+    assert_int_equal(
+        adv_sphere_subdivided_mesh(
+            &m, &(adv_sphere_subdivided_desc){ .base = ADV_SPHERE_LATLONG, .frequency = 48 }),
+        ADV_OK);
     assert_true(adv_mesh_triangle_area_stats(&m).ratio > 25.0);
     adv_mesh_deinit(&m);
 }
@@ -495,14 +498,10 @@ static void test_area_stats(void** state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_quad_angle),
-        cmocka_unit_test(test_quad_area),
-        cmocka_unit_test(test_quad_dart),
-        cmocka_unit_test(test_convex),
-        cmocka_unit_test(test_split_mesh),
-        cmocka_unit_test(test_sphere_meshes),
-        cmocka_unit_test(test_sphere_strips),
-        cmocka_unit_test(test_sphere_area_ratio),
+        cmocka_unit_test(test_quad_angle),    cmocka_unit_test(test_quad_area),
+        cmocka_unit_test(test_quad_dart),     cmocka_unit_test(test_convex),
+        cmocka_unit_test(test_split_mesh),    cmocka_unit_test(test_sphere_meshes),
+        cmocka_unit_test(test_sphere_strips), cmocka_unit_test(test_sphere_area_ratio),
         cmocka_unit_test(test_area_stats),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

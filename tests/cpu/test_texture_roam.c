@@ -80,8 +80,9 @@ static void sim_check(const sim* s)
             size_t t = (size_t)ty * s->w.width + tx;
             if (s->ix[t] != ix || s->iy[t] != iy)
                 fail_msg("window at (%lld, %lld): texel (%u, %u) holds image (%lld, %lld), "
-                         "expected (%lld, %lld)", (long long)s->w.x, (long long)s->w.y, tx, ty,
-                         (long long)s->ix[t], (long long)s->iy[t], (long long)ix, (long long)iy);
+                         "expected (%lld, %lld)",
+                         (long long)s->w.x, (long long)s->w.y, tx, ty, (long long)s->ix[t],
+                         (long long)s->iy[t], (long long)ix, (long long)iy);
         }
 }
 
@@ -160,7 +161,9 @@ static void test_move_sequences_keep_every_texel_right(void** st)
         for (int step = 0; step < 300; step++) {
             seed = seed * 1664525u + 1013904223u;
             /* Mostly small steps, some near the window size, some far jumps; either sign. */
-            int32_t range = (seed >> 28) < 10 ? 4 : (seed >> 28) < 14 ? (int32_t)s.w.width + 2 : 200;
+            int32_t range = (seed >> 28) < 10   ? 4
+                            : (seed >> 28) < 14 ? (int32_t)s.w.width + 2
+                                                : 200;
             int64_t dx = (int64_t)((seed >> 8) % (uint32_t)(2 * range + 1)) - range;
             int64_t dy = (int64_t)((seed >> 16) % (uint32_t)(2 * range + 1)) - range;
             x += dx, y += dy;

@@ -27,11 +27,11 @@ static adv_texture_tile_grid grid_of(uint32_t w, uint32_t h, uint32_t tile, bool
                                      adv_tile_edge edge)
 {
     adv_texture_tile_grid g;
-    assert_int_equal(adv_texture_tile_grid_init(&g, w, h,
-                                                &(adv_texture_tiles_desc){ .tile_width = tile,
-                                                                           .no_border = no_border,
-                                                                           .edge = edge }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_texture_tile_grid_init(
+            &g, w, h,
+            &(adv_texture_tiles_desc){ .tile_width = tile, .no_border = no_border, .edge = edge }),
+        ADV_OK);
     return g;
 }
 
@@ -66,9 +66,8 @@ static void test_bad_arguments_are_reported(void** st)
                      ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("tiles of 0x0"));
     assert_int_equal(g.columns, 0);
-    assert_int_equal(adv_texture_tile_grid_init(&g, 300, 200,
-                                                &(adv_texture_tiles_desc){ .tile_width = 8,
-                                                                           .edge = 7 }),
+    assert_int_equal(adv_texture_tile_grid_init(
+                         &g, 300, 200, &(adv_texture_tiles_desc){ .tile_width = 8, .edge = 7 }),
                      ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("edge mode 7"));
     g = grid_of(300, 200, 64, false, ADV_TILE_EDGE_CLAMP);
@@ -109,12 +108,14 @@ static void check_borders(adv_tile_edge edge, adv_pixel_type type)
                     /* Left border: the left neighbour's last interior column. */
                     float left = c > 0 ? tile_texel(&tiles[r * 5 + c - 1],
                                                     tiles[r * 5 + c - 1].width - 2, y, ch)
-                               : edge == ADV_TILE_EDGE_CLAMP ? adv_image_get(&img, 0, sp.y0 + y - 1, ch)
-                                                             : adv_image_get(&img, 299, sp.y0 + y - 1, ch);
+                                 : edge == ADV_TILE_EDGE_CLAMP
+                                     ? adv_image_get(&img, 0, sp.y0 + y - 1, ch)
+                                     : adv_image_get(&img, 299, sp.y0 + y - 1, ch);
                     assert_true(tile_texel(t, 0, y, ch) == left);
                     float right = c + 1 < g.columns ? tile_texel(&tiles[r * 5 + c + 1], 1, y, ch)
-                                : edge == ADV_TILE_EDGE_CLAMP ? adv_image_get(&img, 299, sp.y0 + y - 1, ch)
-                                                              : adv_image_get(&img, 0, sp.y0 + y - 1, ch);
+                                  : edge == ADV_TILE_EDGE_CLAMP
+                                      ? adv_image_get(&img, 299, sp.y0 + y - 1, ch)
+                                      : adv_image_get(&img, 0, sp.y0 + y - 1, ch);
                     assert_true(tile_texel(t, w + 1, y, ch) == right);
                 }
             for (uint32_t x = 0; x < w + 2; x++)
@@ -122,7 +123,8 @@ static void check_borders(adv_tile_edge edge, adv_pixel_type type)
                     /* Top border (row 0): the row above's last interior row, same columns. */
                     if (r > 0) {
                         const adv_image* up = &tiles[(r - 1) * 5 + c];
-                        assert_true(tile_texel(t, x, 0, ch) == tile_texel(up, x, up->height - 2, ch));
+                        assert_true(tile_texel(t, x, 0, ch) ==
+                                    tile_texel(up, x, up->height - 2, ch));
                     }
                     if (r + 1 < g.rows)
                         assert_true(tile_texel(t, x, h + 1, ch) ==
@@ -336,8 +338,8 @@ static void test_mesh_pieces_cover_each_point_once(void** st)
     size_t counts[20], total = 0;
     double area = 0.0;
     for (uint32_t i = 0; i < 20; i++) {
-        counts[i] = adv_texture_tile_clip_mesh(ppos + 3 * total, pst + 2 * total, cap, pos,
-                                               QUAD_ST, 4, QUAD_IDX, 6, &g, i % 5, i / 5);
+        counts[i] = adv_texture_tile_clip_mesh(ppos + 3 * total, pst + 2 * total, cap, pos, QUAD_ST,
+                                               4, QUAD_IDX, 6, &g, i % 5, i / 5);
         assert_int_equal(counts[i] % 3, 0);
         adv_st_rect r = adv_texture_tile_region(&g, i % 5, i / 5);
         for (size_t k = total; k < total + counts[i]; k++) {
@@ -364,7 +366,8 @@ static void test_mesh_pieces_cover_each_point_once(void** st)
             int hits = 0, near_edge = 0;
             for (size_t k = 0; k < total; k += 3) {
                 hits += in_triangle(pst + 2 * k, pst + 2 * k + 2, pst + 2 * k + 4, s, t, 1e-6);
-                near_edge += in_triangle(pst + 2 * k, pst + 2 * k + 2, pst + 2 * k + 4, s, t, -1e-6);
+                near_edge +=
+                    in_triangle(pst + 2 * k, pst + 2 * k + 2, pst + 2 * k + 4, s, t, -1e-6);
             }
             if (hits != near_edge)
                 continue; /* on a piece's edge */

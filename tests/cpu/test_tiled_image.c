@@ -50,7 +50,8 @@ static void write_pattern(const char* path, const adv_tiled_image_write_desc* d,
     adv_tiled_image_writer* wr;
     assert_int_equal(adv_tiled_image_writer_open(&wr, path, d), ADV_OK);
     adv_image rows;
-    assert_int_equal(adv_image_init(&rows, d->width, band, d->channels, ADV_PIXEL_U8, NULL), ADV_OK);
+    assert_int_equal(adv_image_init(&rows, d->width, band, d->channels, ADV_PIXEL_U8, NULL),
+                     ADV_OK);
     for (uint32_t y = 0; y < d->height; y += band) {
         adv_image part = rows;
         part.height = d->height - y < band ? d->height - y : band;
@@ -79,8 +80,9 @@ static void fill_file(const char* path, const adv_tiled_image_write_desc* d)
 static void read_and_check(adv_tiled_image* t, uint64_t x, uint64_t y, uint32_t w, uint32_t h)
 {
     adv_image img;
-    assert_int_equal(adv_image_init(&img, w, h, adv_tiled_image_get_info(t)->channels,
-                                    ADV_PIXEL_U8, NULL), ADV_OK);
+    assert_int_equal(
+        adv_image_init(&img, w, h, adv_tiled_image_get_info(t)->channels, ADV_PIXEL_U8, NULL),
+        ADV_OK);
     assert_int_equal(adv_tiled_image_read_rect(t, &img, x, y), ADV_OK);
     assert_pattern(&img, x, y);
     adv_image_deinit(&img);
@@ -95,30 +97,34 @@ static void test_round_trip_reads_only_covered_tiles(void** st)
     snprintf(path, sizeof path, "%s/p.tif", dir);
     /* 5 x 4 tiles, the last column 44 texels of 64, the last row 8; bands of 37 rows cross
      * the rows of tiles; 3 threads. */
-    write_pattern(path, &(adv_tiled_image_write_desc){ .width = 300, .height = 200, .channels = 3,
-                                                       .tile_size = 64, .threads = 3 }, 37);
+    write_pattern(path,
+                  &(adv_tiled_image_write_desc){
+                      .width = 300, .height = 200, .channels = 3, .tile_size = 64, .threads = 3 },
+                  37);
     assert_int_equal(adv_test_count_entries(dir), 1); /* no temporary left */
     adv_test_counting n = { 0 };
     adv_allocator a = adv_test_counting_allocator(&n);
     adv_tiled_image* t;
     adv_test_log_clear();
-    assert_int_equal(adv_tiled_image_open(&t, path, &(adv_tiled_image_read_desc){
-                         .cache_tiles = 4, .allocator = &a }), ADV_OK);
+    assert_int_equal(
+        adv_tiled_image_open(&t, path,
+                             &(adv_tiled_image_read_desc){ .cache_tiles = 4, .allocator = &a }),
+        ADV_OK);
     assert_false(adv_test_log_contains("libtiff")); /* not even a warning for our own file */
     const adv_tiled_image_info* info = adv_tiled_image_get_info(t);
     assert_true(info->width == 300 && info->height == 200 && info->channels == 3 &&
                 info->tile_size == 64 && info->columns == 5 && info->rows == 4 &&
                 info->compression == COMPRESSION_ADOBE_DEFLATE && !info->bigtiff);
     assert_int_equal(adv_tiled_image_get_stats(t).tiles_decoded, 0); /* open reads no tile */
-    read_and_check(t, 70, 70, 10, 10);          /* inside tile (1, 1) */
+    read_and_check(t, 70, 70, 10, 10);                               /* inside tile (1, 1) */
     assert_int_equal(adv_tiled_image_get_stats(t).tiles_decoded, 1);
-    read_and_check(t, 60, 60, 10, 10);          /* across a corner: 3 new tiles, 1 cached */
+    read_and_check(t, 60, 60, 10, 10); /* across a corner: 3 new tiles, 1 cached */
     adv_tiled_image_stats s = adv_tiled_image_get_stats(t);
     assert_int_equal(s.tiles_decoded, 4);
     assert_int_equal(s.cache_hits, 1);
-    read_and_check(t, 250, 190, 50, 10);        /* 4 tiles, with the narrow corner one */
+    read_and_check(t, 250, 190, 50, 10); /* 4 tiles, with the narrow corner one */
     assert_int_equal(adv_tiled_image_get_stats(t).tiles_decoded, 8);
-    read_and_check(t, 0, 0, 300, 200);          /* everything, through a 4-tile cache */
+    read_and_check(t, 0, 0, 300, 200); /* everything, through a 4-tile cache */
     adv_tiled_image_stats all = adv_tiled_image_get_stats(t);
     /* Each of the 20 tiles asked for once; at most 4 of them could still be cached. */
     assert_int_equal(all.tiles_decoded + all.cache_hits - s.cache_hits - 8, 20);
@@ -142,8 +148,10 @@ static void test_libtiff_reads_the_file(void** st)
     char* dir = adv_test_fresh_dir("tiled_image", "libtiff");
     char path[4096];
     snprintf(path, sizeof path, "%s/ga.tif", dir);
-    write_pattern(path, &(adv_tiled_image_write_desc){ .width = 50, .height = 20, .channels = 2,
-                                                       .tile_size = 16, .threads = 2 }, 7);
+    write_pattern(path,
+                  &(adv_tiled_image_write_desc){
+                      .width = 50, .height = 20, .channels = 2, .tile_size = 16, .threads = 2 },
+                  7);
     TIFF* tif = TIFFOpen(path, "r");
     assert_non_null(tif);
     uint32_t w = 0, h = 0, tw = 0, th = 0;
@@ -158,9 +166,8 @@ static void test_libtiff_reads_the_file(void** st)
     TIFFGetField(tif, TIFFTAG_PHOTOMETRIC, &photo);
     TIFFGetField(tif, TIFFTAG_EXTRASAMPLES, &extra_count, &extra);
     assert_true(TIFFIsTiled(tif) && w == 50 && h == 20 && tw == 16 && th == 16 && spp == 2 &&
-                bits == 8 && comp == COMPRESSION_ADOBE_DEFLATE &&
-                photo == PHOTOMETRIC_MINISBLACK && extra_count == 1 &&
-                extra[0] == EXTRASAMPLE_UNASSALPHA);
+                bits == 8 && comp == COMPRESSION_ADOBE_DEFLATE && photo == PHOTOMETRIC_MINISBLACK &&
+                extra_count == 1 && extra[0] == EXTRASAMPLE_UNASSALPHA);
     assert_int_equal(TIFFNumberOfTiles(tif), 4 * 2);
     uint8_t buf[16 * 16 * 2];
     /* Tile (3, 1): texels (48..49, 16..19), the rest of it zero. */
@@ -170,7 +177,8 @@ static void test_libtiff_reads_the_file(void** st)
         for (uint32_t x = 0; x < 16; x++)
             for (uint32_t c = 0; c < 2; c++) {
                 bool inside = x < 2 && y < 4;
-                assert_int_equal(buf[(y * 16 + x) * 2 + c], inside ? pattern(48 + x, 16 + y, c) : 0);
+                assert_int_equal(buf[(y * 16 + x) * 2 + c],
+                                 inside ? pattern(48 + x, 16 + y, c) : 0);
             }
     TIFFClose(tif);
     free(dir);
@@ -187,8 +195,9 @@ static void test_same_bytes_whatever_the_threads(void** st)
 {
     (void)st;
     char* dir = adv_test_fresh_dir("tiled_image", "threads");
-    const adv_tiled_image_write_desc base = { .width = 333, .height = 170, .channels = 4,
-                                              .tile_size = 32 };
+    const adv_tiled_image_write_desc base = {
+        .width = 333, .height = 170, .channels = 4, .tile_size = 32
+    };
     char path[4096];
     snprintf(path, sizeof path, "%s/ref.tif", dir);
     adv_tiled_image_write_desc d = base;
@@ -196,9 +205,13 @@ static void test_same_bytes_whatever_the_threads(void** st)
     write_pattern(path, &d, 170);
     size_t ref_size;
     uint8_t* ref = file_bytes(path, &ref_size);
-    struct { uint32_t threads, band; size_t buffer; bool fill; } runs[] = {
-        { 2, 1, 0, false }, { 4, 31, 0, false }, { 7, 64, 40000, false }, /* one strip */
-        { 3, 170, 0, false }, { 1, 0, 0, true }, { 5, 0, 0, true },
+    struct {
+        uint32_t threads, band;
+        size_t buffer;
+        bool fill;
+    } runs[] = {
+        { 2, 1, 0, false },   { 4, 31, 0, false }, { 7, 64, 40000, false }, /* one strip */
+        { 3, 170, 0, false }, { 1, 0, 0, true },   { 5, 0, 0, true },
     };
     for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
         d = base;
@@ -227,10 +240,11 @@ static void test_bigtiff(void** st)
     char path[4096], classic[4096];
     snprintf(path, sizeof path, "%s/big.tif", dir);
     snprintf(classic, sizeof classic, "%s/classic.tif", dir);
-    fill_file(path, &(adv_tiled_image_write_desc){ .width = 70, .height = 33, .channels = 1,
-                                                   .tile_size = 16, .bigtiff = true });
-    fill_file(classic, &(adv_tiled_image_write_desc){ .width = 70, .height = 33, .channels = 1,
-                                                      .tile_size = 16 });
+    fill_file(path,
+              &(adv_tiled_image_write_desc){
+                  .width = 70, .height = 33, .channels = 1, .tile_size = 16, .bigtiff = true });
+    fill_file(classic, &(adv_tiled_image_write_desc){
+                           .width = 70, .height = 33, .channels = 1, .tile_size = 16 });
     size_t n, m;
     uint8_t* b = file_bytes(path, &n);
     uint8_t* c = file_bytes(classic, &m);
@@ -258,7 +272,8 @@ static void test_corpus_valid_files(void** st)
         { "valid_rgb_40x24_t16", 40, 24, 3, COMPRESSION_ADOBE_DEFLATE, false },
         { "valid_grey_9x9_t16", 9, 9, 1, COMPRESSION_ADOBE_DEFLATE, false },
         /* big-endian BigTIFF, RGBA, horizontal differencing, the tiles stored in reverse */
-        { "valid_rgba_40x24_t16_bigtiff_msb_predictor", 40, 24, 4, COMPRESSION_ADOBE_DEFLATE, true },
+        { "valid_rgba_40x24_t16_bigtiff_msb_predictor", 40, 24, 4, COMPRESSION_ADOBE_DEFLATE,
+          true },
         { "valid_grey_alpha_40x24_t16_none", 40, 24, 2, COMPRESSION_NONE, false },
         { "valid_rgb_40x24_t16_packbits", 40, 24, 3, COMPRESSION_PACKBITS, false },
     };
@@ -309,12 +324,16 @@ static const bad_case bad_cases[] = {
     { "bad_truncated_file", ADV_ERR_FORMAT, "Can not read TIFF directory count" },
     { "bad_directory_past_end", ADV_ERR_FORMAT, "Can not read TIFF directory count" },
     { "bad_directory_offset_overflow", ADV_ERR_FORMAT, "Seek error accessing TIFF directory" },
-    { "bad_tile_offsets_past_end", ADV_ERR_FORMAT, "the tile offsets (TileOffsets, TileByteCounts) cannot be read" },
-    { "bad_tile_overlap", ADV_ERR_FORMAT, "tile 2 (column 2, row 0): bytes [756, +449) overlaps tile 1 (column 1, row 0)" },
+    { "bad_tile_offsets_past_end", ADV_ERR_FORMAT,
+      "the tile offsets (TileOffsets, TileByteCounts) cannot be read" },
+    { "bad_tile_overlap", ADV_ERR_FORMAT,
+      "tile 2 (column 2, row 0): bytes [756, +449) overlaps tile 1 (column 1, row 0)" },
     { "bad_tile_missing", ADV_ERR_FORMAT, "tile 3 (column 0, row 1): bytes [1951, +0) is missing" },
-    { "bad_tile_into_directory", ADV_ERR_FORMAT, "tile 5 (column 2, row 1): bytes [2773, +328) overlaps the image directory" },
+    { "bad_tile_into_directory", ADV_ERR_FORMAT,
+      "tile 5 (column 2, row 1): bytes [2773, +328) overlaps the image directory" },
     { "bad_tile_past_end", ADV_ERR_FORMAT, "runs past the end of the file (truncated?)" },
-    { "bad_tile_offset_overflow", ADV_ERR_FORMAT, "bytes [18446744073709551612, +418) runs past the end" },
+    { "bad_tile_offset_overflow", ADV_ERR_FORMAT,
+      "bytes [18446744073709551612, +418) runs past the end" },
     { "bad_tile_over_header", ADV_ERR_FORMAT, "bytes [4, +747) overlaps the TIFF header" },
     { "bad_tile_ratio", ADV_ERR_FORMAT, "is too small for its texels" },
     { "bad_tile_bound", ADV_ERR_FORMAT, "is larger than zlib's bound for its texels" },
@@ -328,8 +347,9 @@ static const bad_case bad_tiles[] = {
     { "bad_tile_long", ADV_ERR_FORMAT, "the stream does not end after the tile's texels" },
     { "bad_tile_trailing", ADV_ERR_FORMAT, "bytes left after the end of the zlib stream" },
     { "bad_tile_truncated_stream", ADV_ERR_FORMAT, "truncated zlib stream" },
-    { "bad_tile_packbits", ADV_ERR_FORMAT, "tile 0 (column 0, row 0): bad PackBits data: "
-                                           "PackBitsDecode: Not enough data" },
+    { "bad_tile_packbits", ADV_ERR_FORMAT,
+      "tile 0 (column 0, row 0): bad PackBits data: "
+      "PackBitsDecode: Not enough data" },
 };
 
 static const char* corpus_path(const char* file)
@@ -470,7 +490,8 @@ static void test_libtiff_warnings_are_logged(void** st)
     adv_tiled_image* t;
     adv_test_log_clear();
     assert_int_equal(adv_tiled_image_open(&t, path, NULL), ADV_ERR_FORMAT);
-    assert_true(adv_test_log_contains("bad_tile_size.tif: libtiff warning: Nonstandard tile width 8"));
+    assert_true(
+        adv_test_log_contains("bad_tile_size.tif: libtiff warning: Nonstandard tile width 8"));
     adv_test_log_clear();
     assert_int_equal(adv_tiled_image_open(&t, path, &(adv_tiled_image_read_desc){ .probe = true }),
                      ADV_ERR_FORMAT);
@@ -494,16 +515,24 @@ static void test_writer_misuse_publishes_nothing(void** st)
     snprintf(path, sizeof path, "%s/w.tif", dir);
     adv_tiled_image_writer* w = NULL;
     adv_test_log_clear();
-    assert_int_equal(adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-                         .width = 10, .height = 10, .channels = 0 }), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_tiled_image_writer_open(
+            &w, path, &(adv_tiled_image_write_desc){ .width = 10, .height = 10, .channels = 0 }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("w.tif: channels (SamplesPerPixel) 0 out of range"));
     assert_null(w);
-    assert_int_equal(adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-                         .width = 10, .height = 10, .channels = 1, .tile_size = 24 }),
+    assert_int_equal(adv_tiled_image_writer_open(
+                         &w, path,
+                         &(adv_tiled_image_write_desc){
+                             .width = 10, .height = 10, .channels = 1, .tile_size = 24 }),
                      ADV_ERR_INVALID_ARGUMENT);
-    assert_true(adv_test_log_contains("tile size (TileWidth) 24 out of range 16..4096, a multiple of 16"));
-    assert_int_equal(adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-                         .width = 20, .height = 10, .channels = 1, .tile_size = 16 }), ADV_OK);
+    assert_true(
+        adv_test_log_contains("tile size (TileWidth) 24 out of range 16..4096, a multiple of 16"));
+    assert_int_equal(adv_tiled_image_writer_open(
+                         &w, path,
+                         &(adv_tiled_image_write_desc){
+                             .width = 20, .height = 10, .channels = 1, .tile_size = 16 }),
+                     ADV_OK);
     adv_image wrong;
     assert_int_equal(adv_image_init(&wrong, 19, 10, 1, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_test_log_clear();
@@ -517,12 +546,18 @@ static void test_writer_misuse_publishes_nothing(void** st)
     adv_image_deinit(&wrong);
     /* A fill that fails at one tile stops the writer; its abort leaves nothing. */
     for (uint32_t threads = 1; threads <= 3; threads += 2) {
-        assert_int_equal(adv_tiled_image_writer_open(&w, path, &(adv_tiled_image_write_desc){
-                             .width = 100, .height = 40, .channels = 3, .tile_size = 16,
-                             .threads = threads }), ADV_OK);
+        assert_int_equal(
+            adv_tiled_image_writer_open(&w, path,
+                                        &(adv_tiled_image_write_desc){ .width = 100,
+                                                                       .height = 40,
+                                                                       .channels = 3,
+                                                                       .tile_size = 16,
+                                                                       .threads = threads }),
+            ADV_OK);
         adv_test_log_clear();
         assert_int_equal(adv_tiled_image_writer_fill(w, fail_at_tile_3, NULL), ADV_ERR_IO);
-        assert_true(adv_test_log_contains("w.tif: tile 3 (column 3, row 0) making its texels failed"));
+        assert_true(
+            adv_test_log_contains("w.tif: tile 3 (column 3, row 0) making its texels failed"));
         assert_int_equal(adv_test_log_error_count(), 1);
         adv_image rows;
         assert_int_equal(adv_image_init(&rows, 100, 1, 3, ADV_PIXEL_U8, NULL), ADV_OK);

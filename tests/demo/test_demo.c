@@ -15,9 +15,14 @@ static void render_and_check(const char* label, const float* params)
     adv_image img = { 0 };
     adv_run_stats stats = { 0 };
     adv_test_log_clear();
-    adv_result r = adv_demo_run(&(adv_run_desc){ .demo = demo, .width = 160, .height = 120,
-                                                 .frames = 2, .time = 0.5, .params = params,
-                                                 .out_image = &img, .stats = &stats });
+    adv_result r = adv_demo_run(&(adv_run_desc){ .demo = demo,
+                                                 .width = 160,
+                                                 .height = 120,
+                                                 .frames = 2,
+                                                 .time = 0.5,
+                                                 .params = params,
+                                                 .out_image = &img,
+                                                 .stats = &stats });
     if (r != ADV_OK)
         fail_msg("%s (%s): adv_demo_run: %s", demo->name, label, adv_result_string(r));
     char name[256];

@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NAMES 8
+#define NAMES       8
 #define MEMBERSHIPS 6
 
 static const char* const names[NAMES] = { "a", "b", "c", "d", "e", "f", "g", "h" };

@@ -28,8 +28,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         size--;
     }
     adv_mesh m;
-    adv_result r = adv_mesh_load_memory(&m, size ? data : (const uint8_t*)"", size, "fuzz",
-                                        &desc);
+    adv_result r = adv_mesh_load_memory(&m, size ? data : (const uint8_t*)"", size, "fuzz", &desc);
     if (r == ADV_OK) {
         if (adv_mesh_validate(&m, "fuzz") != ADV_OK)
             __builtin_trap(); /* a load must return a valid mesh */

@@ -60,8 +60,8 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     if (work(data, size) > MAX_WORK)
         return 0;
     adv_scene s;
-    adv_result r = adv_scene_parse(&s, (const char*)data, size,
-                                   "fuzz.json", "/nonexistent/advgl-fuzz-scene", NULL);
+    adv_result r = adv_scene_parse(&s, (const char*)data, size, "fuzz.json",
+                                   "/nonexistent/advgl-fuzz-scene", NULL);
     if (r == ADV_OK)
         check(&s);
     else if (s.primitives || s.path || s.primitive_count || s.names || s.csg)

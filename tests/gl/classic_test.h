@@ -200,9 +200,10 @@ static inline void classic_render(adv_classic* c, const adv_classic_state* state
                                   adv_color_format format, adv_image* out)
 {
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = w, .height = h,
-                                                              .color = format,
-                                                              .depth = ADV_DEPTH_NONE }),
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = w,
+                                                             .height = h,
+                                                             .color = format,
+                                                             .depth = ADV_DEPTH_NONE }),
                      ADV_OK);
     adv_gl_mesh m = { 0 };
     assert_int_equal(adv_gl_mesh_init(&m, desc), ADV_OK);
@@ -230,7 +231,9 @@ static inline adv_gl_mesh_desc fullscreen_quad(float positions[12], float texcoo
     const float t[8] = { 0, 0, 1, 0, 0, 1, 1, 1 };
     memcpy(positions, p, sizeof p);
     memcpy(texcoords, t, sizeof t);
-    return (adv_gl_mesh_desc){ .positions = positions, .texcoords = texcoords, .vertex_count = 4,
+    return (adv_gl_mesh_desc){ .positions = positions,
+                               .texcoords = texcoords,
+                               .vertex_count = 4,
                                .primitive = ADV_PRIM_TRIANGLE_STRIP };
 }
 
@@ -245,10 +248,10 @@ enum { GRID = 64 };
 #define SPHERE_R 0.9
 
 typedef struct grid_sphere {
-    int index[GRID][GRID];            /* vertex of pixel (i, j), -1 where none */
-    double eye[GRID][GRID][3];        /* exact eye-space point and unit normal */
+    int index[GRID][GRID];     /* vertex of pixel (i, j), -1 where none */
+    double eye[GRID][GRID][3]; /* exact eye-space point and unit normal */
     double normal[GRID][GRID][3];
-    double object[GRID][GRID][4];     /* exact object-space point */
+    double object[GRID][GRID][4]; /* exact object-space point */
     float* positions;
     float* normals;
     float* colors;
@@ -257,15 +260,9 @@ typedef struct grid_sphere {
     size_t vertex_count, index_count;
 } grid_sphere;
 
-static inline double grid_coord(int i)
-{
-    return (i + 0.5) / (GRID / 2.0) - 1.0;
-}
+static inline double grid_coord(int i) { return (i + 0.5) / (GRID / 2.0) - 1.0; }
 
-static inline dmat4 grid_projection(void)
-{
-    return dm_ortho(-1, 1, -1, 1, 1, 10);
-}
+static inline dmat4 grid_projection(void) { return dm_ortho(-1, 1, -1, 1, 1, 10); }
 
 /* A colour that varies over the sphere, for colour material (its eye point's function). */
 static inline void grid_color(const double e[3], double out[4])
@@ -346,10 +343,13 @@ static inline void grid_sphere_free(grid_sphere* g)
 
 static inline adv_gl_mesh_desc grid_sphere_mesh(const grid_sphere* g, bool with_colors)
 {
-    return (adv_gl_mesh_desc){ .positions = g->positions, .normals = g->normals,
+    return (adv_gl_mesh_desc){ .positions = g->positions,
+                               .normals = g->normals,
                                .colors = with_colors ? g->colors : NULL,
-                               .texcoords = g->texcoords, .vertex_count = g->vertex_count,
-                               .indices = g->indices, .index_count = g->index_count,
+                               .texcoords = g->texcoords,
+                               .vertex_count = g->vertex_count,
+                               .indices = g->indices,
+                               .index_count = g->index_count,
                                .label = "grid sphere" };
 }
 

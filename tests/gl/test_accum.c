@@ -42,7 +42,7 @@ static float rand_float(float lo, float hi)
 
 typedef struct plane {
     int w, h;
-    float* v;  /* 4 * w * h */
+    float* v; /* 4 * w * h */
 } plane;
 
 static plane plane_new(int w, int h)
@@ -52,17 +52,16 @@ static plane plane_new(int w, int h)
     return p;
 }
 
-static float* texel(const plane* p, int x, int y)
-{
-    return p->v + 4 * ((size_t)y * p->w + x);
-}
+static float* texel(const plane* p, int x, int y) { return p->v + 4 * ((size_t)y * p->w + x); }
 
 /* An RGBA32F target holding p exactly. */
 static void upload(adv_target* t, const plane* p)
 {
-    assert_int_equal(adv_target_init(t, &(adv_target_desc){ .width = p->w, .height = p->h,
-                                                             .color = ADV_COLOR_RGBA32F,
-                                                             .depth = ADV_DEPTH_NONE }), ADV_OK);
+    assert_int_equal(adv_target_init(t, &(adv_target_desc){ .width = p->w,
+                                                            .height = p->h,
+                                                            .color = ADV_COLOR_RGBA32F,
+                                                            .depth = ADV_DEPTH_NONE }),
+                     ADV_OK);
     GLint bound = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
     glBindTexture(GL_TEXTURE_2D, t->color_tex);
@@ -88,7 +87,7 @@ static plane read_plane(const adv_target* t)
 typedef enum op { OP_CLEAR, OP_LOAD, OP_ACCUM, OP_ADD, OP_MULT, OP_RETURN8, OP_RETURN32 } op;
 
 typedef struct rect {
-    int x, y, w, h;  /* the scissor box; w == 0: scissor test off */
+    int x, y, w, h; /* the scissor box; w == 0: scissor test off */
 } rect;
 
 static bool inside(rect r, int x, int y)
@@ -249,8 +248,8 @@ static op random_op(int step)
 {
     if (step == 0)
         return lcg() & 1 ? OP_CLEAR : OP_LOAD; /* the buffer starts undefined */
-    static const op table[] = { OP_CLEAR, OP_LOAD,  OP_LOAD,    OP_ACCUM,   OP_ACCUM,
-                                OP_ACCUM, OP_ADD,   OP_ADD,     OP_MULT,    OP_MULT,
+    static const op table[] = { OP_CLEAR,   OP_LOAD,    OP_LOAD,     OP_ACCUM,   OP_ACCUM,
+                                OP_ACCUM,   OP_ADD,     OP_ADD,      OP_MULT,    OP_MULT,
                                 OP_RETURN8, OP_RETURN8, OP_RETURN32, OP_RETURN32 };
     return table[lcg() % (sizeof table / sizeof table[0])];
 }
@@ -266,8 +265,7 @@ static rect random_scissor(int w, int h)
 
 static const char* op_name(op o)
 {
-    static const char* names[] = { "clear", "load", "accum", "add", "mult", "return8",
-                                   "return32" };
+    static const char* names[] = { "clear", "load", "accum", "add", "mult", "return8", "return32" };
     return names[o];
 }
 
@@ -309,8 +307,9 @@ static void step(sequence* s, op o, int seq, int k)
         src = &s->src_model[si];
     model_apply(o, changed, &s->acc_model, src, value, o == OP_CLEAR ? clear : NULL, r);
 
-    const adv_target* t = o == OP_RETURN8 ? &s->dst8 : o == OP_RETURN32 ? &s->dst32
-                                                                       : &s->accum.buffer;
+    const adv_target* t = o == OP_RETURN8    ? &s->dst8
+                          : o == OP_RETURN32 ? &s->dst32
+                                             : &s->accum.buffer;
     plane got = read_plane(t);
     if (o == OP_RETURN8) {
         int bad = compare_rgba8(&got, changed);
@@ -321,8 +320,9 @@ static void step(sequence* s, op o, int seq, int k)
         mismatch m = compare_exact(&got, changed);
         if (m.count)
             fail_msg("sequence %d op %d (%s %g, %dx%d): %d channels differ, max %u ulps "
-                     "(%g)", seq, k, op_name(o), (double)value, s->w, s->h, m.count,
-                     (unsigned)m.max_ulps, m.max_abs);
+                     "(%g)",
+                     seq, k, op_name(o), (double)value, s->w, s->h, m.count, (unsigned)m.max_ulps,
+                     m.max_abs);
     }
     free(got.v);
 }
@@ -344,8 +344,9 @@ static void test_random_sequences_match_cpu_model(void** state)
         adv_test_assert_no_gl_errors(adv_test_ctx(), "random sequence");
     }
     print_message("%d sequences x %d ops, all bit-exact: clear %d, load %d, accum %d, add %d, "
-                  "mult %d, return rgba8 %d, return rgba32f %d\n", SEQUENCES, OPS, counts[0],
-                  counts[1], counts[2], counts[3], counts[4], counts[5], counts[6]);
+                  "mult %d, return rgba8 %d, return rgba32f %d\n",
+                  SEQUENCES, OPS, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5],
+                  counts[6]);
     for (int i = 0; i < 7; i++)
         assert_true(counts[i] >= 20);
 }
@@ -381,8 +382,7 @@ static void test_thousand_accums_of_a_tenth(void** state)
         assert_true(got.v[i] == model);
         assert_true(fabsf(got.v[i] - 100.0f) < 0.01f);
     }
-    print_message("1000 x ACCUM 0.1 = %.6f (CPU float %.6f)\n", (double)got.v[0],
-                  (double)model);
+    print_message("1000 x ACCUM 0.1 = %.6f (CPU float %.6f)\n", (double)got.v[0], (double)model);
     free(got.v);
     free(white.v);
     adv_target_deinit(&src);
@@ -419,8 +419,8 @@ static void test_rgba8_source_reads_k_over_255(void** state)
          * rounded: one ulp apart at most. */
         assert_true(u <= 1);
     }
-    print_message("RGBA8 source: %d of %d channels 1 ulp from k/255, the rest exact\n",
-                  inexact, W * H * 4);
+    print_message("RGBA8 source: %d of %d channels 1 ulp from k/255, the rest exact\n", inexact,
+                  W * H * 4);
     free(got.v);
     adv_accum_deinit(&a);
     adv_target_deinit(&src);
@@ -438,8 +438,7 @@ static void test_larger_source_maps_pixel_to_texel(void** state)
     adv_target src = { 0 };
     upload(&src, &big);
     adv_accum a = { 0 };
-    assert_int_equal(adv_accum_init(&a, &(adv_accum_desc){ .width = 1021, .height = 11 }),
-                     ADV_OK);
+    assert_int_equal(adv_accum_init(&a, &(adv_accum_desc){ .width = 1021, .height = 11 }), ADV_OK);
     assert_int_equal(adv_accum_load(&a, src.color_tex, 1.0f), ADV_OK);
     plane got = read_plane(&a.buffer);
     for (int y = 0; y < got.h; y++)
@@ -464,8 +463,10 @@ static void test_return_clamps_only_fixed_point(void** state)
     adv_accum_clear(&a, (const float[4]){ -0.75f, 0.2f, 0.875f, 3.0f });
     adv_target dst8 = { 0 }, dst32 = { 0 };
     assert_int_equal(adv_target_init(&dst8, &(adv_target_desc){ .width = 5, .height = 3 }), ADV_OK);
-    assert_int_equal(adv_target_init(&dst32, &(adv_target_desc){
-        .width = 5, .height = 3, .color = ADV_COLOR_RGBA32F }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&dst32,
+                        &(adv_target_desc){ .width = 5, .height = 3, .color = ADV_COLOR_RGBA32F }),
+        ADV_OK);
     assert_int_equal(adv_accum_return(&a, dst8.fbo, 2.0f), ADV_OK);
     assert_int_equal(adv_accum_return(&a, dst32.fbo, 2.0f), ADV_OK);
     adv_image img = { 0 };
@@ -494,8 +495,10 @@ static void test_color_mask(void** state)
     adv_accum a = { 0 };
     assert_int_equal(adv_accum_init(&a, &(adv_accum_desc){ .width = 4, .height = 4 }), ADV_OK);
     adv_target dst = { 0 };
-    assert_int_equal(adv_target_init(&dst, &(adv_target_desc){
-        .width = 4, .height = 4, .color = ADV_COLOR_RGBA32F }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&dst,
+                        &(adv_target_desc){ .width = 4, .height = 4, .color = ADV_COLOR_RGBA32F }),
+        ADV_OK);
     glBindFramebuffer(GL_FRAMEBUFFER, dst.fbo);
     glClearBufferfv(GL_COLOR, 0, (const float[4]){ 9, 9, 9, 9 });
     glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
@@ -636,14 +639,16 @@ static void test_state_restored_and_overridden(void** state)
     fill(&half, (const float[4]){ 0.5f, 0.25f, 1.0f, 1.0f });
     adv_target src = { 0 }, dst = { 0 }, other = { 0 };
     upload(&src, &half);
-    assert_int_equal(adv_target_init(&dst, &(adv_target_desc){
-        .width = N, .height = N, .color = ADV_COLOR_RGBA32F }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&dst,
+                        &(adv_target_desc){ .width = N, .height = N, .color = ADV_COLOR_RGBA32F }),
+        ADV_OK);
     assert_int_equal(adv_target_init(&other, &(adv_target_desc){ .width = 8, .height = 8 }),
                      ADV_OK);
     adv_program prog = { 0 };
-    assert_int_equal(adv_program_init(&prog, &(adv_program_desc){ .vs = &dummy_vert,
-                                                               .fs = &dummy_frag }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_program_init(&prog, &(adv_program_desc){ .vs = &dummy_vert, .fs = &dummy_frag }),
+        ADV_OK);
     GLuint vao = 0, sampler = 0;
     glGenVertexArrays(1, &vao);
     glGenSamplers(1, &sampler);
@@ -654,15 +659,15 @@ static void test_state_restored_and_overridden(void** state)
     snapshot(&before);
     adv_accum_clear(&a, (const float[4]){ 1, 1, 1, 1 });
     assert_state_unchanged(&before, "clear");
-    assert_int_equal(adv_accum_load(&a, src.color_tex, 2.0f), ADV_OK);     /* 1, .5, 2, 2 */
+    assert_int_equal(adv_accum_load(&a, src.color_tex, 2.0f), ADV_OK); /* 1, .5, 2, 2 */
     assert_state_unchanged(&before, "load");
-    assert_int_equal(adv_accum_accum(&a, src.color_tex, 4.0f), ADV_OK);    /* 3, 1.5, 6, 6 */
+    assert_int_equal(adv_accum_accum(&a, src.color_tex, 4.0f), ADV_OK); /* 3, 1.5, 6, 6 */
     assert_state_unchanged(&before, "accum");
-    assert_int_equal(adv_accum_add(&a, -1.0f), ADV_OK);                    /* 2, .5, 5, 5 */
+    assert_int_equal(adv_accum_add(&a, -1.0f), ADV_OK); /* 2, .5, 5, 5 */
     assert_state_unchanged(&before, "add");
-    assert_int_equal(adv_accum_mult(&a, -0.5f), ADV_OK);         /* -1, -.25, -2.5, -2.5 */
+    assert_int_equal(adv_accum_mult(&a, -0.5f), ADV_OK); /* -1, -.25, -2.5, -2.5 */
     assert_state_unchanged(&before, "mult");
-    assert_int_equal(adv_accum_return(&a, dst.fbo, 4.0f), ADV_OK);         /* -4, -1, -10, -10 */
+    assert_int_equal(adv_accum_return(&a, dst.fbo, 4.0f), ADV_OK); /* -4, -1, -10, -10 */
     assert_state_unchanged(&before, "return");
     reset_state();
 

@@ -11,23 +11,19 @@
 enum { N = 64 };
 
 /* The edge: white below y = SLOPE * x + OFFSET (pixel units, y up), black above. */
-#define SLOPE 0.3
+#define SLOPE  0.3
 #define OFFSET 20.3
 
 static const adv_shader_source edge_vert = {
-    "edge.vert",
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 position;\n"
-    "uniform mat4 u_proj;\n"
-    "void main() { gl_Position = u_proj * vec4(position, 1.0); }\n"
+    "edge.vert", "#version 330 core\n"
+                 "layout(location = 0) in vec3 position;\n"
+                 "uniform mat4 u_proj;\n"
+                 "void main() { gl_Position = u_proj * vec4(position, 1.0); }\n"
 };
 
-static const adv_shader_source edge_frag = {
-    "edge.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = vec4(1.0); }\n"
-};
+static const adv_shader_source edge_frag = { "edge.frag", "#version 330 core\n"
+                                                          "out vec4 frag;\n"
+                                                          "void main() { frag = vec4(1.0); }\n" };
 
 typedef struct scene {
     adv_program program;
@@ -36,23 +32,21 @@ typedef struct scene {
     int passes_drawn;
 } scene;
 
-static double edge_y(double x)
-{
-    return SLOPE * x + OFFSET;
-}
+static double edge_y(double x) { return SLOPE * x + OFFSET; }
 
 static void scene_init(scene* s)
 {
-    assert_int_equal(adv_program_init(&s->program, &(adv_program_desc){ .vs = &edge_vert,
-                                                                         .fs = &edge_frag }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_program_init(&s->program, &(adv_program_desc){ .vs = &edge_vert, .fs = &edge_frag }),
+        ADV_OK);
     s->u_proj = adv_program_uniform(&s->program, "u_proj");
     /* One triangle whose top edge is the line and whose other two edges lie far below the
      * window, so inside the window it is exactly the half-plane. */
     const float pos[] = { -64.0f, (float)edge_y(-64), 0.0f, 128.0f, (float)edge_y(128), 0.0f,
-                          32.0f, -1000.0f, 0.0f };
-    assert_int_equal(adv_gl_mesh_init(&s->half_plane, &(adv_gl_mesh_desc){
-                         .positions = pos, .vertex_count = 3 }), ADV_OK);
+                          32.0f,  -1000.0f,           0.0f };
+    assert_int_equal(adv_gl_mesh_init(&s->half_plane,
+                                      &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 3 }),
+                     ADV_OK);
     s->passes_drawn = 0;
 }
 
@@ -89,11 +83,11 @@ static double coverage(int x, int y)
 }
 
 typedef struct edge_stats {
-    int edge_pixels;     /* analytic coverage strictly between 0 and 1 */
-    int intermediate;    /* of those, values strictly between 0 and 255 */
-    int half_covered;    /* edge pixels covered 10 % to 90 % */
+    int edge_pixels;       /* analytic coverage strictly between 0 and 1 */
+    int intermediate;      /* of those, values strictly between 0 and 255 */
+    int half_covered;      /* edge pixels covered 10 % to 90 % */
     int half_intermediate; /* of those, values strictly between 0 and 255 */
-    int binary;          /* pixels anywhere that are exactly 0 or 255 */
+    int binary;            /* pixels anywhere that are exactly 0 or 255 */
     double mean_value, mean_coverage, mean_abs_error;
 } edge_stats;
 
@@ -103,17 +97,25 @@ static edge_stats render(int samples)
     scene s;
     scene_init(&s);
     adv_target frame = { 0 }, out = { 0 };
-    assert_int_equal(adv_target_init(&frame, &(adv_target_desc){ .width = N, .height = N,
-                                                                  .depth = ADV_DEPTH_NONE }),
-                     ADV_OK);
-    assert_int_equal(adv_target_init(&out, &(adv_target_desc){ .width = N, .height = N }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_target_init(&frame,
+                        &(adv_target_desc){ .width = N, .height = N, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
+    assert_int_equal(adv_target_init(&out, &(adv_target_desc){ .width = N, .height = N }), ADV_OK);
     adv_accum a = { 0 };
     assert_int_equal(adv_accum_init(&a, &(adv_accum_desc){ .width = N, .height = N }), ADV_OK);
-    assert_int_equal(adv_accum_jitter(&a, &(adv_accum_jitter_desc){
-                         .frame = &frame, .samples = samples, .projection = ADV_ACCUM_ORTHO,
-                         .left = 0, .right = N, .bottom = 0, .top = N, .znear = -1, .zfar = 1,
-                         .draw = draw, .user = &s }), ADV_OK);
+    assert_int_equal(adv_accum_jitter(&a, &(adv_accum_jitter_desc){ .frame = &frame,
+                                                                    .samples = samples,
+                                                                    .projection = ADV_ACCUM_ORTHO,
+                                                                    .left = 0,
+                                                                    .right = N,
+                                                                    .bottom = 0,
+                                                                    .top = N,
+                                                                    .znear = -1,
+                                                                    .zfar = 1,
+                                                                    .draw = draw,
+                                                                    .user = &s }),
+                     ADV_OK);
     assert_int_equal(s.passes_drawn, samples);
     assert_int_equal(adv_accum_return(&a, out.fbo, 1.0f), ADV_OK);
     adv_image img = { 0 };
@@ -162,8 +164,8 @@ static void test_sixteen_passes_match_coverage(void** state)
     for (int i = 0; i < 4; i++) {
         st[i] = render(counts[i]);
         print_message("%2d passes: %d edge pixels (%d covered 10-90 %%), %d (%d) in between, "
-                      "mean value %.4f vs coverage %.4f, mean |error| %.4f\n", counts[i],
-                      st[i].edge_pixels, st[i].half_covered, st[i].intermediate,
+                      "mean value %.4f vs coverage %.4f, mean |error| %.4f\n",
+                      counts[i], st[i].edge_pixels, st[i].half_covered, st[i].intermediate,
                       st[i].half_intermediate, st[i].mean_value, st[i].mean_coverage,
                       st[i].mean_abs_error);
     }
@@ -198,9 +200,17 @@ static void test_viewport_limits_the_passes(void** state)
     GLint vp_before[4] = { 3, 4, 5, 6 };
     glViewport(3, 4, 5, 6);
     adv_test_log_clear();
-    adv_accum_jitter_desc desc = { .frame = &frame, .samples = 7, .projection = ADV_ACCUM_ORTHO,
-                                   .left = 0, .right = N, .bottom = 0, .top = N, .znear = -1,
-                                   .zfar = 1, .draw = draw, .user = &s };
+    adv_accum_jitter_desc desc = { .frame = &frame,
+                                   .samples = 7,
+                                   .projection = ADV_ACCUM_ORTHO,
+                                   .left = 0,
+                                   .right = N,
+                                   .bottom = 0,
+                                   .top = N,
+                                   .znear = -1,
+                                   .zfar = 1,
+                                   .draw = draw,
+                                   .user = &s };
     assert_int_equal(adv_accum_jitter(&a, &desc), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("no jitter table for 7"));
     desc.samples = 4;
@@ -218,7 +228,7 @@ static void test_viewport_limits_the_passes(void** state)
     assert_int_equal(adv_target_read(&a.buffer, &img, ADV_PIXEL_F32), ADV_OK);
     const float* bottom_row = adv_image_row_f32(&img, N - 1);
     assert_true(bottom_row[4 * 31] == 0.5f);
-    assert_true(bottom_row[4 * 32] == 1.0f); /* deep inside the white half-plane */
+    assert_true(bottom_row[4 * 32] == 1.0f);                 /* deep inside the white half-plane */
     assert_true(adv_image_row_f32(&img, 0)[4 * 63] == 0.0f); /* top right: black */
     adv_image_deinit(&img);
     adv_accum_deinit(&a);
@@ -237,14 +247,22 @@ static void test_multisampled_frame_is_resolved(void** state)
     scene s;
     scene_init(&s);
     adv_target frame = { 0 };
-    assert_int_equal(adv_target_init(&frame, &(adv_target_desc){ .width = N, .height = N,
-                                                                  .samples = 4 }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&frame, &(adv_target_desc){ .width = N, .height = N, .samples = 4 }),
+        ADV_OK);
     adv_accum a = { 0 };
     assert_int_equal(adv_accum_init(&a, &(adv_accum_desc){ .width = N, .height = N }), ADV_OK);
-    assert_int_equal(adv_accum_jitter(&a, &(adv_accum_jitter_desc){
-                         .frame = &frame, .projection = ADV_ACCUM_ORTHO, .left = 0, .right = N,
-                         .bottom = 0, .top = N, .znear = -1, .zfar = 1, .draw = draw,
-                         .user = &s }), ADV_OK);
+    assert_int_equal(adv_accum_jitter(&a, &(adv_accum_jitter_desc){ .frame = &frame,
+                                                                    .projection = ADV_ACCUM_ORTHO,
+                                                                    .left = 0,
+                                                                    .right = N,
+                                                                    .bottom = 0,
+                                                                    .top = N,
+                                                                    .znear = -1,
+                                                                    .zfar = 1,
+                                                                    .draw = draw,
+                                                                    .user = &s }),
+                     ADV_OK);
     adv_image img = { 0 };
     assert_int_equal(adv_target_read(&a.buffer, &img, ADV_PIXEL_F32), ADV_OK);
     int partial = 0;

@@ -14,8 +14,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-enum { W = 256, H = 128, SUPER = 4, JITTERS = 16, TEX = 128, PER_REPEAT = 4,
-       SEGMENTS = 24 * PER_REPEAT };
+enum {
+    W = 256,
+    H = 128,
+    SUPER = 4,
+    JITTERS = 16,
+    TEX = 128,
+    PER_REPEAT = 4,
+    SEGMENTS = 24 * PER_REPEAT
+};
 
 static const float FOVY = 40.0f, NEAR_PLANE = 0.1f, FAR_PLANE = 200.0f;
 
@@ -23,8 +30,8 @@ static const float FOVY = 40.0f, NEAR_PLANE = 0.1f, FAR_PLANE = 200.0f;
 
 /* A quad filling a w x h viewport, texture coordinates 0..1: a 64 x 64 texture drawn at
  * 64 x 16 chooses image (0, 2), and every pixel centre lands on a texel centre of it. */
-static void check_drawn_image(adv_classic* c, const adv_aniso_gl* gl, const adv_ripmap* rm,
-                              int w, int h, uint32_t want_i, uint32_t want_j)
+static void check_drawn_image(adv_classic* c, const adv_aniso_gl* gl, const adv_ripmap* rm, int w,
+                              int h, uint32_t want_i, uint32_t want_j)
 {
     const float pos[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     const float st[] = { 0, 0, 1, 0, 1, 1, 0, 1 };
@@ -94,10 +101,10 @@ static void scene_init(scene* sc)
     assert_int_equal(adv_aniso_runway_texture(&img, TEX), ADV_OK);
     assert_int_equal(adv_texture_init(&sc->plain, &img, &(adv_texture_desc){ .label = "plain" }),
                      ADV_OK);
-    assert_int_equal(adv_texture_init(&sc->mipmapped, &img,
-                                      &(adv_texture_desc){ .mipmaps = true }), ADV_OK);
-    assert_int_equal(adv_texture_init(&sc->extension, &img,
-                                      &(adv_texture_desc){ .mipmaps = true }), ADV_OK);
+    assert_int_equal(adv_texture_init(&sc->mipmapped, &img, &(adv_texture_desc){ .mipmaps = true }),
+                     ADV_OK);
+    assert_int_equal(adv_texture_init(&sc->extension, &img, &(adv_texture_desc){ .mipmaps = true }),
+                     ADV_OK);
     assert_int_equal(adv_ripmap_generate(&sc->rm, &img, NULL), ADV_OK);
     assert_int_equal(adv_aniso_gl_init(&sc->set, &sc->rm), ADV_OK);
     adv_image_deinit(&img);
@@ -133,8 +140,9 @@ static void draw_runway(scene* sc, method m, const adv_target* t, mat4 proj)
     s.texture_target = ADV_TEXTURE_2D;
     glm_mat4_copy(sc->view, s.modelview);
     glm_mat4_copy(proj, s.projection);
-    s.texture = m == ISOTROPIC ? sc->mipmapped.id : m == EXTENSION ? sc->extension.id
-                                                                   : sc->plain.id;
+    s.texture = m == ISOTROPIC   ? sc->mipmapped.id
+                : m == EXTENSION ? sc->extension.id
+                                 : sc->plain.id;
     if (m == COURSE)
         assert_int_equal(adv_aniso_draw(&sc->set, &sc->classic, &s, &sc->runway, NULL), ADV_OK);
     else
@@ -159,8 +167,8 @@ static adv_image render(scene* sc, method m)
 static adv_image render_reference(scene* sc)
 {
     adv_target t;
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = W * SUPER,
-                                                             .height = H * SUPER }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&t, &(adv_target_desc){ .width = W * SUPER, .height = H * SUPER }), ADV_OK);
     size_t count = 0;
     const adv_jitter* jit = adv_jitter_table(JITTERS, &count);
     assert_int_equal(count, JITTERS);
@@ -168,9 +176,10 @@ static adv_image render_reference(scene* sc)
     assert_non_null(sum);
     for (size_t k = 0; k < count; k++) {
         mat4 proj;
-        adv_jitter_perspective(proj, NULL, FOVY, (double)W / H, NEAR_PLANE, FAR_PLANE,
-                               &(adv_jitter_desc){ .width = W * SUPER, .height = H * SUPER,
-                                                   .pixdx = jit[k].x, .pixdy = jit[k].y });
+        adv_jitter_perspective(
+            proj, NULL, FOVY, (double)W / H, NEAR_PLANE, FAR_PLANE,
+            &(adv_jitter_desc){
+                .width = W * SUPER, .height = H * SUPER, .pixdx = jit[k].x, .pixdy = jit[k].y });
         draw_runway(sc, NONE, &t, proj);
         adv_image big;
         assert_int_equal(adv_target_read(&t, &big, ADV_PIXEL_F32), ADV_OK);
@@ -240,8 +249,8 @@ static void test_runway_against_supersampled_reference(void** state)
     for (int m = 0; m < METHOD_COUNT; m++) {
         img[m] = render(&sc, (method)m);
         rms[m] = runway_rms(&img[m], &ref, &pixels);
-        print_message("%-20s RMS %.4f (%.2f/255) over %zu runway pixels\n", method_names[m],
-                      rms[m], rms[m] * 255, pixels);
+        print_message("%-20s RMS %.4f (%.2f/255) over %zu runway pixels\n", method_names[m], rms[m],
+                      rms[m] * 255, pixels);
     }
     assert_true(pixels > (size_t)W * H / 8);
     /* The course's choices: sharper across than along, more so further away. */
@@ -251,8 +260,7 @@ static void test_runway_against_supersampled_reference(void** state)
         assert_true(ch.j >= ch.i);
         max_gap = ch.j - ch.i > max_gap ? ch.j - ch.i : max_gap;
     }
-    print_message("max anisotropy available %g; largest chosen ratio 2^%u\n", (double)max,
-                  max_gap);
+    print_message("max anisotropy available %g; largest chosen ratio 2^%u\n", (double)max, max_gap);
     assert_true(max_gap >= 3);
     bool better = rms[COURSE] < rms[ISOTROPIC] && rms[COURSE] < rms[NONE];
     if (!better || getenv("ADVGL_ANISO_SAVE")) {

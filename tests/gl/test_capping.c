@@ -26,7 +26,8 @@ static const float GREEN[3] = { 0, 1, 0 }, BLUE[3] = { 0, 0, 1 }, RED[3] = { 1, 
  * ambient, diffuse and specular colours are black). */
 static adv_material flat_material(const float rgb[3])
 {
-    adv_material m = { .diffuse = { 0, 0, 0, 1 }, .ambient = { 0, 0, 0, 1 },
+    adv_material m = { .diffuse = { 0, 0, 0, 1 },
+                       .ambient = { 0, 0, 0, 1 },
                        .specular = { 0, 0, 0, 1 } };
     for (int k = 0; k < 3; k++)
         m.emission[k] = rgb[k];
@@ -38,15 +39,9 @@ static adv_material outside_mat, inside_mat, cap_mat, cavity_mat;
 
 /* ---- the camera: eye at (0, 0, 4) looking down -z ------------------------------------------ */
 
-static dmat4 view_matrix(void)
-{
-    return dm_translate(0, 0, -4);
-}
+static dmat4 view_matrix(void) { return dm_translate(0, 0, -4); }
 
-static dmat4 proj_matrix(void)
-{
-    return dm_frustum(-0.6, 0.6, -0.6, 0.6, 1.5, 10);
-}
+static dmat4 proj_matrix(void) { return dm_frustum(-0.6, 0.6, -0.6, 0.6, 1.5, 10); }
 
 /* The line of sight through window pixel (i, j)'s centre: its points on the near and far
  * planes. */
@@ -117,8 +112,9 @@ static double dist3(const double a[3], const double b[3])
 
 static adv_capping_solid solid(const adv_gl_mesh* mesh, dmat4 model, bool joins)
 {
-    adv_capping_solid s = { .mesh = mesh, .material = &outside_mat, .inner = &inside_mat,
-                            .joins_previous = joins };
+    adv_capping_solid s = {
+        .mesh = mesh, .material = &outside_mat, .inner = &inside_mat, .joins_previous = joins
+    };
     dm_to_mat4(&model, s.model);
     return s;
 }
@@ -204,8 +200,9 @@ static void assert_caps_match(const char* name, const adv_image* img, const cap_
     if (rel > area_tolerance || c->mismatched > mismatch_tolerance * c->expected) {
         adv_test_save_failure(name, img, NULL, 0);
         fail_msg("%s: cap covers %d pixels, the plane section %d (%.2f%%, tolerance %.1f%%); "
-                 "%d pixels differ", name, c->measured, c->expected, 100.0 * rel,
-                 100.0 * area_tolerance, c->mismatched);
+                 "%d pixels differ",
+                 name, c->measured, c->expected, 100.0 * rel, 100.0 * area_tolerance,
+                 c->mismatched);
     }
 }
 
@@ -260,10 +257,7 @@ static void tilted_plane(double plane[4])
     plane_through_origin(plane, sin(a) * cos(0.5), sin(a) * sin(0.5), -cos(a));
 }
 
-static bool in_unit_disc(const double p[3])
-{
-    return sqrt(dot3(p, p)) < 1.0;
-}
+static bool in_unit_disc(const double p[3]) { return sqrt(dot3(p, p)) < 1.0; }
 
 /* ---- tests ----------------------------------------------------------------------------------- */
 
@@ -404,8 +398,8 @@ static void test_no_cap_where_the_plane_misses(void** st)
         adv_image img = { 0 };
         render(&d, &img);
         int green = count_color(&img, GREEN);
-        printf("plane %d: %d cap pixels, %d outside pixels of %d\n", k,
-               count_color(&img, RED), green, silhouette);
+        printf("plane %d: %d cap pixels, %d outside pixels of %d\n", k, count_color(&img, RED),
+               green, silhouette);
         assert_int_equal(count_color(&img, RED), 0);
         assert_true(fabs((double)green - silhouette) < 0.01 * silhouette);
         adv_image_deinit(&img);
@@ -458,8 +452,8 @@ static void test_cap_hidden_by_nearer_geometry(void** st)
     clear_target();
     adv_classic_state cs;
     adv_classic_state_default(&cs);
-    dmat4 p = proj_matrix(), mv = dm_mul(dm_mul(view_matrix(), dm_translate(-2, 0, 2)),
-                                         dm_scale(2, 2, 1));
+    dmat4 p = proj_matrix(),
+          mv = dm_mul(dm_mul(view_matrix(), dm_translate(-2, 0, 2)), dm_scale(2, 2, 1));
     dm_to_mat4(&p, cs.projection);
     dm_to_mat4(&mv, cs.modelview);
     adv_gl_mesh square = { 0 };
@@ -490,10 +484,10 @@ static void test_overlapping_and_many_solids(void** st)
     double a = 20.0 * PI / 180.0, plane[4];
     plane_through_origin(plane, 0, -sin(a), -cos(a));
     const double q[3] = { 0, cos(a), -sin(a) }; /* in the plane, perpendicular to x */
-    adv_capping_solid two[2] = { solid(&sphere, dm_mul(dm_translate(-0.3, 0, 0),
-                                                       dm_scale(0.6, 0.6, 0.6)), false),
-                                 solid(&sphere, dm_mul(dm_translate(0.3, 0, 0),
-                                                       dm_scale(0.6, 0.6, 0.6)), false) };
+    adv_capping_solid two[2] = {
+        solid(&sphere, dm_mul(dm_translate(-0.3, 0, 0), dm_scale(0.6, 0.6, 0.6)), false),
+        solid(&sphere, dm_mul(dm_translate(0.3, 0, 0), dm_scale(0.6, 0.6, 0.6)), false)
+    };
     adv_capping_desc d = scene(two, 2, plane);
     adv_image img = { 0 };
     render(&d, &img);
@@ -510,8 +504,10 @@ static void test_overlapping_and_many_solids(void** st)
         double x = -1.2 + 0.6 * (k % 5), y = k < 5 ? -0.5 : 0.5;
         for (int c = 0; c < 3; c++)
             centres[k][c] = (c == 0 ? x : 0.0) + y * q[c];
-        ten[k] = solid(&sphere, dm_mul(dm_translate(centres[k][0], centres[k][1], centres[k][2]),
-                                       dm_scale(0.2, 0.2, 0.2)), false);
+        ten[k] = solid(&sphere,
+                       dm_mul(dm_translate(centres[k][0], centres[k][1], centres[k][2]),
+                              dm_scale(0.2, 0.2, 0.2)),
+                       false);
     }
     d = scene(ten, 10, plane);
     render(&d, &img);
@@ -536,12 +532,26 @@ typedef struct gl_snapshot {
 static gl_snapshot snapshot(void)
 {
     static const GLenum int_names[] = {
-        GL_CURRENT_PROGRAM, GL_VERTEX_ARRAY_BINDING, GL_ACTIVE_TEXTURE, GL_DEPTH_FUNC,
-        GL_STENCIL_FUNC, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL,
-        GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_WRITEMASK,
-        GL_STENCIL_BACK_FUNC, GL_STENCIL_BACK_REF, GL_STENCIL_BACK_VALUE_MASK,
-        GL_STENCIL_BACK_FAIL, GL_STENCIL_BACK_PASS_DEPTH_FAIL, GL_STENCIL_BACK_PASS_DEPTH_PASS,
-        GL_STENCIL_BACK_WRITEMASK, GL_DRAW_FRAMEBUFFER_BINDING, GL_CULL_FACE_MODE,
+        GL_CURRENT_PROGRAM,
+        GL_VERTEX_ARRAY_BINDING,
+        GL_ACTIVE_TEXTURE,
+        GL_DEPTH_FUNC,
+        GL_STENCIL_FUNC,
+        GL_STENCIL_REF,
+        GL_STENCIL_VALUE_MASK,
+        GL_STENCIL_FAIL,
+        GL_STENCIL_PASS_DEPTH_FAIL,
+        GL_STENCIL_PASS_DEPTH_PASS,
+        GL_STENCIL_WRITEMASK,
+        GL_STENCIL_BACK_FUNC,
+        GL_STENCIL_BACK_REF,
+        GL_STENCIL_BACK_VALUE_MASK,
+        GL_STENCIL_BACK_FAIL,
+        GL_STENCIL_BACK_PASS_DEPTH_FAIL,
+        GL_STENCIL_BACK_PASS_DEPTH_PASS,
+        GL_STENCIL_BACK_WRITEMASK,
+        GL_DRAW_FRAMEBUFFER_BINDING,
+        GL_CULL_FACE_MODE,
     };
     gl_snapshot s;
     for (int i = 0; i < 20; i++)

@@ -12,22 +12,19 @@ enum { FOG_SIZE = 64 };
  * bottom of the picture to -5 at the top. In eye space: points with z = -2 - y. */
 static const double fog_plane[4] = { 0.0, 1.0, 1.0, 2.0 }; /* y + z + 2 = 0 */
 
-static dmat4 fog_projection(void)
-{
-    return dm_frustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0);
-}
+static dmat4 fog_projection(void) { return dm_frustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0); }
 
 /* The eye point seen at pixel (i, j)'s centre on the plane. */
 static void fog_point(int i, int j, double e[3])
 {
     dmat4 inv = dm_inverse(fog_projection());
-    double ndc[4] = { (i + 0.5) / (FOG_SIZE / 2.0) - 1.0, (j + 0.5) / (FOG_SIZE / 2.0) - 1.0,
-                      -1.0, 1.0 };
+    double ndc[4] = { (i + 0.5) / (FOG_SIZE / 2.0) - 1.0, (j + 0.5) / (FOG_SIZE / 2.0) - 1.0, -1.0,
+                      1.0 };
     double d[4];
     dm_apply(&inv, ndc, d); /* a point on the ray from the eye (origin) */
     double dir[3] = { d[0] / d[3], d[1] / d[3], d[2] / d[3] };
-    double t = -fog_plane[3] / (fog_plane[0] * dir[0] + fog_plane[1] * dir[1] +
-                                fog_plane[2] * dir[2]);
+    double t =
+        -fog_plane[3] / (fog_plane[0] * dir[0] + fog_plane[1] * dir[1] + fog_plane[2] * dir[2]);
     for (int k = 0; k < 3; k++)
         e[k] = dir[k] * t;
 }
@@ -48,7 +45,7 @@ typedef struct fog_case {
 
 static double ref_fog_factor(const fog_case* fc, const double e[3])
 {
-    double z = fc->coord == ADV_FOG_COORD_EYE_Z      ? fabs(e[2])
+    double z = fc->coord == ADV_FOG_COORD_EYE_Z        ? fabs(e[2])
                : fc->coord == ADV_FOG_COORD_EYE_RADIAL ? sqrt(dot3(e, e))
                                                        : window_depth(e);
     double f = fc->mode == ADV_FOG_LINEAR ? (fc->end - z) / (fc->end - fc->start)
@@ -90,7 +87,8 @@ static void test_fog_modes_and_coordinates(void** state)
         st.fog_end = (float)fc->end;
         adv_image img = { 0 }, expected = { 0 };
         classic_render(&classic, &st,
-                       &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 4,
+                       &(adv_gl_mesh_desc){ .positions = pos,
+                                            .vertex_count = 4,
                                             .primitive = ADV_PRIM_TRIANGLE_STRIP },
                        FOG_SIZE, FOG_SIZE, ADV_COLOR_RGBA8, &img);
         assert_int_equal(adv_image_init(&expected, FOG_SIZE, FOG_SIZE, 4, ADV_PIXEL_F32, NULL),
@@ -104,8 +102,8 @@ static void test_fog_modes_and_coordinates(void** state)
                 f_lo = f < f_lo ? f : f_lo;
                 f_hi = f > f_hi ? f : f_hi;
                 for (int k = 0; k < 3; k++)
-                    adv_image_set(&expected, (uint32_t)i, FOG_SIZE - 1u - (uint32_t)j,
-                                  (uint32_t)k, (float)(f * color[k] + (1.0 - f) * fog[k]));
+                    adv_image_set(&expected, (uint32_t)i, FOG_SIZE - 1u - (uint32_t)j, (uint32_t)k,
+                                  (float)(f * color[k] + (1.0 - f) * fog[k]));
                 adv_image_set(&expected, (uint32_t)i, FOG_SIZE - 1u - (uint32_t)j, 3,
                               (float)color[3]); /* fog leaves alpha */
             }
@@ -161,10 +159,7 @@ static bool upper_half(int x, int y)
     return y >= CLIP_SIZE / 2;
 }
 
-static bool upper_right_quarter(int x, int y)
-{
-    return right_half(x, y) && upper_half(x, y);
-}
+static bool upper_right_quarter(int x, int y) { return right_half(x, y) && upper_half(x, y); }
 
 static bool right_of_quarter(int x, int y)
 {
@@ -314,12 +309,12 @@ static void test_stipple_bit_order_and_density(void** state)
     pattern[4 * 31 + 1] = 0x60;
     adv_image img = { 0 };
     render_stipple(pattern, &img);
-    const int kept[][2] = { { 0, 0 }, { 31, 1 }, { 9, 31 }, { 10, 31 },
+    const int kept[][2] = { { 0, 0 },  { 31, 1 },  { 9, 31 }, { 10, 31 },
                             { 32, 0 }, { 63, 33 }, { 41, 63 } };
     for (size_t i = 0; i < sizeof kept / sizeof kept[0]; i++)
         assert_true(px(&img, kept[i][0], kept[i][1], 3) > 0.0);
-    const int dropped[][2] = { { 1, 0 }, { 7, 0 }, { 0, 1 }, { 30, 1 }, { 8, 31 }, { 31, 0 },
-                               { 0, 31 }, { 24, 1 } };
+    const int dropped[][2] = { { 1, 0 },  { 7, 0 },  { 0, 1 },  { 30, 1 },
+                               { 8, 31 }, { 31, 0 }, { 0, 31 }, { 24, 1 } };
     for (size_t i = 0; i < sizeof dropped / sizeof dropped[0]; i++)
         assert_false(px(&img, dropped[i][0], dropped[i][1], 3) > 0.0);
     assert_int_equal(count_drawn(&img), 4 * 4);
@@ -365,8 +360,9 @@ static void test_flat_takes_last_vertex(void** state)
     const float col[] = { 1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 0, 1 };
     adv_classic_state st;
     adv_classic_state_default(&st);
-    adv_gl_mesh_desc strip = { .positions = pos, .colors = col, .vertex_count = 4,
-                               .primitive = ADV_PRIM_TRIANGLE_STRIP };
+    adv_gl_mesh_desc strip = {
+        .positions = pos, .colors = col, .vertex_count = 4, .primitive = ADV_PRIM_TRIANGLE_STRIP
+    };
     for (int flat = 0; flat < 2; flat++) {
         st.flat = flat;
         adv_image img = { 0 };
@@ -533,9 +529,9 @@ static void test_key_ignores_what_cannot_matter(void** state)
     b.two_side = b.local_viewer = b.separate_specular = b.color_material = true; /* unlit */
     b.texenv = ADV_TEXENV_ADD;                                                   /* no texture */
     b.texgen[0] = ADV_TEXGEN_SPHERE_MAP;
-    b.fog_coord = ADV_FOG_COORD_WINDOW_Z;                                        /* no fog */
-    b.alpha_func = ADV_COMPARE_LESS;                                             /* no test */
-    b.color[0] = 0.3f;                                                           /* numbers */
+    b.fog_coord = ADV_FOG_COORD_WINDOW_Z; /* no fog */
+    b.alpha_func = ADV_COMPARE_LESS;      /* no test */
+    b.color[0] = 0.3f;                    /* numbers */
     b.lights[2].enabled = true;
     assert_true(adv_classic_state_key(&b) == base);
     b = a;
@@ -630,8 +626,8 @@ static void test_everything_at_once(void** state)
     glGenTextures(1, &cube);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube);
     for (int f = 0; f < 6; f++)
-        glTexImage2D((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA32F, 1, 1, 0,
-                     GL_RGBA, GL_FLOAT, faces[f]);
+        glTexImage2D((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA32F, 1, 1, 0, GL_RGBA,
+                     GL_FLOAT, faces[f]);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
     adv_log_level level = adv_log_get_level();

@@ -9,7 +9,7 @@
 typedef struct ref_light {
     bool on;
     double ambient[4], diffuse[4], specular[4];
-    double position[4];      /* object coordinates of the light-setting modelview */
+    double position[4]; /* object coordinates of the light-setting modelview */
     double spot_direction[3];
     double spot_exponent, spot_cutoff; /* degrees; 180: no spotlight */
     double kc, kl, kq;
@@ -20,7 +20,11 @@ typedef struct ref_material {
 } ref_material;
 
 typedef enum ref_color_material {
-    REF_CM_OFF, REF_CM_AMBIENT_AND_DIFFUSE, REF_CM_AMBIENT, REF_CM_DIFFUSE, REF_CM_SPECULAR,
+    REF_CM_OFF,
+    REF_CM_AMBIENT_AND_DIFFUSE,
+    REF_CM_AMBIENT,
+    REF_CM_DIFFUSE,
+    REF_CM_SPECULAR,
     REF_CM_EMISSION
 } ref_color_material;
 
@@ -31,7 +35,7 @@ typedef struct ref_scene {
     double model_ambient[3];
     bool local_viewer, two_side, separate_specular;
     ref_color_material color_material;
-    bool flip;               /* draw the sphere's back faces (normals away from the viewer) */
+    bool flip; /* draw the sphere's back faces (normals away from the viewer) */
 } ref_scene;
 
 /* The modelviews: lights are set under `view`; the sphere is drawn under `object`. */
@@ -52,10 +56,7 @@ typedef struct ref_result {
 } ref_result;
 
 /* max(x, 0)^e with 0^0 = 1, as C's pow. */
-static double ref_pow(double x, double e)
-{
-    return pow(x > 0.0 ? x : 0.0, e);
-}
+static double ref_pow(double x, double e) { return pow(x > 0.0 ? x : 0.0, e); }
 
 /* Light the eye-space point p, unit normal n (as the mesh gives it), vertex colour col,
  * on a face that is front-facing or not. */
@@ -150,10 +151,7 @@ static ref_result ref_light_point(const ref_scene* s, const double p[3], const d
 
 /* ---- the same scene as adv_classic_state ---------------------------------------------------- */
 
-static void to_float4(float out[4], const double in[4])
-{
-    dm_float4(out, in);
-}
+static void to_float4(float out[4], const double in[4]) { dm_float4(out, in); }
 
 static adv_material to_material(const ref_material* m)
 {
@@ -219,15 +217,22 @@ static void scene_state(const ref_scene* s, adv_lighting_eval eval, adv_classic_
 /* One light of colour 0 everywhere, at (0,0,1,0); defaults otherwise. */
 static ref_light dark_light(void)
 {
-    return (ref_light){ .on = true, .ambient = { 0, 0, 0, 1 }, .diffuse = { 0, 0, 0, 1 },
-                        .specular = { 0, 0, 0, 1 }, .position = { 0, 0, 1, 0 },
-                        .spot_direction = { 0, 0, -1 }, .spot_cutoff = 180, .kc = 1 };
+    return (ref_light){ .on = true,
+                        .ambient = { 0, 0, 0, 1 },
+                        .diffuse = { 0, 0, 0, 1 },
+                        .specular = { 0, 0, 0, 1 },
+                        .position = { 0, 0, 1, 0 },
+                        .spot_direction = { 0, 0, -1 },
+                        .spot_cutoff = 180,
+                        .kc = 1 };
 }
 
 static ref_material black_material(void)
 {
-    return (ref_material){ .ambient = { 0, 0, 0, 1 }, .diffuse = { 0, 0, 0, 1 },
-                           .specular = { 0, 0, 0, 1 }, .emission = { 0, 0, 0, 1 } };
+    return (ref_material){ .ambient = { 0, 0, 0, 1 },
+                           .diffuse = { 0, 0, 0, 1 },
+                           .specular = { 0, 0, 0, 1 },
+                           .emission = { 0, 0, 0, 1 } };
 }
 
 static ref_scene base_scene(const char* name)
@@ -383,11 +388,9 @@ static int build_scenes(ref_scene* out)
     out[n++] = s;
 
     static const ref_color_material modes[] = { REF_CM_AMBIENT_AND_DIFFUSE, REF_CM_AMBIENT,
-                                                REF_CM_DIFFUSE, REF_CM_SPECULAR,
-                                                REF_CM_EMISSION };
+                                                REF_CM_DIFFUSE, REF_CM_SPECULAR, REF_CM_EMISSION };
     static const char* const mode_names[] = { "colour material ambient and diffuse",
-                                              "colour material ambient",
-                                              "colour material diffuse",
+                                              "colour material ambient", "colour material diffuse",
                                               "colour material specular",
                                               "colour material emission" };
     for (int i = 0; i < 5; i++) {
@@ -499,8 +502,8 @@ static int check_scene(const ref_scene* s, adv_lighting_eval eval, double tolera
                 *c = '_';
         adv_test_save_failure(name, &img, &expected, tolerance);
         fail_msg("%s (%s): pixel (%d, %d) differs by %.4f (> %.4f)", s->name,
-                 eval == ADV_LIGHTING_PER_VERTEX ? "per vertex" : "per fragment", worst_x,
-                 worst_y, worst, tolerance);
+                 eval == ADV_LIGHTING_PER_VERTEX ? "per vertex" : "per fragment", worst_x, worst_y,
+                 worst, tolerance);
     }
     /* Nearly every vertex is drawn, and the discontinuities excuse few pixels. */
     assert_true(compared + ambiguous > (int)(0.9 * (double)g->vertex_count));
@@ -550,8 +553,8 @@ static void test_scenes_are_not_trivial(void** state)
                     continue;
                 double col[4];
                 grid_color(g->eye[i][j], col);
-                ref_result r = ref_light_point(&scenes[s], g->eye[i][j], g->normal[i][j], col,
-                                               true);
+                ref_result r =
+                    ref_light_point(&scenes[s], g->eye[i][j], g->normal[i][j], col, true);
                 double sum = r.rgba[0] + r.rgba[1] + r.rgba[2];
                 lo = sum < lo ? sum : lo;
                 hi = sum > hi ? sum : hi;
@@ -626,7 +629,9 @@ static void render_plane(adv_lighting_eval eval, adv_image* img, dmat4* proj)
     adv_classic_state st;
     plane_state(&st, eval, proj);
     classic_render(&classic, &st,
-                   &(adv_gl_mesh_desc){ .positions = pos, .normals = nrm, .vertex_count = 4,
+                   &(adv_gl_mesh_desc){ .positions = pos,
+                                        .normals = nrm,
+                                        .vertex_count = 4,
                                         .primitive = ADV_PRIM_TRIANGLE_STRIP },
                    PLANE, PLANE, ADV_COLOR_RGBA8, img);
 }
@@ -656,8 +661,8 @@ static void test_per_fragment_on_a_coarse_plane(void** state)
         }
     adv_test_assert_images_close("classic-lighting-plane-per-fragment", &frag, &expected,
                                  2.0 / 255.0);
-    assert_true(peak > 0.9);          /* the highlight is there */
-    assert_true(vertex_miss > 0.25);  /* and Gouraud shading misses it */
+    assert_true(peak > 0.9);         /* the highlight is there */
+    assert_true(vertex_miss > 0.25); /* and Gouraud shading misses it */
     adv_image_deinit(&frag);
     adv_image_deinit(&vert);
     adv_image_deinit(&expected);
@@ -716,17 +721,16 @@ static void test_separate_specular_after_texturing(void** state)
                     if (g->index[i][j] < 0 || px(&img, i, j, 3) == 0.0)
                         continue;
                     double col[4] = { 1, 1, 1, 1 };
-                    ref_result d = ref_light_point(&diffuse_only, g->eye[i][j], g->normal[i][j],
-                                                   col, true);
-                    ref_result sp = ref_light_point(&specular_only, g->eye[i][j],
-                                                    g->normal[i][j], col, true);
+                    ref_result d =
+                        ref_light_point(&diffuse_only, g->eye[i][j], g->normal[i][j], col, true);
+                    ref_result sp =
+                        ref_light_point(&specular_only, g->eye[i][j], g->normal[i][j], col, true);
                     if (d.ambiguous || sp.ambiguous)
                         continue;
                     compared++;
                     for (int k = 0; k < 3; k++) {
-                        double want = separate
-                                          ? clampd(d.rgba[k] * texel[k] + sp.rgba[k], 0, 1)
-                                          : clampd(d.rgba[k] + sp.rgba[k], 0, 1) * texel[k];
+                        double want = separate ? clampd(d.rgba[k] * texel[k] + sp.rgba[k], 0, 1)
+                                               : clampd(d.rgba[k] + sp.rgba[k], 0, 1) * texel[k];
                         double diff = fabs(px(&img, i, j, k) - want);
                         worst = diff > worst ? diff : worst;
                     }

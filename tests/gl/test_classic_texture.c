@@ -34,7 +34,12 @@ static GLuint float_texture(GLenum target, int w, int h, int d, const float* tex
 /* ---- texture environments -------------------------------------------------------------------- */
 
 typedef enum env_base {
-    B_RGBA, B_RGB, B_ALPHA, B_LUMINANCE, B_LUMINANCE_ALPHA, B_INTENSITY
+    B_RGBA,
+    B_RGB,
+    B_ALPHA,
+    B_LUMINANCE,
+    B_LUMINANCE_ALPHA,
+    B_INTENSITY
 } env_base;
 typedef enum env_mode { M_MODULATE, M_DECAL, M_BLEND, M_REPLACE, M_ADD } env_mode;
 
@@ -111,7 +116,7 @@ static void test_texture_environments(void** state)
 {
     (void)state;
     /* 2x2 texels, one per quadrant of an 8x8 target; values that differ in every channel. */
-    const float texels[16] = { 0.2f, 0.5f, 0.9f, 0.3f, 0.8f, 0.1f, 0.4f, 0.9f,
+    const float texels[16] = { 0.2f, 0.5f, 0.9f, 0.3f, 0.8f, 0.1f,  0.4f,  0.9f,
                                0.6f, 0.7f, 0.0f, 0.0f, 1.0f, 0.35f, 0.55f, 1.0f };
     const double f[4] = { 0.6, 0.3, 0.8, 0.7 }, c[4] = { 0.2, 0.9, 0.4, 0.5 };
     GLuint tex = float_texture(GL_TEXTURE_2D, 2, 2, 1, texels);
@@ -144,8 +149,8 @@ static void test_texture_environments(void** state)
                     int q = (y / 4) * 2 + x / 4; /* texel row t = y / 4, column s = x / 4 */
                     for (int k = 0; k < 4; k++)
                         if (fabs(px(&img, x, y, k) - want[q][k]) > 1e-5)
-                            fail_msg("base %d mode %d pixel (%d, %d) channel %d: %f, want %f",
-                                     b, m, x, y, k, px(&img, x, y, k), want[q][k]);
+                            fail_msg("base %d mode %d pixel (%d, %d) channel %d: %f, want %f", b, m,
+                                     x, y, k, px(&img, x, y, k), want[q][k]);
                 }
             adv_image_deinit(&img);
             cells++;
@@ -184,12 +189,14 @@ static dmat4 plane_view(void)
     return dm_mul(dm_rotate(25.0, 0, 0, 1), dm_translate(0.3, -0.2, 1.5));
 }
 
-static const double object_planes[4][4] = {
-    { 0.8, -0.3, 0.2, 0.1 }, { 0.1, 0.9, -0.4, -0.2 }, { -0.5, 0.2, 0.7, 0.3 },
-    { 0.2, 0.3, 0.1, 2.0 } };
-static const double eye_planes[4][4] = {
-    { 0.3, 0.6, -0.2, 0.4 }, { -0.7, 0.2, 0.5, 0.1 }, { 0.2, -0.4, 0.9, -0.6 },
-    { 0.1, 0.1, 0.3, 2.5 } };
+static const double object_planes[4][4] = { { 0.8, -0.3, 0.2, 0.1 },
+                                            { 0.1, 0.9, -0.4, -0.2 },
+                                            { -0.5, 0.2, 0.7, 0.3 },
+                                            { 0.2, 0.3, 0.1, 2.0 } };
+static const double eye_planes[4][4] = { { 0.3, 0.6, -0.2, 0.4 },
+                                         { -0.7, 0.2, 0.5, 0.1 },
+                                         { 0.2, -0.4, 0.9, -0.6 },
+                                         { 0.1, 0.1, 0.3, 2.5 } };
 
 /* Texture coordinate k (0..3) that `mode` generates at pixel (i, j)'s vertex. */
 static double ref_texgen(const grid_sphere* g, int i, int j, adv_texgen_mode mode, int k)
@@ -226,8 +233,8 @@ static double ref_texgen(const grid_sphere* g, int i, int j, adv_texgen_mode mod
 
 /* The state: texgen `mode` on coordinate k; r = 1 from object-linear texgen (or q = 1 when r is
  * tested) for the texture matrix to add the offset b from; s' = a c_k + b, q' = 1. */
-static void texgen_state(adv_classic_state* st, GLuint ramp, adv_texgen_mode mode, int k,
-                         double a, double b)
+static void texgen_state(adv_classic_state* st, GLuint ramp, adv_texgen_mode mode, int k, double a,
+                         double b)
 {
     adv_classic_state_default(st);
     dmat4 proj = grid_projection(), obj = object_view(), pv = plane_view();
@@ -354,9 +361,7 @@ static void test_texcoords_and_division_by_q(void** state)
                 if (px(&img, i, j, 3) == 0.0)
                     continue;
                 double s = (i + 0.5) / GRID, t = (j + 0.5) / GRID;
-                double want = pass == 0 ? s
-                              : pass == 1 ? t
-                                          : s / (1.5 + 0.1 * g->object[i][j][0]);
+                double want = pass == 0 ? s : pass == 1 ? t : s / (1.5 + 0.1 * g->object[i][j][0]);
                 assert_true(want > 0.0 && want < 1.0);
                 if (fabs(px(&img, i, j, 0) - want) > 1.5 / RAMP)
                     fail_msg("pass %d pixel (%d, %d): s = %f, want %f", pass, i, j,
@@ -415,14 +420,14 @@ static void test_cube_map_by_normal_map(void** state)
     /* Face i (+x -x +y -y +z -z) is one colour; a quad whose normal is that axis shows it. */
     static const float colors[6][4] = { { 1, 0, 0, 1 }, { 0, 1, 0, 1 }, { 0, 0, 1, 1 },
                                         { 1, 1, 0, 1 }, { 0, 1, 1, 1 }, { 1, 0, 1, 1 } };
-    static const float axes[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 },
-                                      { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+    static const float axes[6][3] = { { 1, 0, 0 },  { -1, 0, 0 }, { 0, 1, 0 },
+                                      { 0, -1, 0 }, { 0, 0, 1 },  { 0, 0, -1 } };
     GLuint tex = 0;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
     for (int f = 0; f < 6; f++)
-        glTexImage2D((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA32F, 1, 1, 0,
-                     GL_RGBA, GL_FLOAT, colors[f]);
+        glTexImage2D((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA32F, 1, 1, 0, GL_RGBA,
+                     GL_FLOAT, colors[f]);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
@@ -452,10 +457,8 @@ static void test_cube_map_by_normal_map(void** state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_texture_environments),
-        cmocka_unit_test(test_texgen_read_back),
-        cmocka_unit_test(test_texcoords_and_division_by_q),
-        cmocka_unit_test(test_3d_texture),
+        cmocka_unit_test(test_texture_environments),        cmocka_unit_test(test_texgen_read_back),
+        cmocka_unit_test(test_texcoords_and_division_by_q), cmocka_unit_test(test_3d_texture),
         cmocka_unit_test(test_cube_map_by_normal_map),
     };
     return cmocka_run_group_tests(tests, classic_setup, classic_teardown);

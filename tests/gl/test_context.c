@@ -122,8 +122,8 @@ static void test_glfw_without_display_fails_with_reason(void** state)
     adv_test_log_capture();
     adv_test_log_clear();
     adv_context* ctx = (adv_context*)&env; /* must be reset to NULL */
-    adv_result r = adv_context_create(&ctx, &(adv_context_desc){ .platform = ADV_PLATFORM_GLFW,
-                                                           .window = true });
+    adv_result r = adv_context_create(
+        &ctx, &(adv_context_desc){ .platform = ADV_PLATFORM_GLFW, .window = true });
     assert_int_equal(r, ADV_ERR_NO_CONTEXT);
     assert_null(ctx);
     assert_int_equal(adv_test_log_error_count(), 1); /* one message listing every platform */
@@ -274,9 +274,11 @@ static void test_window_context(void** state)
     if (!(display && *display) && !(wayland && *wayland))
         fail_msg("the window case needs a display (run it under xvfb-run)");
     adv_context* win = NULL;
-    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true, .width = 64,
-                                                             .height = 48, .fixed_size = true,
-                                                             .swap_interval = -1 }),
+    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true,
+                                                                   .width = 64,
+                                                                   .height = 48,
+                                                                   .fixed_size = true,
+                                                                   .swap_interval = -1 }),
                      ADV_OK);
     assert_int_equal(adv_context_platform(win), ADV_PLATFORM_GLFW);
     assert_non_null(adv_context_window(win));
@@ -312,9 +314,11 @@ static void test_window_stereo_falls_back(void** state)
     adv_log_level level = adv_log_get_level();
     adv_log_set_level(ADV_LOG_INFO);
     adv_context* win = NULL;
-    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true, .width = 64,
-                                                             .height = 48, .stereo = true,
-                                                             .swap_interval = -1 }),
+    assert_int_equal(adv_context_create(&win, &(adv_context_desc){ .window = true,
+                                                                   .width = 64,
+                                                                   .height = 48,
+                                                                   .stereo = true,
+                                                                   .swap_interval = -1 }),
                      ADV_OK);
     assert_int_equal(adv_context_platform(win), ADV_PLATFORM_GLFW);
     GLboolean stereo = GL_TRUE;
@@ -330,8 +334,9 @@ static void test_window_stereo_falls_back(void** state)
 int main(int argc, char** argv)
 {
     if (argc == 2 && strcmp(argv[1], "window") == 0) {
-        const struct CMUnitTest window_tests[] = { cmocka_unit_test(test_window_context),
-                                                   cmocka_unit_test(test_window_stereo_falls_back) };
+        const struct CMUnitTest window_tests[] = {
+            cmocka_unit_test(test_window_context), cmocka_unit_test(test_window_stereo_falls_back)
+        };
         return cmocka_run_group_tests_name("window", window_tests, NULL, NULL);
     }
     const struct CMUnitTest tests[] = {

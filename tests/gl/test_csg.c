@@ -17,7 +17,7 @@
 #include <string.h>
 
 enum { SIZE = 256 };
-#define ID_FRACTION 0.995
+#define ID_FRACTION     0.995
 #define DEPTH_TOLERANCE 2e-3f /* window z; the meshes' facets sit inside the exact shapes */
 
 static const char* scene_path(const char* name)
@@ -37,8 +37,9 @@ static void render_scene(const adv_scene* s, const float* clip, adv_image* ids, 
     assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, clip, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
     assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
-    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
-                     ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+        ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .ids = true };
     adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s->light, sizeof v.light);
@@ -66,12 +67,14 @@ static void check_against_raycast(const adv_scene* s, const char* name)
     adv_csg_stats stats;
     render_scene(s, NULL, &ids, &depth, &stats);
     assert_int_equal(csg_raycast(s, NULL, &(csg_raycast_desc){ .width = SIZE, .height = SIZE },
-                                 &ref_ids, &ref_depth), ADV_OK);
+                                 &ref_ids, &ref_depth),
+                     ADV_OK);
     csg_raycast_score score;
     csg_raycast_compare(&ref_ids, &ref_depth, &ids, &depth, 2, DEPTH_TOLERANCE, &score);
-    printf("# %-18s considered %6zu  ids %.4f  depth %.4f  (partials %zu, trims %zu, batches %zu)\n",
-           name, score.considered, score.id_fraction, score.depth_fraction, stats.partials,
-           stats.trim_draws, stats.batches);
+    printf(
+        "# %-18s considered %6zu  ids %.4f  depth %.4f  (partials %zu, trims %zu, batches %zu)\n",
+        name, score.considered, score.id_fraction, score.depth_fraction, stats.partials,
+        stats.trim_draws, stats.batches);
     bool failed = score.id_fraction < ID_FRACTION || score.depth_fraction < ID_FRACTION;
     for (size_t i = 0; i < score.mismatch_count && failed; i++)
         printf("#   at %u,%u: expected id %ld depth %.5f, got id %ld depth %.5f\n",
@@ -97,13 +100,41 @@ static void check_scene_file(const char* file)
     adv_scene_deinit(&s);
 }
 
-static void test_cube_minus_sphere(void** state) { (void)state; check_scene_file("cube_minus_sphere.json"); }
-static void test_csg_logo(void** state) { (void)state; check_scene_file("csg_logo.json"); }
-static void test_box_minus_torus(void** state) { (void)state; check_scene_file("box_minus_torus.json"); }
-static void test_plate_16x16(void** state) { (void)state; check_scene_file("plate_16x16.json"); }
-static void test_sub300(void** state) { (void)state; check_scene_file("sub300.json"); }
-static void test_touching(void** state) { (void)state; check_scene_file("touching.json"); }
-static void test_camera_inside(void** state) { (void)state; check_scene_file("camera_inside.json"); }
+static void test_cube_minus_sphere(void** state)
+{
+    (void)state;
+    check_scene_file("cube_minus_sphere.json");
+}
+static void test_csg_logo(void** state)
+{
+    (void)state;
+    check_scene_file("csg_logo.json");
+}
+static void test_box_minus_torus(void** state)
+{
+    (void)state;
+    check_scene_file("box_minus_torus.json");
+}
+static void test_plate_16x16(void** state)
+{
+    (void)state;
+    check_scene_file("plate_16x16.json");
+}
+static void test_sub300(void** state)
+{
+    (void)state;
+    check_scene_file("sub300.json");
+}
+static void test_touching(void** state)
+{
+    (void)state;
+    check_scene_file("touching.json");
+}
+static void test_camera_inside(void** state)
+{
+    (void)state;
+    check_scene_file("camera_inside.json");
+}
 
 /* A torus declared 1-convex (wrong: it is 2-convex) still renders right: the renderer probes
  * for further layers with an occlusion query instead of trusting the number. */
@@ -147,8 +178,8 @@ static void test_union_of_products(void** state)
     assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     char* own = s.csg;
     char expr[256];
-    snprintf(expr, sizeof expr, "(%s | %s) - (%s | %s | %s)", s.names[0], s.names[1], s.names[2], s.names[3],
-             s.names[4]);
+    snprintf(expr, sizeof expr, "(%s | %s) - (%s | %s | %s)", s.names[0], s.names[1], s.names[2],
+             s.names[3], s.names[4]);
     s.csg = expr;
     check_against_raycast(&s, "union_of_products");
     s.csg = own;
@@ -166,8 +197,9 @@ static void test_comparison_can_fail(void** state)
     render_scene(&s, NULL, &ids, &depth, NULL);
     char expr[256];
     snprintf(expr, sizeof expr, "%s & %s", s.primitives[0].name, s.primitives[1].name);
-    assert_int_equal(csg_raycast(&s, expr, &(csg_raycast_desc){ .width = SIZE, .height = SIZE }, &ref_ids,
-                                 &ref_depth), ADV_OK);
+    assert_int_equal(csg_raycast(&s, expr, &(csg_raycast_desc){ .width = SIZE, .height = SIZE },
+                                 &ref_ids, &ref_depth),
+                     ADV_OK);
     csg_raycast_score score;
     csg_raycast_compare(&ref_ids, &ref_depth, &ids, &depth, 2, DEPTH_TOLERANCE, &score);
     assert_true(score.id_fraction < 0.9);
@@ -187,7 +219,8 @@ static void test_clip_cap_area(void** state)
     static const char json[] =
         "{\"camera\": {\"eye\": [0.8, 1.1, 3.6], \"center\": [0, 0, 0], \"up\": [0, 1, 0],"
         " \"fovy\": 40, \"near\": 1, \"far\": 10},"
-        " \"primitives\": [{\"name\": \"ball\", \"shape\": \"sphere\", \"slices\": 128, \"stacks\": 64}]}";
+        " \"primitives\": [{\"name\": \"ball\", \"shape\": \"sphere\", \"slices\": 128, "
+        "\"stacks\": 64}]}";
     adv_scene s;
     assert_int_equal(adv_scene_parse(&s, json, sizeof json - 1, "cap", NULL, NULL), ADV_OK);
     const float plane[4] = { -1, 0, -0.5f, 0 }; /* keeps x + z/2 <= 0 */
@@ -219,8 +252,8 @@ static void test_clip_cap_area(void** state)
 }
 
 /* One render with readbacks through a renderer using allocator a; the first failure's result. */
-static adv_result render_with(const adv_allocator* a, const adv_scene_csg* prepared, const adv_scene* s,
-                              adv_image* ids, adv_image* depth)
+static adv_result render_with(const adv_allocator* a, const adv_scene_csg* prepared,
+                              const adv_scene* s, adv_image* ids, adv_image* depth)
 {
     *ids = *depth = (adv_image){ 0 };
     adv_csg_renderer* r = NULL;
@@ -376,8 +409,15 @@ static void default_state(GLuint fbo)
     glLogicOp(GL_COPY);
     glPolygonOffset(0, 0);
     glPrimitiveRestartIndex(0);
-    const GLenum caps[] = { GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
-                            GL_DEPTH_CLAMP, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP, GL_PRIMITIVE_RESTART };
+    const GLenum caps[] = { GL_BLEND,
+                            GL_DEPTH_TEST,
+                            GL_STENCIL_TEST,
+                            GL_CULL_FACE,
+                            GL_SCISSOR_TEST,
+                            GL_DEPTH_CLAMP,
+                            GL_POLYGON_OFFSET_FILL,
+                            GL_COLOR_LOGIC_OP,
+                            GL_PRIMITIVE_RESTART };
     for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++)
         glDisable(caps[i]);
     for (GLenum i = 0; i < 8; i++)
@@ -425,8 +465,10 @@ static void caller_state(GLuint fbo, const caller_objects* o)
     glLogicOp(GL_XOR);
     glPolygonOffset(1.5f, 2.5f);
     glPrimitiveRestartIndex(7);
-    const GLenum caps[] = { GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
-                            GL_DEPTH_CLAMP, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP };
+    const GLenum caps[] = {
+        GL_BLEND,        GL_DEPTH_TEST,  GL_STENCIL_TEST,        GL_CULL_FACE,
+        GL_SCISSOR_TEST, GL_DEPTH_CLAMP, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP
+    };
     for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++)
         glEnable(caps[i]);
     glEnable(GL_CLIP_DISTANCE0);
@@ -476,7 +518,9 @@ static void render_contract(contract_run* c, const adv_scene* s, csg_pictures* o
 {
     adv_scene_csg prepared;
     assert_int_equal(adv_scene_csg_build(&prepared, s, NULL, NULL, NULL), ADV_OK);
-    adv_csg_view v = { .width = STATE_SIZE, .height = STATE_SIZE, .ids = true,
+    adv_csg_view v = { .width = STATE_SIZE,
+                       .height = STATE_SIZE,
+                       .ids = true,
                        .background = { 0.1f, 0.2f, 0.3f, 1 } };
     adv_scene_camera_matrices(&s->camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s->light, sizeof v.light);
@@ -484,8 +528,10 @@ static void render_contract(contract_run* c, const adv_scene* s, csg_pictures* o
     const adv_target_desc td = { .width = STATE_SIZE, .height = STATE_SIZE };
     default_state(0);
     assert_int_equal(adv_target_init(&single, &td), ADV_OK);
-    assert_int_equal(adv_target_init(&msaa, &(adv_target_desc){ .width = STATE_SIZE, .height = STATE_SIZE,
-                                                                 .samples = 4 }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(
+            &msaa, &(adv_target_desc){ .width = STATE_SIZE, .height = STATE_SIZE, .samples = 4 }),
+        ADV_OK);
     assert_int_equal(adv_target_init(&direct, &td), ADV_OK);
     clear_target(&single);
     clear_target(&msaa);
@@ -496,8 +542,9 @@ static void render_contract(contract_run* c, const adv_scene* s, csg_pictures* o
     assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
     leave(c, "adv_csg_renderer_create");
     enter(c, single.fbo);
-    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
-                     ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+        ADV_OK);
     leave(c, "adv_csg_renderer_set_meshes");
     enter(c, single.fbo);
     assert_int_equal(adv_csg_render(r, &prepared.partials, &v, NULL), ADV_OK);
@@ -517,7 +564,8 @@ static void render_contract(contract_run* c, const adv_scene* s, csg_pictures* o
     enter(c, direct.fbo);
     assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, NULL), ADV_OK);
     leave(c, "adv_csg_draw");
-    adv_test_assert_no_gl_errors(adv_test_ctx(), c->messy ? "csg from a caller's state" : "csg from defaults");
+    adv_test_assert_no_gl_errors(adv_test_ctx(),
+                                 c->messy ? "csg from a caller's state" : "csg from defaults");
 
     assert_int_equal(adv_target_read(&single, &out->blit, ADV_PIXEL_U8), ADV_OK);
     assert_int_equal(adv_target_read(&msaa, &out->copy, ADV_PIXEL_U8), ADV_OK);
@@ -563,11 +611,11 @@ static void test_state_contract(void** state)
     assert_int_equal(from_caller.changed, 0);
     /* The caller's state is not GL's default where a picture would show it (the negative
      * control above relies on the clear depth). */
-    static const char* const differ[] = { "GL_DEPTH_CLEAR_VALUE", "GL_STENCIL_CLEAR_VALUE",
-                                          "GL_POLYGON_MODE", "GL_STENCIL_BACK_FUNC",
-                                          "GL_CLIP_DISTANCE0", "GL_PACK_ROW_LENGTH",
-                                          "GL_PIXEL_UNPACK_BUFFER_BINDING",
-                                          "unit 1 GL_TEXTURE_BINDING_2D" };
+    static const char* const differ[] = {
+        "GL_DEPTH_CLEAR_VALUE",           "GL_STENCIL_CLEAR_VALUE",      "GL_POLYGON_MODE",
+        "GL_STENCIL_BACK_FUNC",           "GL_CLIP_DISTANCE0",           "GL_PACK_ROW_LENGTH",
+        "GL_PIXEL_UNPACK_BUFFER_BINDING", "unit 1 GL_TEXTURE_BINDING_2D"
+    };
     for (size_t i = 0; i < sizeof differ / sizeof differ[0]; i++) {
         const adv_test_gl_value* a = adv_test_gl_snapshot_find(&from_defaults.before, differ[i]);
         const adv_test_gl_value* b = adv_test_gl_snapshot_find(&from_caller.before, differ[i]);
@@ -597,14 +645,17 @@ static void test_draw_into_framebuffer(void** state)
     assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
     adv_csg_renderer* r = NULL;
     assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
-    assert_int_equal(adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
-                     ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+        ADV_OK);
     adv_csg_view v = { .width = SIZE, .height = SIZE, .background = { 0.1f, 0.2f, 0.3f, 1 } };
     adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
     memcpy(v.light, s.light, sizeof v.light);
     adv_target a, b;
-    assert_int_equal(adv_target_init(&a, &(adv_target_desc){ .width = SIZE, .height = SIZE }), ADV_OK);
-    assert_int_equal(adv_target_init(&b, &(adv_target_desc){ .width = SIZE, .height = SIZE }), ADV_OK);
+    assert_int_equal(adv_target_init(&a, &(adv_target_desc){ .width = SIZE, .height = SIZE }),
+                     ADV_OK);
+    assert_int_equal(adv_target_init(&b, &(adv_target_desc){ .width = SIZE, .height = SIZE }),
+                     ADV_OK);
     adv_target_bind(&a);
     assert_int_equal(adv_csg_render(r, &prepared.partials, &v, NULL), ADV_OK);
     adv_csg_shade(r);
@@ -701,7 +752,7 @@ int main(void)
         cmocka_unit_test(test_union_of_products),
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
-                cmocka_unit_test(test_draw_into_framebuffer),
+        cmocka_unit_test(test_draw_into_framebuffer),
         cmocka_unit_test(test_rejects_polygons),
         cmocka_unit_test(test_allocator),
         cmocka_unit_test(test_state_contract),

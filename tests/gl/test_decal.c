@@ -87,9 +87,8 @@ static int setup(void** state)
     make_rect(&f.overhang, &overhang_rect, 0, 0);
     make_rect(&f.occluder, &occluder_rect, -1, -1.0f);
     make_rect(&f.probe, &(rect){ 0, 0, N, N }, 1, 0);
-    return adv_target_init(&f.target, &(adv_target_desc){ .width = N, .height = N }) == ADV_OK
-               ? 0
-               : -1;
+    return adv_target_init(&f.target, &(adv_target_desc){ .width = N, .height = N }) == ADV_OK ? 0
+                                                                                               : -1;
 }
 
 static int teardown(void** state)
@@ -135,9 +134,8 @@ static void draw_scene(adv_decal_method method, const adv_gl_mesh* decal, uint8_
     glDepthFunc(GL_LESS);
     draw_flat(&f.occluder, occluder_rgb);
     f.decal_mesh = decal;
-    assert_int_equal(adv_decal_draw(&(adv_decal_desc){ .draw_base = draw_base,
-                                                       .draw_decals = draw_decals,
-                                                       .method = method }),
+    assert_int_equal(adv_decal_draw(&(adv_decal_desc){
+                         .draw_base = draw_base, .draw_decals = draw_decals, .method = method }),
                      ADV_OK);
 }
 
@@ -164,9 +162,9 @@ static const uint8_t* expected(const rect* d, bool clip, int x, int y)
 }
 
 typedef struct counts {
-    int decal_pixels; /* visible decal pixels by the reference */
-    int through;      /* of those, showing the base instead: z-fighting */
-    int wrong_inside; /* of those, showing anything else */
+    int decal_pixels;  /* visible decal pixels by the reference */
+    int through;       /* of those, showing the base instead: z-fighting */
+    int wrong_inside;  /* of those, showing anything else */
     int wrong_outside; /* pixels outside the visible decal that differ from the reference */
 } counts;
 
@@ -308,9 +306,10 @@ static void test_errors(void** st)
 {
     (void)st;
     adv_target colour_only = { 0 };
-    assert_int_equal(adv_target_init(&colour_only, &(adv_target_desc){ .width = 8, .height = 8,
-                                                                        .depth = ADV_DEPTH_NONE }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_target_init(&colour_only,
+                        &(adv_target_desc){ .width = 8, .height = 8, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
     adv_target_bind(&colour_only);
     f.decal_mesh = &f.decal;
     adv_decal_desc d = { .draw_base = draw_base, .draw_decals = draw_decals };

@@ -24,8 +24,12 @@ static const adv_param params[P_COUNT] = {
     [P_MODE] = { "mode", "a choice", ADV_PARAM_CHOICE, 0, 0, 2, 1, modes },
 };
 
-static const adv_demo fake = { .name = "fake", .section = "-", .title = "t", .summary = "s",
-                               .params = params, .param_count = P_COUNT };
+static const adv_demo fake = { .name = "fake",
+                               .section = "-",
+                               .title = "t",
+                               .summary = "s",
+                               .params = params,
+                               .param_count = P_COUNT };
 
 static void test_readers_return_the_declared_types(void** st)
 {
@@ -158,7 +162,8 @@ static void test_panel_returns_its_rectangle(void** st)
         if (gap == 0)
             assert_int_equal(covered, (size_t)W * H); /* no gap: they tile the output */
         else /* every pixel not covered lies in a gap: (cols-1) columns and (rows-1) rows */
-            assert_int_equal(covered, (size_t)(W - (cols - 1) * gap) * (size_t)(H - (rows - 1) * gap));
+            assert_int_equal(covered,
+                             (size_t)(W - (cols - 1) * gap) * (size_t)(H - (rows - 1) * gap));
     }
     adv_panel inset = { 10, 20, 30, 40, 0.0f };
     adv_demo_panel_set(&inset);

@@ -15,30 +15,35 @@
 
 enum { W = 128, H = 4, SAMPLES = 64 };
 
-#define EDGE_PIXEL 64.3 /* where the pinhole camera sees the edge, pixels from the left */
+#define EDGE_PIXEL 64.3      /* where the pinhole camera sees the edge, pixels from the left */
 #define DISC_10_90 0.6870488 /* 10-90 % width of an edge blurred by a unit-diameter disc */
 
 static const adv_shader_source edge_vert = {
-    "dof_edge.vert",
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 position;\n"
-    "uniform mat4 u_mvp;\n"
-    "void main() { gl_Position = u_mvp * vec4(position, 1.0); }\n"
+    "dof_edge.vert", "#version 330 core\n"
+                     "layout(location = 0) in vec3 position;\n"
+                     "uniform mat4 u_mvp;\n"
+                     "void main() { gl_Position = u_mvp * vec4(position, 1.0); }\n"
 };
 
-static const adv_shader_source edge_frag = {
-    "dof_edge.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = vec4(1.0); }\n"
-};
+static const adv_shader_source edge_frag = { "dof_edge.frag",
+                                             "#version 330 core\n"
+                                             "out vec4 frag;\n"
+                                             "void main() { frag = vec4(1.0); }\n" };
 
 /* 40 px per unit at the focal plane: c(d) = 2 A |d - F| / d * 40. */
 static adv_dof_desc camera(void)
 {
-    return (adv_dof_desc){ .projection = ADV_DOF_FRUSTUM, .left = -0.2, .right = 0.2,
-                           .bottom = -0.2 * H / W, .top = 0.2 * H / W, .znear = 0.5,
-                           .zfar = 100, .focus = 4, .aperture = 0.15, .width = W, .height = H };
+    return (adv_dof_desc){ .projection = ADV_DOF_FRUSTUM,
+                           .left = -0.2,
+                           .right = 0.2,
+                           .bottom = -0.2 * H / W,
+                           .top = 0.2 * H / W,
+                           .znear = 0.5,
+                           .zfar = 100,
+                           .focus = 4,
+                           .aperture = 0.15,
+                           .width = W,
+                           .height = H };
 }
 
 /* View-space x of the edge at distance d: the pinhole sees it at EDGE_PIXEL. */
@@ -84,13 +89,14 @@ typedef struct rig {
 
 static void rig_init(rig* g)
 {
-    assert_int_equal(adv_program_init(&g->program, &(adv_program_desc){ .vs = &edge_vert,
-                                                                         .fs = &edge_frag }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_program_init(&g->program, &(adv_program_desc){ .vs = &edge_vert, .fs = &edge_frag }),
+        ADV_OK);
     g->u_mvp = adv_program_uniform(&g->program, "u_mvp");
-    assert_int_equal(adv_target_init(&g->frame, &(adv_target_desc){ .width = W, .height = H,
-                                                                     .depth = ADV_DEPTH_NONE }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_target_init(&g->frame,
+                        &(adv_target_desc){ .width = W, .height = H, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
     assert_int_equal(adv_accum_init(&g->accum, &(adv_accum_desc){ .width = W, .height = H }),
                      ADV_OK);
     assert_int_equal(adv_dof_disc_compute(g->lens, SAMPLES, SAMPLES), SAMPLES);
@@ -110,8 +116,8 @@ static void half_plane(const adv_dof_desc* c, double d, adv_gl_mesh* m)
 {
     float x0 = (float)edge_x(c, d), x1 = (float)(x0 + 10 * d), y = (float)(10 * d), z = (float)-d;
     const float pos[] = { x0, -y, z, x1, -y, z, x1, y, z, x0, -y, z, x1, y, z, x0, y, z };
-    assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos,
-                                                              .vertex_count = 6 }), ADV_OK);
+    assert_int_equal(
+        adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 6 }), ADV_OK);
 }
 
 /* Render the edge at distance d through every lens sample; row H / 2 of the average into
@@ -168,8 +174,8 @@ static void test_focal_plane_sharp_blur_grows(void** state)
         for (int x = 0; x < W; x++)
             max_diff = fmax(max_diff, fabs(gl[x] - cpu[x]));
         print_message("d %5.2f: coc %.3f px, 10-90 width rendered %.3f, predicted %.3f "
-                      "(disc %.3f), max |gl - cpu| %.4f\n", d, coc, measured, predicted,
-                      DISC_10_90 * coc, max_diff);
+                      "(disc %.3f), max |gl - cpu| %.4f\n",
+                      d, coc, measured, predicted, DISC_10_90 * coc, max_diff);
         assert_true(measured > 0 && predicted > 0);
         widths[k] = measured;
         if (d == c.focus) {

@@ -38,8 +38,9 @@ static int setup(void** state)
     if (r == ADV_OK)
         r = adv_distortion_warp_init(&warp);
     if (r == ADV_OK)
-        r = adv_target_init(&projector, &(adv_target_desc){ .width = PROJ, .height = PROJ,
-                                                            .depth = ADV_DEPTH_NONE });
+        r = adv_target_init(
+            &projector,
+            &(adv_target_desc){ .width = PROJ, .height = PROJ, .depth = ADV_DEPTH_NONE });
     return r == ADV_OK ? 0 : -1;
 }
 
@@ -115,9 +116,9 @@ typedef struct track {
 } track;
 
 typedef struct line_stats {
-    int tracks;            /* followed edges with >= MIN_TRACK points */
-    double straightness;   /* largest distance of a point from its track's fitted line, px */
-    double position;       /* largest distance of a point from the picture's edge, px */
+    int tracks;          /* followed edges with >= MIN_TRACK points */
+    double straightness; /* largest distance of a point from its track's fitted line, px */
+    double position;     /* largest distance of a point from the picture's edge, px */
 } line_stats;
 
 /* Sub-pixel crossings of 0.5 along one row (or column) of the view, in pixel-centre units. */
@@ -224,9 +225,11 @@ static adv_warp_grid_desc curved_setup(const adv_curved_screen* screen)
     return (adv_warp_grid_desc){
         .screen = screen,
         .projector = { .position = { 0, 1.0, 1.0 }, .target = { 0, 0.4, -2 }, .fovy_degrees = 80 },
-        .observer = { .position = { 0.15, 0.1, 0.3 }, .target = { 0, 0.3, -2 },
+        .observer = { .position = { 0.15, 0.1, 0.3 },
+                      .target = { 0, 0.3, -2 },
                       .fovy_degrees = 60 },
-        .columns = 64, .rows = 64,
+        .columns = 64,
+        .rows = 64,
     };
 }
 
@@ -272,8 +275,8 @@ static void check_curved(adv_curved_screen screen, const char* name)
     simulate_curved(&d, &img, view);
     adv_image_deinit(&img);
     line_stats warped = measure(view);
-    print_message("%s warped: %d edges, straight within %.3f px, placed within %.3f px\n",
-                  name, warped.tracks, warped.straightness, warped.position);
+    print_message("%s warped: %d edges, straight within %.3f px, placed within %.3f px\n", name,
+                  warped.tracks, warped.straightness, warped.position);
     if (warped.straightness > 1 || warped.position > 1 || warped.tracks < 10)
         snprintf(label, sizeof label, "distortion/%s-warped", name), save_view(label, view);
 
@@ -298,8 +301,10 @@ static void check_curved(adv_curved_screen screen, const char* name)
 static void test_dome_lines_straight(void** state)
 {
     (void)state;
-    check_curved((adv_curved_screen){ .shape = ADV_SCREEN_DOME, .radius = 2,
-                                      .azimuth_degrees = 180, .elevation_min_degrees = -45,
+    check_curved((adv_curved_screen){ .shape = ADV_SCREEN_DOME,
+                                      .radius = 2,
+                                      .azimuth_degrees = 180,
+                                      .elevation_min_degrees = -45,
                                       .elevation_max_degrees = 75 },
                  "dome");
 }
@@ -307,8 +312,10 @@ static void test_dome_lines_straight(void** state)
 static void test_cylinder_lines_straight(void** state)
 {
     (void)state;
-    check_curved((adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER, .radius = 2,
-                                      .azimuth_degrees = 180, .height_min = -1.8,
+    check_curved((adv_curved_screen){ .shape = ADV_SCREEN_CYLINDER,
+                                      .radius = 2,
+                                      .azimuth_degrees = 180,
+                                      .height_min = -1.8,
                                       .height_max = 2.2 },
                  "cylinder");
 }
@@ -336,10 +343,13 @@ static void test_keystone_edges_in_place(void** state)
 {
     (void)state;
     adv_keystone_desc d = {
-        .screen = { .lower_left = { -0.8, -0.6, -3 }, .lower_right = { 0.8, -0.6, -3 },
+        .screen = { .lower_left = { -0.8, -0.6, -3 },
+                    .lower_right = { 0.8, -0.6, -3 },
                     .upper_left = { -0.8, 0.6, -3 } },
-        .projector = { .position = { 0.15, 0.9, 0 }, .target = { 0, 0, -3 },
-                       .fovy_degrees = 42, .aspect = 1.2 },
+        .projector = { .position = { 0.15, 0.9, 0 },
+                       .target = { 0, 0, -3 },
+                       .fovy_degrees = 42,
+                       .aspect = 1.2 },
     };
     adv_keystone k;
     assert_int_equal(adv_distortion_keystone(&k, &d), ADV_OK);
@@ -354,8 +364,8 @@ static void test_keystone_edges_in_place(void** state)
         lit += !isnan(view[p]);
     line_stats warped = measure(view);
     print_message("keystone warped: %d of %d pixels lit, %d edges, placed within %.3f px, "
-                  "straight within %.3f px\n", lit, VIEW * VIEW, warped.tracks, warped.position,
-                  warped.straightness);
+                  "straight within %.3f px\n",
+                  lit, VIEW * VIEW, warped.tracks, warped.position, warped.straightness);
     if (warped.position > 1)
         save_view("distortion/keystone-warped", view);
 

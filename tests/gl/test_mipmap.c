@@ -48,8 +48,8 @@ static void read_level(GLuint tex, uint32_t level, uint32_t channels, adv_image*
     assert_int_equal(adv_image_init(out, (uint32_t)w, (uint32_t)h, channels, ADV_PIXEL_U8, NULL),
                      ADV_OK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTexImage(GL_TEXTURE_2D, (GLint)level, channels == 1 ? GL_RED : GL_RGBA,
-                  GL_UNSIGNED_BYTE, out->pixels);
+    glGetTexImage(GL_TEXTURE_2D, (GLint)level, channels == 1 ? GL_RED : GL_RGBA, GL_UNSIGNED_BYTE,
+                  out->pixels);
     glPixelStorei(GL_PACK_ALIGNMENT, align);
     glBindTexture(GL_TEXTURE_2D, (GLuint)bound);
 }
@@ -62,8 +62,7 @@ static double max_diff(const adv_image* a, const adv_image* b)
 }
 
 /* The exact box (in float) of level k - 1 of tex, as the reference for level k. */
-static void box_of_previous(GLuint tex, uint32_t k, uint32_t channels, bool srgb,
-                            adv_image* out)
+static void box_of_previous(GLuint tex, uint32_t k, uint32_t channels, bool srgb, adv_image* out)
 {
     adv_image prev = { 0 }, prev_f32 = { 0 };
     read_level(tex, k - 1, channels, &prev);
@@ -95,8 +94,9 @@ static void assert_matches_box(GLuint tex, const adv_image* img, bool srgb, cons
         }
         if (k == 0 ? d != 0 : d > k / 255.0 + 1e-6 || e > 1.0 / 255 + 1e-6)
             fail_msg("%s: level %u (%ux%u): %.2f/255 from the box of its parent, %.2f/255 "
-                     "from the CPU chain", what, (unsigned)k, (unsigned)got.width,
-                     (unsigned)got.height, e * 255, d * 255);
+                     "from the CPU chain",
+                     what, (unsigned)k, (unsigned)got.width, (unsigned)got.height, e * 255,
+                     d * 255);
         adv_image_deinit(&got);
     }
     adv_mip_chain_deinit(&chain);
@@ -298,17 +298,29 @@ static void test_three_by_three_keeps_only_the_centre(void** state)
 /* ---- GL state ------------------------------------------------------------------------------ */
 
 static const GLenum int_state[] = {
-    GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_CURRENT_PROGRAM,
-    GL_VERTEX_ARRAY_BINDING, GL_ACTIVE_TEXTURE, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB,
-    GL_STENCIL_FUNC, GL_STENCIL_WRITEMASK, GL_DEPTH_FUNC, GL_PIXEL_UNPACK_BUFFER_BINDING,
-    GL_PIXEL_PACK_BUFFER_BINDING, GL_UNPACK_ALIGNMENT, GL_TEXTURE_BINDING_2D,
+    GL_DRAW_FRAMEBUFFER_BINDING,
+    GL_READ_FRAMEBUFFER_BINDING,
+    GL_CURRENT_PROGRAM,
+    GL_VERTEX_ARRAY_BINDING,
+    GL_ACTIVE_TEXTURE,
+    GL_BLEND_SRC_RGB,
+    GL_BLEND_DST_RGB,
+    GL_STENCIL_FUNC,
+    GL_STENCIL_WRITEMASK,
+    GL_DEPTH_FUNC,
+    GL_PIXEL_UNPACK_BUFFER_BINDING,
+    GL_PIXEL_PACK_BUFFER_BINDING,
+    GL_UNPACK_ALIGNMENT,
+    GL_TEXTURE_BINDING_2D,
 };
 static const GLenum enable_state[] = {
-    GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_DITHER,
-    GL_FRAMEBUFFER_SRGB, GL_COLOR_LOGIC_OP, GL_RASTERIZER_DISCARD,
+    GL_BLEND,  GL_DEPTH_TEST,       GL_STENCIL_TEST,   GL_CULL_FACE,          GL_SCISSOR_TEST,
+    GL_DITHER, GL_FRAMEBUFFER_SRGB, GL_COLOR_LOGIC_OP, GL_RASTERIZER_DISCARD,
 };
-enum { N_INT = sizeof int_state / sizeof int_state[0],
-       N_ENABLE = sizeof enable_state / sizeof enable_state[0] };
+enum {
+    N_INT = sizeof int_state / sizeof int_state[0],
+    N_ENABLE = sizeof enable_state / sizeof enable_state[0]
+};
 
 typedef struct snapshot {
     GLint ints[N_INT], viewport[4], scissor[4], unit0_texture, unit0_sampler;
@@ -354,7 +366,8 @@ static void assert_unchanged(const snapshot* before, GLuint tex, const char* wha
             fail_msg("%s changed %s", what, adv_gl_enum_name(enable_state[i]));
     if (memcmp(&now, before, sizeof now) != 0)
         fail_msg("%s changed the viewport, scissor, colour mask, unit 0's bindings or the "
-                 "texture's levels or swizzle", what);
+                 "texture's levels or swizzle",
+                 what);
 }
 
 static void test_state_restored_and_overridden(void** state)
@@ -478,8 +491,10 @@ static void test_errors(void** state)
     make_image(&layers[0], 4, 4, 4);
     make_image(&layers[1], 4, 4, 4);
     adv_texture volume = { 0 };
-    assert_int_equal(adv_texture_init(&volume, layers, &(adv_texture_desc){
-        .target = GL_TEXTURE_3D, .layer_count = 2 }), ADV_OK);
+    assert_int_equal(
+        adv_texture_init(&volume, layers,
+                         &(adv_texture_desc){ .target = GL_TEXTURE_3D, .layer_count = 2 }),
+        ADV_OK);
     adv_test_log_clear();
     assert_int_equal(adv_gpu_mipmap_draw_texture(&g, &volume, &made), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("not GL_TEXTURE_2D"));

@@ -131,10 +131,10 @@ static void test_offset_face_on(void** st)
     int none = visible_line_pixels(0, NO_OFFSET);
     int units = visible_line_pixels(0, UNITS_ONLY);
     int both = visible_line_pixels(0, FACTOR_AND_UNITS);
-    print_message("face on: %d line pixels; no offset %d, units only %d, factor+units %d\n",
-                  all, none, units, both);
+    print_message("face on: %d line pixels; no offset %d, units only %d, factor+units %d\n", all,
+                  none, units, both);
     assert_true(all > 2 * GRID * SIZE / 2);
-    assert_true(none <= all / 20);   /* equal depths fail GL_LESS */
+    assert_true(none <= all / 20); /* equal depths fail GL_LESS */
     assert_true(units >= all * 97 / 100);
     assert_true(both >= all * 97 / 100);
 }
@@ -146,11 +146,11 @@ static void test_offset_steep(void** st)
     int none = visible_line_pixels(80, NO_OFFSET);
     int units = visible_line_pixels(80, UNITS_ONLY);
     int both = visible_line_pixels(80, FACTOR_AND_UNITS);
-    print_message("80 degrees: %d line pixels; no offset %d, units only %d, factor+units %d\n",
-                  all, none, units, both);
+    print_message("80 degrees: %d line pixels; no offset %d, units only %d, factor+units %d\n", all,
+                  none, units, both);
     assert_true(all > 2 * GRID * SIZE / 2);
     assert_true(none <= all * 80 / 100);
-    assert_true(units <= all * 80 / 100);   /* a constant bias is lost in the slope */
+    assert_true(units <= all * 80 / 100); /* a constant bias is lost in the slope */
     assert_true(both >= all * 97 / 100);
     assert_true(both - units >= all / 5);
 }
@@ -203,8 +203,8 @@ static void test_zfight_near_plane(void** st)
     assert_true(resolution(bad_near) > GAP * 10);
     double clean = back_fraction(good_near), fighting = back_fraction(bad_near);
     print_message("resolution at %g: near %g -> %g, near %g -> %g; back quad shows %.4f, %.4f\n",
-                  DISTANCE, good_near, resolution(good_near), bad_near, resolution(bad_near),
-                  clean, fighting);
+                  DISTANCE, good_near, resolution(good_near), bad_near, resolution(bad_near), clean,
+                  fighting);
     assert_true(clean == 0.0);
     assert_true(fighting > 0.3);
 }

@@ -9,39 +9,30 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const adv_shader_source color_frag = {
-    "color.frag",
-    "#version 330 core\n"
-    "uniform vec4 u_color;\n"
-    "out vec4 frag;\n"
-    "void main() { frag = u_color; }\n"
-};
+static const adv_shader_source color_frag = { "color.frag", "#version 330 core\n"
+                                                            "uniform vec4 u_color;\n"
+                                                            "out vec4 frag;\n"
+                                                            "void main() { frag = u_color; }\n" };
 
 /* Line 5 uses an undeclared name; with COLOR defined by `defines`, line 4 compiles. */
-static const adv_shader_source broken_frag = {
-    "broken.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() {\n"
-    "    vec4 base = COLOR;\n"
-    "    frag = base * no_such_variable;\n"
-    "}\n"
-};
+static const adv_shader_source broken_frag = { "broken.frag",
+                                               "#version 330 core\n"
+                                               "out vec4 frag;\n"
+                                               "void main() {\n"
+                                               "    vec4 base = COLOR;\n"
+                                               "    frag = base * no_such_variable;\n"
+                                               "}\n" };
 
-static const adv_shader_source define_frag = {
-    "define.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = COLOR; }\n"
-};
+static const adv_shader_source define_frag = { "define.frag", "#version 330 core\n"
+                                                              "out vec4 frag;\n"
+                                                              "void main() { frag = COLOR; }\n" };
 
 /* Compiles, but shade() is declared and never defined: a link error. */
 static const adv_shader_source unlinked_frag = {
-    "unlinked.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "vec4 shade(vec2 p);\n"
-    "void main() { frag = shade(gl_FragCoord.xy); }\n"
+    "unlinked.frag", "#version 330 core\n"
+                     "out vec4 frag;\n"
+                     "vec4 shade(vec2 p);\n"
+                     "void main() { frag = shade(gl_FragCoord.xy); }\n"
 };
 
 /* Fill an 8x8 RGBA8 target with the program and return the pixel (0,0). */
@@ -70,7 +61,8 @@ static void test_compile_and_draw(void** state)
     (void)state;
     adv_program p = { 0 };
     assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                                 .fs = &color_frag }), ADV_OK);
+                                                               .fs = &color_frag }),
+                     ADV_OK);
     assert_int_not_equal(p.id, 0);
     GLint loc = adv_program_uniform(&p, "u_color");
     assert_true(loc >= 0);
@@ -101,8 +93,8 @@ static void test_compile_error_names_file_and_line(void** state)
     (void)state;
     adv_test_log_clear();
     adv_program p = { .id = 1234 };
-    adv_result r = adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                             .fs = &broken_frag });
+    adv_result r = adv_program_init(
+        &p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert, .fs = &broken_frag });
     assert_int_equal(r, ADV_ERR_SHADER);
     assert_int_equal(p.id, 0);
     /* COLOR is undefined on line 4 of the file. */
@@ -133,9 +125,12 @@ static void test_defines_keep_line_numbers(void** state)
     assert_true(adv_test_log_contains("broken-with-defines"));
 
     /* And the defines really reach the shader (without a trailing newline too). */
-    assert_int_equal(adv_program_init(&p, &(adv_program_desc){
-                         .vs = &adv_glsl_fullscreen_vert, .fs = &define_frag,
-                         .defines = "#define COLOR vec4(0.0, 1.0, 0.0, 1.0)" }), ADV_OK);
+    assert_int_equal(
+        adv_program_init(
+            &p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                     .fs = &define_frag,
+                                     .defines = "#define COLOR vec4(0.0, 1.0, 0.0, 1.0)" }),
+        ADV_OK);
     uint8_t px[4];
     draw_fullscreen(&p, px);
     assert_int_equal(px[0], 0);
@@ -174,8 +169,8 @@ static void test_rewrite_log_formats(void** state)
                               "     3 | void main() { c = x; }");
     free(mesa);
 
-    char* nvidia = adv__glsl_rewrite_log("a.frag", src,
-                                         "0(3) : error C1008: undefined variable \"x\"\n");
+    char* nvidia =
+        adv__glsl_rewrite_log("a.frag", src, "0(3) : error C1008: undefined variable \"x\"\n");
     assert_non_null(nvidia);
     assert_string_equal(nvidia, "a.frag:3: error C1008: undefined variable \"x\"\n"
                                 "     3 | void main() { c = x; }");
@@ -199,36 +194,29 @@ static void test_rewrite_log_formats(void** state)
 }
 
 /* A chunk shared by stages: chunk_color() from a define. */
-static const adv_shader_source color_chunk = {
-    "color_chunk.glsl",
-    "/* a chunk: no #version */\n"
-    "vec4 chunk_color() { return CHUNK_COLOR; }\n"
-};
+static const adv_shader_source color_chunk = { "color_chunk.glsl",
+                                               "/* a chunk: no #version */\n"
+                                               "vec4 chunk_color() { return CHUNK_COLOR; }\n" };
 
 /* Line 3 of the chunk uses an undeclared name. */
 static const adv_shader_source broken_chunk = {
-    "broken_chunk.glsl",
-    "/* a chunk */\n"
-    "float chunk_half() { return 0.5; }\n"
-    "float chunk_broken() { return chunk_missing_name; }\n"
+    "broken_chunk.glsl", "/* a chunk */\n"
+                         "float chunk_half() { return 0.5; }\n"
+                         "float chunk_broken() { return chunk_missing_name; }\n"
 };
 
 /* Uses both chunks' functions; line 4 is an error of its own. */
-static const adv_shader_source chunk_user_frag = {
-    "chunk_user.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() {\n"
-    "    frag = chunk_color() * user_missing_name;\n"
-    "}\n"
-};
+static const adv_shader_source chunk_user_frag = { "chunk_user.frag",
+                                                   "#version 330 core\n"
+                                                   "out vec4 frag;\n"
+                                                   "void main() {\n"
+                                                   "    frag = chunk_color() * user_missing_name;\n"
+                                                   "}\n" };
 
-static const adv_shader_source chunk_ok_frag = {
-    "chunk_ok.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = chunk_color(); }\n"
-};
+static const adv_shader_source chunk_ok_frag = { "chunk_ok.frag",
+                                                 "#version 330 core\n"
+                                                 "out vec4 frag;\n"
+                                                 "void main() { frag = chunk_color(); }\n" };
 
 static void test_chunks_name_their_own_lines(void** state)
 {
@@ -236,11 +224,12 @@ static void test_chunks_name_their_own_lines(void** state)
     const adv_shader_source* const chunks[] = { &color_chunk, &broken_chunk };
     adv_test_log_clear();
     adv_program p = { 0 };
-    adv_result r = adv_program_init(&p, &(adv_program_desc){
-                                            .vs = &adv_glsl_fullscreen_vert,
-                                            .fs = &chunk_user_frag,
-                                            .defines = "#define CHUNK_COLOR vec4(1.0)\n",
-                                            .chunks = chunks, .chunk_count = 2 });
+    adv_result r =
+        adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                  .fs = &chunk_user_frag,
+                                                  .defines = "#define CHUNK_COLOR vec4(1.0)\n",
+                                                  .chunks = chunks,
+                                                  .chunk_count = 2 });
     assert_int_equal(r, ADV_ERR_SHADER);
     /* The error inside the second chunk is its line 3, quoted from the chunk. */
     assert_true(adv_test_log_contains("broken_chunk.glsl:3:"));
@@ -256,7 +245,8 @@ static void test_chunks_name_their_own_lines(void** state)
     r = adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
                                                   .fs = &chunk_user_frag,
                                                   .defines = "#define CHUNK_COLOR vec4(1.0)",
-                                                  .chunks = chunks, .chunk_count = 1 });
+                                                  .chunks = chunks,
+                                                  .chunk_count = 1 });
     assert_int_equal(r, ADV_ERR_SHADER);
     assert_true(adv_test_log_contains("chunk_user.frag:4:"));
     assert_true(adv_test_log_contains("     4 |     frag = chunk_color() * user_missing_name;"));
@@ -267,7 +257,8 @@ static void test_chunks_name_their_own_lines(void** state)
     r = adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
                                                   .fs = &chunk_ok_frag,
                                                   .defines = "#define CHUNK_COLOR vec4(1.0) +\n",
-                                                  .chunks = chunks, .chunk_count = 1 });
+                                                  .chunks = chunks,
+                                                  .chunk_count = 1 });
     assert_int_equal(r, ADV_ERR_SHADER);
     assert_true(adv_test_log_contains("color_chunk.glsl:2:"));
     assert_true(adv_test_log_contains("     2 | vec4 chunk_color() { return CHUNK_COLOR; }"));
@@ -276,16 +267,21 @@ static void test_chunks_name_their_own_lines(void** state)
                                                   .fs = &chunk_ok_frag,
                                                   .defines = "#define CHUNK_COLOR vec4(1.0)\n"
                                                              "#bogus_directive\n",
-                                                  .chunks = chunks, .chunk_count = 1 });
+                                                  .chunks = chunks,
+                                                  .chunk_count = 1 });
     assert_int_equal(r, ADV_ERR_SHADER);
     assert_true(adv_test_log_contains("(defines):2:"));
     assert_true(adv_test_log_contains("     2 | #bogus_directive"));
 
     /* And a good program with a chunk in both stages draws the chunk's colour. */
-    assert_int_equal(adv_program_init(&p, &(adv_program_desc){
-                         .vs = &adv_glsl_fullscreen_vert, .fs = &chunk_ok_frag,
-                         .defines = "#define CHUNK_COLOR vec4(0.0, 0.0, 1.0, 1.0)",
-                         .chunks = chunks, .chunk_count = 1 }), ADV_OK);
+    assert_int_equal(
+        adv_program_init(
+            &p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                     .fs = &chunk_ok_frag,
+                                     .defines = "#define CHUNK_COLOR vec4(0.0, 0.0, 1.0, 1.0)",
+                                     .chunks = chunks,
+                                     .chunk_count = 1 }),
+        ADV_OK);
     uint8_t px[4];
     draw_fullscreen(&p, px);
     assert_int_equal(px[0], 0);
@@ -311,8 +307,9 @@ static void test_geometry_shader(void** state)
     (void)state;
     adv_program p = { 0 };
     assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                                 .gs = &passthrough_geom,
-                                                                 .fs = &color_frag }), ADV_OK);
+                                                               .gs = &passthrough_geom,
+                                                               .fs = &color_frag }),
+                     ADV_OK);
     glUseProgram(p.id);
     glUniform4f(adv_program_uniform(&p, "u_color"), 1.0f, 0.0f, 1.0f, 1.0f);
     uint8_t px[4];

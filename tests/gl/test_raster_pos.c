@@ -105,7 +105,7 @@ static void expected_texel(const adv_image* img, uint32_t c, uint32_t r, uint8_t
 
 typedef struct draw_case {
     float x, y, zoom_x, zoom_y;
-    int clip[4];   /* viewport, cut by the scissor box when one is set */
+    int clip[4]; /* viewport, cut by the scissor box when one is set */
 } draw_case;
 
 /* The model: each target pixel inside the clip rectangle whose centre falls into the zoomed
@@ -157,7 +157,10 @@ static size_t check_draw(const char* name, const adv_image* img, const draw_case
     return covered;
 }
 
-#define VIEWPORT { VX, VY, VW, VH }
+#define VIEWPORT                                                                                   \
+    {                                                                                              \
+        VX, VY, VW, VH                                                                             \
+    }
 
 static void test_origin_outside_each_side(void** state)
 {
@@ -166,8 +169,10 @@ static void test_origin_outside_each_side(void** state)
     /* Left of and below the viewport (whole and fractional), across its top right corner,
      * and beyond it drawn back with negative zoom. */
     const draw_case cases[] = {
-        { VX - 5, VY - 7, 1, 1, VIEWPORT },       { VX - 9.3f, VY + 30.6f, 1, 1, VIEWPORT },
-        { VX + 20.2f, VY - 11.5f, 1, 1, VIEWPORT }, { VX + VW - 10, VY + VH - 8, 1, 1, VIEWPORT },
+        { VX - 5, VY - 7, 1, 1, VIEWPORT },
+        { VX - 9.3f, VY + 30.6f, 1, 1, VIEWPORT },
+        { VX + 20.2f, VY - 11.5f, 1, 1, VIEWPORT },
+        { VX + VW - 10, VY + VH - 8, 1, 1, VIEWPORT },
         { VX + VW + 6, VY + VH + 4, -1, -1, VIEWPORT },
     };
     const size_t expect_covered[] = { 18 * 10, 14 * 17, 23 * 5, 10 * 8, 17 * 13 };
@@ -183,8 +188,14 @@ static void test_formats(void** state)
 {
     (void)state;
     const draw_case d = { VX - 4, VY - 3, 1, 1, VIEWPORT };
-    const struct { uint32_t channels; adv_pixel_type type; } formats[] = {
-        { 1, ADV_PIXEL_U8 }, { 2, ADV_PIXEL_U8 }, { 3, ADV_PIXEL_F32 }, { 4, ADV_PIXEL_F32 },
+    const struct {
+        uint32_t channels;
+        adv_pixel_type type;
+    } formats[] = {
+        { 1, ADV_PIXEL_U8 },
+        { 2, ADV_PIXEL_U8 },
+        { 3, ADV_PIXEL_F32 },
+        { 4, ADV_PIXEL_F32 },
     };
     for (size_t k = 0; k < sizeof formats / sizeof formats[0]; k++) {
         adv_image img = test_image(formats[k].channels, formats[k].type);
@@ -198,7 +209,7 @@ static void test_zoom(void** state)
     (void)state;
     adv_image img = test_image(4, ADV_PIXEL_U8);
     const draw_case cases[] = {
-        { VX - 7, VY + 3, 2, 2, VIEWPORT },   /* 46 x 34, 7 columns cut off */
+        { VX - 7, VY + 3, 2, 2, VIEWPORT },    /* 46 x 34, 7 columns cut off */
         { VX + 30, VY + 10, 1, -1, VIEWPORT }, /* flipped, hanging 7 rows below the bottom */
         { VX + 10, VY + 40, -1, 1, VIEWPORT }, /* mirrored, 13 columns cut off on the left */
         { VX + 50.5f, VY + 20, 3, -2, VIEWPORT },
@@ -232,10 +243,7 @@ static void test_scissor(void** state)
 
 /* ---- the raster position itself ------------------------------------------------------ */
 
-static void viewport_ortho(mat4 proj)
-{
-    adv_matrix_ortho(proj, 0, VW, 0, VH, -1, 1);
-}
+static void viewport_ortho(mat4 proj) { adv_matrix_ortho(proj, 0, VW, 0, VH, -1, 1); }
 
 static void test_raster_pos_math(void** state)
 {
@@ -249,7 +257,7 @@ static void test_raster_pos_math(void** state)
     assert_true(r.valid);
     assert_float_equal(r.x, VX + 10, 1e-4);
     assert_float_equal(r.y, VY + 20, 1e-4);
-    assert_float_equal(r.z, 0.25, 1e-6); /* glOrtho maps eye z 0.5 to NDC -0.5 */
+    assert_float_equal(r.z, 0.25, 1e-6);           /* glOrtho maps eye z 0.5 to NDC -0.5 */
     adv_raster_pos(&r, VW, 0, 0, 1, mv, proj, vp); /* on the clip volume's edge: inside */
     assert_true(r.valid);
     adv_raster_pos(&r, VW + 0.01f, 10, 0, 1, mv, proj, vp);
@@ -344,11 +352,11 @@ static void test_depth(void** state)
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    assert_int_equal(draw_at_depth(&img, 0.7f), 0);      /* behind the cleared 0.5 */
+    assert_int_equal(draw_at_depth(&img, 0.7f), 0);       /* behind the cleared 0.5 */
     assert_int_equal(draw_at_depth(&img, 0.3f), IW * IH); /* in front: drawn, depth 0.3 */
     glClearColor(clear_rgba[0] / 255.0f, clear_rgba[1] / 255.0f, clear_rgba[2] / 255.0f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    assert_int_equal(draw_at_depth(&img, 0.4f), 0);       /* behind the 0.3 just written */
+    assert_int_equal(draw_at_depth(&img, 0.4f), 0); /* behind the 0.3 just written */
     glDepthMask(GL_FALSE);
     assert_int_equal(draw_at_depth(&img, 0.2f), IW * IH); /* passes, writes no depth */
     glClear(GL_COLOR_BUFFER_BIT);
@@ -470,8 +478,8 @@ static void add_vertex(prims* p, float x, float y)
 static void add_point(prims* p, int cx, int cy)
 {
     add_vertex(p, cx + 0.5f, cy + 0.5f);
-    p->boxes[p->box_count++] = (box){ cx - POINT / 2, cy - POINT / 2, cx + POINT / 2 + 1,
-                                      cy + POINT / 2 + 1 };
+    p->boxes[p->box_count++] =
+        (box){ cx - POINT / 2, cy - POINT / 2, cx + POINT / 2 + 1, cy + POINT / 2 + 1 };
 }
 
 /* Points whose centres lie d = 1..4 pixels outside each of the four edges. */
@@ -480,9 +488,9 @@ static prims edge_points(void)
     prims p = { 0 };
     for (int d = 1; d <= 4; d++) {
         int along = 8 + 14 * (d - 1);
-        add_point(&p, VX - d, VY + along);           /* left */
-        add_point(&p, VX + VW - 1 + d, VY + along);  /* right */
-        add_point(&p, VX + along, VY - d);           /* bottom */
+        add_point(&p, VX - d, VY + along);              /* left */
+        add_point(&p, VX + VW - 1 + d, VY + along);     /* right */
+        add_point(&p, VX + along, VY - d);              /* bottom */
         add_point(&p, VX + along + 6, VY + VH - 1 + d); /* top */
     }
     return p;
@@ -501,8 +509,8 @@ static prims edge_lines(void)
     for (int s = 0; s < 2; s++) {
         add_vertex(&p, columns[s] + 0.5f, VY - far);
         add_vertex(&p, columns[s] + 0.5f, VY + VH + far);
-        p.boxes[p.box_count++] = (box){ columns[s] - h, VY - far, columns[s] + h + 1,
-                                        VY + VH + far };
+        p.boxes[p.box_count++] =
+            (box){ columns[s] - h, VY - far, columns[s] + h + 1, VY + VH + far };
         add_vertex(&p, VX - far, rows[s] + 0.5f);
         add_vertex(&p, VX + VW + far, rows[s] + 0.5f);
         p.boxes[p.box_count++] = (box){ VX - far, rows[s] - h, VX + VW + far, rows[s] + h + 1 };
@@ -542,14 +550,16 @@ static adv_image draw_prims(const prims* p, adv_primitive prim, bool guard)
     adv_gl_mesh mesh;
     assert_int_equal(adv_gl_mesh_init(&mesh, &(adv_gl_mesh_desc){ .positions = p->pos,
                                                                   .vertex_count = p->vertices,
-                                                                  .primitive = prim }), ADV_OK);
+                                                                  .primitive = prim }),
+                     ADV_OK);
     begin_frame();
     glPointSize((float)POINT);
     glLineWidth((float)LINE);
     adv_wide_guard g;
     if (guard)
         assert_int_equal(adv_wide_guard_begin(&g, (float)(prim == ADV_PRIM_POINTS ? POINT : LINE),
-                                              st.projection, st.projection), ADV_OK);
+                                              st.projection, st.projection),
+                         ADV_OK);
     assert_int_equal(adv_classic_draw(&classic, &st, &mesh), ADV_OK);
     if (guard)
         adv_wide_guard_end(&g);

@@ -61,9 +61,15 @@ enum { SIZE = 64, TARGETS = 10, MAX_UNITS = 256 };
 /* ---- the caller: objects its state names, and that state --------------------------------------- */
 
 static const GLenum texture_targets[TARGETS] = {
-    GL_TEXTURE_1D,        GL_TEXTURE_2D,        GL_TEXTURE_3D,
-    GL_TEXTURE_1D_ARRAY,  GL_TEXTURE_2D_ARRAY,  GL_TEXTURE_RECTANGLE,
-    GL_TEXTURE_BUFFER,    GL_TEXTURE_CUBE_MAP,  GL_TEXTURE_2D_MULTISAMPLE,
+    GL_TEXTURE_1D,
+    GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_1D_ARRAY,
+    GL_TEXTURE_2D_ARRAY,
+    GL_TEXTURE_RECTANGLE,
+    GL_TEXTURE_BUFFER,
+    GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_2D_MULTISAMPLE,
     GL_TEXTURE_2D_MULTISAMPLE_ARRAY,
 };
 
@@ -132,9 +138,10 @@ static void make_caller(struct caller* c)
     glGetIntegerv(GL_MAX_DRAW_BUFFERS, &c->draw_buffers);
     assert_true(c->units <= MAX_UNITS);
     make_framebuffers(c);
-    assert_int_equal(adv_program_init(&c->program, &(adv_program_desc){
-                         .vs = &adv_glsl_fullscreen_vert, .fs = &caller_frag }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_program_init(&c->program, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                           .fs = &caller_frag }),
+        ADV_OK);
     glGenBuffers(9, c->buffers);
     for (int i = 0; i < 9; i++) {
         glBindBuffer(GL_ARRAY_BUFFER, c->buffers[i]);
@@ -341,35 +348,29 @@ static void require_capping(void)
 }
 
 /* adv_tile_render: GL_RASTERIZER_DISCARD off. */
-static void require_no_discard(void)
-{
-    glDisable(GL_RASTERIZER_DISCARD);
-}
+static void require_no_discard(void) { glDisable(GL_RASTERIZER_DISCARD); }
 
 /* adv_fullscreen_draw, adv_gl_mesh_draw: a program bound (the caller's is). */
 
 /* adv_csg_shade into a framebuffer without depth: its copy pass (textures on units 0 and 1)
  * instead of the blit. */
-static void require_csg_copy_pass(void)
-{
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, caller.read_fbo);
-}
+static void require_csg_copy_pass(void) { glBindFramebuffer(GL_DRAW_FRAMEBUFFER, caller.read_fbo); }
 
 /* ---- the objects the calls use ----------------------------------------------------------------- */
 
 static struct fixture {
     adv_context* ctx;
-    adv_image image;           /* 16 x 16 RGBA U8 */
-    adv_mesh quad;             /* a CPU quad with normals and texture coordinates */
-    adv_texture texture;       /* 2D, from image */
-    adv_target target, msaa;   /* 32 x 32; the second 4x multisampled */
-    adv_gl_mesh mesh, square;  /* an indexed sphere; a square */
+    adv_image image;          /* 16 x 16 RGBA U8 */
+    adv_mesh quad;            /* a CPU quad with normals and texture coordinates */
+    adv_texture texture;      /* 2D, from image */
+    adv_target target, msaa;  /* 32 x 32; the second 4x multisampled */
+    adv_gl_mesh mesh, square; /* an indexed sphere; a square */
     adv_classic classic;
-    adv_classic_state lit;     /* texture, stipple, clip plane 0, lighting */
+    adv_classic_state lit; /* texture, stipple, clip plane 0, lighting */
     adv_fullscreen triangle;
-    adv_accum accum;           /* 32 x 32 */
+    adv_accum accum; /* 32 x 32 */
     adv_capping capping;
-    adv_gl_mesh box;           /* a closed cube for capping */
+    adv_gl_mesh box; /* a closed cube for capping */
     adv_text text;
     adv_pixels pixels;
     adv_distortion_warp warp;
@@ -439,8 +440,9 @@ static adv_result roam_read(void* user, uint64_t x, uint64_t y, adv_image* dst)
     return ADV_OK;
 }
 
-static const adv_roam_source roam_source = { .read = roam_read, .width = 256, .height = 256,
-                                             .channels = 4 };
+static const adv_roam_source roam_source = {
+    .read = roam_read, .width = 256, .height = 256, .channels = 4
+};
 
 static void make_csg(void)
 {
@@ -453,8 +455,7 @@ static void make_csg(void)
     ok(adv_csg_renderer_set_meshes(fx.csg, fx.csg_scene.meshes, fx.csg_scene.colors,
                                    fx.csg_scene.shape_count),
        "csg meshes");
-    fx.csg_view = (adv_csg_view){ .width = 40, .height = 30, .ids = true,
-                                  .light = { 0, 0, 1, 0 } };
+    fx.csg_view = (adv_csg_view){ .width = 40, .height = 30, .ids = true, .light = { 0, 0, 1, 0 } };
     adv_scene_camera cam;
     adv_scene_default_camera(&fx.scene, &cam);
     adv_scene_camera_matrices(&cam, 40.0f / 30.0f, fx.csg_view.view, fx.csg_view.proj);
@@ -471,8 +472,7 @@ static void make_fixture(void)
     ok(adv_target_init(&fx.target, &(adv_target_desc){ .width = 32, .height = 32 }), "target");
     ok(adv_target_init(&fx.msaa, &(adv_target_desc){ .width = 32, .height = 32, .samples = 4 }),
        "msaa target");
-    ok(adv_gl_mesh_init_sphere(&fx.mesh, &(adv_sphere_desc){ .slices = 8, .stacks = 4 }),
-       "sphere");
+    ok(adv_gl_mesh_init_sphere(&fx.mesh, &(adv_sphere_desc){ .slices = 8, .stacks = 4 }), "sphere");
     ok(adv_gl_mesh_init_square(&fx.square, 1.0f), "square");
     adv_classic_init(&fx.classic);
     adv_classic_state_default(&fx.lit);
@@ -499,9 +499,12 @@ static void make_fixture(void)
     ok(adv_aniso_mesh_init(&fx.aniso_mesh, quad_positions, quad_texcoords, 1, 4), "aniso mesh");
     ok(adv_tiled_texture_init(&fx.tiled, &fx.image, &(adv_tiled_texture_desc){ .tile_width = 8 }),
        "tiled texture");
-    ok(adv_tiled_mesh_init(&fx.tiled_mesh, &fx.tiled, &(adv_tiled_mesh_desc){
-                               .positions = quad_positions, .texcoords = quad_texcoords,
-                               .vertex_count = 4, .indices = quad_indices, .index_count = 6 }),
+    ok(adv_tiled_mesh_init(&fx.tiled_mesh, &fx.tiled,
+                           &(adv_tiled_mesh_desc){ .positions = quad_positions,
+                                                   .texcoords = quad_texcoords,
+                                                   .vertex_count = 4,
+                                                   .indices = quad_indices,
+                                                   .index_count = 6 }),
        "tiled mesh");
     ok(adv_roaming_texture_init(&fx.roam, &roam_source, 0, 0,
                                 &(adv_roaming_texture_desc){ .width = 64 }),
@@ -545,18 +548,27 @@ static void free_fixture(void)
 /* gl.h */
 static adv_result call_program_init(void)
 {
-    return adv_program_init(&fx.tmp_program, &(adv_program_desc){
-        .vs = &adv_glsl_fullscreen_vert, .fs = &caller_frag, .label = "state contract" });
+    return adv_program_init(&fx.tmp_program, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                                  .fs = &caller_frag,
+                                                                  .label = "state contract" });
 }
 static void free_program(void) { adv_program_deinit(&fx.tmp_program); }
 static adv_result call_target_init(void)
 {
-    return adv_target_init(&fx.tmp_target, &(adv_target_desc){ .width = 8, .height = 8,
-                                                                .samples = 4 });
+    return adv_target_init(&fx.tmp_target,
+                           &(adv_target_desc){ .width = 8, .height = 8, .samples = 4 });
 }
 static void free_target(void) { adv_target_deinit(&fx.tmp_target); }
-static adv_result call_target_bind(void) { adv_target_bind(&fx.target); return ADV_OK; }
-static adv_result call_target_resolve(void) { adv_target_resolve(&fx.msaa); return ADV_OK; }
+static adv_result call_target_bind(void)
+{
+    adv_target_bind(&fx.target);
+    return ADV_OK;
+}
+static adv_result call_target_resolve(void)
+{
+    adv_target_resolve(&fx.msaa);
+    return ADV_OK;
+}
 static adv_result call_target_read(void)
 {
     return adv_target_read(&fx.msaa, &fx.read, ADV_PIXEL_U8);
@@ -568,15 +580,26 @@ static adv_result call_read_pixels(void)
 }
 static adv_result call_fullscreen_init(void) { return adv_fullscreen_init(&fx.tmp_triangle); }
 static void free_fullscreen(void) { adv_fullscreen_deinit(&fx.tmp_triangle); }
-static adv_result call_fullscreen_draw(void) { adv_fullscreen_draw(&fx.triangle); return ADV_OK; }
+static adv_result call_fullscreen_draw(void)
+{
+    adv_fullscreen_draw(&fx.triangle);
+    return ADV_OK;
+}
 static adv_result call_mesh_init(void)
 {
-    return adv_gl_mesh_init(&fx.tmp_mesh, &(adv_gl_mesh_desc){
-        .positions = quad_positions, .texcoords = quad_texcoords, .vertex_count = 4,
-        .indices = quad_indices, .index_count = 6, .label = "state contract" });
+    return adv_gl_mesh_init(&fx.tmp_mesh, &(adv_gl_mesh_desc){ .positions = quad_positions,
+                                                               .texcoords = quad_texcoords,
+                                                               .vertex_count = 4,
+                                                               .indices = quad_indices,
+                                                               .index_count = 6,
+                                                               .label = "state contract" });
 }
 static void free_mesh(void) { adv_gl_mesh_deinit(&fx.tmp_mesh); }
-static adv_result call_mesh_draw(void) { adv_gl_mesh_draw(&fx.mesh); return ADV_OK; }
+static adv_result call_mesh_draw(void)
+{
+    adv_gl_mesh_draw(&fx.mesh);
+    return ADV_OK;
+}
 static adv_result call_limits(void)
 {
     adv_gl_limits l;
@@ -595,18 +618,34 @@ static adv_result call_accum_init(void)
     return adv_accum_init(&fx.tmp_accum, &(adv_accum_desc){ .width = 8, .height = 8 });
 }
 static void free_accum(void) { adv_accum_deinit(&fx.tmp_accum); }
-static adv_result call_accum_fit(void) { return adv_accum_fit(&fx.tmp_accum, &fx.tmp_target, 8, 8); }
-static void free_accum_fit(void) { free_accum(); free_target(); }
+static adv_result call_accum_fit(void)
+{
+    return adv_accum_fit(&fx.tmp_accum, &fx.tmp_target, 8, 8);
+}
+static void free_accum_fit(void)
+{
+    free_accum();
+    free_target();
+}
 static adv_result call_accum_clear(void)
 {
     adv_accum_clear(&fx.accum, (const float[4]){ 0.5f, 0.25f, 0, 1 });
     return ADV_OK;
 }
-static adv_result call_accum_load(void) { return adv_accum_load(&fx.accum, fx.target.color_tex, 0.5f); }
-static adv_result call_accum_accum(void) { return adv_accum_accum(&fx.accum, fx.target.color_tex, 0.5f); }
+static adv_result call_accum_load(void)
+{
+    return adv_accum_load(&fx.accum, fx.target.color_tex, 0.5f);
+}
+static adv_result call_accum_accum(void)
+{
+    return adv_accum_accum(&fx.accum, fx.target.color_tex, 0.5f);
+}
 static adv_result call_accum_add(void) { return adv_accum_add(&fx.accum, 0.125f); }
 static adv_result call_accum_mult(void) { return adv_accum_mult(&fx.accum, 0.5f); }
-static adv_result call_accum_return(void) { return adv_accum_return(&fx.accum, fx.target.fbo, 1.0f); }
+static adv_result call_accum_return(void)
+{
+    return adv_accum_return(&fx.accum, fx.target.fbo, 1.0f);
+}
 static adv_result call_accum_add_pass(void)
 {
     return adv_accum_add_pass(&fx.accum, fx.target.color_tex, 1, 4);
@@ -631,9 +670,13 @@ static void jitter_draw(const adv_accum_pass* pass, void* user)
 }
 static adv_result call_accum_jitter(void)
 {
-    return adv_accum_jitter(&fx.accum, &(adv_accum_jitter_desc){
-        .frame = &fx.target, .samples = 4, .fovy_degrees = 40, .aspect = 1, .znear = 1,
-        .zfar = 10, .draw = jitter_draw });
+    return adv_accum_jitter(&fx.accum, &(adv_accum_jitter_desc){ .frame = &fx.target,
+                                                                 .samples = 4,
+                                                                 .fovy_degrees = 40,
+                                                                 .aspect = 1,
+                                                                 .znear = 1,
+                                                                 .zfar = 10,
+                                                                 .draw = jitter_draw });
 }
 
 /* anisotropic_gl.h */
@@ -658,8 +701,9 @@ static void free_capping(void) { adv_capping_deinit(&fx.tmp_capping); }
 static adv_result call_capping_draw(void)
 {
     adv_capping_solid solid = { .mesh = &fx.box, .model = GLM_MAT4_IDENTITY_INIT };
-    adv_capping_desc d = { .solids = &solid, .solid_count = 1, .plane = { 0, 0, 1, 0 },
-                           .view = GLM_MAT4_IDENTITY_INIT };
+    adv_capping_desc d = {
+        .solids = &solid, .solid_count = 1, .plane = { 0, 0, 1, 0 }, .view = GLM_MAT4_IDENTITY_INIT
+    };
     glm_translate_make(d.view, (vec3){ 0, 0, -4 });
     glm_perspective(glm_rad(40.0f), 1.0f, 1.0f, 10.0f, d.proj);
     return adv_capping_draw(&fx.capping, &d);
@@ -669,8 +713,15 @@ static adv_result call_capping_draw(void)
 static adv_result call_classic_begin(void) { return adv_classic_begin(&fx.classic, &fx.lit); }
 static void end_classic(void) { adv_classic_end(&fx.classic); }
 static void begin_classic(void) { ok(adv_classic_begin(&fx.classic, &fx.lit), "classic begin"); }
-static adv_result call_classic_end(void) { adv_classic_end(&fx.classic); return ADV_OK; }
-static adv_result call_classic_draw(void) { return adv_classic_draw(&fx.classic, &fx.lit, &fx.mesh); }
+static adv_result call_classic_end(void)
+{
+    adv_classic_end(&fx.classic);
+    return ADV_OK;
+}
+static adv_result call_classic_draw(void)
+{
+    return adv_classic_draw(&fx.classic, &fx.lit, &fx.mesh);
+}
 
 /* csg_gl.h */
 static adv_result call_csg_create(void) { return adv_csg_renderer_create(&fx.tmp_csg, NULL); }
@@ -700,14 +751,21 @@ static adv_result call_csg_draw(void)
 {
     return adv_csg_draw(fx.csg, &fx.csg_scene.partials, &fx.csg_view, NULL);
 }
-static adv_result call_csg_shade(void) { adv_csg_shade(fx.csg); return ADV_OK; }
+static adv_result call_csg_shade(void)
+{
+    adv_csg_shade(fx.csg);
+    return ADV_OK;
+}
 static adv_result call_csg_read_ids(void) { return adv_csg_read_ids(fx.csg, &fx.read); }
 static adv_result call_csg_read_depth(void) { return adv_csg_read_depth(fx.csg, &fx.read); }
 
 /* distortion_gl.h */
 static adv_result call_warp_init(void) { return adv_distortion_warp_init(&fx.tmp_warp); }
 static void free_warp(void) { adv_distortion_warp_deinit(&fx.tmp_warp); }
-static adv_result call_grid_upload(void) { return adv_distortion_grid_upload(&fx.tmp_mesh, &fx.quad); }
+static adv_result call_grid_upload(void)
+{
+    return adv_distortion_grid_upload(&fx.tmp_mesh, &fx.quad);
+}
 static adv_result call_warp_grid(void)
 {
     adv_distortion_warp_draw_grid(&fx.warp, fx.texture.id, &fx.square);
@@ -761,12 +819,25 @@ static adv_result call_guard_begin(void)
 }
 static void end_guard(void) { adv_wide_guard_end(&fx.guard); }
 static void begin_guard(void) { ok(call_guard_begin(), "wide guard"); }
-static adv_result call_guard_end(void) { adv_wide_guard_end(&fx.guard); return ADV_OK; }
+static adv_result call_guard_end(void)
+{
+    adv_wide_guard_end(&fx.guard);
+    return ADV_OK;
+}
 
 /* shapes_gl.h */
-static adv_result call_torus(void) { return adv_gl_mesh_init_torus(&fx.tmp_mesh, &(adv_torus_desc){ .rings = 6, .sides = 4 }); }
-static adv_result call_sphere(void) { return adv_gl_mesh_init_sphere(&fx.tmp_mesh, &(adv_sphere_desc){ .slices = 6, .stacks = 3 }); }
-static adv_result call_from_mesh(void) { return adv_gl_mesh_init_from_mesh(&fx.tmp_mesh, &fx.quad, NULL); }
+static adv_result call_torus(void)
+{
+    return adv_gl_mesh_init_torus(&fx.tmp_mesh, &(adv_torus_desc){ .rings = 6, .sides = 4 });
+}
+static adv_result call_sphere(void)
+{
+    return adv_gl_mesh_init_sphere(&fx.tmp_mesh, &(adv_sphere_desc){ .slices = 6, .stacks = 3 });
+}
+static adv_result call_from_mesh(void)
+{
+    return adv_gl_mesh_init_from_mesh(&fx.tmp_mesh, &fx.quad, NULL);
+}
 static adv_result call_square(void) { return adv_gl_mesh_init_square(&fx.tmp_mesh, 2.0f); }
 
 /* text.h */
@@ -782,8 +853,9 @@ static adv_result texture_of(GLenum target, size_t layers)
         images[i] = fx.image;
     if (target == GL_TEXTURE_1D)
         images[0].height = 1;
-    return adv_texture_init(&fx.tmp_texture, images, &(adv_texture_desc){
-        .target = target, .layer_count = layers, .mipmaps = true });
+    return adv_texture_init(
+        &fx.tmp_texture, images,
+        &(adv_texture_desc){ .target = target, .layer_count = layers, .mipmaps = true });
 }
 static adv_result call_texture_1d(void) { return texture_of(GL_TEXTURE_1D, 1); }
 static adv_result call_texture_2d(void) { return texture_of(GL_TEXTURE_2D, 1); }
@@ -795,9 +867,10 @@ static void free_texture(void) { adv_texture_deinit(&fx.tmp_texture); }
 static adv_result call_proxy_fits(void)
 {
     bool fits = false;
-    return adv_tex_proxy_fits(&(adv_tex_proxy_desc){ .target = GL_TEXTURE_3D,
-                                                     .internal_format = GL_RGBA8, .width = 64,
-                                                     .mipmapped = true }, &fits);
+    return adv_tex_proxy_fits(
+        &(adv_tex_proxy_desc){
+            .target = GL_TEXTURE_3D, .internal_format = GL_RGBA8, .width = 64, .mipmapped = true },
+        &fits);
 }
 static adv_result call_largest_fit(void)
 {
@@ -834,7 +907,11 @@ static adv_result call_loader_step(void)
 {
     return adv_texture_loader_step(&fx.tmp_loader) > 0 ? ADV_OK : ADV_ERR_GL;
 }
-static adv_result call_loader_finish(void) { adv_texture_loader_finish(&fx.tmp_loader); return ADV_OK; }
+static adv_result call_loader_finish(void)
+{
+    adv_texture_loader_finish(&fx.tmp_loader);
+    return ADV_OK;
+}
 
 /* texture_roam_gl.h */
 static adv_result call_roam_init(void)
@@ -874,9 +951,12 @@ static adv_result call_tiled_init(void)
 static void free_tiled(void) { adv_tiled_texture_deinit(&fx.tmp_tiled); }
 static adv_result call_tiled_mesh_init(void)
 {
-    return adv_tiled_mesh_init(&fx.tmp_tiled_mesh, &fx.tiled, &(adv_tiled_mesh_desc){
-        .positions = quad_positions, .texcoords = quad_texcoords, .vertex_count = 4,
-        .indices = quad_indices, .index_count = 6 });
+    return adv_tiled_mesh_init(&fx.tmp_tiled_mesh, &fx.tiled,
+                               &(adv_tiled_mesh_desc){ .positions = quad_positions,
+                                                       .texcoords = quad_texcoords,
+                                                       .vertex_count = 4,
+                                                       .indices = quad_indices,
+                                                       .index_count = 6 });
 }
 static void free_tiled_mesh(void) { adv_tiled_mesh_deinit(&fx.tmp_tiled_mesh); }
 static adv_result call_tiled_draw(void)
@@ -906,10 +986,15 @@ static adv_result call_tile_default_size(void)
 }
 static adv_result call_tile_render(void)
 {
-    return adv_tile_render(&(adv_tile_render_desc){
-        .width = 50, .height = 40, .tile_width = 16, .tile_height = 16, .margin = 2,
-        .projection = identity16, .clear_color = { 0.5f, 0, 0, 1 }, .draw = tile_draw,
-        .band = tile_band });
+    return adv_tile_render(&(adv_tile_render_desc){ .width = 50,
+                                                    .height = 40,
+                                                    .tile_width = 16,
+                                                    .tile_height = 16,
+                                                    .margin = 2,
+                                                    .projection = identity16,
+                                                    .clear_color = { 0.5f, 0, 0, 1 },
+                                                    .draw = tile_draw,
+                                                    .band = tile_band });
 }
 
 /* context.h */
@@ -921,10 +1006,17 @@ static adv_result call_context_create(void)
     adv_context_make_current(fx.ctx);
     return r;
 }
-static adv_result call_make_current(void) { adv_context_make_current(fx.ctx); return ADV_OK; }
+static adv_result call_make_current(void)
+{
+    adv_context_make_current(fx.ctx);
+    return ADV_OK;
+}
 static adv_result call_check_errors(void) { return adv_context_check_errors(fx.ctx, "row"); }
-static adv_result call_swap(void) { adv_context_swap(fx.ctx); return ADV_OK; }
-
+static adv_result call_swap(void)
+{
+    adv_context_swap(fx.ctx);
+    return ADV_OK;
+}
 
 /* decal.h: callbacks that draw with the fullscreen triangle and leave state behind. */
 static void decal_draw_part(void* user)
@@ -935,8 +1027,8 @@ static void decal_draw_part(void* user)
 }
 static adv_result call_decal_draw(adv_decal_method method)
 {
-    return adv_decal_draw(&(adv_decal_desc){ .draw_base = decal_draw_part,
-                                             .draw_decals = decal_draw_part, .method = method });
+    return adv_decal_draw(&(adv_decal_desc){
+        .draw_base = decal_draw_part, .draw_decals = decal_draw_part, .method = method });
 }
 static adv_result call_decal_stencil(void) { return call_decal_draw(ADV_DECAL_STENCIL); }
 static adv_result call_decal_painter(void) { return call_decal_draw(ADV_DECAL_PAINTER); }
@@ -956,8 +1048,13 @@ static void anaglyph_eye(void* user, adv_stereo_eye eye, const adv_stereo_view* 
 }
 static adv_result call_anaglyph_draw(void)
 {
-    adv_stereo_desc rig = { .screen_width = 0.4, .screen_height = 0.3, .viewer_distance = 0.6,
-                            .iod = 0.065, .fusion_distance = 0.6, .znear = 0.1, .zfar = 10 };
+    adv_stereo_desc rig = { .screen_width = 0.4,
+                            .screen_height = 0.3,
+                            .viewer_distance = 0.6,
+                            .iod = 0.065,
+                            .fusion_distance = 0.6,
+                            .znear = 0.1,
+                            .zfar = 10 };
     return adv_stereo_anaglyph_draw(&rig, &(adv_anaglyph_desc){ .draw = anaglyph_eye });
 }
 
@@ -981,12 +1078,12 @@ static adv_result call_texture_filter_set(void)
 /* ---- the table --------------------------------------------------------------------------------- */
 
 typedef struct row {
-    const char* name;         /* the entry point(s) called: "adv_x" or "adv_x + adv_y (note)" */
+    const char* name; /* the entry point(s) called: "adv_x" or "adv_x + adv_y (note)" */
     adv_result (*call)(void);
-    void (*setup)(void);      /* before the caller's state is set */
-    void (*require)(void);    /* the values the header Requires, after the caller's state */
-    void (*teardown)(void);   /* after the second snapshot */
-    const char* leaves[12];   /* what the header says it leaves changed (gl_snapshot names) */
+    void (*setup)(void);    /* before the caller's state is set */
+    void (*require)(void);  /* the values the header Requires, after the caller's state */
+    void (*teardown)(void); /* after the second snapshot */
+    const char* leaves[12]; /* what the header says it leaves changed (gl_snapshot names) */
 } row;
 
 #define FRAMEBUFFERS "GL_DRAW_FRAMEBUFFER_BINDING", "GL_READ_FRAMEBUFFER_BINDING"
@@ -995,12 +1092,18 @@ static const row rows[] = {
     /* gl.h */
     { .name = "adv_program_init", .call = call_program_init, .teardown = free_program },
     { .name = "adv_target_init", .call = call_target_init, .teardown = free_target },
-    { .name = "adv_target_bind", .call = call_target_bind,
+    { .name = "adv_target_bind",
+      .call = call_target_bind,
       .leaves = { FRAMEBUFFERS, "GL_VIEWPORT", "GL_FRAMEBUFFER_SRGB" } },
     { .name = "adv_target_blit", .call = call_target_blit, .leaves = { FRAMEBUFFERS } },
     { .name = "adv_target_resolve", .call = call_target_resolve, .leaves = { FRAMEBUFFERS } },
-    { .name = "adv_target_read", .call = call_target_read, .teardown = free_read, .leaves = { FRAMEBUFFERS } },
-    { .name = "adv_gl_read_pixels", .call = call_read_pixels, .teardown = free_read,
+    { .name = "adv_target_read",
+      .call = call_target_read,
+      .teardown = free_read,
+      .leaves = { FRAMEBUFFERS } },
+    { .name = "adv_gl_read_pixels",
+      .call = call_read_pixels,
+      .teardown = free_read,
       .leaves = { "GL_READ_FRAMEBUFFER_BINDING" } },
     { .name = "adv_fullscreen_init", .call = call_fullscreen_init, .teardown = free_fullscreen },
     { .name = "adv_fullscreen_draw", .call = call_fullscreen_draw },
@@ -1028,17 +1131,23 @@ static const row rows[] = {
     { .name = "adv_capping_init", .call = call_capping_init, .teardown = free_capping },
     { .name = "adv_capping_draw", .call = call_capping_draw, .require = require_capping },
     /* decal.h */
-    { .name = "adv_decal_draw (stencil)", .call = call_decal_stencil, .require = require_decal_bit_clear },
+    { .name = "adv_decal_draw (stencil)",
+      .call = call_decal_stencil,
+      .require = require_decal_bit_clear },
     { .name = "adv_decal_draw (painter)", .call = call_decal_painter },
     /* stereo_gl.h */
     { .name = "adv_stereo_anaglyph_draw", .call = call_anaglyph_draw },
     /* classic.h */
-    { .name = "adv_classic_begin", .call = call_classic_begin, .teardown = end_classic,
+    { .name = "adv_classic_begin",
+      .call = call_classic_begin,
+      .teardown = end_classic,
       .leaves = { "GL_CURRENT_PROGRAM", "attrib 1 GL_CURRENT_VERTEX_ATTRIB",
                   "attrib 2 GL_CURRENT_VERTEX_ATTRIB", "attrib 3 GL_CURRENT_VERTEX_ATTRIB",
                   "unit 0 GL_TEXTURE_BINDING_2D", "unit 1 GL_TEXTURE_BINDING_2D",
                   "GL_ACTIVE_TEXTURE", "GL_CLIP_DISTANCE*" } },
-    { .name = "adv_classic_end", .call = call_classic_end, .setup = begin_classic,
+    { .name = "adv_classic_end",
+      .call = call_classic_end,
+      .setup = begin_classic,
       .leaves = { "GL_CURRENT_PROGRAM", "attrib 1 GL_CURRENT_VERTEX_ATTRIB",
                   "attrib 2 GL_CURRENT_VERTEX_ATTRIB", "attrib 3 GL_CURRENT_VERTEX_ATTRIB",
                   "unit 0 GL_TEXTURE_BINDING_2D", "unit 1 GL_TEXTURE_BINDING_2D",
@@ -1046,18 +1155,29 @@ static const row rows[] = {
     { .name = "adv_classic_draw", .call = call_classic_draw },
     /* csg_gl.h, the current API */
     { .name = "adv_csg_renderer_create", .call = call_csg_create, .teardown = free_csg },
-    { .name = "adv_csg_renderer_set_shapes", .call = call_csg_set_shapes, .setup = make_tmp_csg,
+    { .name = "adv_csg_renderer_set_shapes",
+      .call = call_csg_set_shapes,
+      .setup = make_tmp_csg,
       .teardown = free_csg },
-    { .name = "adv_csg_renderer_set_meshes", .call = call_csg_set_meshes, .setup = make_tmp_csg,
+    { .name = "adv_csg_renderer_set_meshes",
+      .call = call_csg_set_meshes,
+      .setup = make_tmp_csg,
       .teardown = free_csg },
     { .name = "adv_csg_render", .call = call_csg_render },
     { .name = "adv_csg_draw", .call = call_csg_draw },
-    { .name = "adv_csg_shade (blit)", .call = call_csg_shade,
+    { .name = "adv_csg_shade (blit)", .call = call_csg_shade, .setup = render_csg },
+    { .name = "adv_csg_shade (copy pass: no depth buffer)",
+      .call = call_csg_shade,
+      .require = require_csg_copy_pass,
       .setup = render_csg },
-    { .name = "adv_csg_shade (copy pass: no depth buffer)", .call = call_csg_shade,
-      .require = require_csg_copy_pass, .setup = render_csg },
-    { .name = "adv_csg_read_ids", .call = call_csg_read_ids, .setup = render_csg, .teardown = free_read },
-    { .name = "adv_csg_read_depth", .call = call_csg_read_depth, .setup = render_csg, .teardown = free_read },
+    { .name = "adv_csg_read_ids",
+      .call = call_csg_read_ids,
+      .setup = render_csg,
+      .teardown = free_read },
+    { .name = "adv_csg_read_depth",
+      .call = call_csg_read_depth,
+      .setup = render_csg,
+      .teardown = free_read },
     /* distortion_gl.h */
     { .name = "adv_distortion_warp_init", .call = call_warp_init, .teardown = free_warp },
     { .name = "adv_distortion_grid_upload", .call = call_grid_upload, .teardown = free_mesh },
@@ -1073,9 +1193,13 @@ static const row rows[] = {
     /* raster_pos.h */
     { .name = "adv_pixels_init", .call = call_pixels_init, .teardown = free_pixels },
     { .name = "adv_draw_pixels", .call = call_draw_pixels },
-    { .name = "adv_wide_guard_begin", .call = call_guard_begin, .teardown = end_guard,
+    { .name = "adv_wide_guard_begin",
+      .call = call_guard_begin,
+      .teardown = end_guard,
       .leaves = { "GL_VIEWPORT", "GL_SCISSOR_BOX", "GL_SCISSOR_TEST" } },
-    { .name = "adv_wide_guard_end", .call = call_guard_end, .setup = begin_guard,
+    { .name = "adv_wide_guard_end",
+      .call = call_guard_end,
+      .setup = begin_guard,
       .leaves = { "GL_VIEWPORT", "GL_SCISSOR_BOX", "GL_SCISSOR_TEST" } },
     /* shapes_gl.h */
     { .name = "adv_gl_mesh_init_torus", .call = call_torus, .teardown = free_mesh },
@@ -1100,8 +1224,13 @@ static const row rows[] = {
     { .name = "adv_texture_lod_set", .call = call_lod_set },
     { .name = "adv_texture_lod_get", .call = call_lod_get },
     { .name = "adv_texture_loader_init", .call = call_loader_init, .teardown = free_loader },
-    { .name = "adv_texture_loader_step", .call = call_loader_step, .setup = make_loader, .teardown = free_loader },
-    { .name = "adv_texture_loader_finish", .call = call_loader_finish, .setup = make_loader,
+    { .name = "adv_texture_loader_step",
+      .call = call_loader_step,
+      .setup = make_loader,
+      .teardown = free_loader },
+    { .name = "adv_texture_loader_finish",
+      .call = call_loader_finish,
+      .setup = make_loader,
       .teardown = free_loader },
     /* texture_roam_gl.h */
     { .name = "adv_roaming_texture_init", .call = call_roam_init, .teardown = free_roam },
@@ -1109,7 +1238,9 @@ static const row rows[] = {
     { .name = "adv_roaming_texture_draw", .call = call_roam_draw },
     /* texture_subload.h */
     { .name = "adv_texture_subload", .call = call_subload },
-    { .name = "adv_texture_subload_level", .call = call_subload_level, .setup = make_mipmapped_texture,
+    { .name = "adv_texture_subload_level",
+      .call = call_subload_level,
+      .setup = make_mipmapped_texture,
       .teardown = free_texture },
     /* texture_tiles_gl.h */
     { .name = "adv_tiled_texture_init", .call = call_tiled_init, .teardown = free_tiled },
@@ -1119,7 +1250,8 @@ static const row rows[] = {
     { .name = "adv_tile_default_size", .call = call_tile_default_size },
     { .name = "adv_tile_render", .call = call_tile_render, .require = require_no_discard },
     /* context.h */
-    { .name = "adv_context_create + adv_context_destroy (a second context, then this one current)", .call = call_context_create },
+    { .name = "adv_context_create + adv_context_destroy (a second context, then this one current)",
+      .call = call_context_create },
     { .name = "adv_context_make_current", .call = call_make_current },
     { .name = "adv_context_check_errors", .call = call_check_errors },
     { .name = "adv_context_swap", .call = call_swap },
@@ -1278,8 +1410,10 @@ static void test_a_planted_leak_is_reported(void** st)
     printf("# the checker's report of the planted leak:\n%s", report);
     assert_int_equal(n, 4);
     assert_non_null(strstr(report, "GL_STENCIL_BACK_FAIL: before GL_DECR_WRAP, after GL_ZERO"));
-    assert_non_null(strstr(report, "GL_STENCIL_BACK_PASS_DEPTH_FAIL: before GL_INCR_WRAP, after GL_ZERO"));
-    assert_non_null(strstr(report, "GL_STENCIL_BACK_PASS_DEPTH_PASS: before GL_REPLACE, after GL_ZERO"));
+    assert_non_null(
+        strstr(report, "GL_STENCIL_BACK_PASS_DEPTH_FAIL: before GL_INCR_WRAP, after GL_ZERO"));
+    assert_non_null(
+        strstr(report, "GL_STENCIL_BACK_PASS_DEPTH_PASS: before GL_REPLACE, after GL_ZERO"));
     char unit3[128];
     snprintf(unit3, sizeof unit3, "unit 3 GL_TEXTURE_BINDING_2D: before %u, after %u",
              (unsigned)caller.textures[3][1], (unsigned)fx.texture.id);
@@ -1291,10 +1425,20 @@ static void test_a_planted_leak_is_reported(void** st)
 
 /* Values the caller's state keeps at GL's default, and why. */
 static const char* const kept_default[] = {
-    "GL_DRAW_BUFFER2", "GL_DRAW_BUFFER3", "GL_DRAW_BUFFER4", "GL_DRAW_BUFFER5",
-    "GL_DRAW_BUFFER6", "GL_DRAW_BUFFER7", /* the framebuffer has two colour attachments */
-    "GL_CLIP_DISTANCE0", "GL_CLIP_DISTANCE2", "GL_CLIP_DISTANCE4", "GL_CLIP_DISTANCE6",
-    "GL_BLEND[1]", "GL_BLEND[3]", "GL_BLEND[5]", "GL_BLEND[7]", /* off: both directions */
+    "GL_DRAW_BUFFER2",
+    "GL_DRAW_BUFFER3",
+    "GL_DRAW_BUFFER4",
+    "GL_DRAW_BUFFER5",
+    "GL_DRAW_BUFFER6",
+    "GL_DRAW_BUFFER7", /* the framebuffer has two colour attachments */
+    "GL_CLIP_DISTANCE0",
+    "GL_CLIP_DISTANCE2",
+    "GL_CLIP_DISTANCE4",
+    "GL_CLIP_DISTANCE6",
+    "GL_BLEND[1]",
+    "GL_BLEND[3]",
+    "GL_BLEND[5]",
+    "GL_BLEND[7]", /* off: both directions */
     NULL,
 };
 
@@ -1405,8 +1549,8 @@ static int check_header(const char* file, const char* code, char* declared, size
         fn[len] = '\0';
         snprintf(declared + strlen(declared), size - strlen(declared), " %s ", fn);
         if (!name_in_rows(fn) && !name_exempt(fn)) {
-            print_message("%s: %s has no row in gl.state_contract's table and no exemption\n",
-                          file, fn);
+            print_message("%s: %s has no row in gl.state_contract's table and no exemption\n", file,
+                          fn);
             missing++;
         }
     }

@@ -60,9 +60,13 @@ static void draw_scene(void* user, adv_stereo_eye eye, const adv_stereo_view* vi
 
 static adv_stereo_desc rig(void)
 {
-    return (adv_stereo_desc){ .screen_width = 0.5, .screen_height = 0.5 * H / W,
-                              .viewer_distance = 0.6, .iod = 0.065, .fusion_distance = 0.6,
-                              .znear = 0.05, .zfar = 10 };
+    return (adv_stereo_desc){ .screen_width = 0.5,
+                              .screen_height = 0.5 * H / W,
+                              .viewer_distance = 0.6,
+                              .iod = 0.065,
+                              .fusion_distance = 0.6,
+                              .znear = 0.05,
+                              .zfar = 10 };
 }
 
 static void begin(adv_target* t)
@@ -133,7 +137,8 @@ static void test_anaglyph_channels_are_the_two_eyes(void** st)
     size_t wrong = mismatches(&anaglyph, &left, &right);
     size_t swapped = mismatches(&anaglyph, &right, &left);
     print_message("the eyes differ at %zu of %d pixels; anaglyph vs eyes: %zu mismatches, "
-                  "vs the eyes swapped: %zu\n", differ, W * H, wrong, swapped);
+                  "vs the eyes swapped: %zu\n",
+                  differ, W * H, wrong, swapped);
     if (wrong)
         adv_test_save_failure("stereo-anaglyph", &anaglyph, NULL, 0);
     assert_int_equal(wrong, 0);
@@ -179,9 +184,15 @@ static void run_demo_frame(const adv_demo* d, const char* layout, adv_target* le
     char kv[64];
     snprintf(kv, sizeof kv, "layout=%s", layout);
     assert_int_equal(adv_demo_params_set(d, params, kv), ADV_OK);
-    adv_demo_ctx ctx = { .width = W, .height = H, .dt = 1.0 / 60, .demo = d, .params = params,
-                         .fbo = left->fbo, .fbo_right = right ? right->fbo : 0,
-                         .orbit = d->camera.orbit, .context = adv_test_ctx() };
+    adv_demo_ctx ctx = { .width = W,
+                         .height = H,
+                         .dt = 1.0 / 60,
+                         .demo = d,
+                         .params = params,
+                         .fbo = left->fbo,
+                         .fbo_right = right ? right->fbo : 0,
+                         .orbit = d->camera.orbit,
+                         .context = adv_test_ctx() };
     glm_lookat((vec3){ 0, 0.04f, 0.6f }, (vec3){ 0, 0, 0 }, (vec3){ 0, 1, 0 }, ctx.view);
     glm_perspective(glm_rad(40.0f), (float)W / H, 0.05f, 10.0f, ctx.proj);
     adv_target_bind(left);
@@ -211,8 +222,8 @@ static void test_demo_quad_buffer_matches_its_anaglyph(void** st)
     read(&ana, &anaglyph);
     size_t wrong = mismatches(&anaglyph, &left, &right);
     size_t swapped = mismatches(&anaglyph, &right, &left);
-    print_message("stereo demo: quad outputs vs its anaglyph %zu mismatches, swapped %zu\n",
-                  wrong, swapped);
+    print_message("stereo demo: quad outputs vs its anaglyph %zu mismatches, swapped %zu\n", wrong,
+                  swapped);
     assert_int_equal(wrong, 0);
     assert_true(swapped > W * H / 50);
     adv_image_deinit(&left);

@@ -10,27 +10,25 @@
 #include <string.h>
 
 static const adv_shader_source flat_vert = {
-    "flat.vert",
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 position;\n"
-    "void main() { gl_Position = vec4(position, 1.0); }\n"
+    "flat.vert", "#version 330 core\n"
+                 "layout(location = 0) in vec3 position;\n"
+                 "void main() { gl_Position = vec4(position, 1.0); }\n"
 };
 
-static const adv_shader_source flat_frag = {
-    "flat.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = vec4(1.0); }\n"
-};
+static const adv_shader_source flat_frag = { "flat.frag", "#version 330 core\n"
+                                                          "out vec4 frag;\n"
+                                                          "void main() { frag = vec4(1.0); }\n" };
 
 /* Clear a w x h target of `format` to `color` and read it back as `type`. */
 static void clear_and_read(adv_color_format format, int samples, const float color[4],
                            adv_pixel_type type, adv_image* img)
 {
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 13, .height = 7,
-                                                              .color = format,
-                                                              .samples = samples }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(
+            &t,
+            &(adv_target_desc){ .width = 13, .height = 7, .color = format, .samples = samples }),
+        ADV_OK);
     adv_target_bind(&t);
     glClearColor(color[0], color[1], color[2], color[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -175,15 +173,16 @@ static void draw_slanted(int samples, int* partial, double* area)
 {
     enum { N = 32 };
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = N, .height = N,
-                                                              .samples = samples }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&t, &(adv_target_desc){ .width = N, .height = N, .samples = samples }),
+        ADV_OK);
     adv_program p = { 0 };
-    assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &flat_vert,
-                                                                 .fs = &flat_frag }), ADV_OK);
+    assert_int_equal(
+        adv_program_init(&p, &(adv_program_desc){ .vs = &flat_vert, .fs = &flat_frag }), ADV_OK);
     const float pos[] = { -1.0f, -1.0f, 0.0f, 1.0f, -1.0f, 0.0f, -1.0f, 0.7f, 0.0f };
     adv_gl_mesh m = { 0 };
-    assert_int_equal(adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = pos,
-                                                                .vertex_count = 3 }), ADV_OK);
+    assert_int_equal(
+        adv_gl_mesh_init(&m, &(adv_gl_mesh_desc){ .positions = pos, .vertex_count = 3 }), ADV_OK);
     adv_target_bind(&t);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -219,8 +218,8 @@ static void test_msaa_edges_have_partial_coverage(void** state)
     assert_int_equal(partial, 0);
     assert_true(area > exact - 32 && area < exact + 32);
     draw_slanted(4, &partial, &area);
-    print_message("4x MSAA: %d partially covered pixels, area %.2f (exact %.2f)\n", partial,
-                  area, exact);
+    print_message("4x MSAA: %d partially covered pixels, area %.2f (exact %.2f)\n", partial, area,
+                  exact);
     assert_true(partial >= 20); /* the hypotenuse crosses about 32 pixels */
     assert_true(area > exact - 4 && area < exact + 4);
     adv_test_assert_no_gl_errors(adv_test_ctx(), "msaa edges");
@@ -230,8 +229,10 @@ static void test_depth_only_and_no_depth(void** state)
 {
     (void)state;
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 16, .height = 16,
-                                                              .color = ADV_COLOR_NONE }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&t,
+                        &(adv_target_desc){ .width = 16, .height = 16, .color = ADV_COLOR_NONE }),
+        ADV_OK);
     assert_int_equal(t.color_tex, 0);
     assert_int_not_equal(t.depth_tex, 0);
     adv_target_bind(&t);
@@ -242,9 +243,11 @@ static void test_depth_only_and_no_depth(void** state)
     assert_true(adv_test_log_contains("no colour buffer"));
     adv_target_deinit(&t);
 
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 16, .height = 16,
-                                                              .depth = ADV_DEPTH_NONE,
-                                                              .samples = 4 }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(
+            &t,
+            &(adv_target_desc){ .width = 16, .height = 16, .depth = ADV_DEPTH_NONE, .samples = 4 }),
+        ADV_OK);
     assert_int_equal(t.depth_tex, 0);
     assert_int_equal(t.msaa_depth_rb, 0);
     assert_int_not_equal(t.msaa_fbo, 0);
@@ -263,16 +266,20 @@ static void test_invalid_sizes_and_samples(void** state)
     adv_test_log_clear();
     assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 0, .height = 4 }),
                      ADV_ERR_INVALID_ARGUMENT);
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4,
-                                         .height = lim.max_renderbuffer_size + 1 }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_target_init(&t,
+                        &(adv_target_desc){ .width = 4, .height = lim.max_renderbuffer_size + 1 }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("GL_MAX_RENDERBUFFER_SIZE"));
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4, .height = 4,
-                                         .samples = lim.max_samples + 1 }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_target_init(
+            &t, &(adv_target_desc){ .width = 4, .height = 4, .samples = lim.max_samples + 1 }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("GL_MAX_SAMPLES"));
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4, .height = 4,
-                                         .color = ADV_COLOR_NONE, .depth = ADV_DEPTH_NONE }),
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4,
+                                                             .height = 4,
+                                                             .color = ADV_COLOR_NONE,
+                                                             .depth = ADV_DEPTH_NONE }),
                      ADV_ERR_INVALID_ARGUMENT);
     assert_int_equal(t.fbo, 0);
     adv_target_deinit(&t); /* safe on a failed init */
@@ -293,9 +300,11 @@ static void test_init_restores_bindings(void** state)
     glBindFramebuffer(GL_FRAMEBUFFER, outer.fbo);
 
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 8, .height = 8,
-                                                              .color = ADV_COLOR_RGBA16F,
-                                                              .samples = 4 }), ADV_OK);
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 8,
+                                                             .height = 8,
+                                                             .color = ADV_COLOR_RGBA16F,
+                                                             .samples = 4 }),
+                     ADV_OK);
     GLint b = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &b);
     assert_int_equal(b, tex);
@@ -379,7 +388,7 @@ static void test_limits(void** state)
     assert_int_equal(fbo_before, fbo_after);
     assert_int_equal(lim.depth_bits, 24);
     assert_int_equal(lim.stencil_bits, 8);
-    assert_true(lim.max_texture_size >= 1024);     /* GL 3.3 minimum */
+    assert_true(lim.max_texture_size >= 1024); /* GL 3.3 minimum */
     assert_true(lim.max_renderbuffer_size >= 1024);
     assert_true(lim.max_3d_texture_size >= 256);
     assert_true(lim.max_cube_map_size >= 1024);
@@ -393,9 +402,9 @@ static void test_limits(void** state)
     assert_true(lim.max_anisotropy >= 1.0f);
     if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic"))
         assert_true(lim.max_anisotropy >= 2.0f);
-    print_message("max texture %d, samples %d, anisotropy %g, lines %g..%g\n",
-                  lim.max_texture_size, lim.max_samples, (double)lim.max_anisotropy,
-                  (double)lim.line_width[0], (double)lim.line_width[1]);
+    print_message("max texture %d, samples %d, anisotropy %g, lines %g..%g\n", lim.max_texture_size,
+                  lim.max_samples, (double)lim.max_anisotropy, (double)lim.line_width[0],
+                  (double)lim.line_width[1]);
     adv_test_assert_no_gl_errors(adv_test_ctx(), "limits");
 }
 
@@ -414,10 +423,9 @@ static void test_enum_names(void** state)
 
 /* Column x of a 256-wide target gets the linear value x / 255 in R, G, B and A. */
 static const adv_shader_source ramp_frag = {
-    "ramp.frag",
-    "#version 330 core\n"
-    "out vec4 frag;\n"
-    "void main() { frag = vec4(floor(gl_FragCoord.x) / 255.0); }\n"
+    "ramp.frag", "#version 330 core\n"
+                 "out vec4 frag;\n"
+                 "void main() { frag = vec4(floor(gl_FragCoord.x) / 255.0); }\n"
 };
 
 /* The sRGB encoding of a linear value (IEC 61966-2-1), in double precision. */
@@ -430,12 +438,13 @@ static double srgb_encode(double v)
 static void draw_ramp(bool srgb, adv_image* img)
 {
     adv_target t = { 0 };
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 256, .height = 2,
-                                                              .srgb = srgb }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&t, &(adv_target_desc){ .width = 256, .height = 2, .srgb = srgb }), ADV_OK);
     assert_true(t.srgb == srgb);
     adv_program p = { 0 };
     assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                                 .fs = &ramp_frag }), ADV_OK);
+                                                               .fs = &ramp_frag }),
+                     ADV_OK);
     adv_fullscreen fs = { 0 };
     assert_int_equal(adv_fullscreen_init(&fs), ADV_OK);
     adv_target_bind(&t);
@@ -497,10 +506,9 @@ static void test_srgb_blit_copies_stored_bytes(void** state)
 {
     (void)state;
     adv_target src = { 0 }, dst = { 0 };
-    assert_int_equal(adv_target_init(&src, &(adv_target_desc){ .width = 9, .height = 5,
-                                                                .srgb = true }), ADV_OK);
-    assert_int_equal(adv_target_init(&dst, &(adv_target_desc){ .width = 9, .height = 5 }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_target_init(&src, &(adv_target_desc){ .width = 9, .height = 5, .srgb = true }), ADV_OK);
+    assert_int_equal(adv_target_init(&dst, &(adv_target_desc){ .width = 9, .height = 5 }), ADV_OK);
     adv_target_bind(&src); /* encodes: the clear colour 0.2 is stored as encode(0.2) */
     glClearColor(0.2f, 0.5f, 0.8f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -536,9 +544,10 @@ static void test_srgb_needs_rgba8(void** state)
     (void)state;
     adv_target t = { 0 };
     adv_test_log_clear();
-    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4, .height = 4,
-                                                              .color = ADV_COLOR_RGBA16F,
-                                                              .srgb = true }),
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = 4,
+                                                             .height = 4,
+                                                             .color = ADV_COLOR_RGBA16F,
+                                                             .srgb = true }),
                      ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("srgb needs colour RGBA8, not RGBA16F"));
     assert_int_equal(t.fbo, 0);

@@ -26,8 +26,9 @@ static const double axis_n[3] = { -0.8, 0.0, 0.6 };
  * (x, y, 0, 1) and normals axis_n, so interpolated attributes can be checked. */
 static void make_polygon(adv_mesh* m, const double* xy, uint32_t n)
 {
-    assert_int_equal(adv_mesh_init(m, n, ADV_MESH_NORMALS | ADV_MESH_TEXCOORDS | ADV_MESH_COLORS,
-                                   1, n, NULL), ADV_OK);
+    assert_int_equal(
+        adv_mesh_init(m, n, ADV_MESH_NORMALS | ADV_MESH_TEXCOORDS | ADV_MESH_COLORS, 1, n, NULL),
+        ADV_OK);
     for (uint32_t i = 0; i < n; i++) {
         for (int k = 0; k < 3; k++) {
             m->positions[3 * i + k] =
@@ -67,7 +68,7 @@ static bool inside(const double* xy, uint32_t n, const double p[2])
 }
 
 typedef struct result {
-    double area;       /* sum of triangle areas */
+    double area; /* sum of triangle areas */
     size_t triangles;
     size_t outside;    /* triangles whose centroid is not inside (even-odd) */
     size_t wrong_way;  /* triangles facing against `facing` */
@@ -125,10 +126,7 @@ static result run(adv_mesh* t, const double* xy, uint32_t n, const adv_triangula
     return measure(t, xy, n, facing);
 }
 
-static void free_result(adv_mesh* t)
-{
-    adv_mesh_deinit(t);
-}
+static void free_result(adv_mesh* t) { adv_mesh_deinit(t); }
 
 /* ---- concave polygons --------------------------------------------------------------------- */
 
@@ -206,7 +204,7 @@ static void test_collinear(void** state)
     (void)state;
     /* A 2 x 2 square with a vertex in the middle of each side, and two on the top side: every
      * vertex is used (no T-junction with neighbours), no triangle is degenerate. */
-    const double sq[9][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 2, 1 }, { 2, 2 },
+    const double sq[9][2] = { { 0, 0 },   { 1, 0 },   { 2, 0 }, { 2, 1 }, { 2, 2 },
                               { 1.5, 2 }, { 0.5, 2 }, { 0, 2 }, { 0, 1 } };
     adv_mesh t;
     result r = run(&t, &sq[0][0], 9, NULL);
@@ -282,8 +280,9 @@ static void test_bowtie(void** state)
     adv_mesh m;
     make_polygon(&m, &bowtie[0][0], 4);
     adv_test_log_clear();
-    assert_int_equal(adv_mesh_triangulate(&t, &m, &(adv_triangulate_desc){
-                         .reject_self_intersections = true }), ADV_ERR_FORMAT);
+    assert_int_equal(
+        adv_mesh_triangulate(&t, &m, &(adv_triangulate_desc){ .reject_self_intersections = true }),
+        ADV_ERR_FORMAT);
     assert_true(adv_test_log_contains("face 0 (4 vertices) intersects itself"));
     assert_null(t.positions);
     adv_mesh_deinit(&m);
@@ -325,8 +324,8 @@ static void test_mesh(void** state)
     (void)state;
     /* A triangle, a convex quad (split by the chosen criterion), the L (GLU) and a convex
      * hexagon (a fan), sharing vertices: faces keep their order. */
-    float pos[15 * 3] = { 0, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 0, 1, 2, 0, 0, 2, 0,
-                          3, 0, 0, 3, 1, 0, 4, 0.5f, 0 };
+    float pos[15 * 3] = { 0, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 0,    1, 2,
+                          0, 0, 2, 0, 3, 0, 0, 3, 1, 0, 4, 0.5f, 0 };
     for (int i = 0; i < 6; i++) {
         pos[3 * (9 + i)] = (float)(8 + cos(i * M_PI / 3));
         pos[3 * (9 + i) + 1] = (float)(1 + sin(i * M_PI / 3));
@@ -372,12 +371,9 @@ int main(void)
 {
     adv_test_log_capture();
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_l_shape),
-        cmocka_unit_test(test_star),
-        cmocka_unit_test(test_collinear),
-        cmocka_unit_test(test_bowtie),
-        cmocka_unit_test(test_pentagram),
-        cmocka_unit_test(test_mesh),
+        cmocka_unit_test(test_l_shape),   cmocka_unit_test(test_star),
+        cmocka_unit_test(test_collinear), cmocka_unit_test(test_bowtie),
+        cmocka_unit_test(test_pentagram), cmocka_unit_test(test_mesh),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -12,8 +12,9 @@ static const float backdrop[4] = { 0.2f, 0.4f, 0.6f, 1.0f };
 
 static void begin(adv_target* rt)
 {
-    assert_int_equal(adv_target_init(rt, &(adv_target_desc){ .width = W, .height = H,
-                                                             .depth = ADV_DEPTH_NONE }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(rt, &(adv_target_desc){ .width = W, .height = H, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
     adv_target_bind(rt);
     glViewport(0, 0, W, H);
     glClearColor(backdrop[0], backdrop[1], backdrop[2], backdrop[3]);
@@ -23,8 +24,7 @@ static void begin(adv_target* rt)
 static void expected_backdrop(adv_image* img)
 {
     assert_int_equal(adv_image_init(img, W, H, 4, ADV_PIXEL_U8, NULL), ADV_OK);
-    adv_plot_fill_rect(img, (adv_plot_rect){ 0, 0, W, H },
-                       (adv_plot_color){ 51, 102, 153, 255 });
+    adv_plot_fill_rect(img, (adv_plot_rect){ 0, 0, W, H }, (adv_plot_color){ 51, 102, 153, 255 });
 }
 
 static void read_and_compare(adv_target* rt, const adv_image* expected, const char* name)
@@ -67,8 +67,7 @@ static void test_text_in_panel_with_box(void** state)
     glViewport(W / 2, 0, W / 2, H);
     glScissor(W / 2, 0, W / 2, H);
     glEnable(GL_SCISSOR_TEST);
-    const adv_text_style st = { .scale = 1, .color = { 1, 1, 1, 1 },
-                                .background = { 0, 0, 0, 1 } };
+    const adv_text_style st = { .scale = 1, .color = { 1, 1, 1, 1 }, .background = { 0, 0, 0, 1 } };
     assert_int_equal(adv_text_draw(&t, 50, 20, "clipped label", &st), ADV_OK);
     /* The caller's state: viewport, scissor, blending and program as before. */
     GLint vp[4], program;

@@ -29,17 +29,21 @@ static const adv_shader_source sample_frag = {
 static void render_as(GLenum target, const adv_texture* t, int w, int h, float layer,
                       adv_color_format format, adv_pixel_type type, adv_image* out)
 {
-    const char* defines = target == GL_TEXTURE_1D   ? "#define T1D\n"
-                          : target == GL_TEXTURE_3D ? "#define T3D\n"
-                          : target == GL_TEXTURE_CUBE_MAP ? "#define TCUBE\n" : "";
+    const char* defines = target == GL_TEXTURE_1D         ? "#define T1D\n"
+                          : target == GL_TEXTURE_3D       ? "#define T3D\n"
+                          : target == GL_TEXTURE_CUBE_MAP ? "#define TCUBE\n"
+                                                          : "";
     adv_program p = { 0 };
     assert_int_equal(adv_program_init(&p, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
                                                                .fs = &sample_frag,
-                                                               .defines = defines }), ADV_OK);
+                                                               .defines = defines }),
+                     ADV_OK);
     adv_target rt = { 0 };
-    assert_int_equal(adv_target_init(&rt, &(adv_target_desc){ .width = w, .height = h,
+    assert_int_equal(adv_target_init(&rt, &(adv_target_desc){ .width = w,
+                                                              .height = h,
                                                               .color = format,
-                                                              .depth = ADV_DEPTH_NONE }), ADV_OK);
+                                                              .depth = ADV_DEPTH_NONE }),
+                     ADV_OK);
     adv_fullscreen fs = { 0 };
     assert_int_equal(adv_fullscreen_init(&fs), ADV_OK);
     adv_target_bind(&rt);
@@ -168,16 +172,20 @@ static void test_1d_and_3d(void** st)
     adv_image row = { 0 }, out = { 0 }, slices[3] = { { 0 } };
     make_image(&row, 16, 1, 4, 2);
     adv_texture t1 = { 0 }, t3 = { 0 };
-    assert_int_equal(adv_texture_init(&t1, &row, &(adv_texture_desc){ .target = GL_TEXTURE_1D,
-                                                                       .nearest = true }), ADV_OK);
+    assert_int_equal(
+        adv_texture_init(&t1, &row,
+                         &(adv_texture_desc){ .target = GL_TEXTURE_1D, .nearest = true }),
+        ADV_OK);
     render(GL_TEXTURE_1D, &t1, 16, 1, 0, &out);
     assert_memory_equal(adv_image_row_u8(&out, 0), adv_image_row_u8(&row, 0), 16 * 4);
     adv_image_deinit(&out);
     for (int z = 0; z < 3; z++)
         make_image(&slices[z], 4, 4, 4, 3 + z);
-    assert_int_equal(adv_texture_init(&t3, slices, &(adv_texture_desc){ .target = GL_TEXTURE_3D,
-                                                                        .layer_count = 3,
-                                                                        .nearest = true }), ADV_OK);
+    assert_int_equal(
+        adv_texture_init(
+            &t3, slices,
+            &(adv_texture_desc){ .target = GL_TEXTURE_3D, .layer_count = 3, .nearest = true }),
+        ADV_OK);
     assert_int_equal(t3.depth, 3);
     render(GL_TEXTURE_3D, &t3, 4, 4, (1 + 0.5f) / 3, &out); /* centre of slice 1 */
     for (uint32_t y = 0; y < 4; y++)
@@ -198,9 +206,11 @@ static void test_cube_face(void** st)
     for (int f = 0; f < 6; f++)
         make_image(&faces[f], 4, 4, 4, 10 * f);
     adv_texture t = { 0 };
-    assert_int_equal(adv_texture_init(&t, faces, &(adv_texture_desc){ .target = GL_TEXTURE_CUBE_MAP,
-                                                                       .layer_count = 6,
-                                                                       .nearest = true }), ADV_OK);
+    assert_int_equal(adv_texture_init(&t, faces,
+                                      &(adv_texture_desc){ .target = GL_TEXTURE_CUBE_MAP,
+                                                           .layer_count = 6,
+                                                           .nearest = true }),
+                     ADV_OK);
     /* The shader looks along +x, so every pixel comes from face 0 (+x) and none from the
      * others: each output texel is one of face 0's texels. */
     render(GL_TEXTURE_CUBE_MAP, &t, 4, 4, 0, &out);
@@ -228,10 +238,11 @@ static void test_mismatch_reported(void** st)
     make_image(&a[1], 4, 2, 4, 0);
     adv_texture t = { 0 };
     adv_test_log_clear();
-    assert_int_equal(adv_texture_init(&t, a, &(adv_texture_desc){ .target = GL_TEXTURE_3D,
-                                                                   .layer_count = 2,
-                                                                   .label = "slices" }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_texture_init(
+            &t, a,
+            &(adv_texture_desc){ .target = GL_TEXTURE_3D, .layer_count = 2, .label = "slices" }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("slices: image 1 differs"));
     assert_int_equal(t.id, 0);
     assert_int_equal(adv_texture_init(&t, a, &(adv_texture_desc){ .target = GL_TEXTURE_1D }),
@@ -261,10 +272,11 @@ static void sample_ramp(uint32_t channels, bool srgb, double tolerance, double* 
     assert_int_equal(adv_image_init(&img, 256, 1, channels, ADV_PIXEL_U8, NULL), ADV_OK);
     for (uint32_t x = 0; x < 256; x++)
         for (uint32_t c = 0; c < channels; c++)
-            adv_image_row_u8(&img, 0)[channels * x + c] = (uint8_t)(c == 3 ? x : (x + 85 * c) % 256);
+            adv_image_row_u8(&img, 0)[channels * x + c] =
+                (uint8_t)(c == 3 ? x : (x + 85 * c) % 256);
     adv_texture t = { 0 };
-    assert_int_equal(adv_texture_init(&t, &img, &(adv_texture_desc){ .nearest = true,
-                                                                     .srgb = srgb }), ADV_OK);
+    assert_int_equal(
+        adv_texture_init(&t, &img, &(adv_texture_desc){ .nearest = true, .srgb = srgb }), ADV_OK);
     render_as(GL_TEXTURE_2D, &t, 256, 1, 0, ADV_COLOR_RGBA32F, ADV_PIXEL_F32, &out);
     *max_error = 0;
     *misses = 0;
@@ -311,9 +323,9 @@ static void test_srgb_refused_for_other_images(void** st)
     assert_int_equal(adv_image_init(&f32, 4, 4, 4, ADV_PIXEL_F32, NULL), ADV_OK);
     adv_texture t = { 0 };
     adv_test_log_clear();
-    assert_int_equal(adv_texture_init(&t, &grey, &(adv_texture_desc){ .srgb = true,
-                                                                      .label = "grey" }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_texture_init(&t, &grey, &(adv_texture_desc){ .srgb = true, .label = "grey" }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("grey: srgb needs a U8 RGB or RGBA image, not U8 with 1"));
     assert_int_equal(adv_texture_init(&t, &f32, &(adv_texture_desc){ .srgb = true }),
                      ADV_ERR_INVALID_ARGUMENT);

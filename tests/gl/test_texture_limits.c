@@ -16,16 +16,20 @@ static GLint gl_max(GLenum target)
     GLint m = 0;
     glGetIntegerv(target == GL_TEXTURE_3D         ? GL_MAX_3D_TEXTURE_SIZE
                   : target == GL_TEXTURE_CUBE_MAP ? GL_MAX_CUBE_MAP_TEXTURE_SIZE
-                                                  : GL_MAX_TEXTURE_SIZE, &m);
+                                                  : GL_MAX_TEXTURE_SIZE,
+                  &m);
     return m;
 }
 
 static bool fits(GLenum target, GLenum format, int s, bool mipmapped)
 {
     bool ok = false;
-    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){
-        .target = target, .internal_format = format, .width = s, .mipmapped = mipmapped }, &ok),
-        ADV_OK);
+    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){ .target = target,
+                                                               .internal_format = format,
+                                                               .width = s,
+                                                               .mipmapped = mipmapped },
+                                        &ok),
+                     ADV_OK);
     return ok;
 }
 
@@ -66,8 +70,11 @@ static void test_above_the_maximum_does_not_fit(void** state)
         assert_false(fits(targets[t], GL_R8, m + 1, true));
         if (targets[t] == GL_TEXTURE_2D) {
             bool ok = true;
-            assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){
-                .internal_format = GL_R8, .width = 1, .height = m + 1 }, &ok), ADV_OK);
+            assert_int_equal(
+                adv_tex_proxy_fits(
+                    &(adv_tex_proxy_desc){ .internal_format = GL_R8, .width = 1, .height = m + 1 },
+                    &ok),
+                ADV_OK);
             assert_false(ok);
         }
     }
@@ -89,8 +96,7 @@ static bool raw_level_fits(GLenum target, const adv_tex_format* f, int level, in
         (target == GL_TEXTURE_3D && d > (gl_max(target) >> level)))
         return false; /* beyond the level rule: GL may raise an error instead of answering */
     if (proxy == GL_PROXY_TEXTURE_3D)
-        glTexImage3D(proxy, level, (GLint)f->internal_format, w, h, d, 0, f->format, f->type,
-                     NULL);
+        glTexImage3D(proxy, level, (GLint)f->internal_format, w, h, d, 0, f->format, f->type, NULL);
     else
         glTexImage2D(proxy, level, (GLint)f->internal_format, w, h, 0, f->format, f->type, NULL);
     GLint got = 0;
@@ -127,7 +133,8 @@ static void test_mipmapped_fits_iff_every_level_does(void** state)
                 bool want = raw_mipmap_fits(targets[t], f, sizes[s]);
                 if (fits(targets[t], formats[i], sizes[s], true) != want)
                     fail_msg("%s target 0x%04X size %d: mipmapped fit disagrees with its levels "
-                             "(levels say %d)", f->name, (unsigned)targets[t], sizes[s], want);
+                             "(levels say %d)",
+                             f->name, (unsigned)targets[t], sizes[s], want);
             }
         }
     }
@@ -146,8 +153,8 @@ static void test_no_state_changed(void** state)
     glBindTexture(GL_TEXTURE_2D, tex);
     GLint before[6], after[6];
     const GLenum q[6] = { GL_PIXEL_UNPACK_BUFFER_BINDING, GL_ACTIVE_TEXTURE,
-                          GL_TEXTURE_BINDING_2D, GL_TEXTURE_BINDING_3D,
-                          GL_TEXTURE_BINDING_CUBE_MAP, GL_UNPACK_ALIGNMENT };
+                          GL_TEXTURE_BINDING_2D,          GL_TEXTURE_BINDING_3D,
+                          GL_TEXTURE_BINDING_CUBE_MAP,    GL_UNPACK_ALIGNMENT };
     for (int i = 0; i < 6; i++)
         glGetIntegerv(q[i], &before[i]);
     size_t n = 0;
@@ -185,9 +192,11 @@ static void test_errors(void** state)
     bool ok = true;
     int s = -1;
     adv_test_log_clear();
-    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){
-        .target = GL_TEXTURE_1D, .internal_format = GL_RGBA8, .width = 4 }, &ok),
-        ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){ .target = GL_TEXTURE_1D,
+                                                               .internal_format = GL_RGBA8,
+                                                               .width = 4 },
+                                        &ok),
+                     ADV_ERR_INVALID_ARGUMENT);
     assert_false(ok);
     assert_true(adv_test_log_contains("is not GL_TEXTURE_2D"));
     adv_test_log_clear();
@@ -196,13 +205,17 @@ static void test_errors(void** state)
     assert_int_equal(s, 0);
     assert_true(adv_test_log_contains("internal format 0x8D7C"));
     adv_test_log_clear();
-    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){
-        .internal_format = GL_RGBA8, .width = 0 }, &ok), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_tex_proxy_fits(&(adv_tex_proxy_desc){ .internal_format = GL_RGBA8, .width = 0 }, &ok),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("every edge must be >= 1"));
     adv_test_log_clear();
-    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){
-        .target = GL_TEXTURE_CUBE_MAP, .internal_format = GL_RGBA8, .width = 8, .height = 4 },
-        &ok), ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_tex_proxy_fits(&(adv_tex_proxy_desc){ .target = GL_TEXTURE_CUBE_MAP,
+                                                               .internal_format = GL_RGBA8,
+                                                               .width = 8,
+                                                               .height = 4 },
+                                        &ok),
+                     ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("must be square"));
     assert_int_equal(adv_test_log_error_count(), 1);
     assert_null(adv_tex_format_find(GL_RGBA8UI));

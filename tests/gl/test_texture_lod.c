@@ -19,8 +19,8 @@ enum { PX = 64 };
 
 /* Distinct, far apart, none black: a level drawn reads as its index. */
 static const uint8_t palette[12][4] = {
-    { 230, 25, 25, 255 },  { 25, 200, 40, 255 },  { 30, 60, 230, 255 },  { 240, 220, 20, 255 },
-    { 220, 30, 220, 255 }, { 20, 220, 220, 255 }, { 250, 140, 10, 255 }, { 130, 20, 250, 255 },
+    { 230, 25, 25, 255 },  { 25, 200, 40, 255 },   { 30, 60, 230, 255 },   { 240, 220, 20, 255 },
+    { 220, 30, 220, 255 }, { 20, 220, 220, 255 },  { 250, 140, 10, 255 },  { 130, 20, 250, 255 },
     { 10, 120, 70, 255 },  { 150, 150, 150, 255 }, { 255, 255, 255, 255 }, { 110, 60, 10, 255 },
 };
 
@@ -83,9 +83,12 @@ static rig* rig_get(void)
     const float uv[] = { 0, 0, 1, 0, 1, 1, 0, 1 };
     const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
     assert_int_equal(adv_classic_init(&r.classic), ADV_OK);
-    assert_int_equal(adv_gl_mesh_init(&r.quad, &(adv_gl_mesh_desc){
-                         .positions = pos, .texcoords = uv, .vertex_count = 4, .indices = idx,
-                         .index_count = 6 }), ADV_OK);
+    assert_int_equal(adv_gl_mesh_init(&r.quad, &(adv_gl_mesh_desc){ .positions = pos,
+                                                                    .texcoords = uv,
+                                                                    .vertex_count = 4,
+                                                                    .indices = idx,
+                                                                    .index_count = 6 }),
+                     ADV_OK);
     assert_int_equal(adv_target_init(&r.target, &(adv_target_desc){ .width = PX, .height = PX }),
                      ADV_OK);
     return &r;
@@ -125,8 +128,7 @@ static void draw(GLuint tex, float repeat, bool tilted, adv_image* out)
 }
 
 /* Every pixel within tol (in 8-bit steps) of want. */
-static void assert_uniform(const adv_image* img, const double want[3], double tol,
-                           const char* what)
+static void assert_uniform(const adv_image* img, const double want[3], double tol, const char* what)
 {
     for (uint32_t y = 0; y < img->height; y++)
         for (uint32_t x = 0; x < img->width; x++) {
@@ -269,8 +271,8 @@ static void test_other_targets(void** state)
                              NULL);
             else
                 for (GLenum f = 0; f < 6; f++)
-                    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, k, GL_RGBA8, n, n, 0,
-                                 GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+                    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, k, GL_RGBA8, n, n, 0, GL_RGBA,
+                                 GL_UNSIGNED_BYTE, NULL);
         }
         glBindTexture(targets[i], 0);
         adv_texture_lod want = lod_with(1, 3, 0.5f, 1.5f, 0.25f), got;
@@ -310,9 +312,12 @@ static void test_bad_parameters_refused(void** state)
     adv_mip_chain chain;
     solid_chain(&chain, 64); /* levels 0..6 */
     GLuint tex = direct_texture(&chain);
-    expect_refused(GL_TEXTURE_2D, tex, lod_with(-1, 1000, -1000, 1000, 0), "base_level is negative");
-    expect_refused(GL_TEXTURE_2D, tex, lod_with(7, 1000, -1000, 1000, 0), "base_level 7 is not a level");
-    expect_refused(GL_TEXTURE_2D, tex, lod_with(3, 2, -1000, 1000, 0), "max_level is below base_level");
+    expect_refused(GL_TEXTURE_2D, tex, lod_with(-1, 1000, -1000, 1000, 0),
+                   "base_level is negative");
+    expect_refused(GL_TEXTURE_2D, tex, lod_with(7, 1000, -1000, 1000, 0),
+                   "base_level 7 is not a level");
+    expect_refused(GL_TEXTURE_2D, tex, lod_with(3, 2, -1000, 1000, 0),
+                   "max_level is below base_level");
     expect_refused(GL_TEXTURE_2D, tex, lod_with(0, 1000, 2, 1, 0), "min_lod is above max_lod");
     expect_refused(GL_TEXTURE_2D, tex, lod_with(0, 1000, NAN, 1, 0), "finite");
     expect_refused(GL_TEXTURE_2D, tex, lod_with(0, 1000, 0, INFINITY, 0), "finite");
@@ -329,9 +334,12 @@ static void test_bad_parameters_refused(void** state)
         glTexImage2D(GL_TEXTURE_2D, (GLint)k, GL_RGBA8, 64 >> k, 64 >> k, 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, chain.levels[k].pixels);
     glBindTexture(GL_TEXTURE_2D, 0);
-    expect_refused(GL_TEXTURE_2D, part, adv_texture_lod_default(), "level 4 (needed for base_level 0 .. 6) is not defined");
+    expect_refused(GL_TEXTURE_2D, part, adv_texture_lod_default(),
+                   "level 4 (needed for base_level 0 .. 6) is not defined");
     expect_refused(GL_TEXTURE_2D, part, lod_with(2, 5, -1000, 1000, 0), "level 4");
-    assert_int_equal(adv_texture_lod_set(GL_TEXTURE_2D, part, &(adv_texture_lod){ 0, 3, -1000, 1000, 0 }), ADV_OK);
+    assert_int_equal(
+        adv_texture_lod_set(GL_TEXTURE_2D, part, &(adv_texture_lod){ 0, 3, -1000, 1000, 0 }),
+        ADV_OK);
     assert_draws_lod(part, 16, 3, 1.5, "max_level 3 keeps the partial texture complete");
     set_min_filter(part, GL_LINEAR); /* only the base level matters now */
     adv_texture_lod defaults = adv_texture_lod_default();
@@ -417,9 +425,9 @@ static void test_loader_budget_splits_levels(void** state)
     adv_mip_chain chain;
     solid_chain(&chain, 64);
     adv_texture_loader l;
-    assert_int_equal(adv_texture_loader_init(&l, &chain,
-                                             &(adv_texture_loader_desc){ .texels_per_step = 100 }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_texture_loader_init(&l, &chain, &(adv_texture_loader_desc){ .texels_per_step = 100 }),
+        ADV_OK);
     size_t total = texels_of_levels(64, 0, 6), steps = 0;
     while (l.texels_uploaded < total) {
         size_t before = l.texels_uploaded, want = before + 100 < total ? 100 : total - before;
@@ -449,9 +457,9 @@ static void test_loader_ramp_eases_min_lod(void** state)
     adv_mip_chain chain;
     solid_chain(&chain, 64);
     adv_texture_loader l;
-    assert_int_equal(adv_texture_loader_init(&l, &chain,
-                                             &(adv_texture_loader_desc){ .lod_ramp = 0.25f }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_texture_loader_init(&l, &chain, &(adv_texture_loader_desc){ .lod_ramp = 0.25f }),
+        ADV_OK);
     double shown = 6;
     int steps = 0;
     while (!adv_texture_loader_done(&l)) {
@@ -492,8 +500,10 @@ static void test_loader_result_equals_full_upload(void** state)
     adv_mip_chain chain;
     assert_int_equal(adv_mip_generate(&chain, &img, NULL), ADV_OK);
     adv_texture_loader l;
-    assert_int_equal(adv_texture_loader_init(&l, &chain, &(adv_texture_loader_desc){
-                         .texels_per_step = 777, .lod_ramp = 0.5f, .label = "lod test" }),
+    assert_int_equal(adv_texture_loader_init(&l, &chain,
+                                             &(adv_texture_loader_desc){ .texels_per_step = 777,
+                                                                         .lod_ramp = 0.5f,
+                                                                         .label = "lod test" }),
                      ADV_OK);
     int steps = 0;
     while (!adv_texture_loader_done(&l) && steps < 100) {
@@ -509,7 +519,8 @@ static void test_loader_result_equals_full_upload(void** state)
     for (uint32_t k = 0; k < chain.level_count; k++) {
         adv_image got = { 0 };
         assert_int_equal(adv_image_init(&got, chain.levels[k].width, chain.levels[k].height, 4,
-                                        ADV_PIXEL_U8, NULL), ADV_OK);
+                                        ADV_PIXEL_U8, NULL),
+                         ADV_OK);
         glGetTexImage(GL_TEXTURE_2D, (GLint)k, GL_RGBA, GL_UNSIGNED_BYTE, got.pixels);
         adv_test_assert_images_close("texture_lod-level", &got, &chain.levels[k], 0);
         adv_image_deinit(&got);
@@ -538,8 +549,9 @@ static void assert_levels_equal(GLuint tex, const adv_mip_chain* c, const char* 
     for (uint32_t k = 0; k < c->level_count; k++) {
         const adv_image* want = &c->levels[k];
         adv_image got = { 0 };
-        assert_int_equal(adv_image_init(&got, want->width, want->height, want->channels,
-                                        want->type, NULL), ADV_OK);
+        assert_int_equal(
+            adv_image_init(&got, want->width, want->height, want->channels, want->type, NULL),
+            ADV_OK);
         GLenum format = want->channels == 1 ? GL_RED : want->channels == 3 ? GL_RGB : GL_RGBA;
         glGetTexImage(GL_TEXTURE_2D, (GLint)k, format,
                       want->type == ADV_PIXEL_F32 ? GL_FLOAT : GL_UNSIGNED_BYTE, got.pixels);
@@ -567,11 +579,17 @@ static void test_loader_formats(void** state)
         for (uint32_t x = 0; x < 60; x++)
             adv_image_row_u8(&rgb, y)[x] = (uint8_t)(x * 41 + y * 7);
     adv_mip_chain gc, rc;
-    assert_int_equal(adv_mip_generate(&gc, &grey, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC }), ADV_OK);
+    assert_int_equal(
+        adv_mip_generate(&gc, &grey, &(adv_mip_desc){ .filter = ADV_MIP_FILTER_CUBIC }), ADV_OK);
     assert_int_equal(adv_mip_generate(&rc, &rgb, &(adv_mip_desc){ .srgb = true }), ADV_OK);
     adv_texture_loader lg, lr;
-    assert_int_equal(adv_texture_loader_init(&lg, &gc, &(adv_texture_loader_desc){ .texels_per_step = 7 }), ADV_OK);
-    assert_int_equal(adv_texture_loader_init(&lr, &rc, &(adv_texture_loader_desc){ .texels_per_step = 50, .srgb = true }), ADV_OK);
+    assert_int_equal(
+        adv_texture_loader_init(&lg, &gc, &(adv_texture_loader_desc){ .texels_per_step = 7 }),
+        ADV_OK);
+    assert_int_equal(
+        adv_texture_loader_init(&lr, &rc,
+                                &(adv_texture_loader_desc){ .texels_per_step = 50, .srgb = true }),
+        ADV_OK);
     while (!adv_texture_loader_done(&lg))
         assert_true(adv_texture_loader_step(&lg) <= 7);
     while (!adv_texture_loader_done(&lr))
@@ -609,8 +627,10 @@ static void test_loader_finish_and_state(void** state)
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 3);
     glPixelStorei(GL_UNPACK_SKIP_ROWS, 2);
     adv_texture_loader l;
-    assert_int_equal(adv_texture_loader_init(&l, &chain, &(adv_texture_loader_desc){
-                         .texels_per_step = 5, .lod_ramp = 1.0f }), ADV_OK);
+    assert_int_equal(
+        adv_texture_loader_init(
+            &l, &chain, &(adv_texture_loader_desc){ .texels_per_step = 5, .lod_ramp = 1.0f }),
+        ADV_OK);
     assert_int_equal(adv_texture_loader_step(&l), 5);
     adv_texture_loader_finish(&l);
     assert_true(adv_texture_loader_done(&l));
@@ -667,13 +687,16 @@ static void test_loader_bad_input_refused(void** state)
     expect_loader_refused(&chain, NULL, "chain level 2 differs from level 0");
     adv_image_deinit(&chain.levels[2]);
     chain.levels[2] = keep;
-    expect_loader_refused(&chain, &(adv_texture_loader_desc){ .lod_ramp = 2 }, "lod_ramp 2 is not in [0, 1]");
-    expect_loader_refused(&chain, &(adv_texture_loader_desc){ .lod_ramp = NAN }, "is not in [0, 1]");
+    expect_loader_refused(&chain, &(adv_texture_loader_desc){ .lod_ramp = 2 },
+                          "lod_ramp 2 is not in [0, 1]");
+    expect_loader_refused(&chain, &(adv_texture_loader_desc){ .lod_ramp = NAN },
+                          "is not in [0, 1]");
     adv_image grey = { 0 };
     assert_int_equal(adv_image_init(&grey, 8, 8, 1, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_mip_chain grey_chain;
     assert_int_equal(adv_mip_generate(&grey_chain, &grey, NULL), ADV_OK);
-    expect_loader_refused(&grey_chain, &(adv_texture_loader_desc){ .srgb = true }, "srgb needs a U8 RGB or RGBA chain");
+    expect_loader_refused(&grey_chain, &(adv_texture_loader_desc){ .srgb = true },
+                          "srgb needs a U8 RGB or RGBA chain");
     adv_mip_chain_deinit(&grey_chain);
     adv_image_deinit(&grey);
     adv_mip_chain_deinit(&chain);

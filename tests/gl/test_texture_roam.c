@@ -94,8 +94,8 @@ static void test_subload_cuts_a_rectangle(void** st)
 
 typedef struct fixture {
     adv_tiled_image* file;
-    adv_image whole;        /* the reference image, read once */
-    adv_texture whole_tex;  /* and as one texture */
+    adv_image whole;       /* the reference image, read once */
+    adv_texture whole_tex; /* and as one texture */
     adv_gl_mesh quad;
     adv_target target;
     adv_classic classic;
@@ -106,9 +106,12 @@ static void make_quad(adv_gl_mesh* m)
     static const float p[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
     static const float t[] = { 0, 1, 1, 1, 1, 0, 0, 0 };
     static const uint32_t idx[] = { 0, 1, 2, 0, 2, 3 };
-    assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = p, .texcoords = t,
-                                                             .vertex_count = 4, .indices = idx,
-                                                             .index_count = 6 }), ADV_OK);
+    assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = p,
+                                                              .texcoords = t,
+                                                              .vertex_count = 4,
+                                                              .indices = idx,
+                                                              .index_count = 6 }),
+                     ADV_OK);
 }
 
 static void fixture_init(fixture* f)
@@ -121,11 +124,14 @@ static void fixture_init(fixture* f)
     assert_int_equal(adv_image_init(&f->whole, MAP, MAP, 3, ADV_PIXEL_U8, NULL), ADV_OK);
     assert_int_equal(adv_tiled_image_read_rect(f->file, &f->whole, 0, 0), ADV_OK);
     assert_false(adv_image_is_uniform(&f->whole));
-    assert_int_equal(adv_texture_init(&f->whole_tex, &f->whole,
-                                      &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE }), ADV_OK);
+    assert_int_equal(
+        adv_texture_init(&f->whole_tex, &f->whole, &(adv_texture_desc){ .wrap = GL_CLAMP_TO_EDGE }),
+        ADV_OK);
     make_quad(&f->quad);
-    assert_int_equal(adv_target_init(&f->target, &(adv_target_desc){
-                         .width = WIN, .height = WIN, .depth = ADV_DEPTH_NONE }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(&f->target,
+                        &(adv_target_desc){ .width = WIN, .height = WIN, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
     assert_int_equal(adv_classic_init(&f->classic), ADV_OK);
 }
 
@@ -158,8 +164,7 @@ static void draw_direct(fixture* f, int64_t x, int64_t y, adv_image* out)
     assert_int_equal(adv_target_read(&f->target, out, ADV_PIXEL_U8), ADV_OK);
 }
 
-static void draw_roam(fixture* f, const adv_roaming_texture* rt, double x, double y,
-                      adv_image* out)
+static void draw_roam(fixture* f, const adv_roaming_texture* rt, double x, double y, adv_image* out)
 {
     adv_target_bind(&f->target);
     assert_int_equal(adv_roaming_texture_draw(rt, &f->classic, x, y, WIN, WIN), ADV_OK);
@@ -204,19 +209,30 @@ static void test_roaming_view_equals_direct_draw(void** st)
     fixture_init(&f);
     adv_roam_source src = adv_tiled_image_roam_source(f.file);
     adv_roaming_texture rt;
-    assert_int_equal(adv_roaming_texture_init(&rt, &src, 100, 60,
-                                              &(adv_roaming_texture_desc){ .width = WIN }), ADV_OK);
+    assert_int_equal(
+        adv_roaming_texture_init(&rt, &src, 100, 60, &(adv_roaming_texture_desc){ .width = WIN }),
+        ADV_OK);
     assert_int_equal(rt.stats.texels, (uint64_t)WIN * WIN); /* the first load: everything */
     check_view(&f, &rt, "roam_initial");
     /* Small, diagonal, negative, wrapping, a jump past the window, the far corner, back. */
-    const int64_t moves[][2] = { { 8, 0 },    { 0, 5 },     { 13, -7 },   { -40, -30 },
-                                 { 200, 3 },  { -255, 255 }, { 256, 0 },   { 700, 900 },
-                                 { 1, 1 },    { -2, 0 },    { 1792 - 981, 1792 - 1187 }, /* to (1792, 1792), the far corner */
-                                 { -1000, -1500 }, { 0, 0 } };
+    const int64_t moves[][2] = { { 8, 0 },
+                                 { 0, 5 },
+                                 { 13, -7 },
+                                 { -40, -30 },
+                                 { 200, 3 },
+                                 { -255, 255 },
+                                 { 256, 0 },
+                                 { 700, 900 },
+                                 { 1, 1 },
+                                 { -2, 0 },
+                                 { 1792 - 981, 1792 - 1187 }, /* to (1792, 1792), the far corner */
+                                 { -1000, -1500 },
+                                 { 0, 0 } };
     int64_t x = 100, y = 60;
     for (size_t i = 0; i < sizeof moves / sizeof moves[0]; i++) {
         int64_t nx = x + moves[i][0], ny = y + moves[i][1];
-        uint64_t before = rt.stats.texels, decoded = adv_tiled_image_get_stats(f.file).tiles_decoded;
+        uint64_t before = rt.stats.texels,
+                 decoded = adv_tiled_image_get_stats(f.file).tiles_decoded;
         assert_int_equal(adv_roaming_texture_move(&rt, nx, ny), ADV_OK);
         uint64_t sent = rt.stats.texels - before;
         if (sent != exposed(nx - x, ny - y))
@@ -263,11 +279,14 @@ static void test_roaming_errors(void** st)
     GLint max = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
     adv_test_log_clear();
-    assert_int_equal(adv_roaming_texture_init(&rt, &src, 0, 0, &(adv_roaming_texture_desc){
-                         .width = (uint32_t)max + 1, .height = 16 }), ADV_ERR_LIMIT);
+    assert_int_equal(adv_roaming_texture_init(
+                         &rt, &src, 0, 0,
+                         &(adv_roaming_texture_desc){ .width = (uint32_t)max + 1, .height = 16 }),
+                     ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("exceeds GL_MAX_TEXTURE_SIZE"));
-    assert_int_equal(adv_roaming_texture_init(&rt, &src, 0, 0,
-                                              &(adv_roaming_texture_desc){ .width = WIN }), ADV_OK);
+    assert_int_equal(
+        adv_roaming_texture_init(&rt, &src, 0, 0, &(adv_roaming_texture_desc){ .width = WIN }),
+        ADV_OK);
     uint64_t sent = rt.stats.texels;
     adv_test_log_clear();
     assert_int_equal(adv_roaming_texture_move(&rt, -1, 0), ADV_ERR_INVALID_ARGUMENT);

@@ -65,8 +65,10 @@ static const uint32_t QUAD[6] = { 0, 1, 2, 0, 2, 3 };
 
 static void begin_target(adv_target* rt)
 {
-    assert_int_equal(adv_target_init(rt, &(adv_target_desc){ .width = SIZE, .height = SIZE,
-                                                             .depth = ADV_DEPTH_NONE }), ADV_OK);
+    assert_int_equal(
+        adv_target_init(
+            rt, &(adv_target_desc){ .width = SIZE, .height = SIZE, .depth = ADV_DEPTH_NONE }),
+        ADV_OK);
     adv_target_bind(rt);
     glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -85,7 +87,8 @@ static void render_single(adv_classic* c, const adv_image* img, const view* v, a
                                                                   .texcoords = st,
                                                                   .vertex_count = 4,
                                                                   .indices = QUAD,
-                                                                  .index_count = 6 }), ADV_OK);
+                                                                  .index_count = 6 }),
+                     ADV_OK);
     adv_classic_state s;
     view_state(v, &s);
     s.texture = tex.id;
@@ -104,10 +107,11 @@ static size_t render_tiled(adv_classic* c, const adv_image* img, const view* v, 
                            adv_image* out)
 {
     adv_tiled_texture tt = { 0 };
-    assert_int_equal(adv_tiled_texture_init(&tt, img, &(adv_tiled_texture_desc){
-                                                          .tile_width = 64,
-                                                          .no_border = no_border,
-                                                          .label = "test" }), ADV_OK);
+    assert_int_equal(
+        adv_tiled_texture_init(
+            &tt, img,
+            &(adv_tiled_texture_desc){ .tile_width = 64, .no_border = no_border, .label = "test" }),
+        ADV_OK);
     assert_int_equal(tt.tile_count, 20);
     assert_int_equal(tt.tiles[0].width, no_border ? 64 : 66);
     assert_int_equal(tt.tiles[19].width, no_border ? 44 : 46);
@@ -115,11 +119,12 @@ static size_t render_tiled(adv_classic* c, const adv_image* img, const view* v, 
     float pos[12], st[8];
     view_mesh(v, pos, st);
     adv_tiled_mesh tm = { 0 };
-    assert_int_equal(adv_tiled_mesh_init(&tm, &tt, &(adv_tiled_mesh_desc){ .positions = pos,
-                                                                           .texcoords = st,
-                                                                           .vertex_count = 4,
-                                                                           .indices = QUAD,
-                                                                           .index_count = 6 }),
+    assert_int_equal(adv_tiled_mesh_init(&tm, &tt,
+                                         &(adv_tiled_mesh_desc){ .positions = pos,
+                                                                 .texcoords = st,
+                                                                 .vertex_count = 4,
+                                                                 .indices = QUAD,
+                                                                 .index_count = 6 }),
                      ADV_OK);
     size_t used = 0;
     for (size_t i = 0; i < tm.tile_count; i++)
@@ -201,8 +206,9 @@ static void test_errors(void** st)
     adv_gl_limits lim;
     adv_gl_limits_query(&lim);
     adv_tiled_texture tt = { 0 };
-    assert_int_equal(adv_tiled_texture_init(&tt, &img, &(adv_tiled_texture_desc){
-                                                          .tile_width = (uint32_t)lim.max_texture_size - 1 }),
+    assert_int_equal(adv_tiled_texture_init(&tt, &img,
+                                            &(adv_tiled_texture_desc){
+                                                .tile_width = (uint32_t)lim.max_texture_size - 1 }),
                      ADV_ERR_LIMIT);
     assert_true(adv_test_log_contains("GL_MAX_TEXTURE_SIZE"));
     assert_null(tt.tiles);
@@ -213,17 +219,19 @@ static void test_errors(void** st)
     float pos[9] = { 0 }, stc[6] = { 0 };
     const uint32_t bad[3] = { 0, 1, 3 };
     adv_tiled_mesh tm = { 0 };
-    assert_int_equal(adv_tiled_mesh_init(&tm, &tt, &(adv_tiled_mesh_desc){ .positions = pos,
-                                                                           .texcoords = stc,
-                                                                           .vertex_count = 3,
-                                                                           .indices = bad,
-                                                                           .index_count = 3 }),
+    assert_int_equal(adv_tiled_mesh_init(&tm, &tt,
+                                         &(adv_tiled_mesh_desc){ .positions = pos,
+                                                                 .texcoords = stc,
+                                                                 .vertex_count = 3,
+                                                                 .indices = bad,
+                                                                 .index_count = 3 }),
                      ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("index 2 is 3"));
-    assert_int_equal(adv_tiled_mesh_init(&tm, &tt, &(adv_tiled_mesh_desc){ .positions = pos,
-                                                                           .texcoords = stc,
-                                                                           .vertex_count = 2 }),
-                     ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(
+        adv_tiled_mesh_init(
+            &tm, &tt,
+            &(adv_tiled_mesh_desc){ .positions = pos, .texcoords = stc, .vertex_count = 2 }),
+        ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("2 vertices is not a whole number of triangles"));
     assert_null(tm.pieces);
     adv_tiled_mesh_deinit(&tm);

@@ -17,24 +17,20 @@
 
 enum { W = 301, H = 197, TW = 64, TH = 48, POINT = 7, LINE = 5, MARGIN = POINT - 1 };
 
-static const adv_shader_source color_vert = {
-    "tile_test.vert",
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 position;\n"
-    "layout(location = 3) in vec4 color;\n"
-    "uniform mat4 proj;\n"
-    "uniform float point_size;\n"
-    "out vec4 c;\n"
-    "void main() { gl_Position = proj * vec4(position, 1.0); gl_PointSize = point_size; c = color; }\n"
-};
+static const adv_shader_source color_vert = { "tile_test.vert",
+                                              "#version 330 core\n"
+                                              "layout(location = 0) in vec3 position;\n"
+                                              "layout(location = 3) in vec4 color;\n"
+                                              "uniform mat4 proj;\n"
+                                              "uniform float point_size;\n"
+                                              "out vec4 c;\n"
+                                              "void main() { gl_Position = proj * vec4(position, "
+                                              "1.0); gl_PointSize = point_size; c = color; }\n" };
 
-static const adv_shader_source color_frag = {
-    "tile_test.frag",
-    "#version 330 core\n"
-    "in vec4 c;\n"
-    "out vec4 frag;\n"
-    "void main() { frag = c; }\n"
-};
+static const adv_shader_source color_frag = { "tile_test.frag", "#version 330 core\n"
+                                                                "in vec4 c;\n"
+                                                                "out vec4 frag;\n"
+                                                                "void main() { frag = c; }\n" };
 
 static adv_program prog;
 
@@ -73,8 +69,10 @@ static void add(vert_list* l, mat4 inv, float px, float py, float z, float r, fl
 
 static void upload(adv_gl_mesh* m, const vert_list* l, adv_primitive prim)
 {
-    assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = l->pos, .colors = l->col,
-                                                              .vertex_count = l->n, .primitive = prim }),
+    assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = l->pos,
+                                                              .colors = l->col,
+                                                              .vertex_count = l->n,
+                                                              .primitive = prim }),
                      ADV_OK);
 }
 
@@ -93,7 +91,8 @@ static void scene_init(scene* s, const adv_tile_frustum* f)
     add(&t, inv, 40.1f, 170.3f, 0.1f, 0.8f, 0.8f, 0.2f);
     add(&t, inv, 200.5f, 20.4f, -0.2f, 0.7f, 0.3f, 0.8f);
     add(&t, inv, 280.9f, 150.1f, 0.5f, 0.3f, 0.9f, 0.9f);
-    const float xs[] = { 64, 128, 192, 256 }, ys[] = { 48, 96, 144, 192 }, off[] = { -2.3f, 0.5f, 2.6f };
+    const float xs[] = { 64, 128, 192, 256 }, ys[] = { 48, 96, 144, 192 },
+                off[] = { -2.3f, 0.5f, 2.6f };
     for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++) {
             add(&p, inv, xs[i] + off[k], 24.3f + 40.0f * k + 9.0f * i, -0.6f, 1, 1, 1);
@@ -105,9 +104,12 @@ static void scene_init(scene* s, const adv_tile_frustum* f)
      * either way: these end points (on a 1/16 grid, with slopes like 1/4) keep every edge at
      * least 0.06 pixels from every pixel centre, checked when they were chosen. */
     add(&l, inv, 40.125f, 2.25f, -0.7f, 0, 1, 1), add(&l, inv, 87.125f, 190.25f, -0.7f, 0, 1, 1);
-    add(&l, inv, 4.0625f, 96.375f, -0.7f, 1, 0, 1), add(&l, inv, 296.9375f, 96.625f, -0.7f, 1, 0, 1);
-    add(&l, inv, 19.25f, 19.1875f, -0.7f, 1, 1, 0), add(&l, inv, 256.75f, 188.8125f, -0.7f, 1, 1, 0);
-    add(&l, inv, 124.75f, 48.75f, -0.7f, 0.5f, 1, 0.5f), add(&l, inv, 193.1875f, 48.125f, -0.7f, 0.5f, 1, 0.5f);
+    add(&l, inv, 4.0625f, 96.375f, -0.7f, 1, 0, 1),
+        add(&l, inv, 296.9375f, 96.625f, -0.7f, 1, 0, 1);
+    add(&l, inv, 19.25f, 19.1875f, -0.7f, 1, 1, 0),
+        add(&l, inv, 256.75f, 188.8125f, -0.7f, 1, 1, 0);
+    add(&l, inv, 124.75f, 48.75f, -0.7f, 0.5f, 1, 0.5f),
+        add(&l, inv, 193.1875f, 48.125f, -0.7f, 0.5f, 1, 0.5f);
     upload(&s->tris, &t, ADV_PRIM_TRIANGLES);
     upload(&s->lines, &l, ADV_PRIM_LINES);
     upload(&s->points, &p, ADV_PRIM_POINTS);
@@ -172,18 +174,25 @@ static adv_result band_cb(void* user, const adv_image* band)
     if (c->calls++ == 0)
         c->first_height = band->height;
     for (uint32_t k = 0; k < band->height; k++)
-        memcpy(adv_image_row_u8(&c->img, c->rows + k), (const uint8_t*)band->pixels + k * band->stride,
-               (size_t)W * 4);
+        memcpy(adv_image_row_u8(&c->img, c->rows + k),
+               (const uint8_t*)band->pixels + k * band->stride, (size_t)W * 4);
     c->rows += band->height;
     return ADV_OK;
 }
 
 static adv_tile_render_desc tiled_desc(scene* s, adv_tile_method method, uint32_t margin)
 {
-    return (adv_tile_render_desc){ .width = W, .height = H, .tile_width = TW, .tile_height = TH,
-                                   .margin = margin, .method = method,
-                                   .projection = (const float*)s->proj, .frustum = &s->frustum,
-                                   .clear_color = { 0, 0, 0, 1 }, .draw = draw_cb, .draw_user = s };
+    return (adv_tile_render_desc){ .width = W,
+                                   .height = H,
+                                   .tile_width = TW,
+                                   .tile_height = TH,
+                                   .margin = margin,
+                                   .method = method,
+                                   .projection = (const float*)s->proj,
+                                   .frustum = &s->frustum,
+                                   .clear_color = { 0, 0, 0, 1 },
+                                   .draw = draw_cb,
+                                   .draw_user = s };
 }
 
 static void tiled_render(scene* s, adv_tile_method method, uint32_t margin, collector* c)
@@ -200,7 +209,8 @@ static void tiled_render(scene* s, adv_tile_method method, uint32_t margin, coll
 
 static const double TOL = 1.0 / 255.0 + 1e-6;
 
-static void check_tiled_equals_single(const adv_tile_frustum* f, adv_tile_method method, const char* name)
+static void check_tiled_equals_single(const adv_tile_frustum* f, adv_tile_method method,
+                                      const char* name)
 {
     scene s;
     scene_init(&s, f);
@@ -298,9 +308,15 @@ static void test_errors_and_state(void** st)
     (void)st;
     int draws = 0, bands = 0;
     float proj[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-    adv_tile_render_desc d = { .width = W, .height = H, .tile_width = 50, .tile_height = 150,
-                               .projection = proj, .draw = failing_draw, .draw_user = &draws,
-                               .band = count_band, .band_user = &bands };
+    adv_tile_render_desc d = { .width = W,
+                               .height = H,
+                               .tile_width = 50,
+                               .tile_height = 150,
+                               .projection = proj,
+                               .draw = failing_draw,
+                               .draw_user = &draws,
+                               .band = count_band,
+                               .band_user = &bands };
     glViewport(3, 4, 50, 60);
     assert_int_equal(adv_tile_render(&d), ADV_ERR_GL);
     assert_int_equal(draws, 9); /* 7 columns: the top row, then two tiles of the next */
@@ -316,8 +332,13 @@ static void test_errors_and_state(void** st)
     assert_int_equal(adv_tile_render(&d), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("render target"));
 
-    d = (adv_tile_render_desc){ .width = W, .height = H, .method = ADV_TILE_FRUSTUM, .projection = proj,
-                                .draw = failing_draw, .draw_user = &draws, .band = count_band,
+    d = (adv_tile_render_desc){ .width = W,
+                                .height = H,
+                                .method = ADV_TILE_FRUSTUM,
+                                .projection = proj,
+                                .draw = failing_draw,
+                                .draw_user = &draws,
+                                .band = count_band,
                                 .band_user = &bands };
     assert_int_equal(adv_tile_render(&d), ADV_ERR_INVALID_ARGUMENT);
     assert_true(adv_test_log_contains("frustum"));
@@ -334,7 +355,9 @@ static void test_default_size(void** st)
     assert_int_equal(adv_tile_default_size(&d, &w, &h), ADV_OK);
     assert_int_equal(w, W);
     assert_int_equal(h, H);
-    d = (adv_tile_render_desc){ .width = 100000, .height = 100000, .max_band_bytes = 100000 * 4 * 10 };
+    d = (adv_tile_render_desc){ .width = 100000,
+                                .height = 100000,
+                                .max_band_bytes = 100000 * 4 * 10 };
     assert_int_equal(adv_tile_default_size(&d, &w, &h), ADV_OK);
     assert_int_equal(w, 1024);
     assert_int_equal(h, 10);
@@ -351,7 +374,10 @@ static int setup(void** state)
 {
     if (adv_test_gl_setup(state) != 0)
         return -1;
-    return adv_program_init(&prog, &(adv_program_desc){ .vs = &color_vert, .fs = &color_frag }) == ADV_OK ? 0 : -1;
+    return adv_program_init(&prog, &(adv_program_desc){ .vs = &color_vert, .fs = &color_frag }) ==
+                   ADV_OK
+               ? 0
+               : -1;
 }
 
 static int teardown(void** state)
