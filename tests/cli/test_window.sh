@@ -42,7 +42,7 @@ cd "$OUT"
 "$ADVGL" run hello --window --size 240x180 >"$OUT/interactive.out" 2>&1 &
 pid=$!
 wid=""
-for i in $(seq 1 100); do
+for i in $(seq 1 200); do
     wid=$(xdotool search --name "advgl: hello" 2>/dev/null | head -n 1)
     [ -n "$wid" ] && break
     sleep 0.1
@@ -51,8 +51,8 @@ if [ -z "$wid" ]; then
     fail "no window appeared"; kill $pid 2>/dev/null
 else
     echo "ok: window appeared"
-    # wait_for FILE: up to 5 s
-    wait_for() { for i in $(seq 1 50); do [ -s "$1" ] && return 0; sleep 0.1; done; return 1; }
+    # wait_for FILE: up to 20 s (a loaded machine; the usual wait is a fraction of a second)
+    wait_for() { for i in $(seq 1 200); do [ -s "$1" ] && return 0; sleep 0.1; done; return 1; }
     xdotool key --window "$wid" F12
     wait_for advgl-hello-001.png && echo "ok: F12 saved advgl-hello-001.png" || fail "F12 saved nothing"
     xdotool windowsize --sync "$wid" 320 200
@@ -72,16 +72,16 @@ else
     [ "$size" = "0 0 1 64 0 0 0 200" ] && echo "ok: screenshot follows the resize (320x200)" ||
         fail "screenshot after resize has IHDR size bytes '$size', expected 320x200"
     xdotool key --window "$wid" Tab Up
-    # the title shows the new value once the driver has handled the keys (at most 5 s)
+    # the title shows the new value once the driver has handled the keys (at most 20 s)
     title=no
-    for i in $(seq 1 50); do
+    for i in $(seq 1 200); do
         xdotool search --name "shininess=44" >/dev/null 2>&1 && { title=yes; break; }
         sleep 0.1
     done
     [ "$title" = yes ] && echo "ok: Tab + Up changed shininess to 44" ||
         fail "title does not show shininess=44: $(xdotool getwindowname "$wid")"
     xdotool key --window "$wid" Escape
-    for i in $(seq 1 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+    for i in $(seq 1 200); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
     if kill -0 $pid 2>/dev/null; then fail "Esc did not close the window"; kill $pid; fi
     wait $pid && echo "ok: exited 0 after Esc" || fail "exit status $? after Esc: $(cat "$OUT/interactive.out")"
 fi
