@@ -167,13 +167,16 @@ typedef struct adv_panel {
  * `gap` pixels between cells: returns the cell and sets the viewport and scissor box to it
  * (scissor test enabled). A demo that draws into part of a cell (an inset, a centred square)
  * derives that rectangle from the returned one and sets it with adv_demo_panel_set; no
- * glGetIntegerv(GL_VIEWPORT) is needed. Changes: viewport, scissor box, GL_SCISSOR_TEST
- * (enabled); adv_demo_panels_end restores the whole output. */
+ * glGetIntegerv(GL_VIEWPORT) is needed.
+ * Requires: nothing. Leaves: the viewport and scissor box on the cell, GL_SCISSOR_TEST
+ * enabled (adv_demo_panels_end gives the whole output back). Nothing else. */
 adv_panel adv_demo_panel(const adv_demo_ctx* ctx, int col, int row, int cols, int rows, int gap);
 /* Set the viewport and scissor box to *p (scissor test enabled); p->aspect is not used.
- * Changes: as adv_demo_panel. */
+ * Requires: nothing. Leaves: as adv_demo_panel. */
 void adv_demo_panel_set(const adv_panel* p);
-/* Viewport and scissor box back to the whole output, scissor test disabled. */
+/* Viewport and scissor box back to the whole output, scissor test disabled.
+ * Requires: nothing. Leaves: the viewport and scissor box on the output, GL_SCISSOR_TEST
+ * disabled. Nothing else. */
 void adv_demo_panels_end(const adv_demo_ctx* ctx);
 
 /* ---- the driver ------------------------------------------------------------------------- */

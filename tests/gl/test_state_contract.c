@@ -28,6 +28,7 @@
 #include <advgl/classic.h>
 #include <advgl/csg_gl.h>
 #include <advgl/decal.h>
+#include <advgl/demo.h>
 #include <advgl/distortion_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
@@ -1075,6 +1076,24 @@ static adv_result call_texture_filter_set(void)
     return ADV_OK;
 }
 
+/* demo.h: the panels of a 32 x 32 output */
+static const adv_demo_ctx panel_ctx = { .width = 32, .height = 32 };
+static adv_result call_demo_panel(void)
+{
+    adv_panel p = adv_demo_panel(&panel_ctx, 1, 0, 2, 2, 2);
+    return p.width == 15 && p.height == 15 ? ADV_OK : ADV_ERR_GL;
+}
+static adv_result call_demo_panel_set(void)
+{
+    adv_demo_panel_set(&(adv_panel){ 3, 4, 5, 6, 5.0f / 6.0f });
+    return ADV_OK;
+}
+static adv_result call_demo_panels_end(void)
+{
+    adv_demo_panels_end(&panel_ctx);
+    return ADV_OK;
+}
+
 /* ---- the table --------------------------------------------------------------------------------- */
 
 typedef struct row {
@@ -1249,6 +1268,16 @@ static const row rows[] = {
     /* tiling_gl.h */
     { .name = "adv_tile_default_size", .call = call_tile_default_size },
     { .name = "adv_tile_render", .call = call_tile_render, .require = require_no_discard },
+    /* demo.h */
+    { .name = "adv_demo_panel",
+      .call = call_demo_panel,
+      .leaves = { "GL_VIEWPORT", "GL_SCISSOR_BOX", "GL_SCISSOR_TEST" } },
+    { .name = "adv_demo_panel_set",
+      .call = call_demo_panel_set,
+      .leaves = { "GL_VIEWPORT", "GL_SCISSOR_BOX", "GL_SCISSOR_TEST" } },
+    { .name = "adv_demo_panels_end",
+      .call = call_demo_panels_end,
+      .leaves = { "GL_VIEWPORT", "GL_SCISSOR_BOX", "GL_SCISSOR_TEST" } },
     /* context.h */
     { .name = "adv_context_create + adv_context_destroy (a second context, then this one current)",
       .call = call_context_create },
@@ -1262,6 +1291,16 @@ static const struct exempt {
     const char* name;
     const char* reason;
 } exempt[] = {
+    { "adv_demos", "no GL call: the demo registry" },
+    { "adv_demo_find", "no GL call: the demo registry" },
+    { "adv_demo_params_default", "no GL call: parameter values" },
+    { "adv_demo_params_set", "no GL call: parameter values" },
+    { "adv_demo_param_format", "no GL call: parameter values" },
+    { "adv_demo_param_float", "no GL call: parameter values" },
+    { "adv_demo_param_int", "no GL call: parameter values" },
+    { "adv_demo_param_bool", "no GL call: parameter values" },
+    { "adv_demo_param_choice", "no GL call: parameter values" },
+    { "adv_demo_run", "runs a demo in a context of its own, made and destroyed inside the call" },
     { "adv_program_deinit", "_deinit: deletes its own objects" },
     { "adv_program_uniform", "pure query (glGetUniformLocation), no state change" },
     { "adv_target_deinit", "_deinit: deletes its own objects" },
@@ -1496,10 +1535,10 @@ static char* strip_comments(const char* text)
 }
 
 /* Whether a header belongs to the contract: its Layer: line names advgl_gl, or it is the
- * platform's context.h. */
+ * platform's context.h or the demo driver's demo.h (its panels set GL state). */
 static bool in_contract(const char* file, const char* text)
 {
-    if (strcmp(file, "context.h") == 0)
+    if (strcmp(file, "context.h") == 0 || strcmp(file, "demo.h") == 0)
         return true;
     const char* layer = strstr(text, "Layer: ");
     if (!layer)
