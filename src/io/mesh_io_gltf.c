@@ -8,6 +8,7 @@
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <jansson.h>
 
 #include <errno.h>
 #include <float.h>
@@ -217,6 +218,31 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
     return ADV_OK;
 }
 
+/* The JSON parses (jansson) and names glTF 2.0 in its asset. Without this, a text assimp's
+ * glTF importer refuses is offered to every other importer by content, and its PLY reader
+ * crashes on a "ply" token in a broken file (found by fuzz_mesh). flags: jansson's (a GLB's
+ * JSON chunk may end in padding: JSON_DISABLE_EOF_CHECK). */
+static adv_result check_gltf_asset(const adv__mesh_source* src, const char* p, const char* end,
+                                   size_t flags)
+{
+    json_error_t err;
+    json_t* root = json_loadb(p, (size_t)(end - p), flags, &err);
+    if (!root)
+        return adv__fail_at(ADV_ERR_FORMAT, src->name, (size_t)(err.line > 0 ? err.line : 0),
+                            "malformed JSON: %s", err.text);
+    json_t* asset = json_is_object(root) ? json_object_get(root, "asset") : NULL;
+    const char* version = json_string_value(json_object_get(asset, "version"));
+    adv_result r = ADV_OK;
+    if (!json_is_object(root) || !json_is_object(asset) || !version)
+        r = adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                         "not a glTF file (no \"asset\" object with a \"version\")");
+    else if (version[0] != '2' || version[1] != '.')
+        r = adv__fail_at(ADV_ERR_UNSUPPORTED, src->name, 0, "glTF version \"%.16s\" is not 2.x",
+                         version);
+    json_decref(root);
+    return r;
+}
+
 /* A .gltf: a JSON object (assimp would otherwise only say that no reader fits). */
 static adv_result check_gltf(const adv__mesh_source* src, json_scan* s)
 {
@@ -228,7 +254,8 @@ static adv_result check_gltf(const adv__mesh_source* src, json_scan* s)
     if (p == end || *p != '{')
         return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
                             "not a glTF file (the content is not a JSON object)");
-    return check_json(s, p, end);
+    adv_result r = check_json(s, p, end);
+    return r == ADV_OK ? check_gltf_asset(src, p, end, 0) : r;
 }
 
 static adv_result check_counts(const json_scan* s)
@@ -272,7 +299,10 @@ static adv_result check_glb(const adv__mesh_source* src, json_scan* s)
         if (chunk == 0 && type != GLB_CHUNK_JSON)
             return adv__fail_at(ADV_ERR_FORMAT, src->name, 0, "the first GLB chunk is not JSON");
         if (chunk == 0) {
-            adv_result r = check_json(s, src->data + at + 8, src->data + at + 8 + len);
+            const char* json = src->data + at + 8;
+            adv_result r = check_json(s, json, json + len);
+            if (r == ADV_OK)
+                r = check_gltf_asset(src, json, json + len, JSON_DISABLE_EOF_CHECK);
             if (r != ADV_OK)
                 return r;
         }

@@ -250,6 +250,15 @@ def gltf_files(f):
         ";base64", "x" * 110 + ";base64"))
     f["gltf_points_only.gltf"] = gltf_doc(meshes__0__primitives__0__mode=0,
                                           meshes__0__primitives__0__indices=None)
+    # Found by fuzz_mesh: balanced braces that are not JSON, with a PLY header inside. assimp's
+    # glTF importer refuses it, assimp then offers it to its other importers by content, and
+    # its PLY reader crashes. advgl parses the JSON first (jansson) and wants glTF 2.0.
+    ply_inside = (b"{c\nply\nformat binary_little_endian 1.0\nelement vertex 4\n"
+                  b"property uchar red\nproperty list uchar uint vertex_indices\n"
+                  b"end_header\n\x00\x01\x02\x03}")
+    f["gltf_not_json_ply_inside.gltf"] = ply_inside
+    f["gltf_version_1.gltf"] = json.dumps({"asset": {"version": "1.0"}}).encode()
+    f["gltf_no_asset.gltf"] = json.dumps({"meshes": []}).encode()
 
     tri = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<3I", 0, 1, 2)
     js = gltf_doc(buffers__0={"byteLength": 48})
@@ -266,6 +275,7 @@ def gltf_files(f):
     f["glb_header_only.glb"] = struct.pack("<4sII", b"glTF", 2, 12)
     f["glb_short.glb"] = b"glTF\x02\x00"
     f["glb_bin_too_short.glb"] = glb(js, tri[:40])
+    f["glb_json_chunk_not_json.glb"] = glb(ply_inside, tri)
 
 
 def main():
