@@ -58,8 +58,10 @@
  *         a base64 data: URI), .glb as one binary file. Texture coordinates are in advgl's
  *         (OpenGL) convention on both sides: v is flipped to glTF's top-left origin on save
  *         and back on load. Before assimp sees it, the JSON (of a .gltf, or a .glb's JSON
- *         chunk) must parse (jansson) and name glTF 2.x in "asset"."version": otherwise
- *         assimp offers the bytes to its other importers by content.
+ *         chunk) must parse (jansson) and name glTF 2.x in "asset"."version" (otherwise
+ *         assimp offers the bytes to its other importers by content), and every primitive
+ *         needs a POSITION attribute and the vertices its mode needs (assimp 5.2 sizes an
+ *         empty strip as 2^32 faces).
  *   other (load only, ADV_MESH_FORMAT_ASSIMP or an extension assimp knows: .dae .fbx .3ds
  *         .x ...) read by assimp with the same merge rules as glTF. assimp's own parsers
  *         are the only guard there beyond the size cap: treat such files as trusted input.

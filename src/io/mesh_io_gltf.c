@@ -218,6 +218,52 @@ static adv_result check_json(json_scan* s, const char* p, const char* end)
     return ADV_OK;
 }
 
+/* The fewest vertices a primitive of glTF mode `mode` needs (POINTS 0 .. TRIANGLE_FAN 6). */
+static json_int_t primitive_minimum(json_int_t mode) { return mode == 0 ? 1 : mode <= 3 ? 2 : 3; }
+
+/* The "count" of accessor `index`, or -1 when there is none. */
+static json_int_t accessor_count(const json_t* root, const json_t* index)
+{
+    if (!json_is_integer(index))
+        return -1;
+    json_t* a =
+        json_array_get(json_object_get(root, "accessors"), (size_t)json_integer_value(index));
+    json_t* count = json_object_get(a, "count");
+    return json_is_integer(count) ? json_integer_value(count) : -1;
+}
+
+/* Every primitive has positions and at least the vertices its mode needs: assimp 5.2 sizes
+ * a strip, loop or fan by count - 1 or count - 2 before it checks, so a line strip without
+ * vertices asks for 2^32 faces (found by fuzz_mesh; 64 GiB, which only an overcommitting
+ * system grants). Advgl skips points and lines anyway, but assimp builds them first. */
+static adv_result check_primitives(const adv__mesh_source* src, const json_t* root)
+{
+    json_t* meshes = json_object_get(root, "meshes");
+    for (size_t m = 0; m < json_array_size(meshes); m++) {
+        json_t* prims = json_object_get(json_array_get(meshes, m), "primitives");
+        for (size_t k = 0; k < json_array_size(prims); k++) {
+            json_t* prim = json_array_get(prims, k);
+            json_t* mode = json_object_get(prim, "mode");
+            json_int_t need =
+                primitive_minimum(json_is_integer(mode) ? json_integer_value(mode) : 4);
+            json_t* indices = json_object_get(prim, "indices");
+            json_int_t n = accessor_count(
+                root, indices ? indices
+                              : json_object_get(json_object_get(prim, "attributes"), "POSITION"));
+            if (!json_object_get(json_object_get(prim, "attributes"), "POSITION"))
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                    "meshes[%zu].primitives[%zu] has no POSITION attribute", m, k);
+            if (n >= 0 && n < need)
+                return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                    "meshes[%zu].primitives[%zu] has %lld %s, fewer than its "
+                                    "mode needs (%lld)",
+                                    m, k, (long long)n, indices ? "indices" : "vertices",
+                                    (long long)need);
+        }
+    }
+    return ADV_OK;
+}
+
 /* The JSON parses (jansson) and names glTF 2.0 in its asset. Without this, a text assimp's
  * glTF importer refuses is offered to every other importer by content, and its PLY reader
  * crashes on a "ply" token in a broken file (found by fuzz_mesh). flags: jansson's (a GLB's
@@ -239,6 +285,8 @@ static adv_result check_gltf_asset(const adv__mesh_source* src, const char* p, c
     else if (version[0] != '2' || version[1] != '.')
         r = adv__fail_at(ADV_ERR_UNSUPPORTED, src->name, 0, "glTF version \"%.16s\" is not 2.x",
                          version);
+    else
+        r = check_primitives(src, root);
     json_decref(root);
     return r;
 }

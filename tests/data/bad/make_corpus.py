@@ -259,6 +259,12 @@ def gltf_files(f):
     f["gltf_not_json_ply_inside.gltf"] = ply_inside
     f["gltf_version_1.gltf"] = json.dumps({"asset": {"version": "1.0"}}).encode()
     f["gltf_no_asset.gltf"] = json.dumps({"meshes": []}).encode()
+    # Found by fuzz_mesh: assimp 5.2 sizes a line strip by count - 1 before any check, so one
+    # without vertices asks for 2^32 faces (64 GiB).
+    f["gltf_no_position.gltf"] = gltf_doc(meshes__0__primitives__0__attributes__POSITION=None)
+    f["gltf_empty_line_strip.gltf"] = gltf_doc(meshes__0__primitives__0__mode=3,
+                                               meshes__0__primitives__0__indices=None,
+                                               accessors__0__count=0)
 
     tri = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<3I", 0, 1, 2)
     js = gltf_doc(buffers__0={"byteLength": 48})
