@@ -92,6 +92,10 @@ set_tests_properties(window.hello PROPERTIES ENVIRONMENT "${ADVGL_TEST_ENV}" LAB
 add_test(NAME gl.context_window COMMAND xvfb-run -a -s "-screen 0 1024x768x24"
          $<TARGET_FILE:gl_test_context> window)
 set_tests_properties(gl.context_window PROPERTIES ENVIRONMENT "${ADVGL_TEST_ENV}" LABELS window)
+# Never two at once: `xvfb-run -a` picks a free display number racily, so two starting together
+# can share one X server, and the first to finish takes it away from the other (window.hello
+# then failed with "no window appeared": its GLFW window had no display).
+set_tests_properties(window.hello gl.context_window PROPERTIES RESOURCE_LOCK xvfb)
 
 # A GL header in a GL-free layer must not compile.
 add_test(NAME build.layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/build/check_layers.sh
