@@ -26,7 +26,10 @@ GLuint adv__gl_texture_2d(GLenum internal, GLenum format, GLenum type, GLint fil
     GLuint tex = 0;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
+    adv__gl_unpack saved; /* NULL is an offset into a bound unpack buffer: none while we make it */
+    adv__gl_unpack_begin(&saved, NULL);
     glTexImage2D(GL_TEXTURE_2D, 0, (GLint)internal, w, h, 0, format, type, NULL);
+    adv__gl_unpack_set(&saved);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -147,9 +150,7 @@ adv_result adv_target_init(adv_target* t, const adv_target_desc* desc)
     t->depth = desc->depth;
     t->srgb = desc->srgb;
     adv__gl_state saved; /* leaves unit 0 active: the textures are made there */
-    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS | ADV__GL_TEXTURES | ADV__GL_UNITS(1) |
-                                        ADV__GL_PIXEL_STORE);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0); /* the NULL images are no offsets */
+    adv__gl_state_save_only(&saved, ADV__GL_FRAMEBUFFERS | ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     r = build(t);
     adv__gl_state_restore(&saved);
     if (r != ADV_OK)

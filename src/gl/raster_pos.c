@@ -115,7 +115,7 @@ adv_result adv_pixels_init(adv_pixels* p)
     p->u_first = adv_program_uniform(&p->program, "u_first");
     p->u_depth = adv_program_uniform(&p->program, "u_depth");
     adv__gl_state saved;
-    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_PIXEL_STORE);
+    adv__gl_state_save_only(&saved, ADV__GL_TEXTURES | ADV__GL_UNITS(1));
     p->texture = adv__gl_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_NEAREST, 1, 1);
     adv__gl_state_restore(&saved);
     adv_gl_label(GL_TEXTURE, p->texture, "adv_draw_pixels image");
