@@ -253,22 +253,15 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
 }
 
 /* The bound draw framebuffer has a depth and a stencil buffer (what adv_csg_draw needs). */
-static bool has_depth_stencil(GLint fbo)
+static bool has_depth_stencil(void)
 {
-    GLenum depth = fbo ? GL_DEPTH_ATTACHMENT : GL_DEPTH,
-           stencil = fbo ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
-    GLint depth_bits = 0, stencil_bits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth,
-                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil,
-                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
-    return depth_bits > 0 && stencil_bits >= 8;
+    return adv__gl_draw_attachment_bits(false) > 0 && adv__gl_draw_attachment_bits(true) >= 8;
 }
 
 /* adv_csg_draw's checks of the bound framebuffer and viewport, logged. */
 static adv_result check_draw_target(const adv__gl_state* s, const adv_csg_view* v)
 {
-    if (!has_depth_stencil(s->draw_fbo)) {
+    if (!has_depth_stencil()) {
         adv_logf(ADV_LOG_ERROR,
                  "adv_csg_draw: the bound framebuffer needs a depth and an 8-bit stencil buffer");
         return ADV_ERR_INVALID_ARGUMENT;
