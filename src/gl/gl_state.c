@@ -437,6 +437,10 @@ void adv__gl_pass_raster(void)
     glDisable(GL_CULL_FACE);
     glDisable(GL_RASTERIZER_DISCARD);
     glDisable(GL_POLYGON_OFFSET_FILL);
+    /* a caller's coverage state would thin a pass drawn into a multisampled target */
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glDisable(GL_SAMPLE_COVERAGE);
+    glDisable(GL_SAMPLE_MASK);
     GLint clips = capped(GL_MAX_CLIP_DISTANCES, ADV__GL_MAX_CLIP_DISTANCES);
     for (GLint i = 0; i < clips; i++)
         glDisable((GLenum)(GL_CLIP_DISTANCE0 + i));
