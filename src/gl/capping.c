@@ -4,7 +4,6 @@
 #include <advgl/capping.h>
 #include <advgl/shapes_gl.h>
 
-#include "internal.h"
 
 #include <math.h>
 #include <string.h>

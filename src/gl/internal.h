@@ -169,11 +169,11 @@ typedef struct adv__gl_state {
     GLboolean enabled[32];
 } adv__gl_state;
 
-/* Save everything (ADV__GL_ALL, every texture unit). */
 /* Bits of the bound draw framebuffer's depth (stencil false) or stencil attachment; 0 when
  * it has none. Works for framebuffer objects and the default framebuffer. */
 int adv__gl_draw_attachment_bits(bool stencil);
 
+/* Save everything (ADV__GL_ALL, every texture unit). */
 void adv__gl_state_save(adv__gl_state* s);
 /* Save the groups named (ADV__GL_* bits, ADV__GL_UNITS(n) to limit the texture units). */
 void adv__gl_state_save_only(adv__gl_state* s, unsigned groups);
