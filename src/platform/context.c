@@ -204,9 +204,10 @@ static adv_result try_platform(adv_context* ctx, adv_platform p, const adv_conte
     release_other_backend(p);
     adv_result r = p == ADV_PLATFORM_GLFW ? adv__glfw_create(ctx, desc, why)
                                           : adv__egl_create(ctx, p, desc, why);
+    /* Whatever the result: a display that initialised and then failed loaded the driver too. */
+    pin_gl_driver();
     if (r != ADV_OK)
         return r;
-    pin_gl_driver(); /* the backend's context exists, so its driver is loaded */
     r = finish(ctx, desc, why);
     if (r != ADV_OK)
         platform_destroy(ctx);
