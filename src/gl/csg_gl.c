@@ -325,17 +325,10 @@ static bool can_blit_into(GLint fbo)
 {
     if (fbo == 0)
         return false;
-    GLint samples = 0, type = GL_NONE, depth = 0, stencil = 0;
+    GLint samples = 0;
     glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-    if (samples != 0 || type == GL_NONE)
-        return false;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth);
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
-                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
-    return depth == 24 && stencil == 8;
+    return samples == 0 && adv__gl_draw_attachment_bits(false) == 24 &&
+           adv__gl_draw_attachment_bits(true) == 8;
 }
 
 void adv_csg_shade(adv_csg_renderer* r)

@@ -31,14 +31,11 @@ static void buffer_deinit(adv__csg_buffer* g)
 /* The scratch buffer is depth-stencil only; the result adds the colour and a 16-bit id. */
 static adv_result buffer_init(adv__csg_buffer* g, int w, int h, bool result, const char* label)
 {
-    adv__gl_unpack unpack; /* no caller's unpack buffer may feed the empty textures */
-    adv__gl_unpack_begin(&unpack, NULL);
     g->depth = make_texture(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, w, h);
     if (result) {
         g->color = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
         g->id = make_texture(GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, w, h);
     }
-    adv__gl_unpack_set(&unpack);
     glGenFramebuffers(1, &g->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, g->depth, 0);
