@@ -192,19 +192,13 @@ static adv_result follow_framebuffer_size(GLFWwindow* win)
     return r;
 }
 
-/* Copy an output target to a back buffer of the window (the default framebuffer bound), as
- * stored: GL_FRAMEBUFFER_SRGB, which a demo may leave on after drawing into an sRGB target,
- * would encode the copy again on an sRGB-capable window (adv__run_frame's adv_target_bind
- * sets it for the next frame). */
+/* The target's pixels, as stored, into back buffer `back` of the window (adv_target_blit:
+ * resolved, sRGB conversion and scissor off, whatever the demo left). */
 static void blit_to(const adv_target* t, GLenum back)
 {
-    glDisable(GL_FRAMEBUFFER_SRGB);
-    adv_target_resolve(t);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glDrawBuffer(back);
-    glBlitFramebuffer(0, 0, t->width, t->height, 0, 0, t->width, t->height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    adv_target_blit(0, t);
 }
 
 /* The output on the back buffer; with quad-buffered stereo the left and right eyes' outputs
