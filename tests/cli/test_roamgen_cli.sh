@@ -56,6 +56,7 @@ size=$(wc -c < "$f")
 [ "$size" -gt 3112 ] && [ "$size" -lt 1000000 ] && echo "ok: $size bytes" ||
     fail "size $size bytes out of the expected range"
 expect 0 "written again over the old file" -- "$ADVGL" roamgen -o "$f" --size 512
-[ "$(vipsheader -f width "$f" 2>/dev/null || echo 512)" = 512 ] && echo "ok: replaced" || fail "not replaced"
+tiffinfo "$f" 2>&1 | grep -q "Image Width: 512 Image Length: 512" && echo "ok: replaced" ||
+    fail "not replaced: $(tiffinfo "$f" 2>&1 | head -3)"
 ls "$OUT" | grep -q tmp && fail "temporary files left in $OUT" || echo "ok: no temporaries"
 finish
