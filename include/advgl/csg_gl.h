@@ -21,9 +21,9 @@
  * csg_gl_resources.c (buffers, programs, shapes); the culling geometry is advgl/csg.h's.
  *
  * State contract of every function here (the creating context current for all of them):
- *   Requires: glFrontFace(GL_CCW) (the shapes' outward faces turn counter-clockwise),
- *             glDepthRange(0, 1) and GL_RASTERIZER_DISCARD off; adv_csg_draw and
- *             adv_csg_shade also want the bound framebuffer and viewport described there.
+ *   Requires: for adv_csg_draw and adv_csg_shade, the bound framebuffer and viewport
+ *             described there; nothing else (each pass sets counter-clockwise fronts, the
+ *             full depth range and its own rasterisation).
  *   Changes, for the duration of the call, and restores: the draw and read framebuffer
  *             bindings, the viewport, the scissor test and box, the current program, the
  *             VAO and GL_ARRAY_BUFFER bindings, the active texture unit and the GL_TEXTURE_2D
@@ -31,8 +31,8 @@
  *             write mask, GL_DEPTH_CLAMP, GL_STENCIL_TEST and both faces' stencil functions,
  *             operations and write masks, GL_CULL_FACE and the culled face, the polygon
  *             mode, GL_POLYGON_OFFSET_FILL and its factor and units, GL_BLEND,
- *             GL_COLOR_LOGIC_OP, the colour mask (GL_BLEND and the colour mask as draw
- *             buffer 0 had them, restored with glEnable/glDisable and glColorMask),
+ *             GL_COLOR_LOGIC_OP, the colour mask (of every draw buffer), the front face,
+ *             the depth range, GL_RASTERIZER_DISCARD and the coverage state,
  *             GL_CLIP_DISTANCE0-7, GL_PRIMITIVE_RESTART and its index, the pixel-pack state
  *             (readbacks: alignment, row length, skips, GL_PIXEL_PACK_BUFFER) and the
  *             pixel-unpack state (making the buffers). The passes set each of these as they

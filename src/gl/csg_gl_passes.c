@@ -63,16 +63,18 @@ static void clear_clip(GLenum n)
         glDisable(GL_CLIP_DISTANCE0 + i);
 }
 
-/* What every pass starts from, whatever the caller had: no blending, logic op, polygon
- * offset or clip distance, filled polygons, every colour channel written. */
+/* What every pass starts from, whatever the caller had: a library pass's rasterisation
+ * (adv__gl_pass_raster: filled, no culling, offset, clip distance, discard or coverage),
+ * counter-clockwise fronts (the shapes' outward faces), the full depth range, no blending or
+ * logic op, every colour channel written. */
 static void plain_fragments(void)
 {
+    adv__gl_pass_raster();
+    glFrontFace(GL_CCW);
+    glDepthRange(0.0, 1.0);
     glDisable(GL_BLEND);
     glDisable(GL_COLOR_LOGIC_OP);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    clear_clip(8);
 }
 
 /* Layer selection: fragment i (in drawing order) meets stencil value i; only i == layer
@@ -314,10 +316,10 @@ void adv__csg_clear_result(adv_csg_renderer* r)
     glBindFramebuffer(GL_FRAMEBUFFER, r->result.fbo);
     const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
     glDrawBuffers(2, bufs);
+    plain_fragments(); /* also GL_RASTERIZER_DISCARD off, under which clears are dropped */
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const GLuint zero_id[4] = { 0 };
     glClearBufferfv(GL_COLOR, 0, r->background);
     if (r->ids)

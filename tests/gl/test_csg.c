@@ -460,6 +460,11 @@ static void caller_state(GLuint fbo, const caller_objects* o)
     glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
     glCullFace(GL_FRONT);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    /* what a pass of its own must set itself (csg_gl.h Requires none of it) */
+    glFrontFace(GL_CW);
+    glDepthRange(0.25, 0.75);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
     glBlendEquationSeparate(GL_FUNC_REVERSE_SUBTRACT, GL_MAX);
     glLogicOp(GL_XOR);
