@@ -173,7 +173,7 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
         }
         /* Not a known-convex target: every layer by the counter, so layers partition. */
         uint32_t layers = p->layers < ADV__CSG_MAX_LAYERS ? p->layers : ADV__CSG_MAX_LAYERS;
-        it.counted = !(p->layers == 1 && r->convex[p->target]);
+        it.counted = !(p->layers == 1 && r->planes[p->target] != NULL);
         it.by_stencil = r->stencil_texturing && !it.counted && left <= ADV__CSG_STENCIL_ROUND_BITS;
         for (uint32_t k = 0; k < layers; k++) {
             r->items[n] = it;

@@ -87,8 +87,8 @@ struct adv_csg_renderer {
     /* shapes (csg_gl_resources.c) */
     adv_gl_mesh* meshes;
     adv_box3* bounds;
-    bool* convex;           /* exactly convex: one layer, nothing counted */
-    adv_csg_plane** planes; /* convex shapes: one per face, else NULL */
+    adv_csg_plane** planes; /* exactly convex shapes (one layer, nothing counted): one per
+                               face; NULL for the others */
     size_t* plane_count;
     float (*colors)[4];
     adv_csg_rect* shape_rects; /* per shape, for the frame being drawn */

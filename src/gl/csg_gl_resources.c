@@ -183,14 +183,12 @@ void adv__csg_shapes_free(adv_csg_renderer* r)
     adv_free(a, r->plane_count);
     adv_free(a, r->meshes);
     adv_free(a, r->bounds);
-    adv_free(a, r->convex);
     adv_free(a, r->colors);
     adv_free(a, r->shape_rects);
     r->planes = NULL;
     r->plane_count = NULL;
     r->meshes = NULL;
     r->bounds = NULL;
-    r->convex = NULL;
     r->colors = NULL;
     r->shape_rects = NULL;
     r->shape_count = 0;
@@ -214,21 +212,19 @@ static adv_result check_shape(const adv_csg_shape* s, size_t i)
     return ADV_OK;
 }
 
-/* Shape i's face planes when it is exactly convex (advgl/csg.h), else NULL: only an
- * optimisation is lost when there is no memory for them (the target is then counted). */
-static bool find_planes(adv_csg_renderer* r, const adv_mesh* m, size_t i)
+/* r->planes[i]: shape i's face planes when it is exactly convex (advgl/csg.h), else NULL;
+ * only an optimisation is lost when there is no memory for them (the target is then
+ * counted). */
+static void find_planes(adv_csg_renderer* r, const adv_mesh* m, size_t i)
 {
     if ((double)m->face_count * (double)m->vertex_count > CONVEX_TEST_LIMIT)
-        return false;
+        return;
     adv_csg_plane* planes = adv_calloc(r->allocator, m->face_count, sizeof *planes);
-    if (!planes)
-        return false;
-    if (!adv_csg_convex_planes(planes, &r->plane_count[i], m)) {
+    if (planes && !adv_csg_convex_planes(planes, &r->plane_count[i], m)) {
         adv_free(r->allocator, planes);
-        return false;
+        planes = NULL;
     }
     r->planes[i] = planes;
-    return true;
 }
 
 static adv_result upload_shape(adv_csg_renderer* r, const adv_csg_shape* s, size_t i)
@@ -243,7 +239,7 @@ static adv_result upload_shape(adv_csg_renderer* r, const adv_csg_shape* s, size
                                             .label = "csg shape" });
     r->shape_count = i + 1; /* so adv__csg_shapes_free releases what was made */
     adv_mesh_bounds(m, r->bounds[i].min, r->bounds[i].max);
-    r->convex[i] = find_planes(r, m, i);
+    find_planes(r, m, i);
     memcpy(r->colors[i], s->color, sizeof r->colors[i]);
     return res;
 }
@@ -265,12 +261,11 @@ adv_result adv__csg_shapes_set(adv_csg_renderer* r, const adv_csg_shape* shapes,
     const adv_allocator* a = r->allocator;
     r->meshes = adv_calloc(a, count, sizeof *r->meshes);
     r->bounds = adv_calloc(a, count, sizeof *r->bounds);
-    r->convex = adv_calloc(a, count, sizeof *r->convex);
     r->colors = adv_calloc(a, count, sizeof *r->colors);
     r->shape_rects = adv_calloc(a, count, sizeof *r->shape_rects);
     r->planes = adv_calloc(a, count, sizeof *r->planes);
     r->plane_count = adv_calloc(a, count, sizeof *r->plane_count);
-    if (!r->meshes || !r->bounds || !r->convex || !r->colors || !r->shape_rects || !r->planes ||
+    if (!r->meshes || !r->bounds || !r->colors || !r->shape_rects || !r->planes ||
         !r->plane_count) {
         adv__csg_shapes_free(r);
         return ADV_ERR_OUT_OF_MEMORY;
