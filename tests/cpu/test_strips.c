@@ -741,6 +741,7 @@ static void test_holed_grids(void** st)
             free(d.tris);
             check_strips(&g, what);       /* every mode, shuffled too: exactly the grid */
             for (int m = 0; m < 2; m++) { /* restarts, with and without swaps */
+                assert_true(strip_modes[m].join != ADV_STRIPS_JOIN_DEGENERATE);
                 adv_strips_stats s = check_strips_mode(&g, &strip_modes[m], what);
                 if (s.indices > nr)
                     fprintf(stderr, "%s, mode %d: %zu indices, the rows %zu\n", what, m, s.indices,
