@@ -339,6 +339,10 @@ static adv_result run_frame(adv_csg_renderer* r, const adv_csg_partials* ps, con
         r->out_x = bound ? saved.viewport[0] : 0;
         r->out_y = bound ? saved.viewport[1] : 0;
         r->ids = !bound && v->ids;
+        GLint samples = 0;
+        if (bound)
+            glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+        r->out_multisampled = samples > 0;
         if (!bound) {
             memcpy(r->background, v->background, sizeof r->background);
             adv__csg_clear_result(r);

@@ -91,10 +91,12 @@ struct adv_csg_renderer {
     const adv_allocator* allocator; /* every host allocation (NULL: malloc) */
 
     /* programs (csg_gl_resources.c) */
-    adv__csg_target_program target[3]; /* [by_stencil]; [2]: SCS's depth-equal survival */
-    bool stencil_texturing;            /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
-    adv_program trim, fill, copy;
-    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth;
+    /* [by_stencil]; [2]: SCS's terms redrawn where they are the depth in S (multisampled
+     * outputs); [3]: SCS's depth passes keeping the surface in S (csg_scs_surface.frag) */
+    adv__csg_target_program target[4];
+    bool stencil_texturing; /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
+    adv_program trim, fill, copy, resolve;
+    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth, resolve_origin;
     adv_fullscreen triangle;
 
     /* shapes (csg_gl_resources.c) */
@@ -110,6 +112,7 @@ struct adv_csg_renderer {
     /* buffers, made at the first call that needs them (csg_gl_resources.c) */
     int width, height;
     adv__csg_buffer scratch, result;
+    GLuint scs_fbo, scs_surface; /* S's depth with the SCS surface texture (made when needed) */
     uint8_t* counts; /* stencil read back, width * height */
 
     /* frame arrays, grown as needed (csg_gl_resources.c) */
@@ -137,6 +140,7 @@ struct adv_csg_renderer {
 
     /* the frame being drawn (csg_gl.c) */
     bool ids;
+    bool out_multisampled;    /* SCS redraws its terms (resolve would lose their coverage) */
     GLuint out_fbo;           /* where targets are drawn lit: result.fbo, or the caller's */
     int out_x, out_y;         /* the output's viewport origin */
     int scissor_x, scissor_y; /* origin of the bound framebuffer's rectangles */
@@ -156,6 +160,9 @@ void adv__csg_programs_deinit(adv_csg_renderer* r);
  * Changes: the framebuffer binding and unit 0's GL_TEXTURE_2D binding (not restored). */
 adv_result adv__csg_buffers_ensure(adv_csg_renderer* r, int w, int h, bool result);
 void adv__csg_buffers_deinit(adv_csg_renderer* r);
+/* The SCS surface framebuffer for S's size (made at the first SCS product). Requires: unit 0
+ * active. Changes: the framebuffer binding; leaves S's depth bound on unit 0. */
+adv_result adv__csg_scs_surface_ensure(adv_csg_renderer* r);
 
 /* Check and upload the shapes (their meshes, bounds, colours and convex planes), replacing
  * the previous ones; on failure none are left. Changes: VAO and array buffer bindings. */

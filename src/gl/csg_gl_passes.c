@@ -316,37 +316,107 @@ static void draw_shape(adv_csg_renderer* r, uint32_t shape)
     r->stats.scs_draws++;
 }
 
+/* The passes that move the product's depth draw a term's surface with the surface program
+ * (the colour and id kept in S for the resolve), or depth-only when the output redraws the
+ * terms. */
+static void use_depth_only(adv_csg_renderer* r)
+{
+    glUseProgram(r->trim.id);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+}
+
+static void use_surface(adv_csg_renderer* r, bool keep, uint32_t shape, bool back)
+{
+    if (!keep) {
+        use_depth_only(r);
+        return;
+    }
+    const adv__csg_target_program* tp = &r->target[3];
+    glUseProgram(tp->program.id);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glUniform1ui(tp->id, shape + 1);
+    glUniform1f(tp->flip, back ? -1.0f : 1.0f);
+    glUniform4fv(tp->color, 1, r->colors[shape]);
+}
+
 /* Step 2's sequence for one connected set terms[t .. e): c - 1 repetitions, then the first. */
-static void subtract_set(adv_csg_renderer* r, const adv__csg_scs_product* s, size_t t, size_t e)
+static void subtract_set(adv_csg_renderer* r, const adv__csg_scs_product* s, size_t t, size_t e,
+                         bool keep)
 {
     size_t n = e - t, steps = n == 1 ? 1 : n * (n - 1) + 1;
     for (size_t i = 0; i < steps; i++) {
         size_t u = t + i % n;
+        uint32_t shape = s->terms[u].primitive;
         scissor(r, s->rects[u]);
         /* mark where z lies behind the term's front face (every covered pixel is written) */
+        use_depth_only(r);
         glCullFace(GL_BACK);
         glDepthMask(GL_FALSE);
         glDepthFunc(GL_LESS);
         glStencilFunc(GL_ALWAYS, 1, 0xFF);
         glStencilOp(GL_KEEP, GL_ZERO, GL_REPLACE);
-        draw_shape(r, s->terms[u].primitive);
+        draw_shape(r, shape);
         /* there, z inside the term moves to its back face; the mark is cleared */
+        use_surface(r, keep, shape, true);
         glCullFace(GL_FRONT);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_GREATER);
         glStencilFunc(GL_EQUAL, 1, 0xFF);
         glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
-        draw_shape(r, s->terms[u].primitive);
+        draw_shape(r, shape);
+    }
+}
+
+/* Step 4 by one pass: the surface kept in S, with its depth, into the output in R. */
+static void resolve_surface(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
+    glDisable(GL_CULL_FACE);
+    glUseProgram(r->resolve.id);
+    glUniform2f(r->resolve_origin, (float)r->out_x, (float)r->out_y);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r->scs_surface);
+    glBindSampler(1, 0);
+    glActiveTexture(GL_TEXTURE0);
+    scissor(r, s->rect);
+    adv_fullscreen_draw(&r->triangle);
+    r->stats.merges++;
+}
+
+/* Step 4 for a multisampled output: each term's surface drawn lit where it is the product's
+ * depth in S, so that its edges keep their coverage. */
+static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
+    glEnable(GL_CULL_FACE);
+    const adv__csg_target_program* tp = &r->target[2];
+    glUseProgram(tp->program.id);
+    glUniform1i(tp->check, 1);
+    set_clip_box(tp->clip_min, tp->clip_max, NULL);
+    for (size_t t = 0; t < s->count; t++) {
+        uint32_t shape = s->terms[t].primitive;
+        bool back = s->terms[t].complement;
+        scissor(r, s->rects[t]);
+        glCullFace(back ? GL_FRONT : GL_BACK);
+        glUniform1ui(tp->id, shape + 1);
+        glUniform1f(tp->flip, back ? -1.0f : 1.0f);
+        glUniform4fv(tp->color, 1, r->colors[shape]);
+        adv_gl_mesh_draw(&r->meshes[shape]);
+        r->stats.merges++;
     }
 }
 
 void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
 {
-    bind_scratch(r);
+    bool keep = !r->out_multisampled; /* the surface kept in S for one resolve pass */
+    glBindFramebuffer(GL_FRAMEBUFFER, keep ? r->scs_fbo : r->scratch.fbo);
+    glViewport(0, 0, r->width, r->height);
+    r->scissor_x = r->scissor_y = 0;
     scissor(r, s->rect);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
     glClearBufferfi(GL_DEPTH_STENCIL, 0, 0.0f, 0);
+    /* the shared clip box of csg_trim.vert and csg_target.vert: everything */
+    glUseProgram(r->target[3].program.id);
+    set_clip_box(r->target[3].clip_min, r->target[3].clip_max, NULL);
     glUseProgram(r->trim.id);
     set_clip_box(r->trim_clip_min, r->trim_clip_max, NULL);
     glDisable(GL_DEPTH_CLAMP);
@@ -356,18 +426,21 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glDisable(GL_STENCIL_TEST);
     glCullFace(GL_BACK);
     glDepthFunc(GL_GREATER);
-    for (size_t t = 0; t < s->plain; t++)
+    for (size_t t = 0; t < s->plain; t++) {
+        use_surface(r, keep, s->terms[t].primitive, false);
         draw_shape(r, s->terms[t].primitive);
+    }
     /* step 2: the subtraction sequence, per connected set of the overlap graph */
     glEnable(GL_STENCIL_TEST);
     for (size_t t = s->plain; t < s->count;) {
         size_t e = t;
         while (e < s->count && s->order[e] == s->order[t])
             e++;
-        subtract_set(r, s, t, e);
+        subtract_set(r, s, t, e, keep);
         t = e;
     }
     /* step 3: count the intersected back faces behind z; fewer than all: far depth */
+    use_depth_only(r);
     scissor(r, s->rect);
     clear_stencil();
     glCullFace(GL_FRONT);
@@ -384,27 +457,16 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glStencilFunc(GL_NOTEQUAL, (GLint)s->plain, 0xFF);
     glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
     adv_fullscreen_draw(&r->triangle);
-    /* step 4: each term's surface lit into the output where it is the product's depth */
+    /* step 4: the product's surface into the output where it is nearer */
     bind_output(r);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_STENCIL_TEST);
-    glEnable(GL_CULL_FACE);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    const adv__csg_target_program* tp = &r->target[2];
-    glUseProgram(tp->program.id);
-    glUniform1i(tp->check, 1);
-    set_clip_box(tp->clip_min, tp->clip_max, NULL);
-    for (size_t t = 0; t < s->count; t++) {
-        uint32_t shape = s->terms[t].primitive;
-        bool back = s->terms[t].complement;
-        scissor(r, s->rects[t]);
-        glCullFace(back ? GL_FRONT : GL_BACK);
-        glUniform1ui(tp->id, shape + 1);
-        glUniform1f(tp->flip, back ? -1.0f : 1.0f);
-        glUniform4fv(tp->color, 1, r->colors[shape]);
-        adv_gl_mesh_draw(&r->meshes[shape]);
-        r->stats.merges++;
-    }
+    if (keep)
+        resolve_surface(r, s);
+    else
+        redraw_terms(r, s);
 }
 
 /* ---- the frame around the rounds ----------------------------------------------------------- */
@@ -428,7 +490,7 @@ void adv__csg_clear_result(adv_csg_renderer* r)
 
 static void set_uniforms(adv_csg_renderer* r)
 {
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 4; i++) {
         if (i == 1 && !r->stencil_texturing)
             continue;
         const adv__csg_target_program* t = &r->target[i];

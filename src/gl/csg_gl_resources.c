@@ -58,8 +58,41 @@ static adv_result buffer_init(adv__csg_buffer* g, int w, int h, bool result, con
     return ADV_OK;
 }
 
+/* S's surface attachment for sequenced convex subtraction (RG32UI: packed colour, id), in
+ * its own framebuffer with S's depth-stencil, so the other passes into S stay depth-only. */
+static void scs_surface_deinit(adv_csg_renderer* r)
+{
+    glDeleteFramebuffers(1, &r->scs_fbo);
+    glDeleteTextures(1, &r->scs_surface);
+    r->scs_fbo = r->scs_surface = 0;
+}
+
+adv_result adv__csg_scs_surface_ensure(adv_csg_renderer* r)
+{
+    if (r->scs_fbo)
+        return ADV_OK;
+    r->scs_surface = make_texture(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, r->width, r->height);
+    glBindTexture(GL_TEXTURE_2D, r->scratch.depth); /* the frame samples S on unit 0 */
+    glGenFramebuffers(1, &r->scs_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->scs_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
+                           r->scratch.depth, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r->scs_surface, 0);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    adv_gl_label(GL_FRAMEBUFFER, r->scs_fbo, "csg scs surface");
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        adv_logf(ADV_LOG_ERROR, "CSG scs surface buffer %dx%d: %s", r->width, r->height,
+                 adv_gl_enum_name(status));
+        scs_surface_deinit(r);
+        return ADV_ERR_GL;
+    }
+    return ADV_OK;
+}
+
 void adv__csg_buffers_deinit(adv_csg_renderer* r)
 {
+    scs_surface_deinit(r);
     buffer_deinit(&r->scratch);
     buffer_deinit(&r->result);
     adv_free(r->allocator, r->counts);
@@ -104,18 +137,14 @@ static adv_result make_program(adv_program* p, const adv_shader_source* vs,
     return adv_program_init(p, &(adv_program_desc){ .vs = vs, .fs = fs, .label = label });
 }
 
-static adv_result init_target_program(adv__csg_target_program* t, bool by_stencil, bool equal)
+static adv_result init_target_program(adv__csg_target_program* t, const adv_shader_source* fs,
+                                      const char* defines, const char* label)
 {
-    adv_result res = adv_program_init(
-        &t->program, &(adv_program_desc){
-                         .vs = &adv_glsl_csg_target_vert,
-                         .fs = &adv_glsl_csg_target_frag,
-                         .defines = by_stencil ? "#define STENCIL_SURVIVAL 1\n"
-                                    : equal    ? "#define DEPTH_EQUAL 1\n"
-                                               : NULL,
-                         .label = by_stencil ? "csg target (stencil survival)"
-                                  : equal    ? "csg target (scs depth equal)"
-                                             : "csg target" });
+    adv_result res = adv_program_init(&t->program,
+                                      &(adv_program_desc){ .vs = &adv_glsl_csg_target_vert,
+                                                           .fs = fs,
+                                                           .defines = defines,
+                                                           .label = label });
     if (res != ADV_OK)
         return res;
     const adv_program* p = &t->program;
@@ -140,11 +169,20 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
 {
     r->stencil_texturing =
         epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_stencil_texturing");
-    adv_result res = init_target_program(&r->target[0], false, false);
+    const adv_shader_source* fs = &adv_glsl_csg_target_frag;
+    adv_result res = init_target_program(&r->target[0], fs, NULL, "csg target");
     if (res == ADV_OK)
-        res = init_target_program(&r->target[2], false, true);
+        res = init_target_program(&r->target[2], fs, "#define DEPTH_EQUAL 1\n",
+                                  "csg target (scs depth equal)");
+    if (res == ADV_OK)
+        res = init_target_program(&r->target[3], &adv_glsl_csg_scs_surface_frag, NULL,
+                                  "csg scs surface");
     if (res == ADV_OK && r->stencil_texturing)
-        res = init_target_program(&r->target[1], true, false);
+        res = init_target_program(&r->target[1], fs, "#define STENCIL_SURVIVAL 1\n",
+                                  "csg target (stencil survival)");
+    if (res == ADV_OK)
+        res = make_program(&r->resolve, &adv_glsl_fullscreen_vert, &adv_glsl_csg_scs_resolve_frag,
+                           "csg scs resolve");
     if (res == ADV_OK)
         res = make_program(&r->trim, &adv_glsl_csg_trim_vert, &adv_glsl_csg_trim_frag, "csg trim");
     if (res == ADV_OK)
@@ -162,6 +200,10 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     r->trim_clip_max = adv_program_uniform(&r->trim, "u_clip_max");
     r->copy_color = adv_program_uniform(&r->copy, "u_color");
     r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
+    r->resolve_origin = adv_program_uniform(&r->resolve, "u_origin");
+    glUseProgram(r->resolve.id);
+    glUniform1i(adv_program_uniform(&r->resolve, "u_scratch"), 0);
+    glUniform1i(adv_program_uniform(&r->resolve, "u_surface"), 1);
     return ADV_OK;
 }
 
@@ -170,6 +212,8 @@ void adv__csg_programs_deinit(adv_csg_renderer* r)
     adv_program_deinit(&r->target[0].program);
     adv_program_deinit(&r->target[1].program);
     adv_program_deinit(&r->target[2].program);
+    adv_program_deinit(&r->target[3].program);
+    adv_program_deinit(&r->resolve);
     adv_program_deinit(&r->trim);
     adv_program_deinit(&r->fill);
     adv_program_deinit(&r->copy);

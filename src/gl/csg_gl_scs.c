@@ -380,6 +380,9 @@ adv_result adv__csg_scs_frame(adv_csg_renderer* r, const adv_csg_partials* ps,
         }
         c->method = ADV_CSG_METHOD_SCS;
         c->why = method == ADV_CSG_METHOD_SCS ? "forced" : "cost";
+        adv_result res = r->out_multisampled ? ADV_OK : adv__csg_scs_surface_ensure(r);
+        if (res != ADV_OK)
+            return res;
         adv__csg_scs_draw(r, &s);
         r->stats.scs_products++;
     }
