@@ -171,25 +171,29 @@ static adv_csg_rect classify_only_where_trimmed(adv_csg_renderer* r, const adv_c
     for (int b = 0; b < 4; b++) {
         if (adv_csg_rect_is_empty(bands[b]))
             continue;
-        adv__csg_item direct = *it;
-        direct.r = bands[b];
-        adv__csg_draw_target_color(r, &direct, false);
+        adv__csg_item* direct = &r->direct[r->direct_count++];
+        *direct = *it;
+        direct->r = bands[b];
     }
     return u;
 }
 
 /* The items (partial, layer) to classify, in partial order; a partial left without trimming
- * terms is drawn into the output at once instead (every layer: its depth test keeps the
- * nearest). */
+ * terms (every layer: the output's depth test keeps the nearest), and the bands of a target
+ * drawn unclassified, go to r->direct instead, drawn into the output with the first batch's
+ * output passes (draw_partials). */
 static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, size_t* count)
 {
     size_t n = 0;
     for (size_t i = 0; i < ps->count; i++)
         n += ps->partials[i].layers < ADV__CSG_MAX_LAYERS ? ps->partials[i].layers
                                                           : ADV__CSG_MAX_LAYERS;
-    adv_result res = adv__csg_frame_reserve(r, ps, n);
+    /* after the classified items, room for the direct ones: a partial or four bands each */
+    adv_result res = adv__csg_frame_reserve(r, ps, n + 4 * ps->count);
     if (res != ADV_OK)
         return res;
+    r->direct = r->items + n;
+    r->direct_count = 0;
     n = 0;
     for (size_t i = 0; i < ps->count; i++) {
         const adv_csg_partial* p = &ps->partials[i];
@@ -206,7 +210,7 @@ static adv_result build_items(adv_csg_renderer* r, const adv_csg_partials* ps, s
             .partial = p, .partial_index = i, .r = where, .clip = r->extra[i].clip
         };
         if (left == 0) {
-            adv__csg_draw_target_color(r, &it, false);
+            r->direct[r->direct_count++] = it;
             continue;
         }
         /* Not a known-convex target: every layer by the counter, so layers partition. */
@@ -268,8 +272,19 @@ static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
     }
 }
 
+/* The untrimmed targets and bands of build_items into the bound output. */
+static void draw_direct(adv_csg_renderer* r)
+{
+    for (size_t i = 0; i < r->direct_count; i++)
+        adv__csg_draw_target_color(r, &r->direct[i], false);
+    r->direct_count = 0;
+}
+
 /* Everything after the buffers: classify and draw every partial into the output. Items with
- * pairwise disjoint rectangles share one round through S. */
+ * pairwise disjoint rectangles share one round through S. The direct draws wait for the first
+ * round's output passes: each switch between S and the output ends a scene of llvmpipe's
+ * tiled rasteriser, whose next scene reloads the output's tiles, so drawing them up front
+ * would cost a scene of their own. */
 static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
                                 const adv_csg_view* v)
 {
@@ -291,8 +306,11 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
             end++;
         }
         adv__csg_run_batch(r, ps, r->items + start, end - start);
+        draw_direct(r); /* the output is bound after the round */
         start = end;
     }
+    if (res == ADV_OK)
+        draw_direct(r); /* no round: the output is still bound */
     if (res == ADV_OK)
         draw_extra_layers(r, ps);
     return res;

@@ -118,6 +118,8 @@ struct adv_csg_renderer {
     /* frame arrays, grown as needed (csg_gl_resources.c) */
     adv__csg_item* items;
     size_t item_capacity;
+    adv__csg_item* direct; /* drawn without classification: in items, after the others */
+    size_t direct_count;
     adv__csg_extra* extra; /* per partial */
     size_t extra_capacity;
     bool* skip; /* per trimming term: a plain term containing the partial's clip box */
@@ -137,6 +139,15 @@ struct adv_csg_renderer {
     size_t scs_group_capacity;
     void* scs_planes;
     size_t scs_planes_capacity;
+    /* the last frame's products and what does not depend on the view (csg_gl_scs.c) */
+    adv_csg_term* seen_terms;
+    size_t seen_terms_capacity;
+    size_t* seen_count; /* per product */
+    size_t seen_count_capacity;
+    uint8_t* seen_coplanar; /* per product: 0 not asked yet, 1 no faces on one plane, 2 some */
+    size_t seen_coplanar_capacity;
+    size_t seen_products, seen_total;
+    bool seen_valid; /* false: nothing remembered (new shapes, out of memory) */
 
     /* the frame being drawn (csg_gl.c) */
     bool ids;

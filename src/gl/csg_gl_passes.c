@@ -430,6 +430,9 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
         use_surface(r, keep, s->terms[t].primitive, false);
         draw_shape(r, s->terms[t].primitive);
     }
+    /* Submitted now, a tiled rasteriser (llvmpipe) rasterises the front faces while the
+     * sequence is set up and binned: 5% of the CSG logo's frame with one llvmpipe thread. */
+    glFlush();
     /* step 2: the subtraction sequence, per connected set of the overlap graph */
     glEnable(GL_STENCIL_TEST);
     for (size_t t = s->plain; t < s->count;) {

@@ -243,6 +243,7 @@ void adv__csg_shapes_free(adv_csg_renderer* r)
     r->colors = NULL;
     r->shape_rects = NULL;
     r->shape_count = 0;
+    r->seen_valid = false; /* what csg_gl_scs.c remembered was about these shapes */
 }
 
 static adv_result check_shape(const adv_csg_shape* s, size_t i)
@@ -387,7 +388,8 @@ void adv__csg_frame_free(adv_csg_renderer* r)
     r->item_capacity = r->extra_capacity = r->skip_capacity = 0;
     void** scs[] = { (void**)&r->choices,   (void**)&r->scs_first, (void**)&r->scs_count,
                      (void**)&r->scs_terms, (void**)&r->scs_stamp, (void**)&r->scs_rects,
-                     (void**)&r->scs_group, (void**)&r->scs_planes };
+                     (void**)&r->scs_group, (void**)&r->scs_planes, (void**)&r->seen_terms,
+                     (void**)&r->seen_count, (void**)&r->seen_coplanar };
     for (size_t i = 0; i < sizeof scs / sizeof *scs; i++) {
         adv_free(r->allocator, *scs[i]);
         *scs[i] = NULL;
@@ -395,4 +397,6 @@ void adv__csg_frame_free(adv_csg_renderer* r)
     r->choice_capacity = r->scs_first_capacity = r->scs_count_capacity = 0;
     r->scs_terms_capacity = r->scs_stamp_capacity = r->scs_rects_capacity = 0;
     r->scs_group_capacity = r->scs_planes_capacity = 0;
+    r->seen_terms_capacity = r->seen_count_capacity = r->seen_coplanar_capacity = 0;
+    r->seen_valid = false;
 }

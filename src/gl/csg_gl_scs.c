@@ -130,15 +130,24 @@ static int compare_planes(const void* a, const void* b)
     return (x > y) - (x < y);
 }
 
-/* Whether two of the terms have faces on one plane (facing either way) through the product's
- * box, where the depth tests of SCS would z-fight. Conservative: coplanar faces that do not
- * touch count too. *ok false when out of memory. */
+static bool boxes_meet(const adv_box3* a, const adv_box3* b)
+{
+    for (int k = 0; k < 3; k++)
+        if (a->min[k] > b->max[k] || b->min[k] > a->max[k])
+            return false;
+    return true;
+}
+
+/* Whether two of the terms whose boxes meet the product's have faces on one plane (facing
+ * either way) through that box, where the depth tests of SCS would z-fight. Conservative:
+ * coplanar faces that do not touch count too. Independent of the view (so remembered between
+ * frames). *ok false when out of memory. */
 static bool coplanar_faces(adv_csg_renderer* r, const adv_csg_term* terms, size_t n,
                            const adv_box3* box, float eps, bool* ok)
 {
     size_t total = 0;
     for (size_t t = 0; t < n; t++)
-        total += r->plane_count[terms[t].primitive];
+        total += r->planes[terms[t].primitive] ? r->plane_count[terms[t].primitive] : 0;
     *ok = adv__csg_gl_reserve(r->allocator, (void**)&r->scs_planes, &r->scs_planes_capacity,
                               total + 1, sizeof(plane_ref));
     if (!*ok)
@@ -147,6 +156,8 @@ static bool coplanar_faces(adv_csg_renderer* r, const adv_csg_term* terms, size_
     size_t m = 0;
     for (size_t t = 0; t < n; t++) {
         uint32_t s = terms[t].primitive;
+        if (!r->planes[s] || !boxes_meet(&r->bounds[s], box))
+            continue;
         for (size_t f = 0; f < r->plane_count[s]; f++) {
             const adv_csg_plane* pl = &r->planes[s][f];
             float lo = -pl->offset, hi = -pl->offset; /* the plane's signed range over the box */
@@ -335,12 +346,77 @@ static void estimate(const adv_csg_renderer* r, const adv__csg_scs_product* s, f
     *gf = g;
 }
 
+/* ---- what is kept between frames ----------------------------------------------------------- */
+
+/* The coplanar test sorts every face plane of a product's terms (a quarter of a small frame's
+ * time with a 1152-face sphere) but depends on the terms alone, not on the view. So the
+ * gathered terms of the last frame's products are kept with each product's answer, and the
+ * answers reused while a frame has the same products; new shapes forget them. */
+static bool same_products(const adv_csg_renderer* r, size_t products)
+{
+    if (!r->seen_valid || r->seen_products != products)
+        return false;
+    size_t total = 0;
+    for (size_t p = 0; p < products; p++) {
+        if (r->seen_count[p] != r->scs_count[p])
+            return false;
+        total += r->scs_count[p];
+    }
+    if (total != r->seen_total)
+        return false;
+    for (size_t i = 0; i < total; i++) /* gathered products are packed from scs_terms[0] */
+        if (r->seen_terms[i].primitive != r->scs_terms[i].primitive ||
+            r->seen_terms[i].complement != r->scs_terms[i].complement)
+            return false;
+    return true;
+}
+
+static void remember_products(adv_csg_renderer* r, size_t products)
+{
+    if (same_products(r, products))
+        return;
+    size_t total = 0;
+    for (size_t p = 0; p < products; p++)
+        total += r->scs_count[p];
+    const adv_allocator* a = r->allocator;
+    r->seen_valid = adv__csg_gl_reserve(a, (void**)&r->seen_terms, &r->seen_terms_capacity,
+                                        total + 1, sizeof *r->seen_terms) &&
+                    adv__csg_gl_reserve(a, (void**)&r->seen_count, &r->seen_count_capacity,
+                                        products + 1, sizeof *r->seen_count) &&
+                    adv__csg_gl_reserve(a, (void**)&r->seen_coplanar,
+                                        &r->seen_coplanar_capacity, products + 1, 1);
+    if (!r->seen_valid)
+        return; /* nothing remembered: every answer is computed */
+    memcpy(r->seen_terms, r->scs_terms, total * sizeof *r->seen_terms);
+    memcpy(r->seen_count, r->scs_count, products * sizeof *r->seen_count);
+    memset(r->seen_coplanar, 0, products);
+    r->seen_products = products;
+    r->seen_total = total;
+}
+
+/* coplanar_faces for product p (all its gathered terms), remembered. */
+static bool product_coplanar(adv_csg_renderer* r, size_t p, const adv_box3* box, bool* ok)
+{
+    *ok = true;
+    if (r->seen_valid && r->seen_coplanar[p])
+        return r->seen_coplanar[p] == 2;
+    float size = 0.0f;
+    for (int a = 0; a < 3; a++)
+        size = fmaxf(size, fmaxf(fabsf(box->min[a]), fabsf(box->max[a])));
+    bool coplanar = coplanar_faces(r, r->scs_terms + r->scs_first[p], r->scs_count[p], box,
+                                   1e-5f * size + 1e-7f, ok);
+    if (*ok && r->seen_valid)
+        r->seen_coplanar[p] = coplanar ? 2 : 1;
+    return coplanar;
+}
+
 adv_result adv__csg_scs_frame(adv_csg_renderer* r, const adv_csg_partials* ps,
                               const adv_csg_view* v)
 {
     size_t products = gather_products(r, ps);
     if (products == SIZE_MAX)
         return ADV_ERR_OUT_OF_MEMORY;
+    remember_products(r, products); /* before prepare_product reorders the terms */
     r->stats.choices = r->choices;
     r->stats.choice_count = products;
     for (size_t p = 0; p < products; p++) {
@@ -368,10 +444,7 @@ adv_result adv__csg_scs_frame(adv_csg_renderer* r, const adv_csg_partials* ps,
             continue;
         }
         /* last, as the dearest test (sorting every face plane): coplanar faces */
-        float size = 0.0f;
-        for (int a = 0; a < 3; a++)
-            size = fmaxf(size, fmaxf(fabsf(s.box.min[a]), fabsf(s.box.max[a])));
-        bool coplanar = coplanar_faces(r, s.terms, s.count, &s.box, 1e-5f * size + 1e-7f, &ok);
+        bool coplanar = product_coplanar(r, p, &s.box, &ok);
         if (!ok)
             return ADV_ERR_OUT_OF_MEMORY;
         if (coplanar) {
