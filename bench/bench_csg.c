@@ -16,7 +16,9 @@
  * when at least 99.5% of the considered pixels show the right primitive, at the right depth
  * for 99.5% of those. Prints one markdown table row per scene: milliseconds (id match %, and the
  * depth match % when it is short) for advgl and each OpenCSG variant, the fastest
- * correct OpenCSG variant and advgl / that variant (below 1: advgl is faster). With
+ * correct OpenCSG variant and advgl / that variant (below 1: advgl is faster), then advgl's
+ * time for the same primitives without CSG (their union: each drawn once, lit, timed in the
+ * same rounds) and the CSG frame's time over it. With
  * --pictures DIR, writes DIR/SCENE.advgl.png and DIR/SCENE.opencsg.png (the fastest correct
  * variant, else Automatic, OpenSCAD's default). Not a test: nothing is asserted about time
  * or correctness; the exit status is 1 only when a scene could not be loaded or a renderer
@@ -74,6 +76,7 @@ typedef struct csg_case {
     const char* name; /* file stem */
     adv_scene scene;
     adv_scene_csg prepared; /* tree, sum of products, partials, convexity (advgl/scene_csg.h) */
+    adv_scene_csg plain;    /* the union of every primitive: the same primitives without CSG */
     float view[16], proj[16];
     bool has_reference;
     adv_image ref_ids, ref_depth;
@@ -165,7 +168,12 @@ static options parse_options(int argc, char** argv)
  * does it (a scene without an expression: the union of its primitives). */
 static adv_result build_csg(csg_case* c)
 {
-    return adv_scene_csg_build(&c->prepared, &c->scene, NULL, NULL, NULL);
+    adv_result r = adv_scene_csg_build(&c->prepared, &c->scene, NULL, NULL, NULL);
+    adv_scene all = c->scene; /* shallow: without its expression, the union of everything */
+    all.csg = NULL;
+    if (r == ADV_OK)
+        r = adv_scene_csg_build(&c->plain, &all, NULL, NULL, NULL);
+    return r;
 }
 
 static void case_deinit(csg_case* c)
@@ -173,6 +181,7 @@ static void case_deinit(csg_case* c)
     adv_image_deinit(&c->ref_ids);
     adv_image_deinit(&c->ref_depth);
     adv_scene_csg_deinit(&c->prepared);
+    adv_scene_csg_deinit(&c->plain);
     adv_scene_deinit(&c->scene);
 }
 
@@ -387,6 +396,25 @@ static void advgl_begin(advgl_run* a, slot* s, const csg_case* c, const options*
     first_frame_done(s, c, r, &ids, &depth);
 }
 
+/* The same primitives drawn by advgl without CSG (their union: each one product of one term,
+ * drawn once, lit, into the target) into slot s: the floor a CSG frame is compared with. */
+static void plain_begin(advgl_run* a, slot* s, const csg_case* c, const options* o)
+{
+    *s = (slot){
+        .frame = advgl_frame, .user = a, .make_current = advgl_make_current, .ctx = a->ctx
+    };
+    snprintf(s->label, sizeof s->label, "%s: advgl without CSG", c->name);
+    adv_context_make_current(a->ctx);
+    adv_result r = advgl_setup(a, c, o->size);
+    a->partials = &c->plain.partials;
+    if (r == ADV_OK)
+        r = advgl_frame(a);
+    s->out.ran = r == ADV_OK;
+    s->out.failed = !s->out.ran;
+    if (s->out.failed)
+        fprintf(stderr, "bench_csg: %s: %s\n", s->label, adv_result_string(r));
+}
+
 /* Check GL errors after the timed frames and free advgl's objects. */
 static void advgl_end(advgl_run* a, slot* s)
 {
@@ -510,8 +538,8 @@ static void print_header(void)
         printf(" | %s/%s", ocsg_algorithm_name(d.algorithm),
                ocsg_depth_complexity_name(d.depth_complexity));
     }
-    printf(" | best correct OpenCSG | advgl / best |\n|---|---|---|---");
-    for (int v = 0; v < VARIANTS + 2; v++)
+    printf(" | best correct OpenCSG | advgl / best | no CSG ms | advgl / no CSG |\n|---|---|---|---");
+    for (int v = 0; v < VARIANTS + 4; v++)
         printf("|---");
     printf("|\n");
 }
@@ -531,7 +559,16 @@ static void print_cell(const outcome* o)
         printf(" | %.2f (-)", o->ms);
 }
 
-static void print_row(const csg_case* c, const outcome* adv, const outcome ocsg[VARIANTS])
+static void print_plain(const outcome* adv, const outcome* plain)
+{
+    if (adv->ran && plain->ran)
+        printf(" %.2f | %.2f |\n", plain->ms, adv->ms / plain->ms);
+    else
+        printf(" - | - |\n");
+}
+
+static void print_row(const csg_case* c, const outcome* adv, const outcome ocsg[VARIANTS],
+                      const outcome* plain)
 {
     printf("| %s | %zu | %zu", c->name, c->scene.primitive_count, c->prepared.sop.product_count);
     print_cell(adv);
@@ -539,17 +576,18 @@ static void print_row(const csg_case* c, const outcome* adv, const outcome ocsg[
         print_cell(&ocsg[v]);
     int best = best_variant(ocsg);
     if (best < 0) {
-        printf(" | none | - |\n");
+        printf(" | none | - |");
     } else {
         ocsg_frame_desc d;
         variant_of(best, &d);
         printf(" | %s/%s | ", ocsg_algorithm_name(d.algorithm),
                ocsg_depth_complexity_name(d.depth_complexity));
         if (adv->ran)
-            printf("%.2f |\n", adv->ms / ocsg[best].ms);
+            printf("%.2f |", adv->ms / ocsg[best].ms);
         else
-            printf("- |\n");
+            printf("- |");
     }
+    print_plain(adv, plain);
     fflush(stdout);
 }
 
@@ -580,25 +618,27 @@ static bool run_scene(adv_context* ctx, ocsg_peer* peer, const char* path, const
     csg_case c;
     if (!case_init(&c, path, file_stem(path, name, sizeof name), o->size))
         return false;
-    slot slots[1 + VARIANTS]; /* advgl, then the OpenCSG variants */
-    advgl_run adv = { .ctx = ctx };
+    slot slots[2 + VARIANTS]; /* advgl, advgl without CSG, then the OpenCSG variants */
+    advgl_run adv = { .ctx = ctx }, plain = { .ctx = ctx };
     ocsg_run runs[VARIANTS];
     advgl_begin(&adv, &slots[0], &c, o);
-    int count = 1;
+    plain_begin(&plain, &slots[1], &c, o);
+    int count = 2;
     if (peer) {
-        ocsg_begin(peer, runs, slots + 1, &c);
+        ocsg_begin(peer, runs, slots + 2, &c);
         count += VARIANTS;
     }
     time_slots(slots, count, o);
     advgl_end(&adv, &slots[0]);
+    advgl_end(&plain, &slots[1]);
     outcome ocsg[VARIANTS] = { { 0 } };
-    for (int v = 0; v + 1 < count; v++)
-        ocsg[v] = slots[1 + v].out;
+    for (int v = 0; v + 2 < count; v++)
+        ocsg[v] = slots[2 + v].out;
     if (peer) {
         int best = best_variant(ocsg);
         ocsg_picture(&runs[best >= 0 ? best : 0], &c, o);
     }
-    print_row(&c, &slots[0].out, ocsg);
+    print_row(&c, &slots[0].out, ocsg, &slots[1].out);
     print_advgl_mismatches(&c, &slots[0].out);
     case_deinit(&c);
     bool ok = true;
@@ -629,7 +669,7 @@ int main(int argc, char** argv)
     if (r != ADV_OK)
         die("advgl context", r);
     ocsg_peer* peer = NULL; /* after advgl's context: advgl owns the EGL display */
-    r = ocsg_peer_create(o.size, o.size, &peer);
+    r = getenv("NOPEER") ? ADV_ERR_UNSUPPORTED : ocsg_peer_create(o.size, o.size, &peer);
     if (r != ADV_OK)
         fprintf(stderr, "bench_csg: no OpenCSG peer (%s): advgl alone\n", adv_result_string(r));
     const char* threads = getenv("LP_NUM_THREADS");

@@ -27,7 +27,8 @@
  *   Changes, for the duration of the call, and restores: the draw and read framebuffer
  *             bindings, the viewport, the scissor test and box, the current program, the
  *             VAO and GL_ARRAY_BUFFER bindings, the active texture unit and the GL_TEXTURE_2D
- *             and sampler bindings of units 0 and 1, GL_DEPTH_TEST, the depth function and
+ *             and sampler bindings of units 0 and 1 (0 to 2 for adv_csg_render and
+ *             adv_csg_draw), GL_DEPTH_TEST, the depth function and
  *             write mask, GL_DEPTH_CLAMP, GL_STENCIL_TEST and both faces' stencil functions,
  *             operations and write masks, GL_CULL_FACE and the culled face, the polygon
  *             mode, GL_POLYGON_OFFSET_FILL and its factor and units, GL_BLEND,
@@ -39,8 +40,8 @@
  *             need it, so none of the caller's values leaks into the picture.
  *   Leaves: the contents of the bound framebuffer as each function says (only adv_csg_draw
  *           and adv_csg_shade write into it); everything else as it was, including the clear
- *           colour, depth and stencil values, the blend equations and factors, texture units
- *           2 and up and the other texture targets of units 0 and 1. GL_FRAMEBUFFER_SRGB and
+ *           colour, depth and stencil values, the blend equations and factors, the texture
+ *           units above those and the other texture targets of the units named. GL_FRAMEBUFFER_SRGB and
  *           the multisample coverage state apply, as set, to what adv_csg_draw and
  *           adv_csg_shade write. tests/gl/test_csg.c (test_state_contract) holds every
  *           function to this from a state unlike GL's defaults.

@@ -272,19 +272,9 @@ static void draw_extra_layers(adv_csg_renderer* r, const adv_csg_partials* ps)
     }
 }
 
-/* The untrimmed targets and bands of build_items into the bound output. */
-static void draw_direct(adv_csg_renderer* r)
-{
-    for (size_t i = 0; i < r->direct_count; i++)
-        adv__csg_draw_target_color(r, &r->direct[i], false);
-    r->direct_count = 0;
-}
-
 /* Everything after the buffers: classify and draw every partial into the output. Items with
- * pairwise disjoint rectangles share one round through S. The direct draws wait for the first
- * round's output passes: each switch between S and the output ends a scene of llvmpipe's
- * tiled rasteriser, whose next scene reloads the output's tiles, so drawing them up front
- * would cost a scene of their own. */
+ * pairwise disjoint rectangles share one round through S. A few direct draws go with the
+ * first round's output passes (adv__csg_run_batch), saving a scene; many go first. */
 static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
                                 const adv_csg_view* v)
 {
@@ -294,6 +284,8 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
     adv_result res = adv__csg_scs_frame(r, ps, v); /* the products SCS draws */
     if (res == ADV_OK)
         res = build_items(r, ps, &n); /* draws the untrimmed partials into the output */
+    if (r->direct_count > ADV__CSG_DEFER_DIRECT_MAX)
+        adv__csg_draw_direct(r); /* many: set up while the rasteriser has them to work on */
     size_t start = 0;
     while (res == ADV_OK && start < n) {
         size_t end = start + 1;
@@ -306,11 +298,10 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
             end++;
         }
         adv__csg_run_batch(r, ps, r->items + start, end - start);
-        draw_direct(r); /* the output is bound after the round */
         start = end;
     }
     if (res == ADV_OK)
-        draw_direct(r); /* no round: the output is still bound */
+        adv__csg_draw_direct(r); /* without a round: the output is still bound */
     if (res == ADV_OK)
         draw_extra_layers(r, ps);
     return res;
@@ -345,8 +336,8 @@ static adv_result run_frame(adv_csg_renderer* r, const adv_csg_partials* ps, con
 {
     ADV_ASSERT(r && ps && v);
     r->stats = (adv_csg_stats){ 0 };
-    adv__gl_state saved; /* all of it, but the passes bind textures on units 0 and 1 only */
-    adv__gl_state_save_only(&saved, ADV__GL_ALL | ADV__GL_UNITS(2));
+    adv__gl_state saved; /* all of it, but the passes bind textures on units 0 to 2 only */
+    adv__gl_state_save_only(&saved, ADV__GL_ALL | ADV__GL_UNITS(3));
     adv_result res = bound ? check_draw_target(&saved, v) : ADV_OK;
     if (res == ADV_OK) {
         r->have_result = false; /* until this frame's result exists */

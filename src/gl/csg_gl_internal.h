@@ -28,6 +28,11 @@
 #define ADV__CSG_STENCIL_BITS         8
 #define ADV__CSG_MAX_LAYERS           255 /* the stencil counter saturates at 255 */
 #define ADV__CSG_MAX_BATCH            64
+/* Up to this many untrimmed targets and bands are drawn with the first round's output passes,
+ * which saves llvmpipe a scene on the output (a reload of its tiles); more are drawn before
+ * the first round, so that the rasteriser works on them while the round is set up (measured:
+ * touching's 6 direct draws 3% faster deferred, plate_8x8's 68 13% slower). */
+#define ADV__CSG_DEFER_DIRECT_MAX 8
 #define ADV__CSG_MAX_SHAPES           65534 /* ids are 16-bit, 0 means none */
 /* With stencil texturing, a single-layer target with at most this many trimming terms keeps
  * its classification in the stencil: bit 7 marks the drawn pixels, bits 0..6 the parities. */
@@ -96,7 +101,8 @@ struct adv_csg_renderer {
     adv__csg_target_program target[4];
     bool stencil_texturing; /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
     adv_program trim, fill, copy, resolve;
-    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth, resolve_origin;
+    GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth, resolve_origin,
+        resolve_with_ids;
     adv_fullscreen triangle;
 
     /* shapes (csg_gl_resources.c) */
@@ -112,7 +118,7 @@ struct adv_csg_renderer {
     /* buffers, made at the first call that needs them (csg_gl_resources.c) */
     int width, height;
     adv__csg_buffer scratch, result;
-    GLuint scs_fbo, scs_surface; /* S's depth with the SCS surface texture (made when needed) */
+    GLuint scs_fbo, scs_color, scs_id; /* S's depth with the SCS surface (made when needed) */
     uint8_t* counts; /* stencil read back, width * height */
 
     /* frame arrays, grown as needed (csg_gl_resources.c) */
@@ -209,7 +215,10 @@ void adv__csg_clear_result(adv_csg_renderer* r);
 void adv__csg_begin_frame(adv_csg_renderer* r);
 /* Step 3 alone: the item's target layer lit into the output (check: where it survived in S). */
 void adv__csg_draw_target_color(adv_csg_renderer* r, const adv__csg_item* it, bool check);
-/* Steps 1 to 3 for items with pairwise disjoint rectangles, sharing one round through S. */
+/* r->direct (build_items' untrimmed targets and bands) into the bound output, emptied. */
+void adv__csg_draw_direct(adv_csg_renderer* r);
+/* Steps 1 to 3 for items with pairwise disjoint rectangles, sharing one round through S; the
+ * output passes begin with adv__csg_draw_direct. */
 void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch,
                         size_t n);
 /* SCS steps 1 to 4 (csg_gl_scs.c) for one product: its depth in S, its terms lit into the

@@ -2,6 +2,7 @@
  * set every state they depend on; the caller's state is saved and restored around them by
  * the entry points in csg_gl.c. */
 #include "csg_gl_internal.h"
+#include <stdlib.h>
 
 /* ---- framebuffers and rectangles ----------------------------------------------------------- */
 
@@ -29,6 +30,32 @@ static void scissor(const adv_csg_renderer* r, adv_csg_rect q)
 /* The bound framebuffer's depth and stencil in the scissor box, by value (glClear would take
  * the caller's glClearDepth and glClearStencil). Requires their write masks all ones. */
 static void clear_depth_stencil(void) { glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0); }
+
+/* S's depth and stencil in the rectangles (n of them, disjoint) about to be drawn: all of S
+ * when they cover at least half of it. A whole clear is the cheap one where it is not wasted:
+ * a tiled rasteriser such as llvmpipe then starts its tiles cleared instead of loading them
+ * and draws no clear quad (GPUs have fast whole-surface clears), but it also stores every tile
+ * at the end of the scene. Requires the depth and stencil write masks all ones; leaves the
+ * scissor test enabled. */
+static void clear_for(adv_csg_renderer* r, const adv_csg_rect* rects, size_t n, size_t stride,
+                      float depth)
+{
+    double area = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const adv_csg_rect* q = (const adv_csg_rect*)((const char*)rects + i * stride);
+        area += (double)(q->x1 - q->x0) * (double)(q->y1 - q->y0);
+    }
+    if (!getenv("NOFULL") && 2.0 * area >= (double)r->width * (double)r->height) {
+        glDisable(GL_SCISSOR_TEST);
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, 0);
+        glEnable(GL_SCISSOR_TEST);
+        return;
+    }
+    for (size_t i = 0; i < n; i++) {
+        scissor(r, *(const adv_csg_rect*)((const char*)rects + i * stride));
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, 0);
+    }
+}
 
 static void clear_stencil(void)
 {
@@ -126,8 +153,6 @@ static void draw_target_depth(adv_csg_renderer* r, const adv__csg_item* it)
     const adv_csg_partial* p = it->partial;
     scissor(r, it->r);
     glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    clear_depth_stencil();
     glDisable(GL_DEPTH_CLAMP);
     glEnable(GL_CULL_FACE);
     glCullFace(p->back ? GL_FRONT : GL_BACK);
@@ -282,15 +307,29 @@ static void sample_scratch(adv_csg_renderer* r, bool stencil)
                     stencil ? GL_STENCIL_INDEX : GL_DEPTH_COMPONENT);
 }
 
+void adv__csg_draw_direct(adv_csg_renderer* r)
+{
+    for (size_t i = 0; i < r->direct_count; i++)
+        adv__csg_draw_target_color(r, &r->direct[i], false);
+    r->direct_count = 0;
+}
+
 void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__csg_item* batch,
                         size_t n)
 {
     bind_scratch(r);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    clear_for(r, &batch[0].r, n, sizeof *batch, 1.0f); /* the items' rectangles are disjoint */
     for (size_t i = 0; i < n; i++) {
         draw_target_depth(r, &batch[i]);
         classify(r, ps, &batch[i]);
     }
     bind_output(r);
+    /* The untrimmed targets left for the first round (ADV__CSG_DEFER_DIRECT_MAX): each switch
+     * between S and the output ends a scene of a tiled rasteriser such as llvmpipe, whose
+     * next scene on the output reloads its tiles. */
+    adv__csg_draw_direct(r);
     /* by_stencil items first, then the others: one texture-mode switch at most each way */
     for (int pass = 1; pass >= 0; pass--) {
         bool any = false;
@@ -373,9 +412,13 @@ static void resolve_surface(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glDisable(GL_CULL_FACE);
     glUseProgram(r->resolve.id);
     glUniform2f(r->resolve_origin, (float)r->out_x, (float)r->out_y);
+    glUniform1i(r->resolve_with_ids, r->ids);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r->scs_surface);
+    glBindTexture(GL_TEXTURE_2D, r->scs_color);
     glBindSampler(1, 0);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, r->scs_id);
+    glBindSampler(2, 0);
     glActiveTexture(GL_TEXTURE0);
     scissor(r, s->rect);
     adv_fullscreen_draw(&r->triangle);
@@ -408,12 +451,16 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
 {
     bool keep = !r->out_multisampled; /* the surface kept in S for one resolve pass */
     glBindFramebuffer(GL_FRAMEBUFFER, keep ? r->scs_fbo : r->scratch.fbo);
+    if (keep) { /* the id attachment costs a write per fragment: only when ids are kept */
+        const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
+        glDrawBuffers(2, bufs);
+    }
     glViewport(0, 0, r->width, r->height);
     r->scissor_x = r->scissor_y = 0;
-    scissor(r, s->rect);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 0.0f, 0);
+    clear_for(r, &s->rect, 1, sizeof s->rect, 0.0f);
+    scissor(r, s->rect);
     /* the shared clip box of csg_trim.vert and csg_target.vert: everything */
     glUseProgram(r->target[3].program.id);
     set_clip_box(r->target[3].clip_min, r->target[3].clip_max, NULL);

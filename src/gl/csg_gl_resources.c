@@ -58,27 +58,29 @@ static adv_result buffer_init(adv__csg_buffer* g, int w, int h, bool result, con
     return ADV_OK;
 }
 
-/* S's surface attachment for sequenced convex subtraction (RG32UI: packed colour, id), in
- * its own framebuffer with S's depth-stencil, so the other passes into S stay depth-only. */
+/* S's surface attachments for sequenced convex subtraction (RGBA8 colour, R16UI id), in
+ * their own framebuffer with S's depth-stencil, so the other passes into S stay depth-only. */
 static void scs_surface_deinit(adv_csg_renderer* r)
 {
     glDeleteFramebuffers(1, &r->scs_fbo);
-    glDeleteTextures(1, &r->scs_surface);
-    r->scs_fbo = r->scs_surface = 0;
+    GLuint t[2] = { r->scs_color, r->scs_id };
+    glDeleteTextures(2, t);
+    r->scs_fbo = r->scs_color = r->scs_id = 0;
 }
 
 adv_result adv__csg_scs_surface_ensure(adv_csg_renderer* r)
 {
     if (r->scs_fbo)
         return ADV_OK;
-    r->scs_surface = make_texture(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, r->width, r->height);
+    r->scs_color = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, r->width, r->height);
+    r->scs_id = make_texture(GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, r->width, r->height);
     glBindTexture(GL_TEXTURE_2D, r->scratch.depth); /* the frame samples S on unit 0 */
     glGenFramebuffers(1, &r->scs_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, r->scs_fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
                            r->scratch.depth, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r->scs_surface, 0);
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r->scs_color, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, r->scs_id, 0);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     adv_gl_label(GL_FRAMEBUFFER, r->scs_fbo, "csg scs surface");
     if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -201,9 +203,11 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     r->copy_color = adv_program_uniform(&r->copy, "u_color");
     r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
     r->resolve_origin = adv_program_uniform(&r->resolve, "u_origin");
+    r->resolve_with_ids = adv_program_uniform(&r->resolve, "u_with_ids");
     glUseProgram(r->resolve.id);
     glUniform1i(adv_program_uniform(&r->resolve, "u_scratch"), 0);
     glUniform1i(adv_program_uniform(&r->resolve, "u_surface"), 1);
+    glUniform1i(adv_program_uniform(&r->resolve, "u_ids"), 2);
     return ADV_OK;
 }
 

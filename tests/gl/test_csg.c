@@ -649,7 +649,8 @@ static void check_state_contract(adv_csg_method method)
     static const char* const differ[] = {
         "GL_DEPTH_CLEAR_VALUE",           "GL_STENCIL_CLEAR_VALUE",      "GL_POLYGON_MODE",
         "GL_STENCIL_BACK_FUNC",           "GL_CLIP_DISTANCE0",           "GL_PACK_ROW_LENGTH",
-        "GL_PIXEL_UNPACK_BUFFER_BINDING", "unit 1 GL_TEXTURE_BINDING_2D"
+        "GL_PIXEL_UNPACK_BUFFER_BINDING", "unit 1 GL_TEXTURE_BINDING_2D",
+        "unit 2 GL_TEXTURE_BINDING_2D"
     };
     for (size_t i = 0; i < sizeof differ / sizeof differ[0]; i++) {
         const adv_test_gl_value* a = adv_test_gl_snapshot_find(&from_defaults.before, differ[i]);

@@ -3,9 +3,11 @@
 // surface its depth passes left in the scratch buffer -- colour, id and depth -- into the
 // output where the product is (depth < 1) and nearer than what the output holds, instead of
 // drawing every term again with a depth comparison per fragment.
-uniform sampler2D u_scratch;  // the product's window depth (1: not there)
-uniform usampler2D u_surface; // csg_scs_surface.frag's texels
-uniform vec2 u_origin;        // the output viewport's lower-left corner
+uniform sampler2D u_scratch; // the product's window depth (1: not there)
+uniform sampler2D u_surface; // its lit colour (csg_scs_surface.frag)
+uniform usampler2D u_ids;    // its primitive ids, when u_with_ids
+uniform bool u_with_ids;
+uniform vec2 u_origin;       // the output viewport's lower-left corner
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_id;
@@ -16,8 +18,7 @@ void main()
     float d = texelFetch(u_scratch, p, 0).r;
     if (d >= 1.0)
         discard;
-    uvec2 s = texelFetch(u_surface, p, 0).rg;
-    o_color = vec4(uvec4(s.x, s.x >> 8u, s.x >> 16u, s.x >> 24u) & 0xFFu) / 255.0;
-    o_id = s.y;
+    o_color = texelFetch(u_surface, p, 0);
+    o_id = u_with_ids ? texelFetch(u_ids, p, 0).r : 0u;
     gl_FragDepth = d;
 }
