@@ -669,7 +669,7 @@ int main(int argc, char** argv)
     if (r != ADV_OK)
         die("advgl context", r);
     ocsg_peer* peer = NULL; /* after advgl's context: advgl owns the EGL display */
-    r = getenv("NOPEER") ? ADV_ERR_UNSUPPORTED : ocsg_peer_create(o.size, o.size, &peer);
+    r = ocsg_peer_create(o.size, o.size, &peer);
     if (r != ADV_OK)
         fprintf(stderr, "bench_csg: no OpenCSG peer (%s): advgl alone\n", adv_result_string(r));
     const char* threads = getenv("LP_NUM_THREADS");
