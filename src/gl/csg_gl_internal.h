@@ -96,7 +96,7 @@ struct adv_csg_renderer {
     const adv_allocator* allocator; /* every host allocation (NULL: malloc) */
 
     /* programs (csg_gl_resources.c) */
-    /* [by_stencil]; [2]: SCS's terms redrawn where they are the depth in S (multisampled
+    /* [by_stencil]; [2]: SCS's terms redrawn where they made the depth in S (multisampled
      * outputs); [3]: SCS's depth passes keeping the surface in S (csg_scs_surface.frag) */
     adv__csg_target_program target[4];
     bool stencil_texturing; /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
@@ -157,7 +157,7 @@ struct adv_csg_renderer {
 
     /* the frame being drawn (csg_gl.c) */
     bool ids;
-    bool out_multisampled;    /* SCS redraws its terms (resolve would lose their coverage) */
+    bool out_multisampled;    /* SCS redraws its terms (its resolve would lose their coverage) */
     GLuint out_fbo;           /* where targets are drawn lit: result.fbo, or the caller's */
     int out_x, out_y;         /* the output's viewport origin */
     int scissor_x, scissor_y; /* origin of the bound framebuffer's rectangles */

@@ -355,21 +355,17 @@ static void draw_shape(adv_csg_renderer* r, uint32_t shape)
     r->stats.scs_draws++;
 }
 
-/* The passes that move the product's depth draw a term's surface with the surface program
- * (the colour and id kept in S for the resolve), or depth-only when the output redraws the
- * terms. */
+/* The passes that move the product's depth draw a term's surface with the surface program:
+ * the colour and id kept in S for the resolve, or the id alone for the redraw into a
+ * multisampled output (the draw buffers say which). */
 static void use_depth_only(adv_csg_renderer* r)
 {
     glUseProgram(r->trim.id);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
 }
 
-static void use_surface(adv_csg_renderer* r, bool keep, uint32_t shape, bool back)
+static void use_surface(adv_csg_renderer* r, uint32_t shape, bool back)
 {
-    if (!keep) {
-        use_depth_only(r);
-        return;
-    }
     const adv__csg_target_program* tp = &r->target[3];
     glUseProgram(tp->program.id);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -379,8 +375,7 @@ static void use_surface(adv_csg_renderer* r, bool keep, uint32_t shape, bool bac
 }
 
 /* Step 2's sequence for one connected set terms[t .. e): c - 1 repetitions, then the first. */
-static void subtract_set(adv_csg_renderer* r, const adv__csg_scs_product* s, size_t t, size_t e,
-                         bool keep)
+static void subtract_set(adv_csg_renderer* r, const adv__csg_scs_product* s, size_t t, size_t e)
 {
     size_t n = e - t, steps = n == 1 ? 1 : n * (n - 1) + 1;
     for (size_t i = 0; i < steps; i++) {
@@ -396,7 +391,7 @@ static void subtract_set(adv_csg_renderer* r, const adv__csg_scs_product* s, siz
         glStencilOp(GL_KEEP, GL_ZERO, GL_REPLACE);
         draw_shape(r, shape);
         /* there, z inside the term moves to its back face; the mark is cleared */
-        use_surface(r, keep, shape, true);
+        use_surface(r, shape, true);
         glCullFace(GL_FRONT);
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_GREATER);
@@ -425,11 +420,15 @@ static void resolve_surface(adv_csg_renderer* r, const adv__csg_scs_product* s)
     r->stats.merges++;
 }
 
-/* Step 4 for a multisampled output: each term's surface drawn lit where it is the product's
+/* Step 4 for a multisampled output: each term's surface drawn lit where it made the product's
  * depth in S, so that its edges keep their coverage. */
 static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
 {
     glEnable(GL_CULL_FACE);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, r->scs_id);
+    glBindSampler(2, 0);
+    glActiveTexture(GL_TEXTURE0);
     const adv__csg_target_program* tp = &r->target[2];
     glUseProgram(tp->program.id);
     glUniform1i(tp->check, 1);
@@ -449,10 +448,11 @@ static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
 
 void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
 {
-    bool keep = !r->out_multisampled; /* the surface kept in S for one resolve pass */
-    glBindFramebuffer(GL_FRAMEBUFFER, keep ? r->scs_fbo : r->scratch.fbo);
-    if (keep) { /* the id attachment costs a write per fragment: only when ids are kept */
-        const GLenum bufs[2] = { GL_COLOR_ATTACHMENT0, r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
+    bool resolve = !r->out_multisampled; /* else each term redrawn where it won */
+    glBindFramebuffer(GL_FRAMEBUFFER, r->scs_fbo);
+    { /* the id attachment costs a write per fragment: only where it is read */
+        const GLenum bufs[2] = { resolve ? GL_COLOR_ATTACHMENT0 : GL_NONE,
+                                 !resolve || r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
         glDrawBuffers(2, bufs);
     }
     glViewport(0, 0, r->width, r->height);
@@ -474,7 +474,7 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glCullFace(GL_BACK);
     glDepthFunc(GL_GREATER);
     for (size_t t = 0; t < s->plain; t++) {
-        use_surface(r, keep, s->terms[t].primitive, false);
+        use_surface(r, s->terms[t].primitive, false);
         draw_shape(r, s->terms[t].primitive);
     }
     /* Submitted now, a tiled rasteriser (llvmpipe) rasterises the front faces while the
@@ -486,7 +486,7 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
         size_t e = t;
         while (e < s->count && s->order[e] == s->order[t])
             e++;
-        subtract_set(r, s, t, e, keep);
+        subtract_set(r, s, t, e);
         t = e;
     }
     /* step 3: count the intersected back faces behind z; fewer than all: far depth */
@@ -513,7 +513,7 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glDisable(GL_STENCIL_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    if (keep)
+    if (resolve)
         resolve_surface(r, s);
     else
         redraw_terms(r, s);

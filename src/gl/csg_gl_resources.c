@@ -174,8 +174,8 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     const adv_shader_source* fs = &adv_glsl_csg_target_frag;
     adv_result res = init_target_program(&r->target[0], fs, NULL, "csg target");
     if (res == ADV_OK)
-        res = init_target_program(&r->target[2], fs, "#define DEPTH_EQUAL 1\n",
-                                  "csg target (scs depth equal)");
+        res = init_target_program(&r->target[2], fs, "#define ID_EQUAL 1\n",
+                                  "csg target (scs id equal)");
     if (res == ADV_OK)
         res = init_target_program(&r->target[3], &adv_glsl_csg_scs_surface_frag, NULL,
                                   "csg scs surface");
@@ -202,6 +202,8 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     r->trim_clip_max = adv_program_uniform(&r->trim, "u_clip_max");
     r->copy_color = adv_program_uniform(&r->copy, "u_color");
     r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
+    glUseProgram(r->target[2].program.id);
+    glUniform1i(adv_program_uniform(&r->target[2].program, "u_ids"), 2);
     r->resolve_origin = adv_program_uniform(&r->resolve, "u_origin");
     r->resolve_with_ids = adv_program_uniform(&r->resolve, "u_with_ids");
     glUseProgram(r->resolve.id);

@@ -36,6 +36,8 @@
 /* The cost model's price of one draw call, in full-screen pixel passes (llvmpipe, 512^2: a
  * full-screen pass about 0.8 ms, a small mesh's draw about 0.04 ms of setup and binning). */
 #define DRAW_COST 0.05f
+/* A pass that only tests the stencil and writes depth (the fill), against a drawn surface's. */
+#define FILL_COST 0.25f
 
 static float rect_area(adv_csg_rect q, float full)
 {
@@ -297,16 +299,21 @@ static const char* prepare_product(adv_csg_renderer* r, size_t p, adv__csg_scs_p
     return NULL;
 }
 
-/* The cost model, in full-screen pixel passes plus DRAW_COST per draw: SCS's passes (clear,
- * k fronts, the sequence's 2 draws per step, k backs, the fill, every term's output) against
- * Goldfeather's (per term as target: its depth, a draw per overlapping other term, the
- * discard and the output, all in the target's rectangle). */
+/* The cost model, in full-screen pixel passes plus DRAW_COST per draw: SCS's passes (the
+ * clear, a quad unless it is of all of S, k fronts, the sequence's 2 draws per step, k backs,
+ * the fill, the resolve; with a multisampled output every term's redraw instead of the
+ * resolve) against Goldfeather's (per term as target: its depth, a draw per overlapping other
+ * term, the discard and the output, all in the target's rectangle). Calibrated on llvmpipe at
+ * 512x512 (docs/csg.md). */
 static void estimate(const adv_csg_renderer* r, const adv__csg_scs_product* s, float* gf, float* scs)
 {
     float full = (float)r->width * (float)r->height;
     float R = rect_area(s->rect, full);
-    float c = (float)(2 + 2 * s->plain) * (R + DRAW_COST);
-    for (size_t t = 0; t < s->count; t++)
+    float c = (float)(2 * s->plain) * (R + DRAW_COST) + FILL_COST * R + 2.0f * DRAW_COST;
+    c += 2.0f * R >= 1.0f ? 0.0f : R; /* clear_for: all of S, else a quad */
+    if (!r->out_multisampled)
+        c += R + DRAW_COST;
+    for (size_t t = 0; t < s->count && r->out_multisampled; t++)
         c += rect_area(s->rects[t], full) + DRAW_COST;
     size_t t = s->plain;
     while (t < s->count) {
@@ -453,7 +460,7 @@ adv_result adv__csg_scs_frame(adv_csg_renderer* r, const adv_csg_partials* ps,
         }
         c->method = ADV_CSG_METHOD_SCS;
         c->why = method == ADV_CSG_METHOD_SCS ? "forced" : "cost";
-        adv_result res = r->out_multisampled ? ADV_OK : adv__csg_scs_surface_ensure(r);
+        adv_result res = adv__csg_scs_surface_ensure(r);
         if (res != ADV_OK)
             return res;
         adv__csg_scs_draw(r, &s);

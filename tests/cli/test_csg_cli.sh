@@ -63,7 +63,8 @@ expect 0 "timing" -- "$ADVGL" csg "$SCENES/plate_4x4.json" --size 64x64 --frames
 has out "^frames=3 median_ms=[0-9][0-9.]* min_ms=[0-9][0-9.]*$" "timing line"
 expect 0 "clip" -- "$ADVGL" csg "$SCENES/cube_minus_sphere.json" --size 64x64 --clip 0,0,-1,0.2 \
     -o "$OUT/clip.png" --stats
-has out "^partials=[1-9]" "stats line"
+has out "^partials=[0-9]* layers=[0-9]* extra_layers=[0-9]* trim_draws=[0-9]* merges=[1-9][0-9]* batches=[0-9]* scs_products=[0-9]* scs_draws=[0-9]*$" "stats line"
+has out "^product 1: [a-z]* (cost; estimates goldfeather=[0-9.]* scs=[0-9.]*)$" "the clipped product's choice"
 expect 2 "bad --method" -- "$ADVGL" csg "$SCENES/csg_logo.json" --method fast
 has err "expected auto, goldfeather or scs" "methods listed"
 expect 0 "scs forced" -- "$ADVGL" csg "$SCENES/csg_logo.json" --size 96x64 --method scs --stats \

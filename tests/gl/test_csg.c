@@ -757,6 +757,160 @@ static void test_draw_into_framebuffer(void** state)
     adv_scene_deinit(&s);
 }
 
+/* adv_csg_draw of the logo by `method` into a 4x multisampled target and a single-sampled
+ * one (both cleared to the background), read back as 8-bit RGBA. */
+static void draw_logo_both(adv_csg_method method, adv_image* single, adv_image* msaa,
+                           size_t* scs_products)
+{
+    adv_scene s;
+    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
+    adv_scene_csg prepared;
+    assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
+        ADV_OK);
+    adv_csg_view v = { .width = SIZE, .height = SIZE, .method = method };
+    adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s.light, sizeof v.light);
+    adv_target t[2];
+    adv_image* out[2] = { single, msaa };
+    for (int i = 0; i < 2; i++) {
+        assert_int_equal(adv_target_init(&t[i], &(adv_target_desc){ .width = SIZE,
+                                                                    .height = SIZE,
+                                                                    .samples = i ? 4 : 0 }),
+                         ADV_OK);
+        adv_target_bind(&t[i]);
+        glClearColor(0.1f, 0.2f, 0.3f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        adv_csg_stats stats;
+        assert_int_equal(adv_csg_draw(r, &prepared.partials, &v, &stats), ADV_OK);
+        scs_products[i] = stats.scs_products;
+        assert_int_equal(adv_target_read(&t[i], out[i], ADV_PIXEL_U8), ADV_OK);
+        adv_target_deinit(&t[i]);
+    }
+    glClearColor(0, 0, 0, 0);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg draw multisampled");
+    adv_csg_renderer_destroy(r);
+    adv_scene_csg_deinit(&prepared);
+    adv_scene_deinit(&s);
+}
+
+/* Whether pixel (x, y) of an RGBA8 image and its eight neighbours have one colour. */
+static bool uniform_around(const adv_image* img, int x, int y)
+{
+    const uint8_t* px = img->pixels;
+    const uint8_t* c = px + 4 * ((size_t)y * SIZE + (size_t)x);
+    for (int dy = -1; dy <= 1; dy++)
+        for (int dx = -1; dx <= 1; dx++)
+            if (memcmp(c, px + 4 * ((size_t)(y + dy) * SIZE + (size_t)(x + dx)), 3) != 0)
+                return false;
+    return true;
+}
+
+/* Into a multisampled framebuffer, each method draws the solid of the single-sampled
+ * picture (equal wherever that picture is uniform around a pixel) with antialiased edges:
+ * SCS there redraws its terms (their coverage) instead of its one-pass resolve, which would
+ * give every sample of a pixel one colour. */
+static void test_draw_multisampled(void** state)
+{
+    (void)state;
+    const adv_csg_method methods[2] = { ADV_CSG_METHOD_GOLDFEATHER, ADV_CSG_METHOD_SCS };
+    for (int m = 0; m < 2; m++) {
+        adv_image single, msaa;
+        size_t scs[2];
+        draw_logo_both(methods[m], &single, &msaa, scs);
+        assert_int_equal(scs[0], m == 1 ? 1u : 0u);
+        assert_int_equal(scs[1], scs[0]);
+        size_t interior = 0, interior_differ = 0, edge_differ = 0;
+        const uint8_t* a = single.pixels;
+        const uint8_t* b = msaa.pixels;
+        for (int y = 1; y + 1 < SIZE; y++)
+            for (int x = 1; x + 1 < SIZE; x++) {
+                size_t i = 4 * ((size_t)y * SIZE + (size_t)x);
+                bool differ = false;
+                for (int k = 0; k < 3; k++)
+                    differ = differ || abs((int)a[i + k] - (int)b[i + k]) > 1;
+                if (uniform_around(&single, x, y)) {
+                    interior++;
+                    interior_differ += differ;
+                } else {
+                    edge_differ += differ;
+                }
+            }
+        adv_png_write(adv_test_out_path(m ? "csg-msaa-scs.png" : "csg-msaa-goldfeather.png"),
+                      &msaa, NULL);
+        printf("# %s: interior %zu (differ %zu), edge pixels antialiased %zu\n",
+               m ? "scs" : "goldfeather", interior, interior_differ, edge_differ);
+        assert_true(interior > SIZE * SIZE / 2);
+        assert_true(interior_differ <= interior / 1000);
+        /* a one-pass resolve gives 0: every sample of a pixel one colour (measured: about
+         * 100 by SCS, 370 by Goldfeather, of some 1800 silhouette pixels) */
+        assert_true(edge_differ > 50);
+        adv_image_deinit(&single);
+        adv_image_deinit(&msaa);
+    }
+}
+
+/* The coplanar-face test of a product is remembered between frames, and forgotten with the
+ * shapes: touching's hole raised out of the base takes SCS when forced; the same product with
+ * the hole flush again (new meshes, same partials) must fall back to Goldfeather. */
+static void test_scs_forgets_old_shapes(void** state)
+{
+    (void)state;
+    FILE* f = fopen(scene_path("touching.json"), "rb");
+    assert_non_null(f);
+    char text[4096];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    char* at = strstr(text, "[-0.75, 0, 0.25]");
+    assert_non_null(at);
+    memcpy(at, "[-0.75, 0, 0.30]", 16);
+    const char* raised_path = adv_test_out_path("touching_raised.json");
+    f = fopen(raised_path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(text, 1, n, f), n);
+    fclose(f);
+    adv_scene flush, raised;
+    assert_int_equal(adv_scene_load(&flush, scene_path("touching.json"), NULL), ADV_OK);
+    assert_int_equal(adv_scene_load(&raised, raised_path, NULL), ADV_OK);
+    adv_scene_csg pf, pr;
+    assert_int_equal(adv_scene_csg_build(&pf, &flush, NULL, NULL, NULL), ADV_OK);
+    assert_int_equal(adv_scene_csg_build(&pr, &raised, NULL, NULL, NULL), ADV_OK);
+    assert_int_equal(pf.partials.count, pr.partials.count);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
+    adv_csg_view v = { .width = SIZE, .height = SIZE, .method = ADV_CSG_METHOD_SCS };
+    adv_scene_camera_matrices(&flush.camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, flush.light, sizeof v.light);
+    const adv_scene_csg* order[3] = { &pr, &pf, &pr };
+    const adv_csg_method want[3] = { ADV_CSG_METHOD_SCS, ADV_CSG_METHOD_GOLDFEATHER,
+                                     ADV_CSG_METHOD_SCS };
+    for (int i = 0; i < 3; i++) {
+        assert_int_equal(adv_csg_renderer_set_meshes(r, order[i]->meshes, order[i]->colors,
+                                                     order[i]->shape_count),
+                         ADV_OK);
+        for (int frame = 0; frame < 2; frame++) { /* the second frame reuses the answer */
+            adv_csg_stats stats;
+            assert_int_equal(adv_csg_render(r, &order[i]->partials, &v, &stats), ADV_OK);
+            assert_true(stats.choice_count >= 1);
+            assert_int_equal(stats.choices[0].method, want[i]);
+            if (want[i] == ADV_CSG_METHOD_GOLDFEATHER)
+                assert_string_equal(stats.choices[0].why, "faces on one plane");
+        }
+    }
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg scs memo");
+    adv_csg_renderer_destroy(r);
+    adv_scene_csg_deinit(&pf);
+    adv_scene_csg_deinit(&pr);
+    adv_scene_deinit(&flush);
+    /* the raised hole drawn by SCS is right too */
+    check_against_raycast(&raised, "touching_raised", ADV_CSG_METHOD_SCS);
+    adv_scene_deinit(&raised);
+}
+
 /* Quads are refused with a message naming the shape and face. */
 static void test_rejects_polygons(void** state)
 {
@@ -797,6 +951,8 @@ int main(void)
         cmocka_unit_test(test_comparison_can_fail),
         cmocka_unit_test(test_clip_cap_area),
         cmocka_unit_test(test_draw_into_framebuffer),
+        cmocka_unit_test(test_draw_multisampled),
+        cmocka_unit_test(test_scs_forgets_old_shapes),
         cmocka_unit_test(test_rejects_polygons),
         cmocka_unit_test(test_allocator),
         cmocka_unit_test(test_state_contract),

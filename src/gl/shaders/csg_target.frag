@@ -3,8 +3,11 @@
 // buffer kept it, with its primitive id. Survival is read from the scratch buffer either as
 // depth (< 1: the discard passes left it) or, with STENCIL_SURVIVAL (GL 4.3 stencil
 // texturing), straight from the stencil: the "drawn" bit and the round's parity bits, which
-// saves the discard pass. Sequenced convex subtraction (DEPTH_EQUAL) keeps a term's surface
-// where its depth is the product's depth in S.
+// saves the discard pass. Sequenced convex subtraction into a multisampled output (ID_EQUAL)
+// keeps a term's surface where the product is (depth < 1) and that term made its depth, as the
+// id its depth passes kept says: a test per pixel, like Goldfeather's, so that the samples of
+// the winning surface keep their coverage (a comparison of depths would fail where a facet
+// extrapolates its depth to a pixel centre it does not cover).
 in vec4 v_color;
 
 #ifdef STENCIL_SURVIVAL
@@ -12,8 +15,11 @@ uniform usampler2D u_scratch; // the scratch stencil
 uniform uint u_mask;          // drawn bit | parity bits in use
 uniform uint u_want;          // drawn bit | bits that must be 1 (intersected primitives)
 #else
-uniform sampler2D u_scratch;  // the classified depth of this target layer (DEPTH_EQUAL:
-                              // the product's depth by sequenced convex subtraction)
+uniform sampler2D u_scratch;  // the classified depth of this target layer (ID_EQUAL: the
+                              // product's depth by sequenced convex subtraction)
+#endif
+#ifdef ID_EQUAL
+uniform usampler2D u_ids;     // the id of the surface that made it
 #endif
 uniform bool u_check;         // false: a target without trimming primitives, always kept
 uniform vec2 u_size;          // the buffers' size in pixels
@@ -30,9 +36,8 @@ bool survived()
     return (texture(u_scratch, uv).r & u_mask) == u_want;
 #else
     float d = texture(u_scratch, uv).r;
-#ifdef DEPTH_EQUAL
-    // S holds 24-bit depth of the same invariant positions: equal within its rounding
-    return d < 1.0 && abs(d - gl_FragCoord.z) <= 2.0 / 16777215.0;
+#ifdef ID_EQUAL
+    return d < 1.0 && texture(u_ids, uv).r == u_id;
 #else
     return d < 1.0;
 #endif
