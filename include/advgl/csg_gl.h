@@ -72,9 +72,11 @@ typedef struct adv_csg_shape {
  * SCS, sequenced convex subtraction (Stewart, Leach and John 2002/2003): the product's depth
  * by depth tests alone (farthest front face of the intersected terms, then each subtracted
  * term pushes the depth to its back face in a sequence from their screen overlap graph,
- * clipped by counting the intersected back faces), then every term drawn lit where it is
- * that depth; only for products whose primitives are all exactly convex. AUTO picks per
- * product by a cost model (docs/csg.md); a forced method applies where it can. */
+ * clipped by counting the intersected back faces); the passes that move the depth keep the
+ * surface's lit colour and id beside it, and one pass writes them into the output (into a
+ * multisampled framebuffer, each term is drawn again where it made that depth, which keeps
+ * its edges' coverage); only for products whose primitives are all exactly convex. AUTO
+ * picks per product by a cost model (docs/csg.md); a forced method applies where it can. */
 typedef enum adv_csg_method {
     ADV_CSG_METHOD_AUTO = 0,
     ADV_CSG_METHOD_GOLDFEATHER,
@@ -154,7 +156,9 @@ adv_result adv_csg_render(adv_csg_renderer* r, const adv_csg_partials* partials,
  * picture of the solid alone). It needs a depth buffer and an 8-bit stencil buffer, whose
  * contents are lost in the solid's screen area; ADV_ERR_INVALID_ARGUMENT without. The
  * fastest way to a picture: no result buffer, no copy. v->ids and v->background are not
- * used; adv_csg_shade and the readbacks then have nothing to give. */
+ * used; adv_csg_shade and the readbacks then have nothing to give. The depth of a product
+ * drawn by SCS's one output pass is the renderer's 24-bit scratch depth, whatever the
+ * framebuffer's depth format. */
 adv_result adv_csg_draw(adv_csg_renderer* r, const adv_csg_partials* partials,
                         const adv_csg_view* v, adv_csg_stats* stats);
 

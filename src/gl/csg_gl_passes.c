@@ -446,15 +446,15 @@ static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
     }
 }
 
-void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
+/* S (with its surface attachments) bound and cleared for the product, and the state its
+ * depth passes share; `resolve` says which attachments are written. */
+static void scs_begin(adv_csg_renderer* r, const adv__csg_scs_product* s, bool resolve)
 {
-    bool resolve = !r->out_multisampled; /* else each term redrawn where it won */
     glBindFramebuffer(GL_FRAMEBUFFER, r->scs_fbo);
-    { /* the id attachment costs a write per fragment: only where it is read */
-        const GLenum bufs[2] = { resolve ? GL_COLOR_ATTACHMENT0 : GL_NONE,
-                                 !resolve || r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
-        glDrawBuffers(2, bufs);
-    }
+    /* the id attachment costs a write per fragment: only where it is read */
+    const GLenum bufs[2] = { resolve ? GL_COLOR_ATTACHMENT0 : GL_NONE,
+                             !resolve || r->ids ? GL_COLOR_ATTACHMENT1 : GL_NONE };
+    glDrawBuffers(2, bufs);
     glViewport(0, 0, r->width, r->height);
     r->scissor_x = r->scissor_y = 0;
     glDepthMask(GL_TRUE);
@@ -469,7 +469,11 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glDisable(GL_DEPTH_CLAMP);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_CULL_FACE);
-    /* step 1: the farthest front face of the intersected terms */
+}
+
+/* Step 1: z is the farthest front face of the intersected terms. */
+static void scs_front(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
     glDisable(GL_STENCIL_TEST);
     glCullFace(GL_BACK);
     glDepthFunc(GL_GREATER);
@@ -480,7 +484,11 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     /* Submitted now, a tiled rasteriser (llvmpipe) rasterises the front faces while the
      * sequence is set up and binned: 5% of the CSG logo's frame with one llvmpipe thread. */
     glFlush();
-    /* step 2: the subtraction sequence, per connected set of the overlap graph */
+}
+
+/* Step 2: the subtraction sequence, per connected set of the overlap graph. */
+static void scs_subtract(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
     glEnable(GL_STENCIL_TEST);
     for (size_t t = s->plain; t < s->count;) {
         size_t e = t;
@@ -489,7 +497,12 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
         subtract_set(r, s, t, e);
         t = e;
     }
-    /* step 3: count the intersected back faces behind z; fewer than all: far depth */
+}
+
+/* Step 3: the intersected back faces behind z counted; where fewer than all are, z is
+ * outside the intersection: far depth. */
+static void scs_clip(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
     use_depth_only(r);
     scissor(r, s->rect);
     clear_stencil();
@@ -507,6 +520,15 @@ void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glStencilFunc(GL_NOTEQUAL, (GLint)s->plain, 0xFF);
     glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
     adv_fullscreen_draw(&r->triangle);
+}
+
+void adv__csg_scs_draw(adv_csg_renderer* r, const adv__csg_scs_product* s)
+{
+    bool resolve = !r->out_multisampled; /* else each term redrawn where it won */
+    scs_begin(r, s, resolve);
+    scs_front(r, s);
+    scs_subtract(r, s);
+    scs_clip(r, s);
     /* step 4: the product's surface into the output where it is nearer */
     bind_output(r);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
