@@ -676,6 +676,27 @@ static void test_state_contract(void** state)
     check_state_contract(ADV_CSG_METHOD_GOLDFEATHER);
 }
 
+/* The logo scene loaded into *s, prepared and uploaded into a new renderer; *v its view at
+ * SIZE by `method`. */
+static adv_csg_renderer* logo_renderer(adv_scene* s, adv_scene_csg* prepared, adv_csg_view* v,
+                                       adv_csg_method method)
+{
+    assert_int_equal(adv_scene_load(s, scene_path("csg_logo.json"), NULL), ADV_OK);
+    assert_int_equal(adv_scene_csg_build(prepared, s, NULL, NULL, NULL), ADV_OK);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, prepared->meshes, prepared->colors, prepared->shape_count),
+        ADV_OK);
+    *v = (adv_csg_view){ .width = SIZE,
+                         .height = SIZE,
+                         .background = { 0.1f, 0.2f, 0.3f, 1 },
+                         .method = method };
+    adv_scene_camera_matrices(&s->camera, 1.0f, v->view, v->proj);
+    memcpy(v->light, s->light, sizeof v->light);
+    return r;
+}
+
 /* adv_csg_draw straight into a framebuffer gives the picture adv_csg_render + adv_csg_shade
  * gives, and composes with what the framebuffer holds: a quad drawn first, nearer than the
  * solid, stays in front of it. */
@@ -683,17 +704,9 @@ static void test_draw_into_framebuffer(void** state)
 {
     (void)state;
     adv_scene s;
-    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     adv_scene_csg prepared;
-    assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
-    adv_csg_renderer* r = NULL;
-    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
-    assert_int_equal(
-        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
-        ADV_OK);
-    adv_csg_view v = { .width = SIZE, .height = SIZE, .background = { 0.1f, 0.2f, 0.3f, 1 } };
-    adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
-    memcpy(v.light, s.light, sizeof v.light);
+    adv_csg_view v;
+    adv_csg_renderer* r = logo_renderer(&s, &prepared, &v, ADV_CSG_METHOD_AUTO);
     adv_target a, b;
     assert_int_equal(adv_target_init(&a, &(adv_target_desc){ .width = SIZE, .height = SIZE }),
                      ADV_OK);
@@ -763,17 +776,9 @@ static void draw_logo_both(adv_csg_method method, adv_image* single, adv_image* 
                            size_t* scs_products)
 {
     adv_scene s;
-    assert_int_equal(adv_scene_load(&s, scene_path("csg_logo.json"), NULL), ADV_OK);
     adv_scene_csg prepared;
-    assert_int_equal(adv_scene_csg_build(&prepared, &s, NULL, NULL, NULL), ADV_OK);
-    adv_csg_renderer* r = NULL;
-    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
-    assert_int_equal(
-        adv_csg_renderer_set_meshes(r, prepared.meshes, prepared.colors, prepared.shape_count),
-        ADV_OK);
-    adv_csg_view v = { .width = SIZE, .height = SIZE, .method = method };
-    adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
-    memcpy(v.light, s.light, sizeof v.light);
+    adv_csg_view v;
+    adv_csg_renderer* r = logo_renderer(&s, &prepared, &v, method);
     adv_target t[2];
     adv_image* out[2] = { single, msaa };
     for (int i = 0; i < 2; i++) {
