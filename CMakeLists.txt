@@ -35,16 +35,30 @@ if(ADVGL_FUZZ)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
-pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)  # mesh import/export (advgl_io)
-pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)        # the polygon tessellator (advgl_gl)
-pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson) # scene files (advgl_io)
-pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)       # deflate tiles read (advgl_io)
-pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)  # tiled (Big)TIFF files (advgl_io)
-pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate) # deflating TIFF tiles (advgl_io)
+# Every external library once: advgl_dependency(PREFIX MODULE [GL]) finds pkg-config MODULE
+# (PkgConfig::PREFIX for the layers below) and adds it to advgl.pc's Requires and to the link
+# lists of the installed libraries (ADVGL_LINK) and, unless GL, of advgl_nogl (ADVGL_NOGL_LINK).
+set(ADVGL_PC_REQUIRES "")
+set(ADVGL_LINK "")
+set(ADVGL_NOGL_LINK "")
+macro(advgl_dependency prefix module)
+  pkg_check_modules(${prefix} REQUIRED IMPORTED_TARGET ${module})
+  string(APPEND ADVGL_PC_REQUIRES " ${module}")
+  list(APPEND ADVGL_LINK ${${prefix}_LIBRARIES})
+  if(NOT "${ARGN}" STREQUAL "GL")
+    list(APPEND ADVGL_NOGL_LINK ${${prefix}_LIBRARIES})
+  endif()
+endmacro()
+advgl_dependency(EPOXY epoxy GL)
+advgl_dependency(GLFW glfw3 GL)
+advgl_dependency(SPNG spng)
+advgl_dependency(CGLM cglm)             # header-only: nothing to link
+advgl_dependency(ASSIMP assimp)         # mesh import/export (advgl_io)
+advgl_dependency(GLU glu GL)            # the polygon tessellator (advgl_gl)
+advgl_dependency(JANSSON jansson)       # scene files (advgl_io)
+advgl_dependency(ZLIB zlib)             # deflate tiles read (advgl_io)
+advgl_dependency(TIFF libtiff-4)        # tiled (Big)TIFF files (advgl_io)
+advgl_dependency(DEFLATE libdeflate)    # deflating TIFF tiles (advgl_io)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)                              # the TIFF writer's threads
 find_library(MATH_LIBRARY m REQUIRED)
@@ -97,7 +111,6 @@ advgl_layer(advgl_driver   driver   USES advgl_gl advgl_platform advgl_io)
 advgl_embed_glsl(advgl_gl ${PROJECT_SOURCE_DIR}/src/gl/shaders advgl_gl_shaders.h)
 
 set(ADVGL_LAYERS advgl_core advgl_geom advgl_image advgl_io advgl_platform advgl_gl advgl_driver)
-set(ADVGL_DEPS PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::SPNG PkgConfig::CGLM ${MATH_LIBRARY})
 set(ADVGL_OBJECTS "")
 foreach(l IN LISTS ADVGL_LAYERS)
   list(APPEND ADVGL_OBJECTS $<TARGET_OBJECTS:${l}>)
@@ -107,8 +120,7 @@ endforeach()
 add_library(advgl_nogl STATIC $<TARGET_OBJECTS:advgl_core> $<TARGET_OBJECTS:advgl_geom>
             $<TARGET_OBJECTS:advgl_image> $<TARGET_OBJECTS:advgl_io>)
 target_include_directories(advgl_nogl PUBLIC ${PROJECT_SOURCE_DIR}/include ${CGLM_INCLUDE_DIRS})
-target_link_libraries(advgl_nogl PUBLIC ${SPNG_LIBRARIES} ${ASSIMP_LIBRARIES} ${JANSSON_LIBRARIES}
-                      ${ZLIB_LIBRARIES} ${TIFF_LIBRARIES} ${DEFLATE_LIBRARIES} pthread m)
+target_link_libraries(advgl_nogl PUBLIC ${ADVGL_NOGL_LINK} pthread m)
 
 # The installed libraries: every layer in one static and one shared library.
 add_library(advgl STATIC ${ADVGL_OBJECTS})
@@ -118,9 +130,7 @@ set_target_properties(advgl_shared PROPERTIES OUTPUT_NAME advgl VERSION ${PROJEC
 foreach(t advgl advgl_shared)
   target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${t} PUBLIC ${EPOXY_LIBRARIES} ${GLFW_LIBRARIES}
-                        ${SPNG_LIBRARIES} ${ASSIMP_LIBRARIES} ${JANSSON_LIBRARIES} ${GLU_LIBRARIES}
-                        ${ZLIB_LIBRARIES} ${TIFF_LIBRARIES} ${DEFLATE_LIBRARIES} pthread m)
+  target_link_libraries(${t} PUBLIC ${ADVGL_LINK} pthread m)
   target_include_directories(${t} PUBLIC ${CGLM_INCLUDE_DIRS} ${EPOXY_INCLUDE_DIRS})
 endforeach()
 
