@@ -62,8 +62,8 @@ static bool box_in_depth_range(const adv_box3* b, mat4 vp)
 
 /* The terms of every product, deduplicated, gathered from its partials (each partial lists
  * its product's terms but those whose boxes miss its bounds, which cannot matter there):
- * product p (0-based) is r->scs_terms[scs_first[p] .. + scs_count[p]). Returns the product
- * count, or SIZE_MAX when out of memory. */
+ * product p (0-based) is r->scs_terms[scs_first[p] .. + scs_count[p]), the products packed
+ * in order from scs_terms[0]. Returns the product count, or SIZE_MAX when out of memory. */
 static size_t gather_products(adv_csg_renderer* r, const adv_csg_partials* ps)
 {
     size_t products = 0, total = 0;
@@ -115,6 +115,15 @@ static size_t gather_products(adv_csg_renderer* r, const adv_csg_partials* ps)
             r->scs_stamp[term.primitive] = stamp;
             r->scs_terms[r->scs_first[p] + r->scs_count[p]++] = term;
         }
+    }
+    /* packed: repeated terms left gaps, and what is kept between frames compares the whole
+     * run of the products' terms */
+    size_t packed = 0;
+    for (size_t p = 0; p < products; p++) {
+        memmove(r->scs_terms + packed, r->scs_terms + r->scs_first[p],
+                r->scs_count[p] * sizeof *r->scs_terms);
+        r->scs_first[p] = packed;
+        packed += r->scs_count[p];
     }
     return products;
 }

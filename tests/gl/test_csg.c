@@ -916,6 +916,64 @@ static void test_scs_forgets_old_shapes(void** state)
     adv_scene_deinit(&raised);
 }
 
+/* The products kept between frames are compared whole: two products whose first one stays
+ * the same while the second swaps a raised hole for a flush one (same term counts) must get
+ * the second's coplanar answer anew. (The renderer once compared a run of its gathered terms
+ * that the first product's repeated terms had cut short, and kept the old answer.) */
+static void test_scs_memo_compares_every_product(void** state)
+{
+    (void)state;
+    static const char scene[] =
+        "{\"camera\": {\"eye\": [0, -9, 6], \"center\": [0, 0, 0], \"up\": [0, 0, 1], \"fovy\": 40},\n"
+        " \"primitives\": [\n"
+        "  {\"name\": \"a\", \"shape\": \"box\", \"transform\": [{\"translate\": [-2, 0, 0]},"
+        " {\"scale\": [1, 1, 0.5]}]},\n"
+        "  {\"name\": \"ha\", \"shape\": \"cylinder\", \"transform\": [{\"translate\": [-2, 0, 0.3]},"
+        " {\"scale\": [0.4, 0.4, 0.5]}]},\n"
+        "  {\"name\": \"b\", \"shape\": \"box\", \"transform\": [{\"translate\": [2, 0, 0]},"
+        " {\"scale\": [1, 1, 0.5]}]},\n"
+        "  {\"name\": \"raised\", \"shape\": \"cylinder\", \"transform\": [{\"translate\": [2, 0, 0.3]},"
+        " {\"scale\": [0.4, 0.4, 0.5]}]},\n"
+        "  {\"name\": \"flush\", \"shape\": \"cylinder\", \"transform\": [{\"translate\": [2, 0, 0.25]},"
+        " {\"scale\": [0.4, 0.4, 0.5]}]}\n"
+        " ]}\n";
+    const char* path = adv_test_out_path("scs_memo.json");
+    FILE* f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(scene, 1, sizeof scene - 1, f), sizeof scene - 1);
+    fclose(f);
+    adv_scene s;
+    assert_int_equal(adv_scene_load(&s, path, NULL), ADV_OK);
+    adv_scene_csg raised, flush;
+    assert_int_equal(adv_scene_csg_build(&raised, &s, "(a - ha) | (b - raised)", NULL, NULL),
+                     ADV_OK);
+    assert_int_equal(adv_scene_csg_build(&flush, &s, "(a - ha) | (b - flush)", NULL, NULL),
+                     ADV_OK);
+    adv_csg_renderer* r = NULL;
+    assert_int_equal(adv_csg_renderer_create(&r, NULL), ADV_OK);
+    assert_int_equal(
+        adv_csg_renderer_set_meshes(r, raised.meshes, raised.colors, raised.shape_count),
+        ADV_OK);
+    adv_csg_view v = { .width = SIZE, .height = SIZE, .method = ADV_CSG_METHOD_SCS };
+    adv_scene_camera_matrices(&s.camera, 1.0f, v.view, v.proj);
+    memcpy(v.light, s.light, sizeof v.light);
+    const adv_scene_csg* order[3] = { &raised, &flush, &raised };
+    const adv_csg_method want[3] = { ADV_CSG_METHOD_SCS, ADV_CSG_METHOD_GOLDFEATHER,
+                                     ADV_CSG_METHOD_SCS };
+    for (int i = 0; i < 3; i++) {
+        adv_csg_stats stats;
+        assert_int_equal(adv_csg_render(r, &order[i]->partials, &v, &stats), ADV_OK);
+        assert_int_equal(stats.choice_count, 2);
+        assert_int_equal(stats.choices[0].method, ADV_CSG_METHOD_SCS); /* a - ha: raised */
+        assert_int_equal(stats.choices[1].method, want[i]);
+    }
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "csg scs memo products");
+    adv_csg_renderer_destroy(r);
+    adv_scene_csg_deinit(&raised);
+    adv_scene_csg_deinit(&flush);
+    adv_scene_deinit(&s);
+}
+
 /* Quads are refused with a message naming the shape and face. */
 static void test_rejects_polygons(void** state)
 {
@@ -958,6 +1016,7 @@ int main(void)
         cmocka_unit_test(test_draw_into_framebuffer),
         cmocka_unit_test(test_draw_multisampled),
         cmocka_unit_test(test_scs_forgets_old_shapes),
+        cmocka_unit_test(test_scs_memo_compares_every_product),
         cmocka_unit_test(test_rejects_polygons),
         cmocka_unit_test(test_allocator),
         cmocka_unit_test(test_state_contract),
