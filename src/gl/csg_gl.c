@@ -281,10 +281,11 @@ static adv_result draw_partials(adv_csg_renderer* r, const adv_csg_partials* ps,
     set_view(r, v);
     adv__csg_begin_frame(r);
     size_t n = 0;
+    r->direct_count = 0;
     adv_result res = adv__csg_scs_frame(r, ps, v); /* the products SCS draws */
     if (res == ADV_OK)
-        res = build_items(r, ps, &n); /* draws the untrimmed partials into the output */
-    if (r->direct_count > ADV__CSG_DEFER_DIRECT_MAX)
+        res = build_items(r, ps, &n); /* and the untrimmed partials, to draw directly */
+    if (res == ADV_OK && r->direct_count > ADV__CSG_DEFER_DIRECT_MAX)
         adv__csg_draw_direct(r); /* many: set up while the rasteriser has them to work on */
     size_t start = 0;
     while (res == ADV_OK && start < n) {
