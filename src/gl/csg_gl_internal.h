@@ -33,7 +33,7 @@
  * the first round, so that the rasteriser works on them while the round is set up (measured:
  * touching's 6 direct draws 3% faster deferred, plate_8x8's 68 13% slower). */
 #define ADV__CSG_DEFER_DIRECT_MAX 8
-#define ADV__CSG_MAX_SHAPES           65534 /* ids are 16-bit, 0 means none */
+#define ADV__CSG_MAX_SHAPES       65534 /* ids are 16-bit, 0 means none */
 /* With stencil texturing, a single-layer target with at most this many trimming terms keeps
  * its classification in the stencil: bit 7 marks the drawn pixels, bits 0..6 the parities. */
 #define ADV__CSG_DRAWN_BIT          0x80u
@@ -85,6 +85,18 @@ typedef struct adv__csg_scs_product {
     uint32_t* order;
 } adv__csg_scs_product;
 
+/* The programs that draw a term lit (csg_target.vert). DEPTH and STENCIL: Goldfeather's
+ * output pass, survival read from S's depth or stencil bits (indexed by item.by_stencil);
+ * SCS_REDRAW: SCS's terms drawn again where they made the depth in S (multisampled outputs);
+ * SCS_SURFACE: SCS's depth passes keeping the surface in S (csg_scs_surface.frag). */
+typedef enum adv__csg_target_kind {
+    ADV__CSG_TARGET_DEPTH = 0,
+    ADV__CSG_TARGET_STENCIL = 1,
+    ADV__CSG_TARGET_SCS_REDRAW,
+    ADV__CSG_TARGET_SCS_SURFACE,
+    ADV__CSG_TARGET_COUNT
+} adv__csg_target_kind;
+
 /* The output pass's program: survival by depth, or by stencil bits. */
 typedef struct adv__csg_target_program {
     adv_program program;
@@ -96,10 +108,8 @@ struct adv_csg_renderer {
     const adv_allocator* allocator; /* every host allocation (NULL: malloc) */
 
     /* programs (csg_gl_resources.c) */
-    /* [by_stencil]; [2]: SCS's terms redrawn where they made the depth in S (multisampled
-     * outputs); [3]: SCS's depth passes keeping the surface in S (csg_scs_surface.frag) */
-    adv__csg_target_program target[4];
-    bool stencil_texturing; /* GL 4.3 or ARB_stencil_texturing: target[1] exists */
+    adv__csg_target_program target[ADV__CSG_TARGET_COUNT]; /* adv__csg_target_kind */
+    bool stencil_texturing; /* GL 4.3 or ARB_stencil_texturing: the STENCIL program exists */
     adv_program trim, fill, copy, resolve;
     GLint trim_vp, trim_clip_min, trim_clip_max, copy_color, copy_depth, resolve_origin,
         resolve_with_ids;
@@ -119,7 +129,7 @@ struct adv_csg_renderer {
     int width, height;
     adv__csg_buffer scratch, result;
     GLuint scs_fbo, scs_color, scs_id; /* S's depth with the SCS surface (made when needed) */
-    uint8_t* counts; /* stencil read back, width * height */
+    uint8_t* counts;                   /* stencil read back, width * height */
 
     /* frame arrays, grown as needed (csg_gl_resources.c) */
     adv__csg_item* items;

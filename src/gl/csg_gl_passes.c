@@ -31,31 +31,23 @@ static void scissor(const adv_csg_renderer* r, adv_csg_rect q)
  * the caller's glClearDepth and glClearStencil). Requires their write masks all ones. */
 static void clear_depth_stencil(void) { glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0); }
 
-/* S's depth and stencil in the rectangles (n of them, disjoint) about to be drawn: all of S
- * when they cover at least half of it. A whole clear is the cheap one where it is not wasted:
- * a tiled rasteriser such as llvmpipe then starts its tiles cleared instead of loading them
- * and draws no clear quad (GPUs have fast whole-surface clears), but it also stores every tile
- * at the end of the scene. Requires the depth and stencil write masks all ones; leaves the
- * scissor test enabled. */
-static void clear_for(adv_csg_renderer* r, const adv_csg_rect* rects, size_t n, size_t stride,
-                      float depth)
+/* Clear all of S's depth and stencil, unscissored, when the pixels about to be drawn
+ * (`area`) cover at least half of it; false (nothing done) otherwise, for scissored clears.
+ * A whole clear is the cheap one where it is not wasted: a tiled rasteriser such as llvmpipe
+ * then starts its tiles cleared instead of loading them and draws no clear quad (GPUs have
+ * fast whole-surface clears), but it also stores every tile at the end of the scene.
+ * Requires the depth and stencil write masks all ones; leaves the scissor test enabled. */
+static bool clear_whole(const adv_csg_renderer* r, double area, float depth)
 {
-    double area = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        const adv_csg_rect* q = (const adv_csg_rect*)((const char*)rects + i * stride);
-        area += (double)(q->x1 - q->x0) * (double)(q->y1 - q->y0);
-    }
-    if (!getenv("NOFULL") && 2.0 * area >= (double)r->width * (double)r->height) {
-        glDisable(GL_SCISSOR_TEST);
-        glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, 0);
-        glEnable(GL_SCISSOR_TEST);
-        return;
-    }
-    for (size_t i = 0; i < n; i++) {
-        scissor(r, *(const adv_csg_rect*)((const char*)rects + i * stride));
-        glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, 0);
-    }
+    if (2.0 * area < (double)r->width * (double)r->height)
+        return false;
+    glDisable(GL_SCISSOR_TEST);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, depth, 0);
+    glEnable(GL_SCISSOR_TEST);
+    return true;
 }
+
+static double rect_pixels(adv_csg_rect q) { return (double)(q.x1 - q.x0) * (double)(q.y1 - q.y0); }
 
 static void clear_stencil(void)
 {
@@ -281,7 +273,8 @@ void adv__csg_draw_target_color(adv_csg_renderer* r, const adv__csg_item* it, bo
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     select_layer(it);
-    const adv__csg_target_program* t = &r->target[it->by_stencil];
+    const adv__csg_target_program* t =
+        &r->target[it->by_stencil ? ADV__CSG_TARGET_STENCIL : ADV__CSG_TARGET_DEPTH];
     glUseProgram(t->program.id);
     glUniform1i(t->check, check);
     glUniform1ui(t->id, p->target + 1);
@@ -320,7 +313,14 @@ void adv__csg_run_batch(adv_csg_renderer* r, const adv_csg_partials* ps, adv__cs
     bind_scratch(r);
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
-    clear_for(r, &batch[0].r, n, sizeof *batch, 1.0f); /* the items' rectangles are disjoint */
+    double area = 0.0; /* the items' rectangles are disjoint */
+    for (size_t i = 0; i < n; i++)
+        area += rect_pixels(batch[i].r);
+    if (!clear_whole(r, area, 1.0f))
+        for (size_t i = 0; i < n; i++) {
+            scissor(r, batch[i].r);
+            clear_depth_stencil();
+        }
     for (size_t i = 0; i < n; i++) {
         draw_target_depth(r, &batch[i]);
         classify(r, ps, &batch[i]);
@@ -366,7 +366,7 @@ static void use_depth_only(adv_csg_renderer* r)
 
 static void use_surface(adv_csg_renderer* r, uint32_t shape, bool back)
 {
-    const adv__csg_target_program* tp = &r->target[3];
+    const adv__csg_target_program* tp = &r->target[ADV__CSG_TARGET_SCS_SURFACE];
     glUseProgram(tp->program.id);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glUniform1ui(tp->id, shape + 1);
@@ -429,7 +429,7 @@ static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glBindTexture(GL_TEXTURE_2D, r->scs_id);
     glBindSampler(2, 0);
     glActiveTexture(GL_TEXTURE0);
-    const adv__csg_target_program* tp = &r->target[2];
+    const adv__csg_target_program* tp = &r->target[ADV__CSG_TARGET_SCS_REDRAW];
     glUseProgram(tp->program.id);
     glUniform1i(tp->check, 1);
     set_clip_box(tp->clip_min, tp->clip_max, NULL);
@@ -459,11 +459,13 @@ static void scs_begin(adv_csg_renderer* r, const adv__csg_scs_product* s, bool r
     r->scissor_x = r->scissor_y = 0;
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
-    clear_for(r, &s->rect, 1, sizeof s->rect, 0.0f);
     scissor(r, s->rect);
+    if (!clear_whole(r, rect_pixels(s->rect), 0.0f))
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 0.0f, 0);
     /* the shared clip box of csg_trim.vert and csg_target.vert: everything */
-    glUseProgram(r->target[3].program.id);
-    set_clip_box(r->target[3].clip_min, r->target[3].clip_max, NULL);
+    const adv__csg_target_program* surface = &r->target[ADV__CSG_TARGET_SCS_SURFACE];
+    glUseProgram(surface->program.id);
+    set_clip_box(surface->clip_min, surface->clip_max, NULL);
     glUseProgram(r->trim.id);
     set_clip_box(r->trim_clip_min, r->trim_clip_max, NULL);
     glDisable(GL_DEPTH_CLAMP);
@@ -562,8 +564,8 @@ void adv__csg_clear_result(adv_csg_renderer* r)
 
 static void set_uniforms(adv_csg_renderer* r)
 {
-    for (int i = 0; i < 4; i++) {
-        if (i == 1 && !r->stencil_texturing)
+    for (int i = 0; i < ADV__CSG_TARGET_COUNT; i++) {
+        if (i == ADV__CSG_TARGET_STENCIL && !r->stencil_texturing)
             continue;
         const adv__csg_target_program* t = &r->target[i];
         glUseProgram(t->program.id);

@@ -142,11 +142,10 @@ static adv_result make_program(adv_program* p, const adv_shader_source* vs,
 static adv_result init_target_program(adv__csg_target_program* t, const adv_shader_source* fs,
                                       const char* defines, const char* label)
 {
-    adv_result res = adv_program_init(&t->program,
-                                      &(adv_program_desc){ .vs = &adv_glsl_csg_target_vert,
-                                                           .fs = fs,
-                                                           .defines = defines,
-                                                           .label = label });
+    adv_result res = adv_program_init(
+        &t->program,
+        &(adv_program_desc){
+            .vs = &adv_glsl_csg_target_vert, .fs = fs, .defines = defines, .label = label });
     if (res != ADV_OK)
         return res;
     const adv_program* p = &t->program;
@@ -172,16 +171,16 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     r->stencil_texturing =
         epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_stencil_texturing");
     const adv_shader_source* fs = &adv_glsl_csg_target_frag;
-    adv_result res = init_target_program(&r->target[0], fs, NULL, "csg target");
+    adv_result res = init_target_program(&r->target[ADV__CSG_TARGET_DEPTH], fs, NULL, "csg target");
     if (res == ADV_OK)
-        res = init_target_program(&r->target[2], fs, "#define ID_EQUAL 1\n",
-                                  "csg target (scs id equal)");
+        res = init_target_program(&r->target[ADV__CSG_TARGET_SCS_REDRAW], fs,
+                                  "#define ID_EQUAL 1\n", "csg target (scs id equal)");
     if (res == ADV_OK)
-        res = init_target_program(&r->target[3], &adv_glsl_csg_scs_surface_frag, NULL,
-                                  "csg scs surface");
+        res = init_target_program(&r->target[ADV__CSG_TARGET_SCS_SURFACE],
+                                  &adv_glsl_csg_scs_surface_frag, NULL, "csg scs surface");
     if (res == ADV_OK && r->stencil_texturing)
-        res = init_target_program(&r->target[1], fs, "#define STENCIL_SURVIVAL 1\n",
-                                  "csg target (stencil survival)");
+        res = init_target_program(&r->target[ADV__CSG_TARGET_STENCIL], fs,
+                                  "#define STENCIL_SURVIVAL 1\n", "csg target (stencil survival)");
     if (res == ADV_OK)
         res = make_program(&r->resolve, &adv_glsl_fullscreen_vert, &adv_glsl_csg_scs_resolve_frag,
                            "csg scs resolve");
@@ -202,8 +201,8 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
     r->trim_clip_max = adv_program_uniform(&r->trim, "u_clip_max");
     r->copy_color = adv_program_uniform(&r->copy, "u_color");
     r->copy_depth = adv_program_uniform(&r->copy, "u_depth");
-    glUseProgram(r->target[2].program.id);
-    glUniform1i(adv_program_uniform(&r->target[2].program, "u_ids"), 2);
+    glUseProgram(r->target[ADV__CSG_TARGET_SCS_REDRAW].program.id);
+    glUniform1i(adv_program_uniform(&r->target[ADV__CSG_TARGET_SCS_REDRAW].program, "u_ids"), 2);
     r->resolve_origin = adv_program_uniform(&r->resolve, "u_origin");
     r->resolve_with_ids = adv_program_uniform(&r->resolve, "u_with_ids");
     glUseProgram(r->resolve.id);
@@ -215,10 +214,8 @@ adv_result adv__csg_programs_init(adv_csg_renderer* r)
 
 void adv__csg_programs_deinit(adv_csg_renderer* r)
 {
-    adv_program_deinit(&r->target[0].program);
-    adv_program_deinit(&r->target[1].program);
-    adv_program_deinit(&r->target[2].program);
-    adv_program_deinit(&r->target[3].program);
+    for (int i = 0; i < ADV__CSG_TARGET_COUNT; i++)
+        adv_program_deinit(&r->target[i].program);
     adv_program_deinit(&r->resolve);
     adv_program_deinit(&r->trim);
     adv_program_deinit(&r->fill);
@@ -392,9 +389,9 @@ void adv__csg_frame_free(adv_csg_renderer* r)
     r->extra = NULL;
     r->skip = NULL;
     r->item_capacity = r->extra_capacity = r->skip_capacity = 0;
-    void** scs[] = { (void**)&r->choices,   (void**)&r->scs_first, (void**)&r->scs_count,
-                     (void**)&r->scs_terms, (void**)&r->scs_stamp, (void**)&r->scs_rects,
-                     (void**)&r->scs_group, (void**)&r->scs_planes, (void**)&r->seen_terms,
+    void** scs[] = { (void**)&r->choices,    (void**)&r->scs_first,    (void**)&r->scs_count,
+                     (void**)&r->scs_terms,  (void**)&r->scs_stamp,    (void**)&r->scs_rects,
+                     (void**)&r->scs_group,  (void**)&r->scs_planes,   (void**)&r->seen_terms,
                      (void**)&r->seen_count, (void**)&r->seen_coplanar };
     for (size_t i = 0; i < sizeof scs / sizeof *scs; i++) {
         adv_free(r->allocator, *scs[i]);
