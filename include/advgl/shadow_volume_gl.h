@@ -138,7 +138,7 @@ typedef struct adv_shadow_volume_gl {
     float light[4];           /* the world light it was built from */
     float model[16];          /* and the object's model */
     bool built;
-    bool zfail; /* the method of the last draw */
+    uint64_t used; /* the draw that last used it: the least recently used is rebuilt first */
 } adv_shadow_volume_gl;
 
 typedef struct adv_shadow_volumes {
@@ -155,8 +155,13 @@ typedef struct adv_shadow_volumes {
     adv_shadow_mesh* meshes;        /* per distinct casting mesh (built on first need) */
     bool* mesh_ready;
     size_t mesh_count;
-    adv_shadow_volume_gl* volumes; /* [light * object_count + object] */
+    /* [slot * object_count + object]: each object's volumes from up to light_slots lights
+     * (at least 32, so that a soft shadow's samples stay cached), found by their light */
+    adv_shadow_volume_gl* volumes;
     size_t light_slots;
+    size_t* slot_of; /* [light * object_count + object] of the last draw: its volume's slot */
+    size_t slot_of_lights;
+    uint64_t clock; /* draws so far (adv_shadow_volume_gl.used) */
     float* scratch_positions; /* what adv_shadow_volume_build fills before an upload */
     uint32_t* scratch_indices;
     size_t scratch_vertices, scratch_index_count;

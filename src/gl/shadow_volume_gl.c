@@ -79,6 +79,7 @@ static void scene_release(adv_shadow_volumes* sv)
     for (size_t k = 0; sv->meshes && k < sv->mesh_count; k++)
         adv_shadow_mesh_deinit(&sv->meshes[k]);
     adv_free(NULL, sv->volumes);
+    adv_free(NULL, sv->slot_of);
     adv_free(NULL, sv->meshes);
     adv_free(NULL, sv->mesh_ready);
     adv_free(NULL, sv->mesh_of);
@@ -86,7 +87,8 @@ static void scene_release(adv_shadow_volumes* sv)
     adv_free(NULL, sv->scratch_positions);
     adv_free(NULL, sv->scratch_indices);
     sv->scene = NULL;
-    sv->object_count = sv->mesh_count = sv->light_slots = 0;
+    sv->object_count = sv->mesh_count = sv->light_slots = sv->slot_of_lights = 0;
+    sv->slot_of = NULL;
     sv->volumes = NULL, sv->meshes = NULL, sv->mesh_ready = NULL, sv->mesh_of = NULL;
     sv->object_meshes = NULL, sv->scratch_positions = NULL, sv->scratch_indices = NULL;
     sv->scratch_vertices = sv->scratch_index_count = 0;
@@ -179,31 +181,69 @@ static adv_result meshes_ready(adv_shadow_volumes* sv, const adv_scene_gl* scene
     return ADV_OK;
 }
 
-/* Room for light_count light slots. */
+/* Volumes kept per object at least: a soft shadow draws each of its (default 16) sample
+ * lights as a hard one, and every frame again. */
+#define CACHED_LIGHTS 32
+
+/* Room for light_count lights' volumes per object, and their slot table. */
 static adv_result slots_ready(adv_shadow_volumes* sv, size_t light_count)
 {
-    if (light_count <= sv->light_slots)
-        return ADV_OK;
     size_t n = sv->object_count;
-    adv_shadow_volume_gl* v = adv_calloc(NULL, light_count * n, sizeof *v);
+    if (light_count > sv->slot_of_lights) {
+        size_t* s = adv_calloc(NULL, light_count * n + 1, sizeof *s);
+        if (!s)
+            return out_of_memory();
+        adv_free(NULL, sv->slot_of);
+        sv->slot_of = s;
+        sv->slot_of_lights = light_count;
+    }
+    size_t want = light_count > CACHED_LIGHTS ? light_count : CACHED_LIGHTS;
+    if (want <= sv->light_slots)
+        return ADV_OK;
+    adv_shadow_volume_gl* v = adv_calloc(NULL, want * n, sizeof *v);
     if (!v)
         return out_of_memory();
     if (sv->volumes)
         memcpy(v, sv->volumes, sv->light_slots * n * sizeof *v);
     adv_free(NULL, sv->volumes);
     sv->volumes = v;
-    sv->light_slots = light_count;
+    sv->light_slots = want;
     return ADV_OK;
 }
 
-/* Rebuild and upload object i's volume from world light when the light or the model moved. */
-static adv_result volume_ready(adv_shadow_volumes* sv, const adv_scene_gl* scene, size_t i,
-                               size_t slot, const float light[4])
+/* Object i's volume from world light l of this draw: a kept one built from the same light
+ * and model, else the least recently used slot not taken by this draw, rebuilt. */
+static adv_shadow_volume_gl* find_slot(adv_shadow_volumes* sv, const adv_scene_gl* scene, size_t i,
+                                       size_t l, const float light[4], bool* hit)
 {
-    adv_shadow_volume_gl* v = &sv->volumes[slot * sv->object_count + i];
+    size_t n = sv->object_count, victim = 0;
     const float* model = scene->models[i];
-    if (v->built && memcmp(v->light, light, sizeof v->light) == 0 &&
-        memcmp(v->model, model, sizeof v->model) == 0)
+    for (size_t s = 0; s < sv->light_slots; s++) {
+        adv_shadow_volume_gl* v = &sv->volumes[s * n + i];
+        if (v->built && memcmp(v->light, light, sizeof v->light) == 0 &&
+            memcmp(v->model, model, sizeof v->model) == 0) {
+            victim = s;
+            *hit = true;
+            break;
+        }
+        if (v->used < sv->volumes[victim * n + i].used)
+            victim = s;
+    }
+    sv->slot_of[l * n + i] = victim;
+    adv_shadow_volume_gl* v = &sv->volumes[victim * n + i];
+    ADV_ASSERT(*hit || v->used != sv->clock); /* light_slots >= the draw's lights */
+    v->used = sv->clock;
+    return v;
+}
+
+/* Object i's volume from world light l, rebuilt and uploaded unless kept. */
+static adv_result volume_ready(adv_shadow_volumes* sv, const adv_scene_gl* scene, size_t i,
+                               size_t l, const float light[4])
+{
+    bool hit = false;
+    adv_shadow_volume_gl* v = find_slot(sv, scene, i, l, light, &hit);
+    const float* model = scene->models[i];
+    if (hit)
         return ADV_OK;
     float local[4];
     adv_result r = adv_shadow_light_to_object(local, light, model);
@@ -250,6 +290,7 @@ static adv_result volume_ready(adv_shadow_volumes* sv, const adv_scene_gl* scene
 static adv_result caches_ready(adv_shadow_volumes* sv, const adv_scene_gl* scene,
                                const adv_scene_light* lights, size_t light_count)
 {
+    sv->clock++;
     adv_result r = scene_bind(sv, scene);
     if (r == ADV_OK)
         r = meshes_ready(sv, scene);
@@ -429,14 +470,15 @@ static void stencil_pass(adv_shadow_volumes* sv, const adv_scene_gl* scene, cons
     for (size_t i = 0; i < scene->count; i++) {
         if (sv->mesh_of[i] == NO_MESH)
             continue;
-        adv_shadow_volume_gl* v = &sv->volumes[l * sv->object_count + i];
+        adv_shadow_volume_gl* v = &sv->volumes[sv->slot_of[l * sv->object_count + i] *
+                                                    sv->object_count +
+                                                i];
         bool zfail = sv->desc.method == ADV_SHADOW_VOLUME_ZFAIL;
         if (sv->desc.method == ADV_SHADOW_VOLUME_AUTO) {
             adv_box3 box = adv_scene_gl_object_bounds(scene, i);
             zfail = adv_shadow_needs_zfail((const float*)fr->view.view, (const float*)fr->view.proj,
                                            light, &box, fr->clamp);
         }
-        v->zfail = zfail;
         if (zfail) { /* Carmack's reverse: count the faces behind the visible point */
             glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
             glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
@@ -570,7 +612,8 @@ adv_result adv_shadow_volumes_draw_volumes(adv_shadow_volumes* sv, const adv_sce
                 if (sv->mesh_of[i] == NO_MESH)
                     continue;
                 set_modelview(sv, view, scene->models[i]);
-                draw_volume(&sv->volumes[l * sv->object_count + i], false);
+                size_t slot = sv->slot_of[l * sv->object_count + i];
+                draw_volume(&sv->volumes[slot * sv->object_count + i], false);
             }
     }
     adv__gl_state_restore(&saved);

@@ -22,6 +22,7 @@
 #include "advgl_test.h"
 
 #include <advgl/shadow_volume_gl.h>
+#include <advgl/soft_shadow_gl.h>
 #include <advgl/solids.h>
 
 #include "csg_raycast.h"
@@ -685,6 +686,55 @@ static void caches(void** state)
     adv_shadow_volumes_deinit(&sv);
 }
 
+/* The hard technique of soft_samples_cached: the volumes' draw, its rebuilds summed. */
+static size_t sample_rebuilds;
+static adv_result counting_volume_draw(void* technique, adv_classic* classic,
+                                       const adv_scene_gl* scene, const adv_scene_view* view,
+                                       const adv_scene_light* lights, size_t light_count,
+                                       adv_shadow_output output)
+{
+    adv_result r =
+        adv_shadow_volume_draw(technique, classic, scene, view, lights, light_count, output);
+    sample_rebuilds += ((adv_shadow_volumes*)technique)->stats.rebuilds;
+    return r;
+}
+
+/* A soft shadow draws each of its 16 sample lights as a hard one, every frame: in a still
+ * scene the volumes of every sample stay cached (they were once looked up by the light's index
+ * in the draw, so each sample evicted the one before and all were rebuilt every frame). */
+static void soft_samples_cached(void** state)
+{
+    (void)state;
+    make_scene(false);
+    outside_view();
+    adv_scene_light light;
+    lights_at(&light, (const float[1][4]){ { 2.0f, 4.5f, 2.0f, 1 } }, 1);
+    light.radius = 0.3f;
+    adv_shadow_volumes sv;
+    assert_int_equal(adv_shadow_volumes_init(&sv, NULL), ADV_OK);
+    adv_soft_shadow soft;
+    assert_int_equal(adv_soft_shadow_init(&soft, &(adv_soft_shadow_desc){
+                                                     .hard = counting_volume_draw,
+                                                     .hard_technique = &sv }),
+                     ADV_OK);
+    size_t frames[2];
+    for (int frame = 0; frame < 2; frame++) {
+        sample_rebuilds = 0;
+        clear_target();
+        assert_int_equal(adv_soft_shadow_draw(&soft, &f.classic, &f.scene, &f.view, &light, 1,
+                                              ADV_SHADOW_SHADED),
+                         ADV_OK);
+        frames[frame] = sample_rebuilds;
+    }
+    print_message("soft over volumes: %zu rebuilds in the first frame, %zu in the second\n",
+                  frames[0], frames[1]);
+    assert_int_equal(frames[0], 16 * 2); /* 16 samples x 2 casters */
+    assert_int_equal(frames[1], 0);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "soft over volumes");
+    adv_soft_shadow_deinit(&soft);
+    adv_shadow_volumes_deinit(&sv);
+}
+
 /* Nothing drawn: the cleared colour stays. */
 static void assert_untouched(const adv_image* img)
 {
@@ -782,6 +832,7 @@ int main(void)
         cmocka_unit_test(far_plane_kept),
         cmocka_unit_test(translucent_volumes),
         cmocka_unit_test(caches),
+        cmocka_unit_test(soft_samples_cached),
         cmocka_unit_test(bad_input),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
