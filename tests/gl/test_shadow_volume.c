@@ -183,6 +183,29 @@ static int ref_count(const ref_scene* rs, const adv_scene_view* v, const float L
     return count;
 }
 
+/* Whether the eye ray of pixel (x, y), up to its visible point, may pass through a shadow
+ * volume from light L: a point of it, sampled 256 times, that a caster grown by 0.03 blocks. */
+static bool eye_ray_in_volume(const ref_scene* rs, const adv_scene_view* v, const float Lf[4],
+                              int x, int y)
+{
+    double o[3], d[3], p[3], n[3];
+    csg_raycast_pixel_ray((const float*)v->view, (const float*)v->proj, W, H, x, y, o, d);
+    if (visible(rs, v, x + 0.5, y + 0.5, p, n) < 0)
+        return true;
+    double L[4] = { Lf[0], Lf[1], Lf[2], Lf[3] };
+    for (int k = 1; k < 256; k++) {
+        double q[3];
+        for (int c = 0; c < 3; c++)
+            q[c] = o[c] + (p[c] - o[c]) * k / 256.0;
+        for (int i = 0; i < rs->count; i++) {
+            shape g = grown(&rs->casters[i], 0.03);
+            if (blocks(&g, q, L))
+                return true;
+        }
+    }
+    return false;
+}
+
 /* ---- the GL scene ---------------------------------------------------------------------------- */
 
 static struct fixture {
@@ -630,25 +653,29 @@ static void translucent_volumes(void** state)
                                                      (const float[4]){ 1, 0.5f, 0, 0.4f }),
                      ADV_OK);
     assert_int_equal(adv_target_read(&f.target, &tinted, ADV_PIXEL_F32), ADV_OK);
-    size_t shadowed_floor = 0, untinted = 0, tinted_lit = 0;
+    size_t shadowed_floor = 0, untinted = 0, clear_lit = 0, tinted_lit = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             int id, c = ref_count(&f.ref, &f.view, pos, x, y, &id);
             if (c == UNSURE || id != 0)
                 continue;
-            bool changed = fabsf(pixel(&plain, x, y)[0] - pixel(&tinted, x, y)[0]) > 0.05f;
+            /* green: the tint's red is 1, so a lit (white) pixel's red could not change */
+            bool changed = fabsf(pixel(&plain, x, y)[1] - pixel(&tinted, x, y)[1]) > 0.05f;
             if (c > 0) { /* the eye ray crosses a wall of the volume before the floor */
                 shadowed_floor++;
                 untinted += !changed;
-            } else {
+            } else if (!eye_ray_in_volume(&f.ref, &f.view, pos, x, y)) {
+                clear_lit++;
                 tinted_lit += changed;
             }
         }
-    print_message("translucent volumes: %zu of %zu shadowed floor pixels untinted, %zu lit "
-                  "ones tinted\n",
-                  untinted, shadowed_floor, tinted_lit);
+    print_message("translucent volumes: %zu of %zu shadowed floor pixels untinted, %zu of %zu "
+                  "lit ones seen through no volume tinted\n",
+                  untinted, shadowed_floor, tinted_lit, clear_lit);
     assert_true(shadowed_floor > 500);
+    assert_true(clear_lit > 5000);
     assert_int_equal(untinted, 0);
+    assert_int_equal(tinted_lit, 0); /* a tint over everything would fail here */
     assert_int_equal(sv.stats.rebuilds, rebuilds); /* draw_volumes reused the draw's volumes */
     adv_test_assert_no_gl_errors(adv_test_ctx(), "draw_volumes");
     adv_image_deinit(&plain), adv_image_deinit(&tinted);
