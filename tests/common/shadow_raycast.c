@@ -384,7 +384,15 @@ void shadow_raycast_compare(shadow_raycast_score* out, const adv_image* ref,
                             const adv_image* ids_ref, const adv_image* mask, int silhouette_margin,
                             int boundary_margin)
 {
+    shadow_raycast_compare_on(out, ref, ids_ref, mask, silhouette_margin, boundary_margin, -1);
+}
+
+void shadow_raycast_compare_on(shadow_raycast_score* out, const adv_image* ref,
+                               const adv_image* ids_ref, const adv_image* mask,
+                               int silhouette_margin, int boundary_margin, long only_id)
+{
     ADV_ASSERT(out && ref && mask && silhouette_margin >= 0 && boundary_margin >= 0);
+    ADV_ASSERT(only_id < 0 || ids_ref);
     ADV_ASSERT(ref->width == mask->width && ref->height == mask->height);
     ADV_ASSERT(!ids_ref || (ids_ref->width == ref->width && ids_ref->height == ref->height));
     memset(out, 0, sizeof *out);
@@ -392,6 +400,8 @@ void shadow_raycast_compare(shadow_raycast_score* out, const adv_image* ref,
     double sum = 0;
     for (uint32_t y = 0; y < ref->height; y++)
         for (uint32_t x = 0; x < ref->width; x++) {
+            if (only_id >= 0 && csg_raycast_id_at(ids_ref, x, y) != only_id)
+                continue;
             if (ids_ref && !uniform_around(ids_ref, true, x, y, silhouette_margin))
                 continue;
             float r = adv_image_get(ref, x, y, 0), m = adv_image_get(mask, x, y, 0);

@@ -122,6 +122,11 @@ typedef struct shadow_raycast_score {
 void shadow_raycast_compare(shadow_raycast_score* out, const adv_image* ref,
                             const adv_image* ids_ref, const adv_image* mask, int silhouette_margin,
                             int boundary_margin);
+/* The same over the pixels whose reference id (ids_ref, required) is only_id alone (a
+ * receiver's pixels, for a technique that shadows nothing else); only_id < 0: every pixel. */
+void shadow_raycast_compare_on(shadow_raycast_score* out, const adv_image* ref,
+                               const adv_image* ids_ref, const adv_image* mask,
+                               int silhouette_margin, int boundary_margin, long only_id);
 
 /* Write a mask as an 8-bit grey PNG (value * 255 rounded), the format of `advgl render
  * --mask`, for failure pictures. adv_png_write's errors. */

@@ -103,24 +103,11 @@ static shadow_raycast_score score_on(loaded* l, size_t light, const adv_shadows_
                                .light_samples = 256 };
     assert_int_equal(shadow_raycast(&ref, &ids, &l->scene, &rd), ADV_OK);
     gl_mask(&mask, l, light, desc);
-    /* only >= 1: the pixels showing that primitive (1-based) count; the others are made equal
-     * (and lit) in both, so they are counted as agreeing and subtracted below */
-    size_t others = 0;
-    for (uint32_t y = 0; only >= 1 && y < H; y++)
-        for (uint32_t x = 0; x < W; x++)
-            if (csg_raycast_id_at(&ids, x, y) != only) {
-                ((float*)ref.pixels)[(size_t)y * W + x] = 0.0f;
-                ((float*)mask.pixels)[(size_t)y * W + x] = 0.0f;
-                others++;
-            }
+    /* only >= 1: the pixels showing that primitive (1-based) alone */
     shadow_raycast_score s;
-    shadow_raycast_compare(&s, &ref, &ids, &mask, SILHOUETTE_MARGIN,
-                           l->lights[light].radius > 0 ? 0 : edge_margin);
-    if (only >= 1) { /* the other pixels were made to agree: count the primitive's alone */
-        size_t away_others = s.considered < others ? s.considered : others;
-        s.considered -= away_others, s.agree -= away_others;
-        s.agree_fraction = s.considered ? (double)s.agree / (double)s.considered : 0.0;
-    }
+    shadow_raycast_compare_on(&s, &ref, &ids, &mask, SILHOUETTE_MARGIN,
+                              l->lights[light].radius > 0 ? 0 : edge_margin, only >= 1 ? only : -1);
+    assert_true(s.agree <= s.considered);
     print_message("%-34s light %zu: %zu of %zu agree (%.4f%%), mean |diff| %.4f\n", label, light,
                   s.agree, s.considered, 100.0 * s.agree_fraction, s.mean_abs_diff);
     if (s.agree_fraction < 0.999) {
@@ -214,6 +201,11 @@ static void projection_on_the_receiver(void** state)
                                                            .receiver = { 0, 1, 0, 0 } },
                                       "shadow_spheres.json projection", 1, EDGE_MARGIN);
     assert_true(s.agree_fraction >= 0.999);
+    /* the negative control: no shadows at all must fail on the same pixels */
+    shadow_raycast_score none =
+        score_on(&l, 0, &(adv_shadows_desc){ .method = ADV_SHADOWS_NONE },
+                 "shadow_spheres.json none (control)", 1, EDGE_MARGIN);
+    assert_true(none.considered == s.considered && none.agree_fraction < 0.99);
     unload(&l);
 }
 
