@@ -153,8 +153,9 @@ static void test_sub300(void** state)
 static void test_touching(void** state)
 {
     (void)state;
-    /* base - hole has faces on one plane: Goldfeather; the block alone may take SCS */
-    assert_true(check_scene_file("touching.json") <= 1);
+    /* SCS forced: base - hole has faces on one plane and keeps Goldfeather (its reason is
+     * checked in scs_forgets_old_shapes); the block alone takes SCS */
+    assert_int_equal(check_scene_file("touching.json"), 1);
 }
 static void test_camera_inside(void** state)
 {
