@@ -420,6 +420,42 @@ static void test_texgen_sphere_map_looks_like_the_cube(void** st)
                   pixels);
     assert_true(pixels > 1500);
     assert_true(worst <= 3.0 / 255.0);
+    /* and picture a against the exact mirror ball, per pixel, sharing no code with the
+     * builder or texgen: the eye ray's hit on the ball, R reflected there, taken to world
+     * space by the test's own rotation, looked up in the captured faces */
+    double sum = 0.0, tan_half = tan(15.0 * M_PI / 180.0);
+    int near_ok = 0, checked = 0;
+    for (int y = 0; y < PICTURE; y++)
+        for (int x = 0; x < PICTURE; x++) {
+            double dx = x + 0.5 - PICTURE / 2.0, dy = y + 0.5 - PICTURE / 2.0;
+            if (hypot(dx, dy) > 0.8 * radius_px)
+                continue;
+            double d[3] = { dx / (PICTURE / 2.0) * tan_half, -dy / (PICTURE / 2.0) * tan_half, -1 };
+            double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            for (int k = 0; k < 3; k++)
+                d[k] /= len;
+            double half_b = -4.0 * d[2], c = 16.0 - 1.0; /* |t d - (0, 0, -4)|^2 = 1 */
+            double t = half_b - sqrt(half_b * half_b - c);
+            double n[3] = { t * d[0], t * d[1], t * d[2] + 4.0 }, r[3], w[3], want[4];
+            double fs, ft;
+            double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+            for (int k = 0; k < 3; k++)
+                r[k] = d[k] - 2.0 * dn * n[k];
+            ref_eye_to_world(w, YAW, PITCH, r);
+            int face = face_of(w, &fs, &ft);
+            bilinear(&fx.faces[face], fs, ft, false, want);
+            double e = 0.0;
+            for (uint32_t k = 0; k < 3; k++)
+                e = fmax(e, fabs(adv_image_get(&ia, (uint32_t)x, (uint32_t)y, k) - want[k]));
+            sum += e;
+            near_ok += e <= 8.0 / 255.0;
+            checked++;
+        }
+    print_message("ball, sphere-map texgen vs the exact mirror ball: mean %.2f/255, %.1f%% within "
+                  "8/255\n",
+                  sum / checked * 255, 100.0 * near_ok / checked);
+    assert_true(sum / checked <= 2.0 / 255.0);
+    assert_true(near_ok >= checked * 99 / 100);
     adv_image_deinit(&ia);
     adv_image_deinit(&ib);
     adv_classic_deinit(&classic);
