@@ -19,6 +19,7 @@
  *    The result is the largest count, at least 1.
  */
 #include "mesh_internal.h"
+#include "vec3_internal.h"
 
 #include <advgl/csg.h>
 
@@ -252,13 +253,6 @@ typedef struct ray_grid {
 
 static const double OFFSET_U = 0.37, OFFSET_V = 0.71;
 
-static void normalize3(double a[3])
-{
-    double len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (int k = 0; k < 3; k++)
-        a[k] /= len;
-}
-
 /* The 26 axis, edge and corner directions, then 38 from a Fibonacci sphere. */
 static void direction(int i, double d[3])
 {
@@ -275,7 +269,7 @@ static void direction(int i, double d[3])
         d[1] = r * sin(phi);
         d[2] = z;
     }
-    normalize3(d);
+    adv__normalize3(d);
 }
 
 static void set_direction(ray_grid* g, int i)
@@ -287,7 +281,7 @@ static void set_direction(ray_grid* g, int i)
     k = fabs(g->d[2]) < fabs(g->d[k]) ? 2 : k;
     a[k] = 1.0;
     cross(a, g->d, g->u);
-    normalize3(g->u);
+    adv__normalize3(g->u);
     cross(g->d, g->u, g->v);
 }
 

@@ -119,25 +119,17 @@ void adv_matrix_perspective(mat4 dst, double fovy_degrees, double aspect, double
     adv_matrix_frustum(dst, -right, right, -top, top, znear, zfar);
 }
 
-static void normalize3(double v[3])
-{
-    double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    ADV_ASSERT(len > 0.0);
-    for (int i = 0; i < 3; i++)
-        v[i] /= len;
-}
-
 void adv_matrix_look_at(mat4 dst, const double eye[3], const double center[3], const double up[3])
 {
     ADV_ASSERT(dst && eye && center && up);
     double f[3] = { center[0] - eye[0], center[1] - eye[1], center[2] - eye[2] };
     double u[3] = { up[0], up[1], up[2] }, s[3];
-    normalize3(f);
-    normalize3(u);
+    ADV_ASSERT(adv__normalize3(f));
+    ADV_ASSERT(adv__normalize3(u));
     adv__cross3(s, f, u);
     /* The GLU 1.3 text leaves s = f x up' unnormalised (not unit length unless up is
      * perpendicular to f); SGI's and Mesa's GLU normalise it, so the rotation is orthonormal. */
-    normalize3(s);
+    ADV_ASSERT(adv__normalize3(s));
     adv__cross3(u, s, f);
     /* Rows s, u, -f, then the translation by -eye folded in. */
     dmat4 m;

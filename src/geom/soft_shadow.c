@@ -48,17 +48,6 @@ size_t adv_area_light_pattern(adv_light_sample* dst, size_t capacity, adv_area_l
     return n;
 }
 
-/* v normalised in place; false (v untouched) when it is (nearly) zero. */
-static bool normalize3(double v[3])
-{
-    double len = sqrt(adv__dot3(v, v));
-    if (!(len > 1e-12) || !isfinite(len))
-        return false;
-    for (int k = 0; k < 3; k++)
-        v[k] /= len;
-    return true;
-}
-
 /* v minus its component along the unit n. */
 static void reject3(double out[3], const double v[3], const double n[3])
 {
@@ -70,10 +59,10 @@ static void reject3(double out[3], const double v[3], const double n[3])
 static void frame(double t[3], double b[3], const adv_area_light* light)
 {
     double n[3] = { light->normal[0], light->normal[1], light->normal[2] };
-    ADV_ASSERT(normalize3(n)); /* the normal is required */
+    ADV_ASSERT(adv__normalize3(n)); /* the normal is required */
     double hint[3] = { light->tangent[0], light->tangent[1], light->tangent[2] };
     reject3(t, hint, n);
-    if (!normalize3(t)) {
+    if (!adv__normalize3(t)) {
         int axis = 0; /* the world axis least aligned with n: first on ties */
         for (int k = 1; k < 3; k++)
             if (fabs(n[k]) < fabs(n[axis]))
@@ -81,10 +70,10 @@ static void frame(double t[3], double b[3], const adv_area_light* light)
         double e[3] = { 0, 0, 0 };
         e[axis] = 1.0;
         reject3(t, e, n);
-        normalize3(t);
+        adv__normalize3(t);
     }
     adv__cross3(b, n, t);
-    normalize3(b);
+    adv__normalize3(b);
 }
 
 void adv_area_light_frame(float tangent[3], float bitangent[3], const adv_area_light* light)
@@ -186,7 +175,7 @@ static bool quad_frame_init(quad_frame* f, const adv_shadow_quad* q)
     }
     adv__cross3(f->n, u, v);
     double scale = sqrt(adv__dot3(u, u) * adv__dot3(v, v));
-    if (!(sqrt(adv__dot3(f->n, f->n)) > 1e-9 * scale) || !normalize3(f->n))
+    if (!(sqrt(adv__dot3(f->n, f->n)) > 1e-9 * scale) || !adv__normalize3(f->n))
         return false;
     f->d = -adv__dot3(f->n, f->o);
     /* the inverse of the Gram matrix [[u.u, u.v], [u.v, v.v]] */
@@ -259,7 +248,7 @@ adv_result adv_shadow_quad_matrix(float out[16], const adv_shadow_quad* quad, co
             return ADV_ERR_INVALID_ARGUMENT;
         }
         double dir[3] = { light[0], light[1], light[2] };
-        normalize3(dir);
+        adv__normalize3(dir);
         double c = adv__dot3(f.n, dir); /* > 0 */
         const double* dual[2] = { f.a, f.b };
         for (int r = 0; r < 2; r++) {
