@@ -40,8 +40,9 @@ bool adv_shadow_method_from_name(adv_shadow_method* out, const char* name);
 
 typedef struct adv_shadows_desc {
     adv_shadow_method method;
-    int map_size;      /* map: the depth map's width and height; default 1024 */
-    int light_samples; /* soft: samples of the area light; default 16 */
+    int map_size;      /* map: the depth map's width and height; default (0)
+                          ADV_SHADOW_MAP_DEFAULT_SIZE */
+    int light_samples; /* soft: samples of the area light; default (0) 16 */
     bool has_receiver; /* projection: required */
     float receiver[4]; /* projection: the plane a x + b y + c z + d = 0 shadows fall on */
 } adv_shadows_desc;
@@ -50,9 +51,10 @@ typedef struct adv_shadows adv_shadows;
 
 /*
  * Make the technique of desc->method. ADV_ERR_INVALID_ARGUMENT (logged, naming the field)
- * for a method out of range, a map size outside 16 .. GL_MAX_TEXTURE_SIZE, light samples
- * outside 1 .. 1024, projection without a receiver or with a zero plane normal; the
- * technique's own errors. On failure *out is NULL.
+ * for a method out of range or projection without a receiver; the technique's own errors
+ * (adv_shadow_map_init: a map size outside 16 .. GL_MAX_CUBE_MAP_TEXTURE_SIZE;
+ * adv_soft_shadow_init: light samples outside 0 .. ADV_AREA_LIGHT_MAX_SAMPLES;
+ * adv_projection_shadow_init: a zero plane normal). On failure *out is NULL.
  * Changes, and restores: what the techniques' inits change. Leaves: nothing.
  */
 adv_result adv_shadows_create(adv_shadows** out, const adv_shadows_desc* desc);

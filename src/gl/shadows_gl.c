@@ -39,32 +39,17 @@ struct adv_shadows {
     adv_shadow_map map;               /* map */
 };
 
-/* The desc's fields in range, defaults applied. */
-static adv_result check_desc(adv_shadows_desc* d)
+/* The desc's own fields: the method, and a receiver for projection. The map size, the light
+ * samples and the plane are the techniques' (their inits apply the defaults and the limits,
+ * each naming its field). */
+static adv_result check_desc(const adv_shadows_desc* d)
 {
     if ((unsigned)d->method >= ADV_SHADOWS_METHOD_COUNT) {
         adv_logf(ADV_LOG_ERROR, "adv_shadows_create: method %d is out of range", (int)d->method);
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    if (d->map_size == 0)
-        d->map_size = 1024;
-    if (d->light_samples == 0)
-        d->light_samples = 16;
-    if (d->map_size < 16 || d->map_size > 16384) {
-        adv_logf(ADV_LOG_ERROR, "adv_shadows_create: map_size %d is outside 16 .. 16384",
-                 d->map_size);
-        return ADV_ERR_INVALID_ARGUMENT;
-    }
-    if (d->light_samples < 1 || d->light_samples > ADV_AREA_LIGHT_MAX_SAMPLES) {
-        adv_logf(ADV_LOG_ERROR, "adv_shadows_create: light_samples %d is outside 1 .. %d",
-                 d->light_samples, ADV_AREA_LIGHT_MAX_SAMPLES);
-        return ADV_ERR_INVALID_ARGUMENT;
-    }
-    const float* p = d->receiver;
-    if (d->method == ADV_SHADOWS_PROJECTION &&
-        (!d->has_receiver || (p[0] == 0 && p[1] == 0 && p[2] == 0))) {
-        adv_logf(ADV_LOG_ERROR, "adv_shadows_create: projection shadows need a receiver plane "
-                                "with a non-zero normal");
+    if (d->method == ADV_SHADOWS_PROJECTION && !d->has_receiver) {
+        adv_logf(ADV_LOG_ERROR, "adv_shadows_create: projection shadows need a receiver plane");
         return ADV_ERR_INVALID_ARGUMENT;
     }
     return ADV_OK;
