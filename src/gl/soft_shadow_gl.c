@@ -120,10 +120,10 @@ static void hold_to_box(const caller_fb* c)
     glScissor(c->box[0], c->box[1], c->box[2], c->box[3]);
 }
 
-/* Every light's samples: light k's at all[k * stride .. + counts[k]). */
+/* Every light's samples: light k's at all[k * n .. + counts[k]). */
 typedef struct light_samples {
     adv_scene_light* all;
-    size_t stride, counts[ADV_SCENE_MAX_LIGHTS], n; /* n: the most any light has */
+    size_t counts[ADV_SCENE_MAX_LIGHTS], n; /* n: the most any light has */
 } light_samples;
 
 static adv_result light_samples_init(light_samples* ls, const adv_scene_light* lights,
@@ -136,12 +136,11 @@ static adv_result light_samples_init(light_samples* ls, const adv_scene_light* l
         ls->counts[k] = adv_soft_shadow_lights(NULL, 0, &lights[k], scene, desc);
         ls->n = ls->counts[k] > ls->n ? ls->counts[k] : ls->n;
     }
-    ls->stride = ls->n;
-    ls->all = adv_calloc(NULL, light_count * ls->stride, sizeof *ls->all);
+    ls->all = adv_calloc(NULL, light_count * ls->n, sizeof *ls->all);
     if (!ls->all)
         return ADV_ERR_OUT_OF_MEMORY;
     for (size_t k = 0; k < light_count; k++)
-        adv_soft_shadow_lights(ls->all + k * ls->stride, ls->stride, &lights[k], scene, desc);
+        adv_soft_shadow_lights(ls->all + k * ls->n, ls->n, &lights[k], scene, desc);
     return ADV_OK;
 }
 
@@ -150,7 +149,7 @@ static void sample_lights(adv_scene_light* out, const light_samples* ls, size_t 
                           size_t i)
 {
     for (size_t k = 0; k < light_count; k++)
-        out[k] = ls->all[k * ls->stride + i % ls->counts[k]];
+        out[k] = ls->all[k * ls->n + i % ls->counts[k]];
 }
 
 /* One sample: the caller's picture copied in, depth and stencil cleared, the hard technique

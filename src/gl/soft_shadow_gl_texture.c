@@ -59,11 +59,18 @@ void adv_shadow_texture_deinit(adv_shadow_texture* t)
 
 /* ---- the quad ----------------------------------------------------------------------------- */
 
+/* u x v of the quad, in double: its plane's normal. */
+static void quad_normal(const adv_shadow_quad* q, double n[3])
+{
+    n[0] = (double)q->u[1] * q->v[2] - (double)q->u[2] * q->v[1];
+    n[1] = (double)q->u[2] * q->v[0] - (double)q->u[0] * q->v[2];
+    n[2] = (double)q->u[0] * q->v[1] - (double)q->u[1] * q->v[0];
+}
+
 static bool degenerate(const adv_shadow_quad* q)
 {
-    double c[3] = { (double)q->u[1] * q->v[2] - (double)q->u[2] * q->v[1],
-                    (double)q->u[2] * q->v[0] - (double)q->u[0] * q->v[2],
-                    (double)q->u[0] * q->v[1] - (double)q->u[1] * q->v[0] };
+    double c[3];
+    quad_normal(q, c);
     return !(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > 0.0);
 }
 
@@ -208,12 +215,10 @@ adv_result adv_shadow_texture_update(adv_shadow_texture* t, adv_classic* classic
     adv_result r = degenerate(&t->quad) ? fit_quad(&t->quad, scene, receiver) : ADV_OK;
     if (r != ADV_OK)
         return r;
-    float s_plane[4], t_plane[4], plane[4], oriented[4];
-    adv_shadow_quad_planes(s_plane, t_plane, &t->quad);
+    float plane[4], oriented[4];
     const adv_shadow_quad* q = &t->quad;
-    double n[3] = { (double)q->u[1] * q->v[2] - (double)q->u[2] * q->v[1],
-                    (double)q->u[2] * q->v[0] - (double)q->u[0] * q->v[2],
-                    (double)q->u[0] * q->v[1] - (double)q->u[1] * q->v[0] };
+    double n[3];
+    quad_normal(q, n);
     for (int k = 0; k < 3; k++)
         plane[k] = (float)n[k];
     plane[3] = (float)-(n[0] * q->origin[0] + n[1] * q->origin[1] + n[2] * q->origin[2]);
