@@ -294,10 +294,12 @@ adv_result adv_shadow_map_render(adv_shadow_map* sm, adv_classic* classic,
     bool* select = casters(scene);
     if (!select)
         return ADV_ERR_OUT_OF_MEMORY;
-    adv__gl_state saved;
-    adv__gl_state_save(&saved);
-    if (cube && !sm->cube)
+    adv__gl_state saved; /* per light: not the 192 texture units, only what the passes use */
+    adv__gl_state_save_only(&saved, ADV__GL_ALL | ADV__GL_UNITS(3));
+    if (cube && !sm->cube) {
+        glActiveTexture(GL_TEXTURE0); /* the cube is made on a unit that is restored */
         sm->cube = make_cube(&sm->desc);
+    }
     light_pass_state(sm, sm->units);
     for (int f = 0; f < (cube ? 6 : 1) && r == ADV_OK; f++) {
         if (cube)

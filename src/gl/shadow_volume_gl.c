@@ -358,7 +358,9 @@ static adv_result prepare(adv_shadow_volumes* sv, const char* who, const adv_sce
     adv_result r = check_call(who, view, lights, light_count);
     if (r != ADV_OK)
         return r;
-    adv__gl_state_save(saved);
+    /* once per draw, and a soft shadow draws once per sample: only the texture units the
+     * passes use (adv_classic's 0 to 2), not all of them */
+    adv__gl_state_save_only(saved, ADV__GL_ALL | ADV__GL_UNITS(3));
     r = caches_ready(sv, scene, lights, light_count);
     if (r != ADV_OK)
         adv__gl_state_restore(saved);
