@@ -81,6 +81,8 @@ typedef struct adv_scene_gl {
     adv_gl_mesh* uploads;      /* one per distinct adv_mesh */
     size_t* upload_of;         /* per object: its index into uploads */
     adv_box3* mesh_bounds;     /* per object: its mesh's object-space bounds (computed once) */
+    bool* casters;             /* per object: !casts_no_shadow, an adv_scene_pass.select for
+                                  the shadow techniques' caster passes */
     size_t upload_count;
     adv_box3 bounds;  /* world-space bounds of every object's mesh (the current models) */
     float ambient[4]; /* the scene's light-model ambient (GL_LIGHT_MODEL_AMBIENT), which

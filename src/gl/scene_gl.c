@@ -136,7 +136,9 @@ adv_result adv_scene_gl_init(adv_scene_gl* s, const adv_scene_object* objects, s
     s->uploads = adv_calloc(NULL, count, sizeof *s->uploads);
     s->upload_of = adv_calloc(NULL, count, sizeof *s->upload_of);
     s->mesh_bounds = adv_calloc(NULL, count, sizeof *s->mesh_bounds);
-    if (!s->objects || !s->models || !s->uploads || !s->upload_of || !s->mesh_bounds) {
+    s->casters = adv_calloc(NULL, count, sizeof *s->casters);
+    if (!s->objects || !s->models || !s->uploads || !s->upload_of || !s->mesh_bounds ||
+        !s->casters) {
         adv_scene_gl_deinit(s);
         return ADV_ERR_OUT_OF_MEMORY;
     }
@@ -150,6 +152,7 @@ adv_result adv_scene_gl_init(adv_scene_gl* s, const adv_scene_object* objects, s
         s->objects[i].model = s->models[i];
         /* validated above: a mesh with faces, so its bounds exist */
         adv_mesh_bounds(objects[i].mesh, s->mesh_bounds[i].min, s->mesh_bounds[i].max);
+        s->casters[i] = !objects[i].casts_no_shadow;
         bool zero = true;
         for (int k = 0; k < 4; k++)
             zero = zero && objects[i].color[k] == 0.0f;
@@ -184,6 +187,7 @@ void adv_scene_gl_deinit(adv_scene_gl* s)
     adv_free(NULL, s->uploads);
     adv_free(NULL, s->upload_of);
     adv_free(NULL, s->mesh_bounds);
+    adv_free(NULL, s->casters);
     adv_free(NULL, s->models);
     adv_free(NULL, s->objects);
     memset(s, 0, sizeof *s);

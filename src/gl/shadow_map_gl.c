@@ -207,16 +207,6 @@ static adv_result fit_cameras(adv_shadow_map* sm, const adv_scene_light* l, cons
     return adv_shadow_camera_cube(sm->cameras, pos, b);
 }
 
-/* The casters: every object without casts_no_shadow. */
-static bool* casters(const adv_scene_gl* s)
-{
-    bool* sel = adv_calloc(NULL, s->count, sizeof *sel);
-    if (sel)
-        for (size_t i = 0; i < s->count; i++)
-            sel[i] = !s->objects[i].casts_no_shadow;
-    return sel;
-}
-
 /* The default bias's precision term, in units of the depth buffer's resolution (2^-24):
  * the eye pass rebuilds each point's position in the light's space from its eye-space
  * position, which carries the rounding of coordinates as large as the eye's distance D
@@ -291,9 +281,6 @@ adv_result adv_shadow_map_render(adv_shadow_map* sm, adv_classic* classic,
     if (!sm->desc.custom_bias && view)
         sm->units += precision_units(sm, view, &scene->bounds);
     bool cube = uses_cube(light);
-    bool* select = casters(scene);
-    if (!select)
-        return ADV_ERR_OUT_OF_MEMORY;
     adv__gl_state saved; /* per light: not the 192 texture units, only what the passes use */
     adv__gl_state_save_only(&saved, ADV__GL_ALL | ADV__GL_UNITS(3));
     if (cube && !sm->cube) {
@@ -308,10 +295,9 @@ adv_result adv_shadow_map_render(adv_shadow_map* sm, adv_classic* classic,
             attach(sm->fbo, GL_TEXTURE_2D, sm->map);
         r = check_complete(cube ? "cube face" : "2D");
         if (r == ADV_OK)
-            r = draw_depth(scene, classic, select, &sm->cameras[f]);
+            r = draw_depth(scene, classic, scene->casters, &sm->cameras[f]);
     }
     adv__gl_state_restore(&saved);
-    adv_free(NULL, select);
     sm->target = r == ADV_OK ? (cube ? ADV_SHADOW_LOOKUP_CUBE : ADV_SHADOW_LOOKUP_2D)
                              : ADV_SHADOW_LOOKUP_NONE;
     return r;
