@@ -16,6 +16,7 @@
  * (6) Receivers by default are the objects on the plane; bad descs and framebuffers without
  *     a stencil buffer are refused. */
 #include "advgl_test.h"
+#include "test_canvas.h"
 #include "shadow_analytic.h"
 
 #include <advgl/projection_shadow_gl.h>
@@ -133,11 +134,8 @@ static bool interior(const uint8_t* cls, int x, int y)
 
 static int setup(void** state)
 {
-    if (adv_test_gl_setup(state) != 0)
+    if (adv_test_canvas_setup(state, &f.classic, &f.target, W, H) != 0)
         return -1;
-    assert_int_equal(adv_classic_init(&f.classic), ADV_OK);
-    assert_int_equal(adv_target_init(&f.target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
     assert_int_equal(adv_solid_box(&f.cube, NULL), ADV_OK);
     assert_int_equal(adv_solid_sphere(&f.sphere, 48, 24, NULL), ADV_OK);
     adv_shadow_quad big = { .origin = { -2, 0, 2 }, .u = { 4, 0, 0 }, .v = { 0, 0, -4 } };
@@ -156,20 +154,14 @@ static int teardown(void** state)
     adv_mesh_deinit(&f.floor);
     adv_mesh_deinit(&f.sphere);
     adv_mesh_deinit(&f.cube);
-    adv_target_deinit(&f.target);
-    adv_classic_deinit(&f.classic);
-    return adv_test_gl_teardown(state);
+    return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
 static const float background[4] = { 0.3f, 0.5f, 0.7f, 1 };
 
 static void clear_target(void)
 {
-    adv_target_bind(&f.target);
-    glClearColor(background[0], background[1], background[2], background[3]);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    adv_test_canvas_clear(&f.target, background);
 }
 
 static void render_shadow(adv_image* out, const test_scene* s, const adv_projection_shadow_desc* d,

@@ -6,6 +6,7 @@
  * AMBIENT and white for DIRECT on every covered pixel; (4) `select` leaves objects out and
  * the bounds follow adv_scene_gl_set_model; (5) bad objects are refused with their index. */
 #include "advgl_test.h"
+#include "test_canvas.h"
 
 #include <advgl/scene_gl.h>
 #include <advgl/solids.h>
@@ -27,11 +28,8 @@ static struct fixture {
 
 static int setup(void** state)
 {
-    if (adv_test_gl_setup(state) != 0)
+    if (adv_test_canvas_setup(state, &f.classic, &f.target, W, H) != 0)
         return -1;
-    assert_int_equal(adv_classic_init(&f.classic), ADV_OK);
-    assert_int_equal(adv_target_init(&f.target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
     assert_int_equal(adv_solid_box(&f.cube, NULL), ADV_OK);
     assert_int_equal(adv_solid_sphere(&f.sphere, 32, 16, NULL), ADV_OK);
     mat4 left, right;
@@ -60,16 +58,12 @@ static int teardown(void** state)
     adv_scene_gl_deinit(&f.scene);
     adv_mesh_deinit(&f.sphere);
     adv_mesh_deinit(&f.cube);
-    adv_target_deinit(&f.target);
-    adv_classic_deinit(&f.classic);
-    return adv_test_gl_teardown(state);
+    return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
 static void clear(void)
 {
-    adv_target_bind(&f.target);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 });
 }
 
 /* Draw passes into the target (depth LESS, then LEQUAL + additive for the second) and read. */

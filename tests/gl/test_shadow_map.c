@@ -21,6 +21,7 @@
  *      lookup is the Gouraud LIT colour where lit and the AMBIENT colour where shadowed;
  *  (7) bad parameters are refused, naming the field. */
 #include "advgl_test.h"
+#include "test_canvas.h"
 #include "shadow_analytic.h"
 
 #include <advgl/shadow_map_gl.h>
@@ -64,11 +65,8 @@ static void box_model(mat4 m, const double lo[3], const double hi[3])
 
 static int setup(void** state)
 {
-    if (adv_test_gl_setup(state) != 0)
+    if (adv_test_canvas_setup(state, &f.classic, &f.target, W, H) != 0)
         return -1;
-    assert_int_equal(adv_classic_init(&f.classic), ADV_OK);
-    assert_int_equal(adv_target_init(&f.target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
     assert_int_equal(adv_solid_box(&f.cube, NULL), ADV_OK);
     assert_int_equal(adv_solid_sphere(&f.ball, 96, 48, NULL), ADV_OK);
     mat4 floor_m, ball_m, box_m;
@@ -116,9 +114,7 @@ static int teardown(void** state)
     adv_scene_gl_deinit(&f.scene);
     adv_mesh_deinit(&f.ball);
     adv_mesh_deinit(&f.cube);
-    adv_target_deinit(&f.target);
-    adv_classic_deinit(&f.classic);
-    return adv_test_gl_teardown(state);
+    return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
 /* Each test starts with the wide view. */
@@ -133,10 +129,7 @@ static int wide_view(void** state)
 
 static void clear(void)
 {
-    adv_target_bind(&f.target);
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 });
 }
 
 /* The technique's picture (red channel per pixel, top row first) with desc. */

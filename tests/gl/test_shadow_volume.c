@@ -20,6 +20,7 @@
  *       does with a farther one); the volumes drawn translucent tint every shadowed
  *       floor pixel; caches rebuild only what moved; bad input draws nothing. */
 #include "advgl_test.h"
+#include "test_canvas.h"
 
 #include <advgl/shadow_volume_gl.h>
 #include <advgl/soft_shadow_gl.h>
@@ -284,11 +285,8 @@ static void inside_view(void) { look((vec3){ 0, 1.2f, 5.0f }, (vec3){ 0, 0.5f, 0
 
 static int setup(void** state)
 {
-    if (adv_test_gl_setup(state) != 0)
+    if (adv_test_canvas_setup(state, &f.classic, &f.target, W, H) != 0)
         return -1;
-    assert_int_equal(adv_classic_init(&f.classic), ADV_OK);
-    assert_int_equal(adv_target_init(&f.target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
     floor_mesh(&f.floor);
     assert_int_equal(adv_solid_box(&f.cube, NULL), ADV_OK);
     assert_int_equal(adv_solid_sphere(&f.sphere, 48, 24, NULL), ADV_OK);
@@ -301,18 +299,12 @@ static int teardown(void** state)
     adv_mesh_deinit(&f.sphere);
     adv_mesh_deinit(&f.cube);
     adv_mesh_deinit(&f.floor);
-    adv_target_deinit(&f.target);
-    adv_classic_deinit(&f.classic);
-    return adv_test_gl_teardown(state);
+    return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
 static void clear_target(void)
 {
-    adv_target_bind(&f.target);
-    glClearColor(0, 0, 0, 0);
-    glClearDepth(1);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 0 });
 }
 
 static void lights_at(adv_scene_light* l, const float (*pos)[4], size_t n)

@@ -7,6 +7,7 @@
  * reference's fraction. The negative control: the unshadowed picture ("none") misses a
  * thousand pixels of shadow, so the comparison can fail. */
 #include "advgl_test.h"
+#include "test_canvas.h"
 #include "csg_raycast.h"
 #include "shadow_raycast.h"
 
@@ -21,22 +22,9 @@ enum { W = 256, H = 192, SILHOUETTE_MARGIN = 2, EDGE_MARGIN = 2 };
 static adv_classic classic;
 static adv_target target;
 
-static int setup(void** state)
-{
-    if (adv_test_gl_setup(state) != 0)
-        return -1;
-    assert_int_equal(adv_classic_init(&classic), ADV_OK);
-    assert_int_equal(adv_target_init(&target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
-    return 0;
-}
+static int setup(void** state) { return adv_test_canvas_setup(state, &classic, &target, W, H); }
 
-static int teardown(void** state)
-{
-    adv_target_deinit(&target);
-    adv_classic_deinit(&classic);
-    return adv_test_gl_teardown(state);
-}
+static int teardown(void** state) { return adv_test_canvas_teardown(state, &classic, &target); }
 
 typedef struct loaded {
     adv_scene scene;
@@ -71,9 +59,7 @@ static void gl_mask(adv_image* mask, loaded* l, size_t light, const adv_shadows_
 {
     adv_shadows* sh = NULL;
     assert_int_equal(adv_shadows_create(&sh, desc), ADV_OK);
-    adv_target_bind(&target);
-    glClearColor(1, 1, 1, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    adv_test_canvas_clear(&target, (const float[4]){ 1, 1, 1, 1 });
     glEnable(GL_DEPTH_TEST);
     assert_int_equal(adv_shadows_draw(sh, &classic, &l->gl, &l->view, &l->lights[light], 1,
                                       ADV_SHADOW_VISIBILITY),

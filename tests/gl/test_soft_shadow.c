@@ -17,6 +17,7 @@
  * (3) The lit pictures agree: accumulation, the texture's radiance, the texture's visibility
  *     times the floor's direct light (the destination alpha given back). */
 #include "advgl_test.h"
+#include "test_canvas.h"
 #include "shadow_analytic.h"
 
 #include <advgl/soft_shadow_gl.h>
@@ -57,11 +58,8 @@ static void look(adv_scene_view* v, const float eye[3])
 
 static int setup(void** state)
 {
-    if (adv_test_gl_setup(state) != 0)
+    if (adv_test_canvas_setup(state, &f.classic, &f.target, W, H) != 0)
         return -1;
-    assert_int_equal(adv_classic_init(&f.classic), ADV_OK);
-    assert_int_equal(adv_target_init(&f.target, &(adv_target_desc){ .width = W, .height = H }),
-                     ADV_OK);
     adv_shadow_quad floor = { .origin = { -3, 0, 3 }, .u = { 6, 0, 0 }, .v = { 0, 0, -6 } };
     adv_shadow_quad occ = { .origin = { -3, (float)EDGE_H, 1.5f },
                             .u = { 3, 0, 0 },
@@ -83,9 +81,7 @@ static int teardown(void** state)
     adv_scene_gl_deinit(&f.scene);
     adv_mesh_deinit(&f.occluder);
     adv_mesh_deinit(&f.floor);
-    adv_target_deinit(&f.target);
-    adv_classic_deinit(&f.classic);
-    return adv_test_gl_teardown(state);
+    return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
 static adv_scene_light area_light(void)
@@ -107,11 +103,7 @@ static adv_soft_light_desc light_desc(int samples, adv_area_light_shape shape)
 
 static void clear(const adv_target* t)
 {
-    adv_target_bind(t);
-    glClearColor(0.1f, 0.2f, 0.3f, 1);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    adv_test_canvas_clear(t, (const float[4]){ 0.1f, 0.2f, 0.3f, 1 });
 }
 
 /* The worst error of the picture's visibility (red) against the exact profile, over the
