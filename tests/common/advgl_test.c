@@ -231,3 +231,12 @@ uint8_t* adv_test_load_file(const char* path, size_t* size)
     *size = n;
     return buf;
 }
+
+void adv_test_expect_invalid(adv_result r, const char* needle)
+{
+    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
+    assert_int_equal(adv_test_log_error_count(), 1);
+    if (!adv_test_log_contains(needle))
+        fail_msg("the log does not name '%s'", needle);
+    adv_test_log_clear();
+}

@@ -19,6 +19,8 @@ bool adv_test_log_contains(const char* needle);
 void adv_test_log_clear(void);
 /* Captured messages of level ADV_LOG_ERROR since the last clear. */
 int adv_test_log_error_count(void);
+/* r is ADV_ERR_INVALID_ARGUMENT and one error was logged, naming needle; the log cleared. */
+void adv_test_expect_invalid(adv_result r, const char* needle);
 
 /* A headless context (fails the test if none can be made). */
 adv_context* adv_test_context(void);

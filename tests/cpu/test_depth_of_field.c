@@ -232,15 +232,6 @@ static void test_blur_matches_circle_of_confusion(void** st)
     assert_true(c == 0.0);
 }
 
-static void expect_invalid(adv_result r, const char* needle)
-{
-    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
-    if (!adv_test_log_contains(needle))
-        fail_msg("log lacks \"%s\"", needle);
-    assert_int_equal(adv_test_log_error_count(), 1);
-    adv_test_log_clear();
-}
-
 static void test_bad_parameters(void** st)
 {
     (void)st;
@@ -253,33 +244,33 @@ static void test_bad_parameters(void** st)
     const adv_dof_offset o = { 0.5f, 0 };
     adv_dof_desc d = perspective_camera();
     d.focus = 0;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "focus 0");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "focus 0");
     d.focus = NAN;
-    expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "focus");
+    adv_test_expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "focus");
     d = perspective_camera(), d.aperture = -0.1;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aperture -0.1");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aperture -0.1");
     d = perspective_camera(), d.fovy_degrees = 180;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "fovy_degrees 180");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "fovy_degrees 180");
     d = perspective_camera(), d.aspect = 0;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aspect 0");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "aspect 0");
     d = perspective_camera(), d.znear = 2, d.zfar = 2;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "zfar 2");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "zfar 2");
     d = perspective_camera(), d.znear = -1;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "znear -1");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "znear -1");
     d = frustum_camera(), d.right = d.left;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "need right > left");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "need right > left");
     d = frustum_camera(), d.top = INFINITY;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "top inf");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "top inf");
     d = perspective_camera(), d.projection = (adv_dof_projection)5;
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "projection 5");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "projection 5");
     d = perspective_camera();
-    expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d), "offset");
-    expect_invalid(adv_dof_coc_pixels(&d, 0, &c), "distance 0");
-    expect_invalid(adv_dof_coc_pixels(&d, -3, &c), "distance -3");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d), "offset");
+    adv_test_expect_invalid(adv_dof_coc_pixels(&d, 0, &c), "distance 0");
+    adv_test_expect_invalid(adv_dof_coc_pixels(&d, -3, &c), "distance -3");
     d.width = 0;
-    expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "width 0");
+    adv_test_expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "width 0");
     /* A zeroed desc is no camera: refused rather than dividing by zero. */
-    expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }), "fovy_degrees 0");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }), "fovy_degrees 0");
     /* Outputs untouched. */
     assert_true(out.eye_x == 7 && c == 7);
 }

@@ -220,15 +220,6 @@ static void test_monotonic_and_course_claims(void** st)
     assert_float_equal(resolution(&b16, 30) / resolution(&b24, 30), 256.0, 0.5);
 }
 
-static void expect_invalid(adv_result r, const char* needle)
-{
-    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
-    assert_int_equal(adv_test_log_error_count(), 1);
-    if (!adv_test_log_contains(needle))
-        fail_msg("the log does not name '%s'", needle);
-    adv_test_log_clear();
-}
-
 static void test_bad_inputs(void** st)
 {
     (void)st;
@@ -240,24 +231,24 @@ static void test_bad_inputs(void** st)
                                           persp(5, 5, 24),    persp(5, 4, 24),
                                           persp(NAN, 10, 24), persp(1, INFINITY, 24) };
     for (size_t i = 0; i < sizeof bad_planes / sizeof bad_planes[0]; i++) {
-        expect_invalid(adv_depth_window_z(&out, 2, &bad_planes[i]), "znear");
-        expect_invalid(adv_depth_eye_distance(&bad_planes[i], 0.5, &out), "znear");
-        expect_invalid(adv_depth_resolution(&bad_planes[i], 2, &out), "znear");
+        adv_test_expect_invalid(adv_depth_window_z(&out, 2, &bad_planes[i]), "znear");
+        adv_test_expect_invalid(adv_depth_eye_distance(&bad_planes[i], 0.5, &out), "znear");
+        adv_test_expect_invalid(adv_depth_resolution(&bad_planes[i], 2, &out), "znear");
     }
     adv_depth_desc d = persp(1, 100, 24);
-    expect_invalid(adv_depth_window_z(&out, 0, &d), "distance 0");
-    expect_invalid(adv_depth_window_z(&out, -3, &d), "distance -3");
-    expect_invalid(adv_depth_window_z(&out, NAN, &d), "distance");
-    expect_invalid(adv_depth_eye_distance(&d, 1.5, &out), "window z 1.5");
-    expect_invalid(adv_depth_eye_distance(&d, -0.1, &out), "window z -0.1");
-    expect_invalid(adv_depth_resolution(&d, 0.5, &out), "outside [znear 1, zfar 100]");
-    expect_invalid(adv_depth_resolution_closed_form(&d, 101, &out), "outside");
-    expect_invalid(adv_depth_stored_value(&d, NAN, &k), "outside");
+    adv_test_expect_invalid(adv_depth_window_z(&out, 0, &d), "distance 0");
+    adv_test_expect_invalid(adv_depth_window_z(&out, -3, &d), "distance -3");
+    adv_test_expect_invalid(adv_depth_window_z(&out, NAN, &d), "distance");
+    adv_test_expect_invalid(adv_depth_eye_distance(&d, 1.5, &out), "window z 1.5");
+    adv_test_expect_invalid(adv_depth_eye_distance(&d, -0.1, &out), "window z -0.1");
+    adv_test_expect_invalid(adv_depth_resolution(&d, 0.5, &out), "outside [znear 1, zfar 100]");
+    adv_test_expect_invalid(adv_depth_resolution_closed_form(&d, 101, &out), "outside");
+    adv_test_expect_invalid(adv_depth_stored_value(&d, NAN, &k), "outside");
     const uint32_t bad_bits[] = { 0, 33, 64 };
     for (size_t i = 0; i < 3; i++) {
         adv_depth_desc b = persp(1, 100, bad_bits[i]);
-        expect_invalid(adv_depth_resolution(&b, 2, &out), "bits");
-        expect_invalid(adv_depth_stored_value(&b, 2, &k), "bits");
+        adv_test_expect_invalid(adv_depth_resolution(&b, 2, &out), "bits");
+        adv_test_expect_invalid(adv_depth_stored_value(&b, 2, &k), "bits");
     }
     assert_float_equal(out, 42, 0); /* outputs untouched on failure */
     assert_int_equal(k, 7);

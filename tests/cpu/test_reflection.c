@@ -112,23 +112,14 @@ static void test_matrix_properties(void** state)
     }
 }
 
-static void expect_invalid(adv_result r, const char* needle)
-{
-    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
-    assert_int_equal(adv_test_log_error_count(), 1);
-    if (!adv_test_log_contains(needle))
-        fail_msg("the log does not name '%s'", needle);
-    adv_test_log_clear();
-}
-
 static void test_bad_planes(void** state)
 {
     (void)state;
     adv_test_log_capture();
     mat4 r = { { 42 } };
-    expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 0, 0, 1 }), "zero");
-    expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, NAN, 1, 1 }), "non-finite");
-    expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 1, 0, INFINITY }), "non-finite");
+    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 0, 0, 1 }), "zero");
+    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, NAN, 1, 1 }), "non-finite");
+    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 1, 0, INFINITY }), "non-finite");
     assert_true(r[0][0] == 42); /* untouched */
 }
 
@@ -181,21 +172,21 @@ static void test_mirror_plane(void** state)
 
     /* refused, naming the field and the reason */
     make_quad(&quad, 0.01f, false);
-    expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "mirrors[1].mesh"),
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "mirrors[1].mesh"),
                    "mirrors[1].mesh is not flat: vertex");
     adv_mesh_deinit(&quad);
     make_quad(&quad, 0, true);
-    expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"),
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"),
                    "face 1 winds the other way");
     for (int i = 0; i < 12; i++)
         quad.positions[i] = i % 3 == 0 ? (float)(i / 3) : 0.0f; /* all on the x axis */
-    expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"), "no area");
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"), "no area");
     adv_mesh_deinit(&quad);
     make_quad(&quad, 0, false);
     mat4 flat = GLM_MAT4_IDENTITY_INIT;
     flat[2][2] = 0; /* singular */
-    expect_invalid(adv_reflection_mirror_plane(plane, &quad, &flat[0][0], "m"), "invertible");
-    expect_invalid(adv_reflection_mirror_plane(plane, NULL, NULL, "mirrors[0].mesh"),
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, &flat[0][0], "m"), "invertible");
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, NULL, NULL, "mirrors[0].mesh"),
                    "mirrors[0].mesh is NULL");
     adv_mesh_deinit(&quad);
 }

@@ -218,15 +218,6 @@ static void test_vertical_parallax(void** st)
     }
 }
 
-static void expect_invalid(adv_result r, const char* needle)
-{
-    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
-    assert_int_equal(adv_test_log_error_count(), 1);
-    if (!adv_test_log_contains(needle))
-        fail_msg("the log does not name '%s'", needle);
-    adv_test_log_clear();
-}
-
 /* Set one double field of a good rig to v and expect both functions to refuse it by name. */
 static void expect_bad_length(size_t offset, const char* name, double v)
 {
@@ -234,8 +225,8 @@ static void expect_bad_length(size_t offset, const char* name, double v)
     *(double*)((char*)&d + offset) = v;
     adv_stereo_view out = { .eye_x = 42 };
     double p = 42;
-    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), name);
-    expect_invalid(adv_stereo_parallax(&d, 1, &p), name);
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), name);
+    adv_test_expect_invalid(adv_stereo_parallax(&d, 1, &p), name);
     assert_float_equal(out.eye_x, 42, 0); /* outputs untouched */
     assert_float_equal(p, 42, 0);
 }
@@ -265,18 +256,18 @@ static void test_bad_parameters(void** st)
     double p;
     adv_stereo_desc d = rig(ADV_STEREO_CORRECT, 0);
     d.znear = 2, d.zfar = 2;
-    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_RIGHT, &d), "need znear < zfar");
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_RIGHT, &d), "need znear < zfar");
     d.znear = 3;
-    expect_invalid(adv_stereo_parallax(&d, 1, &p), "znear 3, zfar 2");
+    adv_test_expect_invalid(adv_stereo_parallax(&d, 1, &p), "znear 3, zfar 2");
     d = rig((adv_stereo_method)7, 0);
-    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), "method 7");
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &d), "method 7");
     d = rig(ADV_STEREO_TOE_IN, 0);
-    expect_invalid(adv_stereo_eye_compute(&out, (adv_stereo_eye)2, &d), "eye 2");
-    expect_invalid(adv_stereo_parallax(&d, 0, &p), "distance 0");
-    expect_invalid(adv_stereo_parallax(&d, -2, &p), "distance -2");
-    expect_invalid(adv_stereo_parallax(&d, NAN, &p), "distance");
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, (adv_stereo_eye)2, &d), "eye 2");
+    adv_test_expect_invalid(adv_stereo_parallax(&d, 0, &p), "distance 0");
+    adv_test_expect_invalid(adv_stereo_parallax(&d, -2, &p), "distance -2");
+    adv_test_expect_invalid(adv_stereo_parallax(&d, NAN, &p), "distance");
     /* A zeroed desc has no rig: refused rather than dividing by zero. */
-    expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &(adv_stereo_desc){ 0 }),
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &(adv_stereo_desc){ 0 }),
                    "screen_width 0");
 }
 

@@ -677,14 +677,6 @@ static void test_draw_callback(void** state)
 
 /* ---- (4) errors ------------------------------------------------------------------------------ */
 
-static void expect_invalid(adv_result r, const char* needle)
-{
-    assert_int_equal(r, ADV_ERR_INVALID_ARGUMENT);
-    if (!adv_test_log_contains(needle))
-        fail_msg("the log does not name '%s'", needle);
-    adv_test_log_clear();
-}
-
 static void test_errors(void** state)
 {
     (void)state;
@@ -692,17 +684,17 @@ static void test_errors(void** state)
     adv_reflection_gl r;
     adv_mirror m = { .mesh = &f.quad };
     /* bad mirrors */
-    expect_invalid(adv_reflection_gl_init(&r, &m, 0), "no mirrors");
+    adv_test_expect_invalid(adv_reflection_gl_init(&r, &m, 0), "no mirrors");
     m.reflectance = 1.5f;
-    expect_invalid(adv_reflection_gl_init(&r, &m, 1), "mirrors[0].reflectance = 1.5");
+    adv_test_expect_invalid(adv_reflection_gl_init(&r, &m, 1), "mirrors[0].reflectance = 1.5");
     m.reflectance = 0, m.tint[2] = -0.5f;
-    expect_invalid(adv_reflection_gl_init(&r, &m, 1), "mirrors[0].tint[2]");
+    adv_test_expect_invalid(adv_reflection_gl_init(&r, &m, 1), "mirrors[0].tint[2]");
     m.tint[2] = 0;
     adv_mesh bent;
     assert_int_equal(adv_mesh_copy(&bent, &f.quad, NULL), ADV_OK);
     bent.positions[2] = 0.3f;
     adv_mirror two[2] = { { .mesh = &f.quad }, { .mesh = &bent } };
-    expect_invalid(adv_reflection_gl_init(&r, two, 2), "mirrors[1].mesh is not flat");
+    adv_test_expect_invalid(adv_reflection_gl_init(&r, two, 2), "mirrors[1].mesh is not flat");
     assert_null(r.mirrors); /* zeroed */
     adv_mesh_deinit(&bent);
 
@@ -716,23 +708,23 @@ static void test_errors(void** state)
     assert_int_equal(adv_reflection_gl_init(&r, &m, 1), ADV_OK);
     adv_reflection_desc d = { .pass = lit_pass(&w.view, &w.light, NULL), .depth = 256 };
     begin();
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
                    "8 stencil bits allow depth 255 at most");
     d.depth = -1;
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "depth -1");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "depth -1");
     d.depth = 2;
     d.pass.light_count = 0;
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "light_count 0");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "light_count 0");
     d.pass.light_count = 1;
     adv_classic_state full;
     adv_classic_state_default(&full);
     for (int i = 0; i < ADV_CLASSIC_MAX_CLIP_PLANES; i++)
         full.clip_enabled[i] = true;
     d.pass.base = &full;
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "all 8 clip planes");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "all 8 clip planes");
     d.pass.base = NULL;
     r.mirrors[0].reflectance = 0; /* changed after init: checked by the draw */
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
                    "mirrors[0].reflectance = 0 is outside (0, 1]");
     r.mirrors[0].reflectance = 1;
     adv_image untouched = { 0 };
@@ -748,7 +740,7 @@ static void test_errors(void** state)
                         &(adv_target_desc){ .width = 8, .height = 8, .depth = ADV_DEPTH_NONE }),
         ADV_OK);
     adv_target_bind(&bare);
-    expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "no depth buffer");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "no depth buffer");
     adv_target_deinit(&bare);
     /* moving a mirror: the new plane; a singular model refused, the old one kept */
     mat4 moved;
@@ -758,7 +750,7 @@ static void test_errors(void** state)
     assert_true(fabsf(r.planes[0][0] - 1) < 1e-6f && fabsf(r.planes[0][3]) < 1e-6f);
     mat4 flat = GLM_MAT4_IDENTITY_INIT;
     flat[0][0] = 0;
-    expect_invalid(adv_reflection_gl_set_model(&r, 0, (const float*)flat), "invertible");
+    adv_test_expect_invalid(adv_reflection_gl_set_model(&r, 0, (const float*)flat), "invertible");
     assert_true(fabsf(r.planes[0][0] - 1) < 1e-6f);
     adv_reflection_gl_deinit(&r);
     adv_reflection_gl_deinit(&r); /* twice: safe */
