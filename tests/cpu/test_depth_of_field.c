@@ -264,13 +264,15 @@ static void test_bad_parameters(void** st)
     d = perspective_camera(), d.projection = (adv_dof_projection)5;
     adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &d), "projection 5");
     d = perspective_camera();
-    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d), "offset");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, (adv_dof_offset){ NAN, 0 }, &d),
+                            "offset");
     adv_test_expect_invalid(adv_dof_coc_pixels(&d, 0, &c), "distance 0");
     adv_test_expect_invalid(adv_dof_coc_pixels(&d, -3, &c), "distance -3");
     d.width = 0;
     adv_test_expect_invalid(adv_dof_coc_pixels(&d, 2, &c), "width 0");
     /* A zeroed desc is no camera: refused rather than dividing by zero. */
-    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }), "fovy_degrees 0");
+    adv_test_expect_invalid(adv_dof_sample_compute(&out, view, o, &(adv_dof_desc){ 0 }),
+                            "fovy_degrees 0");
     /* Outputs untouched. */
     assert_true(out.eye_x == 7 && c == 7);
 }

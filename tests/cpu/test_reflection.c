@@ -118,8 +118,10 @@ static void test_bad_planes(void** state)
     adv_test_log_capture();
     mat4 r = { { 42 } };
     adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 0, 0, 1 }), "zero");
-    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, NAN, 1, 1 }), "non-finite");
-    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 1, 0, INFINITY }), "non-finite");
+    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, NAN, 1, 1 }),
+                            "non-finite");
+    adv_test_expect_invalid(adv_reflection_matrix(r, (const float[4]){ 0, 1, 0, INFINITY }),
+                            "non-finite");
     assert_true(r[0][0] == 42); /* untouched */
 }
 
@@ -173,11 +175,11 @@ static void test_mirror_plane(void** state)
     /* refused, naming the field and the reason */
     make_quad(&quad, 0.01f, false);
     adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "mirrors[1].mesh"),
-                   "mirrors[1].mesh is not flat: vertex");
+                            "mirrors[1].mesh is not flat: vertex");
     adv_mesh_deinit(&quad);
     make_quad(&quad, 0, true);
     adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"),
-                   "face 1 winds the other way");
+                            "face 1 winds the other way");
     for (int i = 0; i < 12; i++)
         quad.positions[i] = i % 3 == 0 ? (float)(i / 3) : 0.0f; /* all on the x axis */
     adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, NULL, "m"), "no area");
@@ -185,9 +187,10 @@ static void test_mirror_plane(void** state)
     make_quad(&quad, 0, false);
     mat4 flat = GLM_MAT4_IDENTITY_INIT;
     flat[2][2] = 0; /* singular */
-    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, &flat[0][0], "m"), "invertible");
+    adv_test_expect_invalid(adv_reflection_mirror_plane(plane, &quad, &flat[0][0], "m"),
+                            "invertible");
     adv_test_expect_invalid(adv_reflection_mirror_plane(plane, NULL, NULL, "mirrors[0].mesh"),
-                   "mirrors[0].mesh is NULL");
+                            "mirrors[0].mesh is NULL");
     adv_mesh_deinit(&quad);
 }
 

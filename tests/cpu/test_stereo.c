@@ -256,7 +256,8 @@ static void test_bad_parameters(void** st)
     double p;
     adv_stereo_desc d = rig(ADV_STEREO_CORRECT, 0);
     d.znear = 2, d.zfar = 2;
-    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_RIGHT, &d), "need znear < zfar");
+    adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_RIGHT, &d),
+                            "need znear < zfar");
     d.znear = 3;
     adv_test_expect_invalid(adv_stereo_parallax(&d, 1, &p), "znear 3, zfar 2");
     d = rig((adv_stereo_method)7, 0);
@@ -268,7 +269,7 @@ static void test_bad_parameters(void** st)
     adv_test_expect_invalid(adv_stereo_parallax(&d, NAN, &p), "distance");
     /* A zeroed desc has no rig: refused rather than dividing by zero. */
     adv_test_expect_invalid(adv_stereo_eye_compute(&out, ADV_STEREO_LEFT, &(adv_stereo_desc){ 0 }),
-                   "screen_width 0");
+                            "screen_width 0");
 }
 
 int main(void)

@@ -709,23 +709,25 @@ static void test_errors(void** state)
     adv_reflection_desc d = { .pass = lit_pass(&w.view, &w.light, NULL), .depth = 256 };
     begin();
     adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
-                   "8 stencil bits allow depth 255 at most");
+                            "8 stencil bits allow depth 255 at most");
     d.depth = -1;
     adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "depth -1");
     d.depth = 2;
     d.pass.light_count = 0;
-    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "light_count 0");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
+                            "light_count 0");
     d.pass.light_count = 1;
     adv_classic_state full;
     adv_classic_state_default(&full);
     for (int i = 0; i < ADV_CLASSIC_MAX_CLIP_PLANES; i++)
         full.clip_enabled[i] = true;
     d.pass.base = &full;
-    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "all 8 clip planes");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
+                            "all 8 clip planes");
     d.pass.base = NULL;
     r.mirrors[0].reflectance = 0; /* changed after init: checked by the draw */
     adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
-                   "mirrors[0].reflectance = 0 is outside (0, 1]");
+                            "mirrors[0].reflectance = 0 is outside (0, 1]");
     r.mirrors[0].reflectance = 1;
     adv_image untouched = { 0 };
     end(&untouched);
@@ -740,7 +742,8 @@ static void test_errors(void** state)
                         &(adv_target_desc){ .width = 8, .height = 8, .depth = ADV_DEPTH_NONE }),
         ADV_OK);
     adv_target_bind(&bare);
-    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL), "no depth buffer");
+    adv_test_expect_invalid(adv_reflection_gl_draw(&r, &classic, &scene, &d, NULL),
+                            "no depth buffer");
     adv_target_deinit(&bare);
     /* moving a mirror: the new plane; a singular model refused, the old one kept */
     mat4 moved;
