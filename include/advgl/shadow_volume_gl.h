@@ -161,7 +161,7 @@ typedef struct adv_shadow_volumes {
     size_t light_slots;
     size_t* slot_of; /* [light * object_count + object] of the last draw: its volume's slot */
     size_t slot_of_lights;
-    uint64_t clock; /* draws so far (adv_shadow_volume_gl.used) */
+    uint64_t clock;           /* draws so far (adv_shadow_volume_gl.used) */
     float* scratch_positions; /* what adv_shadow_volume_build fills before an upload */
     uint32_t* scratch_indices;
     size_t scratch_vertices, scratch_index_count;

@@ -472,9 +472,8 @@ static void stencil_pass(adv_shadow_volumes* sv, const adv_scene_gl* scene, cons
     for (size_t i = 0; i < scene->count; i++) {
         if (sv->mesh_of[i] == NO_MESH)
             continue;
-        adv_shadow_volume_gl* v = &sv->volumes[sv->slot_of[l * sv->object_count + i] *
-                                                    sv->object_count +
-                                                i];
+        adv_shadow_volume_gl* v =
+            &sv->volumes[sv->slot_of[l * sv->object_count + i] * sv->object_count + i];
         bool zfail = sv->desc.method == ADV_SHADOW_VOLUME_ZFAIL;
         if (sv->desc.method == ADV_SHADOW_VOLUME_AUTO) {
             adv_box3 box = adv_scene_gl_object_bounds(scene, i);

@@ -159,10 +159,7 @@ static int teardown(void** state)
 
 static const float background[4] = { 0.3f, 0.5f, 0.7f, 1 };
 
-static void clear_target(void)
-{
-    adv_test_canvas_clear(&f.target, background);
-}
+static void clear_target(void) { adv_test_canvas_clear(&f.target, background); }
 
 static void render_shadow(adv_image* out, const test_scene* s, const adv_projection_shadow_desc* d,
                           const adv_scene_light* light, adv_shadow_output output)

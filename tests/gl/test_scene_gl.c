@@ -61,10 +61,7 @@ static int teardown(void** state)
     return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
-static void clear(void)
-{
-    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 });
-}
+static void clear(void) { adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 }); }
 
 /* Draw passes into the target (depth LESS, then LEQUAL + additive for the second) and read. */
 static void render(adv_image* out, adv_scene_lighting first, int second, adv_shadow_output o)

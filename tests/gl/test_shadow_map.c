@@ -127,10 +127,7 @@ static int wide_view(void** state)
 
 /* ---- rendering ---------------------------------------------------------------------------- */
 
-static void clear(void)
-{
-    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 });
-}
+static void clear(void) { adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 1 }); }
 
 /* The technique's picture (red channel per pixel, top row first) with desc. */
 static void render(float* out, int light, const adv_shadow_map_desc* desc, adv_shadow_output o)

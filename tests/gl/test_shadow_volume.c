@@ -302,10 +302,7 @@ static int teardown(void** state)
     return adv_test_canvas_teardown(state, &f.classic, &f.target);
 }
 
-static void clear_target(void)
-{
-    adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 0 });
-}
+static void clear_target(void) { adv_test_canvas_clear(&f.target, (const float[4]){ 0, 0, 0, 0 }); }
 
 static void lights_at(adv_scene_light* l, const float (*pos)[4], size_t n)
 {
@@ -667,7 +664,7 @@ static void translucent_volumes(void** state)
     assert_true(shadowed_floor > 500);
     assert_true(clear_lit > 5000);
     assert_int_equal(untinted, 0);
-    assert_int_equal(tinted_lit, 0); /* a tint over everything would fail here */
+    assert_int_equal(tinted_lit, 0);               /* a tint over everything would fail here */
     assert_int_equal(sv.stats.rebuilds, rebuilds); /* draw_volumes reused the draw's volumes */
     adv_test_assert_no_gl_errors(adv_test_ctx(), "draw_volumes");
     adv_image_deinit(&plain), adv_image_deinit(&tinted);
@@ -732,10 +729,10 @@ static void soft_samples_cached(void** state)
     adv_shadow_volumes sv;
     assert_int_equal(adv_shadow_volumes_init(&sv, NULL), ADV_OK);
     adv_soft_shadow soft;
-    assert_int_equal(adv_soft_shadow_init(&soft, &(adv_soft_shadow_desc){
-                                                     .hard = counting_volume_draw,
-                                                     .hard_technique = &sv }),
-                     ADV_OK);
+    assert_int_equal(
+        adv_soft_shadow_init(
+            &soft, &(adv_soft_shadow_desc){ .hard = counting_volume_draw, .hard_technique = &sv }),
+        ADV_OK);
     size_t frames[2];
     for (int frame = 0; frame < 2; frame++) {
         sample_rebuilds = 0;

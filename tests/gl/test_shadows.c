@@ -188,9 +188,8 @@ static void projection_on_the_receiver(void** state)
                                       "shadow_spheres.json projection", 1, EDGE_MARGIN);
     assert_true(s.agree_fraction >= 0.999);
     /* the negative control: no shadows at all must fail on the same pixels */
-    shadow_raycast_score none =
-        score_on(&l, 0, &(adv_shadows_desc){ .method = ADV_SHADOWS_NONE },
-                 "shadow_spheres.json none (control)", 1, EDGE_MARGIN);
+    shadow_raycast_score none = score_on(&l, 0, &(adv_shadows_desc){ .method = ADV_SHADOWS_NONE },
+                                         "shadow_spheres.json none (control)", 1, EDGE_MARGIN);
     assert_true(none.considered == s.considered && none.agree_fraction < 0.99);
     unload(&l);
 }
