@@ -64,12 +64,13 @@ static void directional_fits_the_bounds(void** state)
             }
         }
         for (int a = 0; a < 3; a++) {
-            assert_true(lo[a] >= -1.0 && hi[a] <= 1.0);         /* inside */
-            assert_true(lo[a] <= -0.94 || hi[a] >= 0.94);       /* tight on one side */
+            assert_true(lo[a] >= -1.0 && hi[a] <= 1.0);   /* inside */
+            assert_true(lo[a] <= -0.94 || hi[a] >= 0.94); /* tight on one side */
         }
         assert_true(lo[0] <= -0.94 && hi[0] >= 0.94 && lo[1] <= -0.94 && hi[1] >= 0.94);
         /* towards the light: the same (x, y), a smaller depth */
-        double len = sqrt(dirs[k][0] * dirs[k][0] + dirs[k][1] * dirs[k][1] + dirs[k][2] * dirs[k][2]);
+        double len =
+            sqrt(dirs[k][0] * dirs[k][0] + dirs[k][1] * dirs[k][1] + dirs[k][2] * dirs[k][2]);
         double p[3] = { 0.5, 0.5, 0 }, q[3], np[3], nq[3];
         for (int a = 0; a < 3; a++)
             q[a] = p[a] + 0.7 * dirs[k][a] / len;
@@ -192,10 +193,14 @@ static void cube_faces_are_gl_faces(void** state)
         ndc(&faces[face], p, n);
         gl_face_st(d, face, &s, &t);
         worst_st = fmax(worst_st, fmax(fabs(0.5 * (n[0] + 1) - s), fabs(0.5 * (n[1] + 1) - t)));
+        /* window depth of a perspective projection, in closed form: (1/n - 1/z) / (1/n - 1/f);
+         * the face camera's matrices and adv_shadow_cube_depth are both held to it */
+        double zn = faces[face].znear, zf = faces[face].zfar, z = fabs(d[k]);
+        double exact = (1.0 / zn - 1.0 / z) / (1.0 / zn - 1.0 / zf);
         double depth = 0.5 * n[2] + 0.5;
-        worst_depth = fmax(worst_depth, fabs(depth - adv_shadow_cube_depth((float)fabs(d[k]),
-                                                                         faces[face].znear,
-                                                                         faces[face].zfar)));
+        worst_depth = fmax(worst_depth, fabs(depth - exact));
+        worst_depth =
+            fmax(worst_depth, fabs(adv_shadow_cube_depth((float)z, (float)zn, (float)zf) - exact));
     }
     print_message("cube faces: worst (s, t) error %.2e, depth error %.2e\n", worst_st, worst_depth);
     assert_true(worst_st < 1e-5);
