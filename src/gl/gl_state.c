@@ -62,6 +62,20 @@ GLint adv__gl_int(GLenum name)
     return v;
 }
 
+void adv__gl_clip_box(GLint box[4])
+{
+    GLint v[4], s[4];
+    glGetIntegerv(GL_VIEWPORT, v);
+    memcpy(box, v, sizeof v);
+    if (!glIsEnabled(GL_SCISSOR_TEST))
+        return;
+    glGetIntegerv(GL_SCISSOR_BOX, s);
+    GLint x0 = v[0] > s[0] ? v[0] : s[0], y0 = v[1] > s[1] ? v[1] : s[1];
+    GLint x1 = v[0] + v[2] < s[0] + s[2] ? v[0] + v[2] : s[0] + s[2];
+    GLint y1 = v[1] + v[3] < s[1] + s[3] ? v[1] + v[3] : s[1] + s[3];
+    box[0] = x0, box[1] = y0, box[2] = x1 > x0 ? x1 - x0 : 0, box[3] = y1 > y0 ? y1 - y0 : 0;
+}
+
 static GLint capped(GLenum limit, GLint cap)
 {
     GLint n = adv__gl_int(limit);

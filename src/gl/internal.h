@@ -199,6 +199,9 @@ void adv__gl_state_restore(const adv__gl_state* s);
 void adv__gl_set_enabled(GLenum cap, GLboolean on);
 /* glGetIntegerv of a single value. */
 GLint adv__gl_int(GLenum name);
+/* What draws can reach: the viewport, cut by the scissor box when the scissor test is on (x,
+ * y, width, height; width or height 0 when they miss each other). */
+void adv__gl_clip_box(GLint box[4]);
 
 /* What adv_classic_begin changes (program, current attributes, clip distances, units 0 to 2:
  * texture, stipple, shadow lookup): the groups a caller of begin saves to give the caller's

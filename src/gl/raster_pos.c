@@ -149,21 +149,6 @@ static void upload_texels(const adv_pixels* p, const adv_image* img, const adv_p
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, u.swizzle);
 }
 
-/* The clip rectangle: the viewport, cut by the scissor box when the test is on. */
-static void clip_rect(int clip[4])
-{
-    GLint v[4], s[4];
-    glGetIntegerv(GL_VIEWPORT, v);
-    clip[0] = v[0], clip[1] = v[1], clip[2] = v[2], clip[3] = v[3];
-    if (!glIsEnabled(GL_SCISSOR_TEST))
-        return;
-    glGetIntegerv(GL_SCISSOR_BOX, s);
-    int x0 = v[0] > s[0] ? v[0] : s[0], y0 = v[1] > s[1] ? v[1] : s[1];
-    int x1 = v[0] + v[2] < s[0] + s[2] ? v[0] + v[2] : s[0] + s[2];
-    int y1 = v[1] + v[3] < s[1] + s[3] ? v[1] + v[3] : s[1] + s[3];
-    clip[0] = x0, clip[1] = y0, clip[2] = x1 > x0 ? x1 - x0 : 0, clip[3] = y1 > y0 ? y1 - y0 : 0;
-}
-
 static adv_result check_texture_size(const adv_pixel_footprint* f)
 {
     GLint max = 0;
@@ -206,7 +191,7 @@ adv_result adv_draw_pixels(adv_pixels* p, const adv_raster* r, const adv_image* 
     ADV_ASSERT(img->channels >= 1 && img->channels <= 4);
     adv_draw_pixels_desc d = desc ? *desc : (adv_draw_pixels_desc){ 0 };
     int clip[4];
-    clip_rect(clip);
+    adv__gl_clip_box(clip);
     adv_pixel_footprint f;
     if (!adv_pixel_footprint_compute(&f, r, img->width, img->height, &d, clip))
         return ADV_OK; /* an invalid position, or nothing visible */
@@ -245,7 +230,7 @@ adv_result adv_wide_guard_begin(adv_wide_guard* g, float widest, mat4 projection
         return ADV_ERR_LIMIT;
     }
     int visible[4];
-    clip_rect(visible);
+    adv__gl_clip_box(visible);
     adv_tile_projection(guarded, projection, v.width, v.height, window);
     g->window[0] = g->viewport[0] + (GLint)window.x;
     g->window[1] = g->viewport[1] + (GLint)window.y;

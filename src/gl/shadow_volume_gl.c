@@ -402,13 +402,13 @@ static void frame_make(frame* fr, const adv_shadow_volumes* sv, const adv_scene_
 
 /* The caller's viewport and scissor, for clears that must stay inside both. */
 typedef struct clip_rect {
-    GLint viewport[4], scissor[4];
+    GLint box[4], scissor[4]; /* adv__gl_clip_box; the scissor box to give back */
     GLboolean scissor_on;
 } clip_rect;
 
 static void clip_rect_get(clip_rect* c)
 {
-    glGetIntegerv(GL_VIEWPORT, c->viewport);
+    adv__gl_clip_box(c->box);
     glGetIntegerv(GL_SCISSOR_BOX, c->scissor);
     c->scissor_on = glIsEnabled(GL_SCISSOR_TEST);
 }
@@ -417,15 +417,8 @@ static void clip_rect_get(clip_rect* c)
  * back. */
 static void clear_inside(const clip_rect* c, GLbitfield bits)
 {
-    GLint x0 = c->viewport[0], y0 = c->viewport[1];
-    GLint x1 = x0 + c->viewport[2], y1 = y0 + c->viewport[3];
-    if (c->scissor_on) {
-        const GLint* b = c->scissor;
-        x0 = x0 > b[0] ? x0 : b[0], y0 = y0 > b[1] ? y0 : b[1];
-        x1 = x1 < b[0] + b[2] ? x1 : b[0] + b[2], y1 = y1 < b[1] + b[3] ? y1 : b[1] + b[3];
-    }
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0);
+    glScissor(c->box[0], c->box[1], c->box[2], c->box[3]);
     glClear(bits);
     adv__gl_set_enabled(GL_SCISSOR_TEST, c->scissor_on);
     glScissor(c->scissor[0], c->scissor[1], c->scissor[2], c->scissor[3]);

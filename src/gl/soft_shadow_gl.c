@@ -100,16 +100,7 @@ static bool caller_box(caller_fb* c)
 {
     c->fbo = adv__gl_int(GL_DRAW_FRAMEBUFFER_BINDING);
     glGetIntegerv(GL_VIEWPORT, c->viewport);
-    memcpy(c->box, c->viewport, sizeof c->box);
-    if (glIsEnabled(GL_SCISSOR_TEST)) {
-        GLint s[4];
-        glGetIntegerv(GL_SCISSOR_BOX, s);
-        int x0 = c->box[0] > s[0] ? c->box[0] : s[0];
-        int y0 = c->box[1] > s[1] ? c->box[1] : s[1];
-        int x1 = c->box[0] + c->box[2] < s[0] + s[2] ? c->box[0] + c->box[2] : s[0] + s[2];
-        int y1 = c->box[1] + c->box[3] < s[1] + s[3] ? c->box[1] + c->box[3] : s[1] + s[3];
-        c->box[0] = x0, c->box[1] = y0, c->box[2] = x1 - x0, c->box[3] = y1 - y0;
-    }
+    adv__gl_clip_box(c->box);
     c->draw_buffer = adv__gl_int(GL_DRAW_BUFFER0);
     return c->box[2] > 0 && c->box[3] > 0;
 }
