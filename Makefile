@@ -41,7 +41,7 @@ test-fuzz: deps
 	CC=clang cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Debug -DADVGL_FUZZ=ON \
 	    -DADVGL_SANITIZE=address,undefined -DADVGL_FUZZ_SECONDS=$(FUZZ_SECONDS) $(CMAKE_FLAGS)
 	cmake --build $(FUZZ) -j $(JOBS) --target fuzzers advgl_cli
-	cd $(FUZZ) && ctest -L fuzz --output-on-failure
+	cd $(FUZZ) && ctest -j $(JOBS) -L fuzz --output-on-failure
 
 gallery: all
 	$(BUILD)/advgl gallery --out $(BUILD)/gallery
