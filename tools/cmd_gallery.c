@@ -29,6 +29,7 @@ typedef struct job {
 
 typedef struct gallery {
     const char* dir;
+    const char* only; /* --demos: comma-separated names, NULL for every demo */
     int width, height, frames, jobs;
     job* items;
     size_t count, finished;
@@ -247,6 +248,53 @@ static int mkdir_p(const char* dir)
     return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
+/* g->items: every demo, or the ones --demos names (in the order given, each once). A name
+ * that is no demo is a usage error naming it; nothing is written before this check. */
+static int select_demos(gallery* g)
+{
+    size_t n = 0;
+    const adv_demo* const* demos = adv_demos(&n);
+    g->items = calloc(n ? n : 1, sizeof *g->items);
+    if (!g->items)
+        return cli_runtime_error(&cmd_gallery, "out of memory");
+    g->count = 0;
+    if (!g->only) {
+        for (size_t i = 0; i < n; i++)
+            g->items[g->count++].demo = demos[i];
+        return 0;
+    }
+    for (const char* p = g->only; *p;) {
+        size_t len = strcspn(p, ",");
+        char name[128];
+        const adv_demo* d = NULL;
+        if (len > 0 && len < sizeof name) {
+            memcpy(name, p, len);
+            name[len] = '\0';
+            d = adv_demo_find(name);
+        }
+        if (!d) {
+            free(g->items);
+            return cli_usage_error(&cmd_gallery, "--demos: '%.*s' is not a demo (advgl list shows them)",
+                                   (int)(len < 100 ? len : 100), p);
+        }
+        bool seen = false;
+        for (size_t i = 0; i < g->count; i++)
+            seen |= g->items[i].demo == d;
+        if (!seen)
+            g->items[g->count++].demo = d;
+        p += len;
+        if (*p == ',' && *++p == '\0') {
+            free(g->items);
+            return cli_usage_error(&cmd_gallery, "--demos: a name is missing after the last comma");
+        }
+    }
+    if (g->count == 0) {
+        free(g->items);
+        return cli_usage_error(&cmd_gallery, "--demos: no demo named");
+    }
+    return 0;
+}
+
 static int gallery_main(int argc, char** argv)
 {
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
@@ -258,24 +306,22 @@ static int gallery_main(int argc, char** argv)
         if ((m = cli_opt_string(&cmd_gallery, argc, argv, &i, "--out", &g.dir)) ||
             (m = cli_opt_size(&cmd_gallery, argc, argv, &i, "--size", &g.width, &g.height)) ||
             (m = cli_opt_int(&cmd_gallery, argc, argv, &i, "--frames", 1, 1000, &g.frames)) ||
-            (m = cli_opt_int(&cmd_gallery, argc, argv, &i, "--jobs", 1, 256, &g.jobs))) {
+            (m = cli_opt_int(&cmd_gallery, argc, argv, &i, "--jobs", 1, 256, &g.jobs)) ||
+            (m = cli_opt_string(&cmd_gallery, argc, argv, &i, "--demos", &g.only))) {
             if (m < 0)
                 return EXIT_USAGE;
         } else {
             return cli_usage_error(&cmd_gallery, "unknown argument '%s'", argv[i]);
         }
     }
+    int m = select_demos(&g);
+    if (m != 0)
+        return m;
     char logs[4096];
     path_in(logs, sizeof logs, &g, "logs", "");
     if (mkdir_p(g.dir) != 0 || mkdir_p(logs) != 0)
         return cli_runtime_error(&cmd_gallery, "cannot create %s: %s", logs, strerror(errno));
 
-    const adv_demo* const* demos = adv_demos(&g.count);
-    g.items = calloc(g.count ? g.count : 1, sizeof *g.items);
-    if (!g.items)
-        return cli_runtime_error(&cmd_gallery, "out of memory");
-    for (size_t i = 0; i < g.count; i++)
-        g.items[i].demo = demos[i];
     cli_progress_begin(&g.progress, "gallery", "demos", g.count);
     run_all(&g);
     cli_progress_end(&g.progress);
@@ -303,7 +349,8 @@ static int gallery_main(int argc, char** argv)
 const cli_command cmd_gallery = {
     .name = "gallery",
     .summary = "render every demo headless into PNGs and an index.html",
-    .usage = "usage: advgl gallery [--out DIR] [--size WxH] [--frames N] [--jobs N]\n\n"
+    .usage = "usage: advgl gallery [--out DIR] [--size WxH] [--frames N] [--jobs N]\n"
+             "                     [--demos NAME,...]\n\n"
              "Renders every demo headless, each in its own process, into DIR/NAME.png (default\n"
              "DIR: gallery), and writes DIR/index.html with each picture, its caption, course\n"
              "section and median frame time. A demo that fails is shown with its error (its\n"
@@ -312,6 +359,7 @@ const cli_command cmd_gallery = {
              "  --size WxH   picture size, default 512x512\n"
              "  --frames N   frames per demo (the last is saved), default 3\n"
              "  --jobs N     demos rendered at once, default the number of CPUs\n"
+             "  --demos L    only the demos named in the comma-separated list L\n"
              "Prints 'ok NAME TIME' or 'FAIL NAME WHY' per demo on stdout and the progress on\n"
              "stderr: a bar on a terminal, else 'gallery: N demos' at the start and 'gallery:\n"
              "N/N demos in S s' at the end.\n",

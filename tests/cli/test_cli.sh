@@ -100,12 +100,22 @@ done
 grep -q 'src="hello.png"' "$OUT/gallery/index.html" || { echo "FAIL: index.html lacks hello.png"; failures=$((failures + 1)); }
 # A demo that fails (its PNG path is a directory) is reported; the page is still written.
 mkdir -p "$OUT/gfail/hello.png"
-expect 1 "gallery with a failing demo" -- "$ADVGL" gallery --out "$OUT/gfail" --size 32x32 --frames 1
+# Only two demos (--demos): the full gallery above already rendered every one.
+expect 1 "gallery with a failing demo" -- "$ADVGL" gallery --out "$OUT/gfail" --size 32x32 --frames 1 \
+    --demos hello,fog
 has out "FAIL  hello" "the failure is reported per demo"
+has out "ok *fog" "the other demo still renders"
+[ "$(grep -c '^ok\|^FAIL' "$OUT/last.out")" -eq 2 ] && echo "ok: --demos renders only the demos named" ||
+    { echo "FAIL: --demos rendered: $(cat "$OUT/last.out")"; failures=$((failures + 1)); }
 has err "failed: hello" "the failed demos are named"
 grep -q 'class="failed"' "$OUT/gfail/index.html" && echo "ok: index.html shows the failure" ||
     { echo "FAIL: index.html lacks the failed card"; failures=$((failures + 1)); }
 [ -s "$OUT/gfail/logs/hello.log" ] && echo "ok: failure log kept" || { echo "FAIL: no log"; failures=$((failures + 1)); }
+expect 2 "gallery --demos with an unknown name" -- "$ADVGL" gallery --out "$OUT/gbad" --demos hello,nosuch
+has err "'nosuch' is not a demo" "the unknown name is named"
+[ ! -e "$OUT/gbad" ] && echo "ok: nothing written for a bad --demos" ||
+    { echo "FAIL: $OUT/gbad was created"; failures=$((failures + 1)); }
+expect 2 "gallery --demos with a trailing comma" -- "$ADVGL" gallery --out "$OUT/gbad" --demos hello,
 expect 1 "gallery into an unwritable place" -- "$ADVGL" gallery --out /proc/advgl-gallery
 
 echo "$failures failure(s)"
