@@ -192,7 +192,7 @@ static void frame(adv_demo_ctx* ctx)
         { &s.results[MEAN_CHAIN], mean_chain },
         { &s.results[ERROR], error },
         { &s.results[SHARP_ACC], "accum: 2 img - mean" },
-        { &s.results[SHARP_CHAIN], "8-bit blend: 2 img - mean" },
+        { &s.results[SHARP_CHAIN], "8-bit blend: 2 img - mean\n2 img clamped to 1 first" },
     };
     for (int k = 0; k < 6; k++) {
         adv_panel p = adv_demo_panel(ctx, k % 3, k / 3, 3, 2, 4);

@@ -228,8 +228,8 @@ typedef struct adv_run_desc {
     double time;           /* headless: time of the first frame, default 0 */
     const float* params;   /* param_count values, or NULL for the defaults */
     adv_platform platform; /* default AUTO */
-    const char* out_path;  /* write the last frame as PNG (atomically) */
-    adv_image* out_image;  /* or receive it here (initialised; deinit it) */
+    const char* out_path;  /* write the last frame as PNG (atomically), alpha set to 1 */
+    adv_image* out_image;  /* or receive it here, RGBA8, alpha 1 (deinit it) */
     adv_run_stats* stats;  /* optional */
     /* Optional scripted events, sorted by frame, each handed to the demo's event callback
      * before its frame is drawn (headless or in a window, after the window's own events). */

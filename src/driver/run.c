@@ -42,10 +42,26 @@ adv_result adv__run_frame(adv__run* run)
     return adv_context_check_errors(run->context, run->demo->name);
 }
 
+/* The last frame as an 8-bit picture, opaque: what a demo leaves in the alpha channel
+ * (destination alpha used as scratch, a blend chain that subtracted alpha) means nothing to
+ * a viewer, and a PNG viewer or browser would show it as holes in the picture. */
+static adv_result read_picture(adv__run* run, adv_image* img)
+{
+    adv_result r = adv_target_read(&run->target, img, ADV_PIXEL_U8);
+    if (r != ADV_OK || img->channels != 4)
+        return r;
+    for (uint32_t y = 0; y < img->height; y++) {
+        uint8_t* row = adv_image_row_u8(img, y);
+        for (uint32_t x = 0; x < img->width; x++)
+            row[4 * x + 3] = 255;
+    }
+    return ADV_OK;
+}
+
 adv_result adv__run_save_png(adv__run* run, const char* path)
 {
     adv_image img = { 0 };
-    adv_result r = adv_target_read(&run->target, &img, ADV_PIXEL_U8);
+    adv_result r = read_picture(run, &img);
     if (r == ADV_OK)
         r = adv_png_write(path, &img, NULL);
     adv_image_deinit(&img);
@@ -56,7 +72,7 @@ adv_result adv__run_save_png(adv__run* run, const char* path)
 static adv_result write_output(adv__run* run, const adv_run_desc* desc)
 {
     if (desc->out_image)
-        return adv_target_read(&run->target, desc->out_image, ADV_PIXEL_U8);
+        return read_picture(run, desc->out_image);
     if (desc->out_path)
         return adv__run_save_png(run, desc->out_path);
     return ADV_OK;

@@ -1,5 +1,5 @@
 /* test_demo NAME: render one registered demo headless and check that it draws a picture
- * (not uniform) with no GL error, at its defaults and with every parameter at each end of
+ * (not uniform, opaque) with no GL error, at its defaults and with every parameter at each end of
  * its range (each choice, for choice parameters). */
 #include "advgl_test.h"
 
@@ -35,6 +35,13 @@ static void render_and_check(const char* label, const float* params)
         fail_msg("%s (%s): %u GL errors, %d error messages", demo->name, label,
                  (unsigned)stats.gl_errors, adv_test_log_error_count());
     }
+    /* The picture is opaque whatever the demo left in destination alpha (adv_run_desc). */
+    assert_int_equal(img.channels, 4);
+    for (uint32_t y = 0; y < img.height; y++)
+        for (uint32_t x = 0; x < img.width; x++)
+            if (adv_image_row_u8(&img, y)[4 * x + 3] != 255)
+                fail_msg("%s (%s): alpha %u at (%u, %u), not opaque", demo->name, label,
+                         adv_image_row_u8(&img, y)[4 * x + 3], x, y);
     if (adv_image_is_uniform(&img)) {
         adv_test_save_failure(name, &img, NULL, 0);
         fail_msg("%s (%s): the picture is one flat colour", demo->name, label);
