@@ -1,6 +1,7 @@
 /*
  * advgl/sphere_map.h -- sphere maps and cube maps: the direction <-> texture coordinate
- * mappings of both, and a sphere map built from six cube faces (course 5.14 and 9.3.2).
+ * mappings of both, a sphere map built from six cube faces and six faces made from a
+ * sphere map (course 5.14 and 9.3.2).
  *
  * Layer: advgl_image (core, libm; no GL). The GL half, which renders the faces of a scene
  * and builds the sphere map on the GPU, is advgl/sphere_map_gl.h.
@@ -145,6 +146,32 @@ typedef struct adv_sphere_map_desc {
  * errors otherwise. */
 adv_result adv_sphere_map_from_cube(adv_image* dst, const adv_image faces[6],
                                     const adv_sphere_map_desc* desc);
+
+/* ---- six faces from a sphere map (the other way round) ------------------------------------ */
+
+typedef struct adv_cube_from_sphere_desc {
+    uint32_t size;     /* texels per face edge; default (0): half the sphere map's width (a
+                          face then has about the sphere map's texels over the half of the
+                          disc it fills) */
+    const float* view; /* the view matrix the sphere map was made for (world to eye, 16
+                          floats, column-major); default NULL: eye space is the cube's */
+} adv_cube_from_sphere_desc;
+
+/* faces[0 .. 5] (initialised here, in adv_cube_face order and GL texel order; deinit them) =
+ * the cube map of a sphere-map picture (top row first, the layout adv_sphere_map_from_cube
+ * makes): per face texel, its centre's world direction (adv_cube_face_direction), taken to
+ * the map's eye space by the view's rotation, its sphere-map coordinates
+ * (adv_sphere_map_coord; the direction -z of the map's view is the rim) and a bilinear
+ * sample of the picture there, clamped to its edge texels. The faces have the picture's
+ * channel count and pixel type.
+ * What a sphere map cannot give back: directions near -z of its view are squeezed into the
+ * thin ring at the rim (header comment, "The rim"), so the faces are blurred and unreliable
+ * around that direction, and exact only where the map's texels are smaller than the faces'
+ * (cpu.sphere_map states the round trip's error band by band).
+ * ADV_ERR_INVALID_ARGUMENT (logged, naming both sizes; faces zeroed) for a sphere map that
+ * is not square; adv_image_init's errors otherwise (faces zeroed). */
+adv_result adv_cube_from_sphere_map(adv_image faces[6], const adv_image* sphere,
+                                    const adv_cube_from_sphere_desc* desc);
 
 #ifdef __cplusplus
 }

@@ -206,3 +206,64 @@ adv_result adv_sphere_map_from_cube(adv_image* dst, const adv_image faces[6],
     }
     return r;
 }
+
+/* ---- six faces from a sphere map ------------------------------------------------------------ */
+
+/* Bilinear sample of channel c of a sphere-map picture (row 0 on top) at (s, t), clamped to
+ * its edge texels. */
+static double picture_sample(const adv_image* img, double s, double t, uint32_t c)
+{
+    double u = s * img->width - 0.5, v = (1.0 - t) * img->height - 0.5;
+    double fu = floor(u), fv = floor(v);
+    double au = u - fu, av = v - fv;
+    int mx = (int)img->width - 1, my = (int)img->height - 1;
+    int x0 = (int)fu, y0 = (int)fv;
+    int xa = x0 < 0 ? 0 : x0 > mx ? mx : x0, xb = x0 + 1 < 0 ? 0 : x0 + 1 > mx ? mx : x0 + 1;
+    int ya = y0 < 0 ? 0 : y0 > my ? my : y0, yb = y0 + 1 < 0 ? 0 : y0 + 1 > my ? my : y0 + 1;
+    double a = adv_image_get(img, (uint32_t)xa, (uint32_t)ya, c);
+    double b = adv_image_get(img, (uint32_t)xb, (uint32_t)ya, c);
+    double d = adv_image_get(img, (uint32_t)xa, (uint32_t)yb, c);
+    double e = adv_image_get(img, (uint32_t)xb, (uint32_t)yb, c);
+    return (a * (1.0 - au) + b * au) * (1.0 - av) + (d * (1.0 - au) + e * au) * av;
+}
+
+adv_result adv_cube_from_sphere_map(adv_image faces[6], const adv_image* sphere,
+                                    const adv_cube_from_sphere_desc* desc)
+{
+    ADV_ASSERT(faces && sphere);
+    for (int f = 0; f < ADV_CUBE_FACE_COUNT; f++)
+        faces[f] = (adv_image){ 0 };
+    if (!sphere->pixels || sphere->width != sphere->height || sphere->width == 0) {
+        adv_logf(ADV_LOG_ERROR, "adv_cube_from_sphere_map: the sphere map is %ux%u: need a "
+                 "square image", sphere->width, sphere->height);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
+    uint32_t size = desc && desc->size ? desc->size : (sphere->width + 1) / 2;
+    float to_world[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    if (desc && desc->view)
+        adv_sphere_map_eye_to_world(to_world, desc->view);
+    adv_result r = ADV_OK;
+    for (int f = 0; r == ADV_OK && f < ADV_CUBE_FACE_COUNT; f++) {
+        adv_image* face = &faces[f];
+        r = adv_image_init(face, size, size, sphere->channels, sphere->type, NULL);
+        for (uint32_t y = 0; r == ADV_OK && y < size; y++) {
+            for (uint32_t x = 0; x < size; x++) {
+                /* the texel centre's world direction, into the map's eye space (the
+                 * transpose of eye_to_world), and the sphere map there */
+                double world[3], eye[3], st[2];
+                adv_cube_face_direction(world, (adv_cube_face)f, (x + 0.5) / size,
+                                        (y + 0.5) / size);
+                for (int k = 0; k < 3; k++)
+                    eye[k] = to_world[4 * k] * world[0] + to_world[4 * k + 1] * world[1] +
+                             to_world[4 * k + 2] * world[2];
+                adv_sphere_map_coord(st, eye);
+                for (uint32_t c = 0; c < face->channels; c++)
+                    adv_image_set(face, x, y, c, (float)picture_sample(sphere, st[0], st[1], c));
+            }
+        }
+    }
+    if (r != ADV_OK)
+        for (int f = 0; f < ADV_CUBE_FACE_COUNT; f++)
+            adv_image_deinit(&faces[f]);
+    return r;
+}

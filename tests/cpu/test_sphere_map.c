@@ -335,6 +335,187 @@ static void test_sphere_map_from_cube_refuses_mismatched_faces(void** st)
         adv_image_deinit(&faces[f]);
 }
 
+/* ---- round trips: cube -> sphere -> cube and sphere -> cube -> sphere ---------------------- */
+
+/* A busier environment than the linear one (a linear colour survives any bilinear resampling
+ * unchanged): waves of a few cycles around the sphere. */
+static void waves(const double d[3], double c[4])
+{
+    double v[3] = { d[0], d[1], d[2] };
+    normalize3(v);
+    c[0] = 0.5 + 0.4 * sin(3.0 * v[0] + 2.0 * v[1]);
+    c[1] = 0.5 + 0.4 * cos(2.0 * v[1] - 3.0 * v[2]);
+    c[2] = 0.5 + 0.4 * sin(2.5 * v[2] + 1.5 * v[0]);
+    c[3] = 1.0;
+}
+
+/* The reference sphere-map radius (0 at the centre, 1 at the rim) of eye direction e: the
+ * ball's normal is the half vector of e and +z, its xy length the radius. */
+static double disc_radius(const double e[3])
+{
+    double h[3] = { e[0], e[1], e[2] + 1.0 };
+    double l = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    return l > 0.0 ? sqrt(h[0] * h[0] + h[1] * h[1]) / l : 1.0;
+}
+
+/* e = world direction w in eye space of ref_view(yaw, pitch): Rx(pitch) Ry(yaw) w. */
+static void ref_world_to_eye(double e[3], double yaw, double pitch, const double w[3])
+{
+    double cp = cos(pitch), sp = sin(pitch), cy = cos(yaw), sy = sin(yaw);
+    double a[3] = { cy * w[0] + sy * w[2], w[1], -sy * w[0] + cy * w[2] };
+    e[0] = a[0];
+    e[1] = cp * a[1] - sp * a[2];
+    e[2] = sp * a[1] + cp * a[2];
+}
+
+enum { BANDS = 5 };
+static const double band_edge[BANDS] = { 0.5, 0.8, 0.9, 0.96, 1.01 };
+
+static void band_add(double worst[BANDS], double radius, double err)
+{
+    for (int b = 0; b < BANDS; b++)
+        if (radius <= band_edge[b]) {
+            worst[b] = fmax(worst[b], err);
+            return;
+        }
+}
+
+static void band_print(const char* what, const double worst[BANDS])
+{
+    print_message("%s: max error by disc radius <=0.5 %.4f, <=0.8 %.4f, <=0.9 %.4f, "
+                  "<=0.96 %.4f, rim %.4f\n",
+                  what, worst[0], worst[1], worst[2], worst[3], worst[4]);
+}
+
+/* cube (64 per face) -> sphere (256) -> cube (64): each face texel against the environment
+ * at its centre, banded by where its direction falls in the sphere map. The Proof's bound:
+ * within 2/255 wherever the direction lies at disc radius <= 0.9 (more than 52 degrees from
+ * the map's -z); the errors grow towards the rim (printed). Negative control: faces made
+ * back for the wrong view. */
+static void test_cube_sphere_cube_round_trip(void** st)
+{
+    (void)st;
+    enum { N = 64, MAP = 256 };
+    adv_image faces[6], map, back[6];
+    for (int f = 0; f < 6; f++) {
+        assert_int_equal(adv_image_init(&faces[f], N, N, 4, ADV_PIXEL_F32, NULL), ADV_OK);
+        for (uint32_t y = 0; y < N; y++)
+            for (uint32_t x = 0; x < N; x++) {
+                double p[3], c[4];
+                ref_face_point(p, f, 2.0 * (x + 0.5) / N - 1.0, 2.0 * (y + 0.5) / N - 1.0);
+                waves(p, c);
+                for (uint32_t k = 0; k < 4; k++)
+                    adv_image_set(&faces[f], x, y, k, (float)c[k]);
+            }
+    }
+    const double yaw = 0.6, pitch = -0.35;
+    float view[16], wrong[16];
+    ref_view(view, yaw, pitch);
+    ref_view(wrong, -yaw, pitch);
+    assert_int_equal(
+        adv_sphere_map_from_cube(&map, faces, &(adv_sphere_map_desc){ .size = MAP, .view = view }),
+        ADV_OK);
+    for (int pass = 0; pass < 2; pass++) {
+        const float* v = pass == 0 ? view : wrong;
+        assert_int_equal(adv_cube_from_sphere_map(back, &map, &(adv_cube_from_sphere_desc){
+                                                                  .size = N, .view = v }),
+                         ADV_OK);
+        assert_int_equal(back[0].width, N);
+        assert_int_equal(back[0].type, ADV_PIXEL_F32);
+        double worst[BANDS] = { 0 };
+        for (int f = 0; f < 6; f++)
+            for (uint32_t y = 0; y < N; y++)
+                for (uint32_t x = 0; x < N; x++) {
+                    double p[3], c[4], e[3];
+                    ref_face_point(p, f, 2.0 * (x + 0.5) / N - 1.0, 2.0 * (y + 0.5) / N - 1.0);
+                    normalize3(p);
+                    waves(p, c);
+                    ref_world_to_eye(e, yaw, pitch, p);
+                    double err = 0.0;
+                    for (uint32_t k = 0; k < 4; k++)
+                        err = fmax(err, fabs(adv_image_get(&back[f], x, y, k) - c[k]));
+                    band_add(worst, disc_radius(e), err);
+                }
+        band_print(pass == 0 ? "cube -> sphere -> cube" : "  back for the wrong view", worst);
+        double inside = fmax(worst[0], fmax(worst[1], worst[2]));
+        if (pass == 0)
+            assert_true(inside < 2.0 / 255.0);
+        else
+            assert_true(inside > 0.2);
+        for (int f = 0; f < 6; f++)
+            adv_image_deinit(&back[f]);
+    }
+    adv_image_deinit(&map);
+    for (int f = 0; f < 6; f++)
+        adv_image_deinit(&faces[f]);
+}
+
+/* sphere (256, each texel the environment at its centre's R) -> cube (128 per face) ->
+ * sphere (256): within 2/255 of the first at disc radius <= 0.9, texel by texel; U8 maps
+ * round once more (within 3/255 there). */
+static void test_sphere_cube_sphere_round_trip(void** st)
+{
+    (void)st;
+    enum { MAP = 256, N = 128 };
+    for (int type = 0; type < 2; type++) {
+        adv_image map, back, faces[6];
+        adv_pixel_type t = type == 0 ? ADV_PIXEL_F32 : ADV_PIXEL_U8;
+        assert_int_equal(adv_image_init(&map, MAP, MAP, 4, t, NULL), ADV_OK);
+        for (uint32_t y = 0; y < MAP; y++)
+            for (uint32_t x = 0; x < MAP; x++) {
+                double px = 2.0 * (x + 0.5) / MAP - 1.0, py = 1.0 - 2.0 * (y + 0.5) / MAP;
+                double rr = px * px + py * py, e[3] = { 0, 0, -1 }, c[4];
+                if (rr <= 1.0) {
+                    double nz = sqrt(1.0 - rr);
+                    e[0] = 2.0 * nz * px, e[1] = 2.0 * nz * py, e[2] = 2.0 * nz * nz - 1.0;
+                }
+                waves(e, c);
+                for (uint32_t k = 0; k < 4; k++)
+                    adv_image_set(&map, x, y, k, (float)c[k]);
+            }
+        assert_int_equal(adv_cube_from_sphere_map(faces, &map,
+                                                  &(adv_cube_from_sphere_desc){ .size = N }),
+                         ADV_OK);
+        assert_int_equal(adv_sphere_map_from_cube(&back, faces,
+                                                  &(adv_sphere_map_desc){ .size = MAP }),
+                         ADV_OK);
+        double worst[BANDS] = { 0 };
+        for (uint32_t y = 0; y < MAP; y++)
+            for (uint32_t x = 0; x < MAP; x++) {
+                double px = 2.0 * (x + 0.5) / MAP - 1.0, py = 1.0 - 2.0 * (y + 0.5) / MAP;
+                double r = sqrt(px * px + py * py);
+                if (r > 1.0)
+                    continue;
+                double err = 0.0;
+                for (uint32_t k = 0; k < 4; k++)
+                    err = fmax(err, fabs(adv_image_get(&back, x, y, k) -
+                                         adv_image_get(&map, x, y, k)));
+                band_add(worst, r, err);
+            }
+        band_print(type == 0 ? "sphere -> cube -> sphere (f32)" : "sphere -> cube -> sphere (u8)",
+                   worst);
+        double inside = fmax(worst[0], fmax(worst[1], worst[2]));
+        assert_true(inside < (type == 0 ? 2.0 : 3.0) / 255.0);
+        adv_image_deinit(&map);
+        adv_image_deinit(&back);
+        for (int f = 0; f < 6; f++)
+            adv_image_deinit(&faces[f]);
+    }
+}
+
+static void test_cube_from_sphere_refuses_non_square(void** st)
+{
+    (void)st;
+    adv_test_log_capture();
+    adv_image map, faces[6];
+    assert_int_equal(adv_image_init(&map, 8, 6, 3, ADV_PIXEL_U8, NULL), ADV_OK);
+    adv_test_log_clear();
+    adv_test_expect_invalid(adv_cube_from_sphere_map(faces, &map, NULL), "8x6");
+    for (int f = 0; f < 6; f++)
+        assert_null(faces[f].pixels);
+    adv_image_deinit(&map);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -345,6 +526,9 @@ int main(void)
         cmocka_unit_test(test_eye_to_world_is_the_transpose),
         cmocka_unit_test(test_sphere_map_from_cube_shows_the_environment),
         cmocka_unit_test(test_sphere_map_from_cube_refuses_mismatched_faces),
+        cmocka_unit_test(test_cube_sphere_cube_round_trip),
+        cmocka_unit_test(test_sphere_cube_sphere_round_trip),
+        cmocka_unit_test(test_cube_from_sphere_refuses_non_square),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
