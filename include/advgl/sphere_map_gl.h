@@ -153,6 +153,66 @@ void adv_sphere_map_gl_deinit(adv_sphere_map_gl* m);
  * Leaves: nothing but the contents of m->target.color_tex. */
 adv_result adv_sphere_map_gl_build(adv_sphere_map_gl* m, GLuint cube, const float view[16]);
 
+/* ---- step 3, per pixel: a mirror looked up in either map ---------------------------------- */
+
+/* Texgen (step 3 through advgl/classic.h) computes the reflection vector per vertex, as GL
+ * 1.x did, and interpolates the texture coordinates: on a coarse mesh the reflections swim
+ * and the sphere map's coordinates, not linear in R, bend. adv_envmap_gl_draw computes R per
+ * fragment from the interpolated normal and the eye, in world space, and looks it up:
+ *   - in a cube map: directly, R is the lookup direction (world space, the cube's);
+ *   - in a sphere map: R turned into the eye space of the view the map was made for
+ *     (map_view), then its sphere-map coordinates (advgl/sphere_map.h).
+ * The view dependence of a sphere map, which this makes visible: a sphere map holds every
+ * direction but only the ones near its own +z well; -z of the view it was made for is the
+ * single rim, smeared over a ring. Made for the current view, -z is the direction straight
+ * away from the eye, which a mirror only shows at its silhouette. Seen from elsewhere, two
+ * things go wrong: taken as GL's sphere-map texgen takes it (map_view NULL: R in the
+ * current eye space), the reflections are the old view's, stuck to the eye, wrong by the
+ * angle the eye moved; taken through map_view (right directions), the rim's smear and its
+ * seam come into sight on the mirror's face once the eye has moved far enough (towards the
+ * old -z at 180 degrees). A cube map has neither problem: it is rebuilt only when the
+ * environment moves, not when the eye does. */
+
+typedef enum adv_envmap_kind {
+    ADV_ENVMAP_CUBE = 0, /* texture: a GL_TEXTURE_CUBE_MAP of world directions (default) */
+    ADV_ENVMAP_SPHERE    /* texture: a sphere map, GL_TEXTURE_2D, t = 0 at row 0 (the layout of
+                            adv_sphere_map_gl.target) */
+} adv_envmap_kind;
+
+typedef struct adv_envmap_gl {
+    adv_program programs[2]; /* envmap.frag: cube, sphere */
+} adv_envmap_gl;
+
+typedef struct adv_envmap_draw_desc {
+    adv_envmap_kind kind;
+    GLuint texture;        /* required: the map, sampled with its own filters */
+    const float* map_view; /* sphere: the view matrix (world to eye, 16 floats) the map was
+                              made for; NULL: the current view (GL's sphere-map texgen). Cube:
+                              not used */
+    float tint[4];         /* the mirror's colour, multiplying the reflection; default (all
+                              0): 1 1 1 1 */
+} adv_envmap_draw_desc;
+
+/* Compile both programs. ADV_ERR_SHADER (logged) if that fails; *e zeroed on failure.
+ * Changes, and restores: nothing (no bindings). Leaves: nothing. */
+adv_result adv_envmap_gl_init(adv_envmap_gl* e);
+/* Safe on a zeroed struct; leaves it zeroed. */
+void adv_envmap_gl_deinit(adv_envmap_gl* e);
+
+/* Draw mesh (positions and normals) with the model matrix (object to world; NULL: the
+ * identity), view and proj (16 floats each, column-major) as a mirror of desc's map into the
+ * bound framebuffer. ADV_ERR_INVALID_ARGUMENT (logged, nothing drawn) when desc->texture is
+ * not a texture name.
+ * Requires: what a draw needs of the caller (framebuffer, viewport); the caller's depth
+ * test, blending, masks, culling and scissor apply, as to a GL draw.
+ * Changes, and restores: the current program, the VAO binding, unit 0's binding of the map's
+ * target and its sampler (none: the map's own filters), the active unit, and
+ * GL_TEXTURE_CUBE_MAP_SEAMLESS (on for a cube map).
+ * Leaves: nothing but the pixels drawn. */
+adv_result adv_envmap_gl_draw(adv_envmap_gl* e, const adv_gl_mesh* mesh, const float model[16],
+                              const float view[16], const float proj[16],
+                              const adv_envmap_draw_desc* desc);
+
 #ifdef __cplusplus
 }
 #endif

@@ -16,12 +16,17 @@
  *   4. A sphere drawn with sphere-map texgen and the built map looks like the same sphere
  *      drawn with reflection-map texgen and the cube map (classic pipeline), inside its
  *      silhouette.
+ *   5. A mirror ball drawn with a reflection vector per pixel (adv_envmap_gl_draw) from the
+ *      cube map and from a sphere map made for the view matches the exact mirror ball; a
+ *      sphere map made for another view is far off read in the current eye space, right
+ *      through its own view away from its rim, and smeared near it (the view dependence).
  * And the errors: a callback's error stops the capture, bad sizes and textures are refused. */
 #include "advgl_test.h"
 
 #include <advgl/classic.h>
 #include <advgl/shapes_gl.h>
 #include <advgl/sphere_map_gl.h>
+#include <advgl/texture.h>
 
 #include "cube_reference.h"
 
@@ -466,6 +471,188 @@ static void test_texgen_sphere_map_looks_like_the_cube(void** st)
     adv_test_assert_no_gl_errors(adv_test_ctx(), "texgen");
 }
 
+/* ---- 5. the per-pixel mirror (adv_envmap_gl_draw) and the view dependence --------------- */
+
+/* The exact mirror ball of radius 1 at the origin seen from 4 units along the view's +z:
+ * pixel (x, y) (picture rows, top first) -> its world reflection vector w (false off the
+ * ball's inner 0.9 of its silhouette). */
+static bool mirror_ray(int x, int y, double w[3], double yaw, double pitch)
+{
+    double tan_half = tan(15.0 * M_PI / 180.0);
+    double radius_px = PICTURE / 2.0 / (tan_half * sqrt(15.0));
+    double dx = x + 0.5 - PICTURE / 2.0, dy = y + 0.5 - PICTURE / 2.0;
+    if (hypot(dx, dy) > 0.9 * radius_px)
+        return false;
+    double d[3] = { dx / (PICTURE / 2.0) * tan_half, -dy / (PICTURE / 2.0) * tan_half, -1 };
+    double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int k = 0; k < 3; k++)
+        d[k] /= len;
+    double half_b = -4.0 * d[2], c = 16.0 - 1.0;
+    double t = half_b - sqrt(half_b * half_b - c);
+    double n[3] = { t * d[0], t * d[1], t * d[2] + 4.0 }, r[3];
+    double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+    for (int k = 0; k < 3; k++)
+        r[k] = d[k] - 2.0 * dn * n[k];
+    ref_eye_to_world(w, yaw, pitch, r);
+    return true;
+}
+
+/* e = world w in the eye space of ref_view(yaw, pitch): Rx(pitch) Ry(yaw) w. */
+static void world_to_eye(double e[3], double yaw, double pitch, const double w[3])
+{
+    double cp = cos(pitch), sp = sin(pitch), cy = cos(yaw), sy = sin(yaw);
+    double a[3] = { cy * w[0] + sy * w[2], w[1], -sy * w[0] + cy * w[2] };
+    e[0] = a[0], e[1] = cp * a[1] - sp * a[2], e[2] = sp * a[1] + cp * a[2];
+}
+
+/* Errors of picture img against the exact mirror: the mean, the share within 8/255, over the
+ * pixels whose reflection vector lies at sphere-map disc radius <= rim in the eye space of
+ * ref_view(map_yaw) (rim > 1: every pixel). */
+static void mirror_errors(const adv_image* img, const adv_image* faces, double map_yaw,
+                          double rim_lo, double rim, double* mean, double* within, int* count)
+{
+    double sum = 0.0;
+    int ok = 0, n = 0;
+    for (int y = 0; y < PICTURE; y++)
+        for (int x = 0; x < PICTURE; x++) {
+            double w[3], e[3], want[4], fs, ft;
+            if (!mirror_ray(x, y, w, YAW, PITCH))
+                continue;
+            world_to_eye(e, map_yaw, PITCH, w);
+            double h = sqrt(e[0] * e[0] + e[1] * e[1] + (e[2] + 1) * (e[2] + 1));
+            double radius = h < 1e-9 ? 1.0 : hypot(e[0], e[1]) / h;
+            if (radius < rim_lo || radius > rim)
+                continue;
+            int face = face_of(w, &fs, &ft);
+            bilinear(&faces[face], fs, ft, false, want);
+            double err = 0.0;
+            for (uint32_t k = 0; k < 3; k++)
+                err = fmax(err, fabs(adv_image_get(img, (uint32_t)x, (uint32_t)y, k) - want[k]));
+            sum += err;
+            ok += err <= 8.0 / 255.0;
+            n++;
+        }
+    *mean = n ? sum / n : 0.0;
+    *within = n ? (double)ok / n : 0.0;
+    *count = n;
+}
+
+/* A mirror ball drawn with per-pixel reflection vectors against the exact mirror ball, in an
+ * environment with detail: the cube map, and a sphere map made for the view, within 2/255 on
+ * average and 99% of pixels within 8/255 (inner 0.9 of the silhouette; measured 1.5/255 and
+ * 100%). A sphere map made for a view 115 degrees round (YAW + 2 rad): read in the current
+ * eye space (texgen's way) it is far off (negative control, about 148/255); read through its
+ * own view it is as right as the fresh map wherever the reflection vectors stay at disc
+ * radius <= 0.9 of that map, and blurred where they reach its rim (> 0.97: mean > 4/255,
+ * fewer than 95% within 8/255; measured 5.4/255 and 82%): the view dependence. */
+static void test_mirror_per_pixel(void** st)
+{
+    (void)st;
+    /* An environment with detail (the box's linear colours survive any resampling): waves
+     * of a few cycles per face, made on the CPU as six F32 faces and uploaded as a cube. */
+    enum { N = 128 };
+    adv_image waves[6];
+    for (int f = 0; f < 6; f++) {
+        assert_int_equal(adv_image_init(&waves[f], N, N, 4, ADV_PIXEL_F32, NULL), ADV_OK);
+        for (uint32_t y = 0; y < N; y++)
+            for (uint32_t x = 0; x < N; x++) {
+                double p[3];
+                ref_face_point(p, f, 2.0 * (x + 0.5) / N - 1.0, 2.0 * (y + 0.5) / N - 1.0);
+                double l = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+                for (uint32_t k = 0; k < 3; k++)
+                    adv_image_set(&waves[f], x, y, k,
+                                  (float)(0.5 + 0.45 * sin(9.0 * p[k] / l + 2.0 * p[(k + 1) % 3] / l)));
+                adv_image_set(&waves[f], x, y, 3, 1.0f);
+            }
+    }
+    adv_texture cube = { 0 };
+    assert_int_equal(adv_texture_init(&cube, waves, &(adv_texture_desc){
+                                                         .target = GL_TEXTURE_CUBE_MAP,
+                                                         .layer_count = 6 }),
+                     ADV_OK);
+    float view[16], old_view[16], proj[16];
+    ref_view(view, YAW, PITCH);
+    ref_view(old_view, YAW + 2.0, PITCH);
+    view[12] = view[13] = 0.0f, view[14] = -4.0f;
+    old_view[12] = old_view[13] = 0.0f, old_view[14] = -4.0f;
+    glm_perspective(glm_rad(30.0f), 1.0f, 1.0f, 10.0f, (vec4*)proj);
+    adv_sphere_map_gl now = { 0 }, old = { 0 };
+    assert_int_equal(adv_sphere_map_gl_init(&now, &(adv_sphere_map_gl_desc){ .size = MAP }),
+                     ADV_OK);
+    assert_int_equal(adv_sphere_map_gl_init(&old, &(adv_sphere_map_gl_desc){ .size = MAP }),
+                     ADV_OK);
+    assert_int_equal(adv_sphere_map_gl_build(&now, cube.id, view), ADV_OK);
+    assert_int_equal(adv_sphere_map_gl_build(&old, cube.id, old_view), ADV_OK);
+    adv_gl_mesh ball = { 0 };
+    assert_int_equal(adv_gl_mesh_init_sphere(
+                         &ball, &(adv_sphere_desc){ .radius = 1, .slices = 64, .stacks = 32 }),
+                     ADV_OK);
+    adv_target t = { 0 };
+    assert_int_equal(adv_target_init(&t, &(adv_target_desc){ .width = PICTURE, .height = PICTURE,
+                                                             .color = ADV_COLOR_RGBA32F }),
+                     ADV_OK);
+    adv_envmap_gl mirror;
+    assert_int_equal(adv_envmap_gl_init(&mirror), ADV_OK);
+    const struct {
+        const char* name;
+        adv_envmap_draw_desc d;
+        double map_yaw, rim_lo, rim;
+    } cases[] = {
+        { "cube map", { .kind = ADV_ENVMAP_CUBE, .texture = cube.id }, YAW, 0.0, 2.0 },
+        { "sphere map for this view", { .kind = ADV_ENVMAP_SPHERE, .texture = now.target.color_tex },
+          YAW, 0.0, 2.0 },
+        { "stale sphere map, eye space (control)",
+          { .kind = ADV_ENVMAP_SPHERE, .texture = old.target.color_tex }, YAW, 0.0, 2.0 },
+        { "stale sphere map, its own view, radius <= 0.9",
+          { .kind = ADV_ENVMAP_SPHERE, .texture = old.target.color_tex, .map_view = old_view },
+          YAW + 2.0, 0.0, 0.9 },
+        { "stale sphere map, its own view, radius > 0.97 (its rim)",
+          { .kind = ADV_ENVMAP_SPHERE, .texture = old.target.color_tex, .map_view = old_view },
+          YAW + 2.0, 0.97, 2.0 },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        adv_target_bind(&t);
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        assert_int_equal(adv_envmap_gl_draw(&mirror, &ball, NULL, view, proj, &cases[i].d), ADV_OK);
+        glDisable(GL_DEPTH_TEST);
+        adv_image img = { 0 };
+        assert_int_equal(adv_target_read(&t, &img, ADV_PIXEL_F32), ADV_OK);
+        double mean, within;
+        int n;
+        mirror_errors(&img, waves, cases[i].map_yaw, cases[i].rim_lo, cases[i].rim, &mean, &within, &n);
+        print_message("%s: %d pixels, mean %.2f/255, %.1f%% within 8/255\n", cases[i].name, n,
+                      mean * 255, within * 100);
+        assert_true(n > 1000);
+        if (i == 2) {
+            assert_true(mean > 20.0 / 255.0);
+        } else if (i == 4) { /* the rim's smear is on the mirror */
+            assert_true(mean > 4.0 / 255.0);
+            assert_true(within < 0.95);
+        } else {
+            assert_true(mean <= 2.0 / 255.0);
+            assert_true(within >= 0.99);
+        }
+        adv_image_deinit(&img);
+    }
+    adv_test_log_clear();
+    assert_int_equal(adv_envmap_gl_draw(&mirror, &ball, NULL, view, proj,
+                                        &(adv_envmap_draw_desc){ .texture = 987655 }),
+                     ADV_ERR_INVALID_ARGUMENT);
+    assert_true(adv_test_log_contains("987655"));
+    adv_envmap_gl_deinit(&mirror);
+    adv_envmap_gl_deinit(&mirror);
+    adv_target_deinit(&t);
+    adv_gl_mesh_deinit(&ball);
+    adv_sphere_map_gl_deinit(&now);
+    adv_sphere_map_gl_deinit(&old);
+    adv_texture_deinit(&cube);
+    for (int f = 0; f < 6; f++)
+        adv_image_deinit(&waves[f]);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "mirror");
+}
+
 /* ---- errors ------------------------------------------------------------------------------- */
 
 static void test_errors(void** st)
@@ -507,6 +694,7 @@ int main(void)
         cmocka_unit_test(test_sphere_map_matches_the_cube),
         cmocka_unit_test(test_cpu_builder_agrees),
         cmocka_unit_test(test_texgen_sphere_map_looks_like_the_cube),
+        cmocka_unit_test(test_mirror_per_pixel),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

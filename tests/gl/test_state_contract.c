@@ -61,6 +61,7 @@
 #include <advgl/shadow_map_gl.h>
 #include <advgl/shapes_gl.h>
 #include <advgl/solids.h>
+#include <advgl/projector_gl.h>
 #include <advgl/sphere_map_gl.h>
 #include <advgl/text.h>
 #include <advgl/texture.h>
@@ -1974,6 +1975,70 @@ static adv_result call_sphere_map_build(void)
     return adv_sphere_map_gl_build(&sm.map, sm.cube.color_tex, view);
 }
 
+/* projector_gl.h and sphere_map_gl.h's mirror (issue 17, 5.13 and 5.14): each row makes and
+ * frees its own objects. */
+static struct {
+    adv_projector_gl projector;
+    adv_envmap_gl mirror;
+} pt;
+static adv_result call_projector_gl_init(void)
+{
+    return adv_projector_gl_init(&pt.projector, &(adv_projector_gl_desc){ .map_size = 32 });
+}
+static void make_projector_gl(void) { ok(call_projector_gl_init(), "projector"); }
+static void free_projector_gl(void) { adv_projector_gl_deinit(&pt.projector); }
+static adv_result call_projector_gl_draw(bool leak)
+{
+    adv_scene_view v;
+    glm_translate_make(v.view, (vec3){ 0, 0, -5 });
+    glm_perspective(glm_rad(40.0f), 1.0f, 1.0f, 10.0f, v.proj);
+    adv_projector p;
+    adv_result r = adv_projector_init(&p, &(adv_projector_desc){ .position = { 1, 1, 4 },
+                                                                 .fovy = 50 });
+    if (r == ADV_OK)
+        r = adv_projector_gl_draw(&pt.projector, &fx.classic, &fx.scene_gl, &v,
+                                  &(adv_projector_pass){ .projector = &p,
+                                                         .slide = fx.texture.id,
+                                                         .attenuation = { 1, 0.1f, 0 },
+                                                         .leak = leak });
+    /* the lookup of the fixture's state names the shadow map's 2D map again */
+    if (r == ADV_OK)
+        r = call_shadow_render_2d();
+    return r;
+}
+static adv_result call_projector_gl_draw_occluded(void) { return call_projector_gl_draw(false); }
+static adv_result call_projector_gl_draw_leak(void) { return call_projector_gl_draw(true); }
+static adv_result call_envmap_gl_init(void) { return adv_envmap_gl_init(&pt.mirror); }
+static void make_envmap_gl(void) { ok(call_envmap_gl_init(), "envmap"); }
+static void free_envmap_gl(void) { adv_envmap_gl_deinit(&pt.mirror); }
+static void make_envmap_and_cube(void)
+{
+    make_envmap_gl();
+    make_cube();
+}
+static void free_envmap_and_cube(void)
+{
+    free_cube();
+    free_envmap_gl();
+}
+static adv_result call_envmap_gl_draw(adv_envmap_kind kind)
+{
+    float view[16], proj[16];
+    glm_translate_make((vec4*)view, (vec3){ 0, 0, -5 });
+    glm_perspective(glm_rad(40.0f), 1.0f, 1.0f, 10.0f, (vec4*)proj);
+    const float map_view[16] = { 0, 0, 1, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 2, 3, 1 };
+    adv_envmap_draw_desc d = { .kind = kind,
+                               .texture = kind == ADV_ENVMAP_CUBE ? sm.cube.color_tex
+                                                                  : fx.texture.id,
+                               .map_view = map_view };
+    return adv_envmap_gl_draw(&pt.mirror, &fx.mesh, NULL, view, proj, &d);
+}
+static adv_result call_envmap_gl_draw_cube(void) { return call_envmap_gl_draw(ADV_ENVMAP_CUBE); }
+static adv_result call_envmap_gl_draw_sphere(void)
+{
+    return call_envmap_gl_draw(ADV_ENVMAP_SPHERE);
+}
+
 /* noise_gl.h: a small random texture; each row makes and frees its own. */
 static adv_noise_gl noise_gl;
 static adv_result call_noise_gl_init(void)
@@ -2413,6 +2478,25 @@ static const row rows[] = {
       .call = call_sphere_map_build,
       .setup = make_cube_and_map,
       .teardown = free_cube_and_map },
+    /* projector_gl.h, sphere_map_gl.h's mirror (issue 17: 5.13, 5.14) */
+    { .name = "adv_projector_gl_init", .call = call_projector_gl_init, .teardown = free_projector_gl },
+    { .name = "adv_projector_gl_draw (occluders stop it)",
+      .call = call_projector_gl_draw_occluded,
+      .setup = make_projector_gl,
+      .teardown = free_projector_gl },
+    { .name = "adv_projector_gl_draw (leak)",
+      .call = call_projector_gl_draw_leak,
+      .setup = make_projector_gl,
+      .teardown = free_projector_gl },
+    { .name = "adv_envmap_gl_init", .call = call_envmap_gl_init, .teardown = free_envmap_gl },
+    { .name = "adv_envmap_gl_draw (cube map)",
+      .call = call_envmap_gl_draw_cube,
+      .setup = make_envmap_and_cube,
+      .teardown = free_envmap_and_cube },
+    { .name = "adv_envmap_gl_draw (sphere map)",
+      .call = call_envmap_gl_draw_sphere,
+      .setup = make_envmap_gl,
+      .teardown = free_envmap_gl },
     /* raster_pos.h */
     { .name = "adv_pixels_init", .call = call_pixels_init, .teardown = free_pixels },
     { .name = "adv_draw_pixels", .call = call_draw_pixels },
@@ -2583,6 +2667,8 @@ static const struct exempt {
     { "adv_distortion_warp_deinit", "_deinit: deletes its own objects" },
     { "adv_cube_capture_deinit", "_deinit: deletes its own objects" },
     { "adv_sphere_map_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_projector_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_envmap_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_gpu_mipmap_deinit", "_deinit: deletes its own objects" },
     { "adv_raster_pos", "no GL call: pure arithmetic" },
     { "adv_raster_window_pos", "no GL call: pure arithmetic" },
