@@ -50,18 +50,6 @@ static const adv_param params[P_COUNT] = {
 static const float background[4] = { 0.55f, 0.62f, 0.72f, 1 };
 static const float centre[3] = { 0.0f, 1.0f, 0.0f }; /* the mirror's */
 
-static const demo_prop ring[] = {
-    { false, { 1.9f, 0.45f, 0.0f }, 0, { 0.9f, 0.3f, 0.25f } },
-    { true, { 1.35f, 0.5f, 1.35f }, 60, { 0.95f, 0.78f, 0.25f } },
-    { false, { 0.0f, 0.7f, 1.9f }, 0, { 0.3f, 0.8f, 0.4f } },
-    { true, { -1.35f, 0.5f, 1.35f }, 90, { 0.3f, 0.55f, 0.95f } },
-    { false, { -1.9f, 0.45f, 0.0f }, 0, { 0.7f, 0.4f, 0.9f } },
-    { true, { -1.35f, 0.5f, -1.35f }, 30, { 0.95f, 0.95f, 0.9f } },
-    { false, { 0.0f, 1.3f, -2.0f }, 0, { 0.95f, 0.55f, 0.15f } },
-    { true, { 1.35f, 0.5f, -1.35f }, 70, { 0.2f, 0.75f, 0.8f } },
-};
-enum { RING = sizeof ring / sizeof ring[0] };
-
 static struct state {
     adv_classic classic;
     adv_classic_state st;
@@ -95,11 +83,7 @@ static adv_result fit_maps(const adv_demo_ctx* ctx)
 
 static adv_result init(adv_demo_ctx* ctx)
 {
-    adv_classic_state_default(&s.st);
-    s.st.lights[0].enabled = true;
-    s.st.lights[1].enabled = true;
-    for (int k = 0; k < 3; k++)
-        s.st.lights[1].diffuse[k] = 0.45f;
+    demo_mirror_state_init(&s.st);
     adv_result r = adv_classic_init(&s.classic);
     if (r == ADV_OK)
         r = demo_prop_meshes_init(&s.props, "envmap floor");
@@ -122,20 +106,12 @@ static adv_result init(adv_demo_ctx* ctx)
     return r;
 }
 
-/* Everything but the mirror, seen with view and proj into the bound framebuffer (a cube
- * face, or a panel, already cleared). */
+/* Everything but the mirror (the ring of demos/common/props.h), seen with view and proj
+ * into the bound framebuffer (a cube face, or a panel, already cleared). */
 static void draw_scene(mat4 view, mat4 proj)
 {
-    glEnable(GL_DEPTH_TEST);
-    glm_mat4_copy(proj, s.st.projection);
-    glm_mat4_identity(s.st.texture_matrix);
-    adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.5f, 1.0f, 0.6f, 0 }, view);
-    adv_classic_set_light_position(&s.st, 1, (float[4]){ -0.4f, 0.5f, -0.8f, 0 }, view);
-    demo_draw_props(&s.classic, &s.st, ring, RING, &s.props.sphere, &s.props.torus, view,
-                    (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
-    demo_draw_floor(&s.classic, &s.st, &s.props.floor, s.props.checker.id, view,
-                    (const float[3]){ 0, 0, 0 }, 8);
-    glDisable(GL_DEPTH_TEST);
+    demo_draw_mirror_scene(&s.classic, &s.st, &s.props, demo_mirror_ring, DEMO_MIRROR_RING, view,
+                           proj);
 }
 
 static adv_result draw_face(void* user, const float view[16], const float proj[16])

@@ -41,18 +41,8 @@ static const float background[4] = { 0.55f, 0.62f, 0.72f, 1 };
 static const float centre[3] = { 0.0f, 1.0f, 0.0f }; /* the mirrored ball's */
 #define BALL_RADIUS 0.9f
 
-/* The ring around the ball (turned about y by the orbit angle), at radius about 1.9. */
-static const demo_prop ring[] = {
-    { false, { 1.9f, 0.45f, 0.0f }, 0, { 0.9f, 0.3f, 0.25f } },
-    { true, { 1.35f, 0.5f, 1.35f }, 60, { 0.95f, 0.78f, 0.25f } },
-    { false, { 0.0f, 0.7f, 1.9f }, 0, { 0.3f, 0.8f, 0.4f } },
-    { true, { -1.35f, 0.5f, 1.35f }, 90, { 0.3f, 0.55f, 0.95f } },
-    { false, { -1.9f, 0.45f, 0.0f }, 0, { 0.7f, 0.4f, 0.9f } },
-    { true, { -1.35f, 0.5f, -1.35f }, 30, { 0.95f, 0.95f, 0.9f } },
-    { false, { 0.0f, 1.3f, -2.0f }, 0, { 0.95f, 0.55f, 0.15f } },
-    { true, { 1.35f, 0.5f, -1.35f }, 70, { 0.2f, 0.75f, 0.8f } },
-};
-enum { RING = sizeof ring / sizeof ring[0] };
+/* The ring around the ball (demo_mirror_ring, turned about y by the orbit angle). */
+enum { RING = DEMO_MIRROR_RING };
 
 static struct state {
     adv_classic classic;
@@ -85,11 +75,7 @@ static adv_result fit_maps(const adv_demo_ctx* ctx)
 
 static adv_result init(adv_demo_ctx* ctx)
 {
-    adv_classic_state_default(&s.st);
-    s.st.lights[0].enabled = true;
-    s.st.lights[1].enabled = true; /* a dim fill from behind: the ball sees the far sides */
-    for (int k = 0; k < 3; k++)
-        s.st.lights[1].diffuse[k] = 0.45f;
+    demo_mirror_state_init(&s.st);
     adv_result r = adv_classic_init(&s.classic);
     if (r == ADV_OK)
         r = demo_prop_meshes_init(&s.props, "sphere_map floor");
@@ -110,16 +96,7 @@ static void draw_scene(mat4 view, mat4 proj)
 {
     glClearColor(background[0], background[1], background[2], background[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glm_mat4_copy(proj, s.st.projection);
-    glm_mat4_identity(s.st.texture_matrix);
-    adv_classic_set_light_position(&s.st, 0, (float[4]){ 0.5f, 1.0f, 0.6f, 0 }, view);
-    adv_classic_set_light_position(&s.st, 1, (float[4]){ -0.4f, 0.5f, -0.8f, 0 }, view);
-    demo_draw_props(&s.classic, &s.st, s.turned, RING, &s.props.sphere, &s.props.torus, view,
-                    (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
-    demo_draw_floor(&s.classic, &s.st, &s.props.floor, s.props.checker.id, view,
-                    (const float[3]){ 0, 0, 0 }, 8);
-    glDisable(GL_DEPTH_TEST);
+    demo_draw_mirror_scene(&s.classic, &s.st, &s.props, s.turned, RING, view, proj);
 }
 
 static adv_result draw_face(void* user, const float view[16], const float proj[16])
@@ -184,8 +161,8 @@ static void frame(adv_demo_ctx* ctx)
     /* The ring turned about the ball for this frame. */
     float angle = glm_rad(adv_demo_param_float(ctx, P_ORBIT) * (float)ctx->time);
     for (int i = 0; i < RING; i++) {
-        s.turned[i] = ring[i];
-        float x = ring[i].position[0], z = ring[i].position[2];
+        s.turned[i] = demo_mirror_ring[i];
+        float x = demo_mirror_ring[i].position[0], z = demo_mirror_ring[i].position[2];
         s.turned[i].position[0] = x * cosf(angle) + z * sinf(angle);
         s.turned[i].position[2] = -x * sinf(angle) + z * cosf(angle);
     }

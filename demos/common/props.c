@@ -69,3 +69,39 @@ void demo_prop_meshes_deinit(demo_prop_meshes* m)
     adv_gl_mesh_deinit(&m->torus);
     adv_gl_mesh_deinit(&m->sphere);
 }
+
+/* ---- the mirror demos' environment --------------------------------------------------------- */
+
+const demo_prop demo_mirror_ring[DEMO_MIRROR_RING] = {
+    { false, { 1.9f, 0.45f, 0.0f }, 0, { 0.9f, 0.3f, 0.25f } },
+    { true, { 1.35f, 0.5f, 1.35f }, 60, { 0.95f, 0.78f, 0.25f } },
+    { false, { 0.0f, 0.7f, 1.9f }, 0, { 0.3f, 0.8f, 0.4f } },
+    { true, { -1.35f, 0.5f, 1.35f }, 90, { 0.3f, 0.55f, 0.95f } },
+    { false, { -1.9f, 0.45f, 0.0f }, 0, { 0.7f, 0.4f, 0.9f } },
+    { true, { -1.35f, 0.5f, -1.35f }, 30, { 0.95f, 0.95f, 0.9f } },
+    { false, { 0.0f, 1.3f, -2.0f }, 0, { 0.95f, 0.55f, 0.15f } },
+    { true, { 1.35f, 0.5f, -1.35f }, 70, { 0.2f, 0.75f, 0.8f } },
+};
+
+void demo_mirror_state_init(adv_classic_state* st)
+{
+    adv_classic_state_default(st);
+    st->lights[0].enabled = true;
+    st->lights[1].enabled = true;
+    for (int k = 0; k < 3; k++)
+        st->lights[1].diffuse[k] = 0.45f;
+}
+
+void demo_draw_mirror_scene(adv_classic* c, adv_classic_state* st, const demo_prop_meshes* m,
+                            const demo_prop* ring, size_t count, mat4 view, mat4 proj)
+{
+    glEnable(GL_DEPTH_TEST);
+    glm_mat4_copy(proj, st->projection);
+    glm_mat4_identity(st->texture_matrix);
+    adv_classic_set_light_position(st, 0, (float[4]){ 0.5f, 1.0f, 0.6f, 0 }, view);
+    adv_classic_set_light_position(st, 1, (float[4]){ -0.4f, 0.5f, -0.8f, 0 }, view);
+    demo_draw_props(c, st, ring, count, &m->sphere, &m->torus, view,
+                    (demo_prop_look){ .specular = 0.5f, .shininess = 40 });
+    demo_draw_floor(c, st, &m->floor, m->checker.id, view, (const float[3]){ 0, 0, 0 }, 8);
+    glDisable(GL_DEPTH_TEST);
+}

@@ -42,4 +42,21 @@ void demo_draw_props(adv_classic* c, adv_classic_state* st, const demo_prop* pro
 void demo_draw_floor(adv_classic* c, adv_classic_state* st, const adv_gl_mesh* floor,
                      GLuint checker, mat4 view, const float centre[3], float scale);
 
+/* ---- the mirror demos' environment (sphere_map, envmap) ----------------------------------- */
+
+/* Eight props in a ring of radius about 1.9 around a mirror at (0, 1, 0): spheres and tori,
+ * coloured, on and above the floor. */
+enum { DEMO_MIRROR_RING = 8 };
+extern const demo_prop demo_mirror_ring[DEMO_MIRROR_RING];
+
+/* st at GL's defaults with the mirror scene's two lights on: light 0 white, light 1 a dim
+ * fill (diffuse 0.45) from behind, so a mirror sees the far sides too. */
+void demo_mirror_state_init(adv_classic_state* st);
+
+/* The props (ring, count of them) lit by the two lights of demo_mirror_state_init (directions
+ * fixed in the world) and the checkered floor, seen with view and proj, into the bound
+ * framebuffer; depth test on while drawing, off afterwards. Nothing is cleared. */
+void demo_draw_mirror_scene(adv_classic* c, adv_classic_state* st, const demo_prop_meshes* m,
+                            const demo_prop* ring, size_t count, mat4 view, mat4 proj);
+
 #endif

@@ -10,12 +10,10 @@
 
 #include <advgl/projector.h>
 
+#include "pinhole_ref.h"
+
 #include <math.h>
 #include <string.h>
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 static uint32_t rng = 12345u;
 static double uniform(double lo, double hi)
@@ -24,55 +22,14 @@ static double uniform(double lo, double hi)
     return lo + (hi - lo) * (double)(rng >> 8) / (double)(1u << 24);
 }
 
-typedef struct pinhole {
-    double c[3], right[3], up[3], fwd[3], tx, ty; /* tan of the half angles */
-} pinhole;
-
-static void cross(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void unit(double v[3])
-{
-    double l = sqrt(dot(v, v));
-    for (int k = 0; k < 3; k++)
-        v[k] /= l;
-}
-
+/* The reference of a projector made from float pose values. */
 static pinhole make_pinhole(const float pos[3], const float target[3], const float up[3],
                             double fovy, double aspect)
 {
-    pinhole h;
-    double u[3];
-    for (int k = 0; k < 3; k++) {
-        h.c[k] = pos[k];
-        h.fwd[k] = (double)target[k] - pos[k];
-        u[k] = up[k];
-    }
-    unit(h.fwd);
-    cross(h.fwd, u, h.right);
-    unit(h.right);
-    cross(h.right, h.fwd, h.up);
-    h.ty = tan(fovy * M_PI / 360.0);
-    h.tx = h.ty * aspect;
-    return h;
-}
-
-/* The reference slide point and depth along the axis. */
-static void pinhole_project(const pinhole* h, const double x[3], double* s, double* t, double* q)
-{
-    double d[3] = { x[0] - h->c[0], x[1] - h->c[1], x[2] - h->c[2] };
-    *q = dot(d, h->fwd);
-    *s = 0.5 + 0.5 * dot(d, h->right) / (*q * h->tx);
-    *t = 0.5 + 0.5 * dot(d, h->up) / (*q * h->ty);
+    double e[3], t[3], u[3];
+    for (int k = 0; k < 3; k++)
+        e[k] = pos[k], t[k] = target[k], u[k] = up[k];
+    return pinhole_make(e, t, u, fovy, aspect);
 }
 
 static const float P[3] = { 1.5f, 3.0f, 4.0f }, TARGET[3] = { -0.5f, 0.2f, -1.0f },
@@ -227,10 +184,10 @@ static void test_spot_pattern(void** st)
             double dir[3];
             for (int k = 0; k < 3; k++)
                 dir[k] = h.fwd[k] + (2 * s - 1) * h.tx * h.right[k] + (2 * t - 1) * h.ty * h.up[k];
-            unit(dir);
-            double a = acos(fmin(1.0, dot(dir, h.fwd))) * 180.0 / M_PI;
+            ref_unit(dir);
+            double a = acos(fmin(1.0, ref_dot(dir, h.fwd))) * 180.0 / M_PI;
             double u = fmin(1.0, fmax(0.0, (a - 25.0) / (15.0 - 25.0)));
-            double want = pow(dot(dir, h.fwd), 2.0) * u * u * (3 - 2 * u);
+            double want = pow(ref_dot(dir, h.fwd), 2.0) * u * u * (3 - 2 * u);
             assert_true(fabs(img[j * N + i] - want) < 1e-4);
         }
     }

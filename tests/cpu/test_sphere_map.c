@@ -214,8 +214,20 @@ static void environment(const double d[3], double c[4])
     c[3] = 1.0;
 }
 
-/* The six faces of that environment, F32, each texel the colour at its centre's direction. */
-static void make_faces(adv_image faces[6], uint32_t n)
+/* A busier environment than the linear one (a linear colour survives any bilinear resampling
+ * unchanged): waves of a few cycles around the sphere. */
+static void waves(const double d[3], double c[4])
+{
+    double v[3] = { d[0], d[1], d[2] };
+    normalize3(v);
+    c[0] = 0.5 + 0.4 * sin(3.0 * v[0] + 2.0 * v[1]);
+    c[1] = 0.5 + 0.4 * cos(2.0 * v[1] - 3.0 * v[2]);
+    c[2] = 0.5 + 0.4 * sin(2.5 * v[2] + 1.5 * v[0]);
+    c[3] = 1.0;
+}
+
+/* The six faces of environment env, F32, each texel the colour at its centre's direction. */
+static void make_faces_of(adv_image faces[6], uint32_t n, void (*env)(const double d[3], double c[4]))
 {
     for (int f = 0; f < 6; f++) {
         assert_int_equal(adv_image_init(&faces[f], n, n, 4, ADV_PIXEL_F32, NULL), ADV_OK);
@@ -223,11 +235,16 @@ static void make_faces(adv_image faces[6], uint32_t n)
             for (uint32_t x = 0; x < n; x++) {
                 double p[3], c[4];
                 ref_face_point(p, f, 2.0 * (x + 0.5) / n - 1.0, 2.0 * (y + 0.5) / n - 1.0);
-                environment(p, c);
+                env(p, c);
                 for (uint32_t k = 0; k < 4; k++)
                     adv_image_set(&faces[f], x, y, k, (float)c[k]);
             }
     }
+}
+
+static void make_faces(adv_image faces[6], uint32_t n)
+{
+    make_faces_of(faces, n, environment);
 }
 
 /* Largest difference between the sphere map and the environment seen in its mirrored ball:
@@ -337,18 +354,6 @@ static void test_sphere_map_from_cube_refuses_mismatched_faces(void** st)
 
 /* ---- round trips: cube -> sphere -> cube and sphere -> cube -> sphere ---------------------- */
 
-/* A busier environment than the linear one (a linear colour survives any bilinear resampling
- * unchanged): waves of a few cycles around the sphere. */
-static void waves(const double d[3], double c[4])
-{
-    double v[3] = { d[0], d[1], d[2] };
-    normalize3(v);
-    c[0] = 0.5 + 0.4 * sin(3.0 * v[0] + 2.0 * v[1]);
-    c[1] = 0.5 + 0.4 * cos(2.0 * v[1] - 3.0 * v[2]);
-    c[2] = 0.5 + 0.4 * sin(2.5 * v[2] + 1.5 * v[0]);
-    c[3] = 1.0;
-}
-
 /* The reference sphere-map radius (0 at the centre, 1 at the rim) of eye direction e: the
  * ball's normal is the half vector of e and +z, its xy length the radius. */
 static double disc_radius(const double e[3])
@@ -397,17 +402,7 @@ static void test_cube_sphere_cube_round_trip(void** st)
     (void)st;
     enum { N = 64, MAP = 256 };
     adv_image faces[6], map, back[6];
-    for (int f = 0; f < 6; f++) {
-        assert_int_equal(adv_image_init(&faces[f], N, N, 4, ADV_PIXEL_F32, NULL), ADV_OK);
-        for (uint32_t y = 0; y < N; y++)
-            for (uint32_t x = 0; x < N; x++) {
-                double p[3], c[4];
-                ref_face_point(p, f, 2.0 * (x + 0.5) / N - 1.0, 2.0 * (y + 0.5) / N - 1.0);
-                waves(p, c);
-                for (uint32_t k = 0; k < 4; k++)
-                    adv_image_set(&faces[f], x, y, k, (float)c[k]);
-            }
-    }
+    make_faces_of(faces, N, waves);
     const double yaw = 0.6, pitch = -0.35;
     float view[16], wrong[16];
     ref_view(view, yaw, pitch);

@@ -23,79 +23,22 @@
 #include <advgl/solids.h>
 #include <advgl/texture.h>
 
+#include "pinhole_ref.h"
+
 #include <math.h>
 #include <string.h>
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 enum { W = 200, H = 150, SW = 64, SH = 48 };
 
 /* ---- the reference: pinholes and planes in double ----------------------------------------- */
 
-typedef struct pinhole {
-    double c[3], right[3], up[3], fwd[3], tx, ty;
-} pinhole;
-
-static double dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static void unit(double v[3])
-{
-    double l = sqrt(dot(v, v));
-    for (int k = 0; k < 3; k++)
-        v[k] /= l;
-}
-
-static pinhole make_pinhole(const double eye[3], const double at[3], const double up[3],
-                            double fovy, double aspect)
-{
-    pinhole h;
-    for (int k = 0; k < 3; k++)
-        h.c[k] = eye[k], h.fwd[k] = at[k] - eye[k];
-    unit(h.fwd);
-    cross(h.fwd, up, h.right);
-    unit(h.right);
-    cross(h.right, h.fwd, h.up);
-    h.ty = tan(fovy * M_PI / 360.0);
-    h.tx = h.ty * aspect;
-    return h;
-}
-
-/* The ray through (u, v) of the pinhole's window, each 0 .. 1. */
-static void pinhole_ray(const pinhole* h, double u, double v, double d[3])
-{
-    for (int k = 0; k < 3; k++)
-        d[k] = h->fwd[k] + (2 * u - 1) * h->tx * h->right[k] + (2 * v - 1) * h->ty * h->up[k];
-}
-
-/* (u, v) of point x in the pinhole's window; false behind it. */
-static bool pinhole_project(const pinhole* h, const double x[3], double* u, double* v)
-{
-    double d[3] = { x[0] - h->c[0], x[1] - h->c[1], x[2] - h->c[2] };
-    double z = dot(d, h->fwd);
-    *u = 0.5 + 0.5 * dot(d, h->right) / (z * h->tx);
-    *v = 0.5 + 0.5 * dot(d, h->up) / (z * h->ty);
-    return z > 0.0;
-}
-
 /* t of the ray o + t d meeting plane n.x = w (inf when parallel or behind). */
 static double ray_plane(const double o[3], const double d[3], const double n[3], double w)
 {
-    double den = dot(n, d);
+    double den = ref_dot(n, d);
     if (fabs(den) < 1e-12)
         return INFINITY;
-    double t = (w - dot(n, o)) / den;
+    double t = (w - ref_dot(n, o)) / den;
     return t > 0.0 ? t : INFINITY;
 }
 
@@ -293,8 +236,8 @@ static double landing_error(const adv_image* img, double ref_fovy, int* count)
         { 1, 0.0, { -4, 0, -2 }, { 4, 0, 4 } },  /* the floor's top, y = 0 */
         { 2, -2.0, { -4, 0, 0 }, { 4, 4, 0 } }, /* the wall's front, z = -2 */
     };
-    pinhole cam = make_pinhole(cam_eye, cam_at, (double[3]){ 0, 1, 0 }, CAM_FOVY, (double)W / H);
-    pinhole pr = make_pinhole(pr_pos, pr_at, pr_up, ref_fovy, PR_ASPECT);
+    pinhole cam = pinhole_make(cam_eye, cam_at, (double[3]){ 0, 1, 0 }, CAM_FOVY, (double)W / H);
+    pinhole pr = pinhole_make(pr_pos, pr_at, pr_up, ref_fovy, PR_ASPECT);
     double worst = 0.0;
     *count = 0;
     for (int y = 0; y < H; y++)
@@ -319,7 +262,7 @@ static double landing_error(const adv_image* img, double ref_fovy, int* count)
             assert_true(isfinite(tp));
             double xw[3] = { pr.c[0] + tp * pd[0], pr.c[1] + tp * pd[1], pr.c[2] + tp * pd[2] };
             double u, v;
-            assert_true(pinhole_project(&cam, xw, &u, &v));
+            assert_true(pinhole_project(&cam, xw, &u, &v, NULL));
             double ex = u * W - (x + 0.5), ey = v * H - (y + 0.5);
             worst = fmax(worst, sqrt(ex * ex + ey * ey));
             (*count)++;
@@ -375,8 +318,8 @@ static void test_nothing_behind_the_projector(void** st)
      * projection would land on it at z > 0 */
     const double pos[3] = { 0, 1, 0 }, look[3] = { 0, 0.6, -1 };
     adv_projector p = make_projector(pos, look, (double[3]){ 0, 1, 0 }, 70.0, 1.0);
-    pinhole cam = make_pinhole(eye, at, (double[3]){ 0, 1, 0 }, 60.0, (double)W / H);
-    pinhole pr = make_pinhole(pos, look, (double[3]){ 0, 1, 0 }, 70.0, 1.0);
+    pinhole cam = pinhole_make(eye, at, (double[3]){ 0, 1, 0 }, 60.0, (double)W / H);
+    pinhole pr = pinhole_make(pos, look, (double[3]){ 0, 1, 0 }, 70.0, 1.0);
     adv_image img;
     for (int control = 0; control < 2; control++) {
         render(&img, &s, &v,
@@ -395,7 +338,7 @@ static void test_nothing_behind_the_projector(void** st)
                 if (fabs(xw[0]) > 6 || fabs(xw[2]) > 6)
                     continue;
                 double rel[3] = { xw[0] - pr.c[0], xw[1] - pr.c[1], xw[2] - pr.c[2] };
-                double q = dot(rel, pr.fwd);
+                double q = ref_dot(rel, pr.fwd);
                 float c = px(&img, x, y, 0);
                 if (q < -0.02) { /* behind the projector's plane, a margin for the pixel */
                     behind++;
@@ -434,7 +377,7 @@ static void test_occluder_blocks_the_light(void** st)
     adv_scene_view v = make_view(eye, at, 50.0);
     const double pos[3] = { 0.3, 4.0, 0.2 }, look[3] = { 0, 0, 0 };
     adv_projector p = make_projector(pos, look, (double[3]){ 0, 0, -1 }, 60.0, 1.0);
-    pinhole cam = make_pinhole(eye, at, (double[3]){ 0, 1, 0 }, 50.0, (double)W / H);
+    pinhole cam = pinhole_make(eye, at, (double[3]){ 0, 1, 0 }, 50.0, (double)W / H);
     const double m = 0.05; /* the margin, world units at the occluder (a texel is 0.004) */
     const double grown_lo[3] = { occ_lo[0] - m, occ_lo[1] - m, occ_lo[2] - m },
                  grown_hi[3] = { occ_hi[0] + m, occ_hi[1] + m, occ_hi[2] + m },
@@ -510,7 +453,7 @@ static void test_spotlight(void** st)
     render(&img, &s, &v,
            &(adv_projector_pass){ .projector = &p, .slide = spot.id,
                                   .color = { 0.9f, 0.9f, 0.9f }, .attenuation = { kc, kl, kq } });
-    pinhole cam = make_pinhole(eye, at, (double[3]){ 0, 1, 0 }, 50.0, (double)W / H);
+    pinhole cam = pinhole_make(eye, at, (double[3]){ 0, 1, 0 }, 50.0, (double)W / H);
     double worst = 0.0;
     int n = 0;
     for (int y = 0; y < H; y++)
@@ -520,12 +463,12 @@ static void test_spotlight(void** st)
             double t = ray_plane(cam.c, d, (double[3]){ 0, 1, 0 }, 0.0);
             double xw[3] = { cam.c[0] + t * d[0], 0.0, cam.c[2] + t * d[2] };
             double l[3] = { pos[0] - xw[0], pos[1] - xw[1], pos[2] - xw[2] };
-            double dist = sqrt(dot(l, l));
-            pinhole pr = make_pinhole(pos, look, (double[3]){ 0, 1, 0 }, 70.0, 1.0);
+            double dist = sqrt(ref_dot(l, l));
+            pinhole pr = pinhole_make(pos, look, (double[3]){ 0, 1, 0 }, 70.0, 1.0);
             double rel[3] = { -l[0] / dist, -l[1] / dist, -l[2] / dist };
-            double angle = acos(dot(rel, pr.fwd)) * 180.0 / M_PI;
+            double angle = acos(ref_dot(rel, pr.fwd)) * 180.0 / M_PI;
             double u = fmin(1.0, fmax(0.0, (angle - 30.0) / (22.0 - 30.0)));
-            double spot_v = pow(dot(rel, pr.fwd), 4.0) * u * u * (3 - 2 * u);
+            double spot_v = pow(ref_dot(rel, pr.fwd), 4.0) * u * u * (3 - 2 * u);
             double want = 0.9 * spot_v * (l[1] / dist) / (kc + kl * dist + kq * dist * dist);
             want = fmin(want, 1.0);
             worst = fmax(worst, fabs(px(&img, x, y, 0) - want));
