@@ -37,9 +37,14 @@
  *   spotlight (a gobo).
  *
  * Accuracy (gl.projector): each pixel's projected texel is where the projector's ray through
- * it meets the surface, computed in double by the test, within 0.5 pixel (measured: the
- * test prints its worst); nothing behind the projector is lit; points the occluder hides
- * from the projector are black.
+ * it meets the surface, computed in double by the test, within 0.5 pixel (measured on
+ * llvmpipe: 0.0001 px; a projector 1 degree wider is 2.5 px off); nothing behind the
+ * projector is lit; points the occluder hides from the projector are black.
+ *
+ * Limits: the depth map is a shadow map, with its limits (advgl/shadow_map_gl.h: the bias,
+ * a texel's resolution at the occluders' edges); a projector whose cone is wider than
+ * ADV_SHADOW_MAX_SPOT_CUTOFF gets a cube depth map; the slide is read at level 0 (no
+ * mipmaps: a slide projected small aliases).
  *
  * State contract (the form: advgl/gl.h):
  *   adv_projector_gl_init: Changes, and restores: what adv_shadow_map_init changes (texture
