@@ -1,6 +1,6 @@
 /* envmap: environment mapping (course 5.14). A mirror (a ball or a torus) among coloured
  * spheres and tori over a checkered floor; the environment is captured into a cube map from
- * the mirror's centre and converted into sphere maps, and the mirror is drawn with a
+ * the mirror's centre (once: nothing in it moves) and converted into sphere maps each frame, and the mirror is drawn with a
  * reflection vector per pixel, in four panels:
  *   top left      the cube map: right from every side;
  *   top right     a sphere map made for this view: the same picture (the inset shows the
@@ -37,9 +37,9 @@ static const adv_param params[P_COUNT] = {
     [P_MOVED] = { "moved", "how far (degrees, around the mirror) the eye has moved since the "
                            "bottom panels' sphere map was made",
                   ADV_PARAM_FLOAT, 110.0f, -180.0f, 180.0f, 5.0f, NULL },
-    [P_FACE_SIZE] = { "face_size", "texels per cube face edge", ADV_PARAM_INT, 256, 16, 1024, 16,
+    [P_FACE_SIZE] = { "face_size", "texels per cube face edge", ADV_PARAM_INT, 256, 16, 512, 16,
                       NULL },
-    [P_MAP_SIZE] = { "map_size", "texels across the sphere maps", ADV_PARAM_INT, 256, 16, 1024,
+    [P_MAP_SIZE] = { "map_size", "texels across the sphere maps", ADV_PARAM_INT, 256, 16, 512,
                      16, NULL },
 };
 
@@ -59,6 +59,7 @@ static struct state {
     adv_sphere_map_gl now, old; /* made for this view; for the view `moved` away */
     adv_envmap_gl mirror;
     adv_text text;
+    bool captured; /* the cube holds the environment (it does not move: captured once) */
 } s;
 
 static adv_result fit_maps(const adv_demo_ctx* ctx)
@@ -67,6 +68,7 @@ static adv_result fit_maps(const adv_demo_ctx* ctx)
     adv_result r = ADV_OK;
     if (s.cube.size != face) {
         adv_cube_capture_deinit(&s.cube);
+        s.captured = false;
         r = adv_cube_capture_init(&s.cube,
                                   &(adv_cube_capture_desc){ .size = face, .mipmaps = true });
     }
@@ -200,11 +202,14 @@ static void frame(adv_demo_ctx* ctx)
     adv_result r = fit_maps(ctx);
     mat4 old_view;
     orbit_view(old_view, ctx, -adv_demo_param_float(ctx, P_MOVED));
-    /* the environment from the mirror's centre, and the two sphere maps made from it */
-    if (r == ADV_OK)
+    /* the environment from the mirror's centre (once: it stands still), and the two sphere
+     * maps made from it for the views */
+    if (r == ADV_OK && !s.captured) {
         r = adv_cube_capture_render(
             &s.cube, centre,
             &(adv_cube_render_desc){ .draw = draw_face, .znear = 0.05f, .zfar = ZFAR });
+        s.captured = r == ADV_OK;
+    }
     if (r == ADV_OK)
         r = adv_sphere_map_gl_build(&s.now, s.cube.color_tex, (const float*)ctx->view);
     if (r == ADV_OK)
