@@ -1,0 +1,329 @@
+/* advgl_image mosaicing (course 5.9): the rectangle packer against an independent check of
+ * every pair (no overlap, the gutter between them, inside the bin, aligned), its determinism,
+ * its occupancy against stb_rect_pack's skyline packer on the same random sets, the
+ * smallest-bin search, allocation through the hooks, and errors. */
+#include "advgl_test.h"
+
+#include <advgl/mosaic.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define STB_RECT_PACK_IMPLEMENTATION
+#include <stb/stb_rect_pack.h>
+
+static void setup_log(void)
+{
+    adv_test_log_capture();
+    adv_test_log_clear();
+}
+
+static uint32_t lcg(uint32_t* s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s >> 8;
+}
+
+/* count rectangles with sides in [lo, hi], from seed. */
+static adv_pack_rect* random_rects(size_t count, uint32_t lo, uint32_t hi, uint32_t seed)
+{
+    adv_pack_rect* r = calloc(count, sizeof *r);
+    assert_non_null(r);
+    for (size_t i = 0; i < count; i++) {
+        r[i].w = lo + lcg(&seed) % (hi - lo + 1);
+        r[i].h = lo + lcg(&seed) % (hi - lo + 1);
+        r[i].x = 12345; /* must be overwritten */
+        r[i].packed = true;
+    }
+    return r;
+}
+
+/* The independent check: every packed pair gutter apart along x or y, inside the bin,
+ * aligned; sizes unchanged; unpacked ones at (0, 0). */
+static void assert_valid(const adv_pack_rect* r, const adv_pack_rect* before, size_t n,
+                         const adv_pack_desc* d)
+{
+    uint64_t g = d->gutter, align = d->align ? d->align : 1;
+    for (size_t i = 0; i < n; i++) {
+        assert_int_equal(r[i].w, before[i].w);
+        assert_int_equal(r[i].h, before[i].h);
+        if (!r[i].packed) {
+            assert_int_equal(r[i].x, 0);
+            assert_int_equal(r[i].y, 0);
+            continue;
+        }
+        if (!r[i].w || !r[i].h)
+            continue;
+        assert_true((uint64_t)r[i].x + r[i].w <= d->width);
+        assert_true((uint64_t)r[i].y + r[i].h <= d->height);
+        assert_int_equal(r[i].x % align, 0);
+        assert_int_equal(r[i].y % align, 0);
+        for (size_t j = 0; j < i; j++) {
+            if (!r[j].packed || !r[j].w || !r[j].h)
+                continue;
+            bool apart = (uint64_t)r[i].x + r[i].w + g <= r[j].x ||
+                         (uint64_t)r[j].x + r[j].w + g <= r[i].x ||
+                         (uint64_t)r[i].y + r[i].h + g <= r[j].y ||
+                         (uint64_t)r[j].y + r[j].h + g <= r[i].y;
+            if (!apart)
+                fail_msg("rects %zu (%u,%u %ux%u) and %zu (%u,%u %ux%u) closer than gutter %u", i,
+                         r[i].x, r[i].y, r[i].w, r[i].h, j, r[j].x, r[j].y, r[j].w, r[j].h,
+                         d->gutter);
+        }
+    }
+}
+
+static size_t packed_count(const adv_pack_rect* r, size_t n)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++)
+        c += r[i].packed;
+    return c;
+}
+
+static void test_random_sets_are_valid(void** state)
+{
+    (void)state;
+    const uint32_t gutters[] = { 0, 1, 3 }, aligns[] = { 0, 1, 4 };
+    for (uint32_t seed = 1; seed <= 6; seed++)
+        for (int gi = 0; gi < 3; gi++)
+            for (int ai = 0; ai < 3; ai++) {
+                size_t n = 150;
+                adv_pack_rect* r = random_rects(n, 1, 40, seed * 977u);
+                adv_pack_rect* before = malloc(n * sizeof *before);
+                memcpy(before, r, n * sizeof *r);
+                /* 150 rects of mean area ~440 = 66000 texels: 256 x 256 is about full. */
+                adv_pack_desc d = { .width = 256, .height = 200 + 20 * seed,
+                                    .gutter = gutters[gi], .align = aligns[ai] };
+                adv_result res = adv_pack_rects(r, n, &d);
+                size_t c = packed_count(r, n);
+                assert_int_equal(res, c == n ? ADV_OK : ADV_ERR_LIMIT);
+                assert_true(adv_pack_occupancy(r, n, d.width, d.height) > 0.5);
+                assert_valid(r, before, n, &d);
+                free(r);
+                free(before);
+            }
+    assert_int_equal(adv_test_log_error_count(), 0);
+}
+
+static void test_deterministic(void** state)
+{
+    (void)state;
+    size_t n = 200;
+    adv_pack_rect* a = random_rects(n, 2, 30, 7);
+    adv_pack_rect* b = random_rects(n, 2, 30, 7);
+    adv_pack_desc d = { .width = 240, .height = 240, .gutter = 2 };
+    adv_pack_rects(a, n, &d);
+    adv_pack_rects(b, n, &d);
+    assert_memory_equal(a, b, n * sizeof *a);
+    /* Packing the result again gives the same (x, y are overwritten, not read). */
+    adv_pack_rects(b, n, &d);
+    assert_memory_equal(a, b, n * sizeof *a);
+    free(a);
+    free(b);
+
+    /* A small case worked by hand: sorted 4x4, 4x2, 2x2, 2x2 (index order for ties) in
+     * a 6x4 bin: 4x4 at (0,0) leaves free boxes (4,0 2x4); the 4x2 fits nowhere; 2x2 at
+     * (4,0), the next 2x2 at (4,2). */
+    adv_pack_rect s[4] = { { .w = 2, .h = 2 }, { .w = 4, .h = 2 }, { .w = 4, .h = 4 },
+                           { .w = 2, .h = 2 } };
+    assert_int_equal(adv_pack_rects(s, 4, &(adv_pack_desc){ .width = 6, .height = 4 }),
+                     ADV_ERR_LIMIT);
+    assert_true(s[2].packed && s[2].x == 0 && s[2].y == 0);
+    assert_false(s[1].packed);
+    assert_true(s[0].packed && s[0].x == 4 && s[0].y == 0);
+    assert_true(s[3].packed && s[3].x == 4 && s[3].y == 2);
+}
+
+static void test_exact_tiling(void** state)
+{
+    (void)state;
+    /* 16 squares of 8 tile a 32 x 32 bin exactly; with gutter 2, 10-texel pitch: 3 x 3 of
+     * them fit a 28 x 28 bin (8 + 2 + 8 + 2 + 8), the others not. */
+    adv_pack_rect r[16];
+    for (int i = 0; i < 16; i++)
+        r[i] = (adv_pack_rect){ .w = 8, .h = 8 };
+    adv_pack_desc d = { .width = 32, .height = 32 };
+    assert_int_equal(adv_pack_rects(r, 16, &d), ADV_OK);
+    assert_valid(r, r, 16, &d);
+    assert_true(adv_pack_occupancy(r, 16, 32, 32) == 1.0);
+    d = (adv_pack_desc){ .width = 28, .height = 28, .gutter = 2 };
+    assert_int_equal(adv_pack_rects(r, 16, &d), ADV_ERR_LIMIT);
+    assert_int_equal(packed_count(r, 16), 9);
+    assert_valid(r, r, 16, &d);
+    d.width = 27;
+    assert_int_equal(adv_pack_rects(r, 16, &d), ADV_ERR_LIMIT);
+    assert_int_equal(packed_count(r, 16), 6);
+}
+
+/* stb_rect_pack on the same set, the gutter emulated the same way (rect and bin grown). */
+static double stb_occupancy(const adv_pack_rect* in, size_t n, const adv_pack_desc* d)
+{
+    stbrp_rect* r = calloc(n, sizeof *r);
+    stbrp_node* nodes = calloc(d->width + d->gutter, sizeof *nodes);
+    assert_true(r && nodes);
+    for (size_t i = 0; i < n; i++) {
+        r[i].id = (int)i;
+        r[i].w = (int)(in[i].w + d->gutter);
+        r[i].h = (int)(in[i].h + d->gutter);
+    }
+    stbrp_context c;
+    stbrp_init_target(&c, (int)(d->width + d->gutter), (int)(d->height + d->gutter), nodes,
+                      (int)(d->width + d->gutter));
+    stbrp_pack_rects(&c, r, (int)n);
+    double area = 0;
+    for (size_t i = 0; i < n; i++)
+        if (r[i].was_packed)
+            area += (double)in[i].w * in[i].h;
+    free(r);
+    free(nodes);
+    return area / ((double)d->width * d->height);
+}
+
+static void test_occupancy_at_least_stb(void** state)
+{
+    (void)state;
+    struct {
+        uint32_t lo, hi, gutter;
+        size_t n;
+    } sets[] = { { 4, 64, 0, 400 }, { 8, 32, 2, 700 }, { 1, 100, 1, 300 }, { 16, 17, 0, 1100 } };
+    for (size_t k = 0; k < sizeof sets / sizeof sets[0]; k++)
+        for (uint32_t seed = 1; seed <= 5; seed++) {
+            size_t n = sets[k].n;
+            adv_pack_rect* r = random_rects(n, sets[k].lo, sets[k].hi, seed * 31u + (uint32_t)k);
+            adv_pack_desc d = { .width = 512, .height = 512, .gutter = sets[k].gutter };
+            adv_pack_rects(r, n, &d);
+            double ours = adv_pack_occupancy(r, n, d.width, d.height);
+            double stb = stb_occupancy(r, n, &d);
+            print_message("sides %u..%u gutter %u seed %u: occupancy %.4f, stb_rect_pack %.4f\n",
+                          sets[k].lo, sets[k].hi, sets[k].gutter, seed, ours, stb);
+            assert_true(ours >= stb);
+            free(r);
+        }
+}
+
+static void test_fit_finds_the_smallest_bin(void** state)
+{
+    (void)state;
+    for (uint32_t seed = 1; seed <= 4; seed++) {
+        size_t n = 60;
+        adv_pack_rect* r = random_rects(n, 3, 50, seed);
+        adv_pack_desc d = { .gutter = 1, .align = 2 };
+        uint32_t w = 0, h = 0;
+        assert_int_equal(adv_pack_rects_fit(r, n, &d, 0, 0, &w, &h), ADV_OK);
+        assert_int_equal(w & (w - 1), 0);
+        assert_int_equal(h & (h - 1), 0);
+        assert_true(w == h || w == 2 * h);
+        d.width = w;
+        d.height = h;
+        assert_valid(r, r, n, &d);
+        /* the previous bin of the sequence does not hold them */
+        adv_pack_desc smaller = d;
+        if (w == h)
+            smaller.width = w / 2;
+        else
+            smaller.height = h / 2;
+        assert_int_equal(adv_pack_rects(r, n, &smaller), ADV_ERR_LIMIT);
+        free(r);
+    }
+    /* Too large for the maximum: ADV_ERR_LIMIT, the largest bin's packing left. */
+    adv_pack_rect big[3] = { { .w = 60, .h = 60 }, { .w = 60, .h = 60 }, { .w = 10, .h = 10 } };
+    uint32_t w = 0, h = 0;
+    assert_int_equal(adv_pack_rects_fit(big, 3, &(adv_pack_desc){ 0 }, 64, 100, &w, &h),
+                     ADV_ERR_LIMIT);
+    assert_int_equal(w, 64);
+    assert_int_equal(h, 100);
+    assert_int_equal(packed_count(big, 3), 2);
+    /* empty set: the 1 x 1 bin */
+    assert_int_equal(adv_pack_rects_fit(NULL, 0, &(adv_pack_desc){ 0 }, 0, 0, &w, &h), ADV_OK);
+    assert_true(w == 1 && h == 1);
+}
+
+static void test_edge_cases(void** state)
+{
+    (void)state;
+    adv_pack_rect r[4] = { { .w = 0, .h = 5 }, { .w = 9, .h = 3 }, { .w = 3, .h = 0 },
+                           { .w = 8, .h = 8 } };
+    adv_pack_desc d = { .width = 8, .height = 8 };
+    /* the 9-wide one cannot fit; zero-area ones pack at the origin */
+    assert_int_equal(adv_pack_rects(r, 4, &d), ADV_ERR_LIMIT);
+    assert_true(r[0].packed && r[2].packed && r[3].packed && !r[1].packed);
+    assert_true(r[0].x == 0 && r[0].y == 0 && r[3].x == 0 && r[3].y == 0);
+    assert_int_equal(adv_pack_rects(NULL, 0, &d), ADV_OK);
+    assert_true(adv_pack_occupancy(r, 4, 8, 8) == 1.0);
+    assert_true(adv_pack_occupancy(r, 4, 0, 8) == 0.0);
+}
+
+static void test_errors(void** state)
+{
+    (void)state;
+    setup_log();
+    adv_pack_rect r[2] = { { .w = 3, .h = 3, .packed = true }, { .w = 2, .h = 2 } };
+    adv_test_expect_invalid(adv_pack_rects(r, 2, &(adv_pack_desc){ .height = 4 }), "desc.width");
+    adv_test_expect_invalid(adv_pack_rects(r, 2, &(adv_pack_desc){ .width = 4 }), "desc.height");
+    adv_test_expect_invalid(
+        adv_pack_rects(r, 2, &(adv_pack_desc){ .width = 4, .height = 4, .align = 3 }),
+        "desc.align");
+    adv_test_expect_invalid(adv_pack_rects(r, 2,
+                                           &(adv_pack_desc){ .width = 4, .height = 4,
+                                                             .gutter = ADV_PACK_MAX_SIZE + 1 }),
+                            "desc.gutter");
+    r[1].w = ADV_PACK_MAX_SIZE + 1;
+    adv_test_expect_invalid(adv_pack_rects(r, 2, &(adv_pack_desc){ .width = 4, .height = 4 }),
+                            "rects[1]");
+    uint32_t w, h;
+    adv_test_expect_invalid(
+        adv_pack_rects_fit(r, 2, &(adv_pack_desc){ 0 }, 0, 0, &w, &h), "rects[1]");
+    assert_true(r[0].packed); /* a refused call touches nothing */
+}
+
+static void test_allocation(void** state)
+{
+    (void)state;
+    setup_log();
+    size_t n = 300;
+    adv_pack_rect* r = random_rects(n, 2, 20, 3);
+    adv_test_counting cnt = { 0 };
+    adv_allocator ca = adv_test_counting_allocator(&cnt);
+    adv_pack_desc d = { .width = 200, .height = 200, .allocator = &ca };
+    adv_pack_rects(r, n, &d);
+    assert_true(cnt.allocs > 0);
+    assert_int_equal(cnt.allocs, cnt.frees);
+    /* Every allocation failing in turn: ADV_ERR_OUT_OF_MEMORY, nothing packed, nothing
+     * leaked; enough budget: the same packing as malloc's. */
+    adv_pack_rect* ref = random_rects(n, 2, 20, 3);
+    adv_pack_rects(ref, n, &(adv_pack_desc){ .width = 200, .height = 200 });
+    for (int budget = 0;; budget++) {
+        adv_test_failing f = { .budget = budget };
+        adv_allocator fa = adv_test_failing_allocator(&f);
+        d.allocator = &fa;
+        adv_result res = adv_pack_rects(r, n, &d);
+        assert_int_equal(f.live, 0);
+        if (res != ADV_ERR_OUT_OF_MEMORY) {
+            assert_memory_equal(r, ref, n * sizeof *r);
+            break;
+        }
+        assert_int_equal(packed_count(r, n), 0);
+        assert_true(adv_test_log_contains("out of memory"));
+        adv_test_log_clear();
+        assert_true(budget < 40);
+    }
+    free(r);
+    free(ref);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_random_sets_are_valid),
+        cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_exact_tiling),
+        cmocka_unit_test(test_occupancy_at_least_stb),
+        cmocka_unit_test(test_fit_finds_the_smallest_bin),
+        cmocka_unit_test(test_edge_cases),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_allocation),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
