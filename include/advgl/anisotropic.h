@@ -42,6 +42,11 @@
  * texels begin one texel further in. The atlas is (sum of (w_i + 2)) x (sum of (h_j + 2))
  * texels (256 x 256 gives 529 x 529, 4.3 times the texels of the input; a mipmap chain is
  * 1.33 times). Rows are in adv_image order (row 0 is t = 0 once uploaded with glTexImage).
+ * The gutters are the texture mosaic's borders (advgl/mosaic.h, adv_mosaic_fill_border, one
+ * texel wide). The layout is not the mosaic's packer: the grid's cells tile the atlas
+ * exactly (their areas sum to its area), so no packing is smaller; the packer, given the
+ * grid's size, fits them too (cpu.mosaic), but only in a layout that must be stored, where
+ * the grid's rectangles are the closed form above.
  *
  * Choosing the image (adv_aniso_choose). With the texture-coordinate derivatives per pixel
  * ds/dx, ds/dy, dt/dx, dt/dy (texture coordinates, 1 = the whole texture), a pixel covers

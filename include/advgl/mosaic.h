@@ -1,10 +1,43 @@
 /*
  * advgl/mosaic.h -- texture mosaicing (course section 5.9): many small images packed into one
  * texture, each drawn through its own texture matrix, with gutters so that filtering and
- * mipmapping do not mix neighbours. This part is the rectangle packer the mosaic (and the
- * glyph atlas of 5.8 text) is built on.
+ * mipmapping do not mix neighbours. The rectangle packer below is what the mosaic (and the
+ * glyph atlas of 5.8 text) is built on. The GL half is advgl/mosaic_gl.h.
  *
  * Layer: advgl_image (core, libm; no GL).
+ *
+ * ---- the mosaic (adv_mosaic_build) ---------------------------------------------------------
+ * The technique (course notes, section 5.9 "Texture Mosaicing"): changing textures between
+ * small objects costs a bind each time, and small textures waste memory to alignment; put
+ * many images in one texture and let each object's texture matrix select its image. Two
+ * things then go wrong at the images' edges, and the mosaic prevents both:
+ *   - GL_LINEAR reads one texel beyond an image's edge, which is now its neighbour's.
+ *   - A mipmap level k texel averages a 2^k x 2^k block of level 0, which straddles two
+ *     images unless the images' positions and sizes are multiples of 2^k; and bilinear
+ *     lookups at level k read a level-k texel beyond the edge, 2^k texels of level 0.
+ * So with L levels kept apart (levels 0 .. L - 1):
+ *   1. Each image gets a border of b >= 2^(L-1) texels on every side, holding what its
+ *      wrap mode reads there (CLAMP: its edge texels repeated; REPEAT: the opposite edge,
+ *      modulo its size; corners from both axes), adv_mosaic_fill_border.
+ *   2. The cells (w + 2b) x (h + 2b) are packed (adv_pack_rects_fit, no gutter: the borders
+ *      are the gutter) with x and y aligned to 2^(L-1), into the smallest power-of-two atlas.
+ *   3. Level k of the atlas (k < L) is made image by image: the image's own level k
+ *      (adv_mip_generate with desc's filter and the image's wrap mode) at (x >> k, y >> k),
+ *      framed by b >> k texels of its border, so level k of the atlas holds, around each
+ *      image, exactly what level k of that image alone with its wrap mode holds and reads.
+ *      Texels outside every cell are 0.
+ *   4. Draw with GL_TEXTURE_MAX_LEVEL = L - 1 (advgl/mosaic_gl.h), so GL never reads a level
+ *      that was not made this way.
+ * Level k is exact for an image only when 2^k divides its width and height too (so its
+ * level k has w / 2^k texels and the texture matrix maps it exactly): adv_mosaic_safe_levels
+ * is the number of levels exact for one placement; the mosaic keeps the least over its
+ * images (m->chain.level_count, logged at INFO when below desc->levels). Then any draw
+ * through the atlas samples what the image alone samples, for texture coordinates in [0, 1]
+ * (a REPEAT image's coordinates may go up to b >> (L-1) - 1/2 texels of level L - 1 beyond).
+ * One level more, made by filtering the atlas itself (glGenerateMipmap's way), averages the
+ * border with what lies beyond it and bleeds (gl.mosaic shows both).
+ * Cost: one mipmap chain per image and a copy per level; the atlas's levels 0 .. L - 1
+ * (at most 4/3 of level 0). The border costs area: a w x w image takes (w + 2b)^2.
  *
  * ---- the rectangle packer (adv_pack_rects) ------------------------------------------------
  * Rectangles of given sizes are placed without rotation into one bin of desc->width x
@@ -45,7 +78,7 @@
 #ifndef ADVGL_MOSAIC_H
 #define ADVGL_MOSAIC_H
 
-#include <advgl/core.h>
+#include <advgl/mipmap.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -89,6 +122,69 @@ adv_result adv_pack_rects_fit(adv_pack_rect* rects, size_t count, const adv_pack
 /* The packed rectangles' area over the area of a bin_width x bin_height bin (0..1). */
 double adv_pack_occupancy(const adv_pack_rect* rects, size_t count, uint32_t bin_width,
                           uint32_t bin_height);
+
+/* ---- the mosaic ------------------------------------------------------------------------- */
+
+typedef struct adv_mosaic_image {
+    const adv_image* image; /* >= 1 x 1; every image of one channel count and pixel type */
+    adv_mip_wrap wrap;      /* what its border holds: REPEAT (default) or CLAMP */
+} adv_mosaic_image;
+
+typedef struct adv_mosaic_desc {
+    uint32_t levels;   /* mip levels kept apart, level 0 .. levels - 1; 0 (default): 1, no
+                          mipmaps (GL_LINEAR); at most ADV_MOSAIC_MAX_LEVELS */
+    uint32_t border;   /* texels around each image; 0 (default): 2^(levels - 1), the least
+                          that keeps them apart; fewer keeps fewer levels apart */
+    uint32_t max_width, max_height; /* the largest atlas; 0 (default): 4096 each */
+    adv_mip_filter filter;          /* of the images' levels; default BOX */
+    bool srgb;                      /* filter in linear light (adv_mip_desc.srgb); default off */
+    float cubic_b, cubic_c;         /* CUBIC's B and C as adv_mip_desc's */
+    const adv_allocator* allocator; /* the atlas, the rects and scratch; NULL: malloc */
+} adv_mosaic_desc;
+
+#define ADV_MOSAIC_MAX_LEVELS 16u
+
+/* Where one image is: its texels in level 0 of the atlas (border excluded). */
+typedef struct adv_mosaic_rect {
+    uint32_t x, y, width, height;
+    adv_mip_wrap wrap;
+} adv_mosaic_rect;
+
+/* A built mosaic. adv_mosaic_deinit frees it (safe on a zeroed struct). */
+typedef struct adv_mosaic {
+    adv_mip_chain chain;     /* levels[k] = atlas level k, k < chain.level_count (the levels
+                                kept apart, >= 1); the images' channels and type */
+    uint32_t width, height;  /* level 0: powers of two */
+    uint32_t border;         /* texels around each image in level 0 */
+    bool srgb;               /* desc.srgb: the texels are sRGB-encoded */
+    size_t count;
+    adv_mosaic_rect* rects;  /* count, in the order of the images given */
+    const adv_allocator* allocator;
+} adv_mosaic;
+
+/* Build the mosaic of images[0 .. count) (count >= 1) into *m (initialised here). Errors
+ * (logged, naming images[i] or the desc field): ADV_ERR_INVALID_ARGUMENT for images that
+ * differ in channels or type, a wrap or filter out of range, levels over
+ * ADV_MOSAIC_MAX_LEVELS; ADV_ERR_LIMIT when the cells do not fit max_width x max_height;
+ * ADV_ERR_OUT_OF_MEMORY; those of adv_mip_generate. On failure *m is zeroed. */
+adv_result adv_mosaic_build(adv_mosaic* m, const adv_mosaic_image* images, size_t count,
+                            const adv_mosaic_desc* desc);
+void adv_mosaic_deinit(adv_mosaic* m);
+
+/* How many levels (0, 1, ...) an image placed at (x, y) with w x h texels and a border of
+ * border texels keeps apart: the levels k with 2^k <= border and 2^k dividing x, y, w and
+ * h. 0 for border 0 (even GL_LINEAR at level 0 reads the neighbour). */
+uint32_t adv_mosaic_safe_levels(uint32_t border, uint32_t x, uint32_t y, uint32_t w, uint32_t h);
+
+/* The texture matrix (column-major, as glLoadMatrixf) mapping texture coordinates (u, v) in
+ * [0, 1]^2 of image index to its rectangle of the atlas: s = (x + u w) / width, t = (y + v h)
+ * / height: a scale and a bias. index < m->count (ADV_ASSERT). */
+void adv_mosaic_texture_matrix(float matrix[16], const adv_mosaic* m, size_t index);
+
+/* Fill the frame of `border` texels around the w x h rectangle at (x, y) of img with what
+ * wrap reads outside it (step 1). The frame must lie inside img (ADV_ASSERT). */
+void adv_mosaic_fill_border(adv_image* img, uint32_t x, uint32_t y, uint32_t w, uint32_t h,
+                            uint32_t border, adv_mip_wrap wrap);
 
 #ifdef __cplusplus
 }

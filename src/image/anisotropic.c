@@ -3,6 +3,7 @@
  * advgl/mipmap.h's: each axis is filtered as a one-texel-thick image (a row, then a column)
  * whose other axis is a copy, so the set needs nothing from mipmap.c beyond its public API. */
 #include <advgl/anisotropic.h>
+#include <advgl/mosaic.h>
 
 #include <math.h>
 #include <string.h>
@@ -84,7 +85,6 @@ static adv_image column_view(const adv_image* img, uint32_t x)
     return v;
 }
 
-static void fill_gutter(adv_image* atlas, adv_ripmap_rect r, adv_mip_wrap wrap);
 
 /* rows[i] (initialised here, F32) for every i < count = src (F32) reduced along s to image
  * i's width: one 1-D mipmap chain per row gives every reduction of that row at once. */
@@ -130,40 +130,12 @@ static adv_result store_columns(adv_ripmap* rm, const adv_image* src, uint32_t i
         }
         adv_mip_chain_deinit(&chain);
     }
-    for (uint32_t j = 0; j < rm->count_t; j++)
-        fill_gutter(&rm->atlas, adv_ripmap_rect_of(rm->width, rm->height, i, j), d->wrap);
+    /* the one-texel gutter: what the wrap mode reads there (the mosaic's border) */
+    for (uint32_t j = 0; j < rm->count_t; j++) {
+        adv_ripmap_rect rc = adv_ripmap_rect_of(rm->width, rm->height, i, j);
+        adv_mosaic_fill_border(&rm->atlas, rc.x, rc.y, rc.width, rc.height, 1, d->wrap);
+    }
     return ADV_OK;
-}
-
-/* Which texel of an axis of n texels the gutter at -1 (low) or n (high) repeats. */
-static uint32_t gutter_source(uint32_t n, bool high, adv_mip_wrap wrap)
-{
-    if (wrap == ADV_MIP_WRAP_CLAMP)
-        return high ? n - 1 : 0;
-    return high ? 0 : n - 1;
-}
-
-static void copy_texel(adv_image* img, uint32_t dx, uint32_t dy, uint32_t sx, uint32_t sy)
-{
-    size_t px = img->channels * adv_pixel_type_size(img->type);
-    memcpy(adv_image_row_u8(img, dy) + dx * px, adv_image_row_u8(img, sy) + sx * px, px);
-}
-
-/* Fill the one-texel frame around rect with what the wrap mode reads there. */
-static void fill_gutter(adv_image* atlas, adv_ripmap_rect r, adv_mip_wrap wrap)
-{
-    uint32_t left = r.x + gutter_source(r.width, false, wrap);
-    uint32_t right = r.x + gutter_source(r.width, true, wrap);
-    for (uint32_t y = r.y; y < r.y + r.height; y++) {
-        copy_texel(atlas, r.x - 1, y, left, y);
-        copy_texel(atlas, r.x + r.width, y, right, y);
-    }
-    uint32_t bottom = r.y + gutter_source(r.height, false, wrap);
-    uint32_t top = r.y + gutter_source(r.height, true, wrap);
-    for (uint32_t x = r.x - 1; x <= r.x + r.width; x++) {
-        copy_texel(atlas, x, r.y - 1, x, bottom);
-        copy_texel(atlas, x, r.y + r.height, x, top);
-    }
 }
 
 /* src as F32 (values v / 255 for U8), from the desc's allocator. */

@@ -4,7 +4,9 @@
  * smallest-bin search, allocation through the hooks, and errors. */
 #include "advgl_test.h"
 
+#include <advgl/anisotropic.h>
 #include <advgl/mosaic.h>
+#include <advgl/mipmap.h>
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -313,6 +315,252 @@ static void test_allocation(void** state)
     free(ref);
 }
 
+/* ---- the mosaic ------------------------------------------------------------------------ */
+
+static adv_image random_image(uint32_t w, uint32_t h, uint32_t channels, uint32_t seed)
+{
+    adv_image img;
+    assert_int_equal(adv_image_init(&img, w, h, channels, ADV_PIXEL_U8, NULL), ADV_OK);
+    for (uint32_t y = 0; y < h; y++)
+        for (uint32_t x = 0; x < w * channels; x++)
+            adv_image_row_u8(&img, y)[x] = (uint8_t)(lcg(&seed) >> 16);
+    return img;
+}
+
+/* The reference's wrap: what GL_REPEAT / GL_CLAMP_TO_EDGE read at index i of n. */
+static uint32_t ref_wrap(long i, uint32_t n, adv_mip_wrap wrap)
+{
+    if (wrap == ADV_MIP_WRAP_CLAMP)
+        return i < 0 ? 0 : i >= (long)n ? n - 1 : (uint32_t)i;
+    return (uint32_t)(((i % (long)n) + n) % n);
+}
+
+static void test_safe_levels(void** state)
+{
+    (void)state;
+    assert_int_equal(adv_mosaic_safe_levels(0, 0, 0, 16, 16), 0);
+    assert_int_equal(adv_mosaic_safe_levels(1, 0, 0, 16, 16), 1);
+    assert_int_equal(adv_mosaic_safe_levels(8, 8, 8, 16, 16), 4);
+    assert_int_equal(adv_mosaic_safe_levels(15, 8, 8, 16, 16), 4); /* 16 > 15 */
+    assert_int_equal(adv_mosaic_safe_levels(16, 16, 16, 16, 16), 5);
+    assert_int_equal(adv_mosaic_safe_levels(8, 8, 8, 16, 12), 3);  /* 12 = 4 * 3 */
+    assert_int_equal(adv_mosaic_safe_levels(8, 4, 8, 16, 16), 3);  /* x = 4 */
+    assert_int_equal(adv_mosaic_safe_levels(8, 8, 8, 17, 16), 1);  /* odd width */
+}
+
+/* Build a mosaic of images of assorted sizes and wraps; check the layout, every kept level
+ * around every image against the image's own level extended by the reference's wrap, the
+ * texture matrices, and that texels outside all cells are 0. */
+static void test_mosaic_levels(void** state)
+{
+    (void)state;
+    setup_log();
+    enum { N = 13 };
+    const uint32_t sizes[N][2] = { { 32, 32 }, { 16, 16 }, { 64, 16 }, { 8, 8 },  { 24, 40 },
+                                   { 16, 48 }, { 32, 8 },  { 8, 64 },  { 40, 40 }, { 16, 24 },
+                                   { 8, 16 },  { 56, 8 },  { 48, 32 } };
+    adv_image imgs[N];
+    adv_mosaic_image in[N];
+    for (int i = 0; i < N; i++) {
+        imgs[i] = random_image(sizes[i][0], sizes[i][1], 4, 100u + (uint32_t)i);
+        in[i] = (adv_mosaic_image){ &imgs[i], i % 3 ? ADV_MIP_WRAP_CLAMP : ADV_MIP_WRAP_REPEAT };
+    }
+    adv_mosaic m;
+    assert_int_equal(adv_mosaic_build(&m, in, N, &(adv_mosaic_desc){ .levels = 4 }), ADV_OK);
+    assert_int_equal(m.chain.level_count, 4);
+    assert_int_equal(m.border, 8);
+    assert_int_equal(m.width & (m.width - 1), 0);
+    assert_int_equal(m.height & (m.height - 1), 0);
+    print_message("mosaic of %d images: %u x %u atlas, border %u\n", N, m.width, m.height,
+                  m.border);
+    /* the cells (image + border) apart, aligned, inside */
+    for (int i = 0; i < N; i++) {
+        const adv_mosaic_rect* a = &m.rects[i];
+        assert_int_equal(a->width, sizes[i][0]);
+        assert_int_equal(a->height, sizes[i][1]);
+        assert_int_equal(adv_mosaic_safe_levels(m.border, a->x, a->y, a->width, a->height), 4);
+        assert_true(a->x >= m.border && a->x + a->width + m.border <= m.width);
+        assert_true(a->y >= m.border && a->y + a->height + m.border <= m.height);
+        for (int j = 0; j < i; j++) {
+            const adv_mosaic_rect* b = &m.rects[j];
+            bool apart = a->x + a->width + 2 * m.border <= b->x ||
+                         b->x + b->width + 2 * m.border <= a->x ||
+                         a->y + a->height + 2 * m.border <= b->y ||
+                         b->y + b->height + 2 * m.border <= a->y;
+            assert_true(apart);
+        }
+    }
+    for (uint32_t k = 0; k < 4; k++) {
+        const adv_image* lv = &m.chain.levels[k];
+        assert_int_equal(lv->width, m.width >> k);
+        /* covered[] marks every texel inside some cell */
+        uint8_t* covered = calloc((size_t)lv->width * lv->height, 1);
+        for (int i = 0; i < N; i++) {
+            const adv_mosaic_rect* a = &m.rects[i];
+            adv_image own;
+            assert_int_equal(adv_mip_level(&own, &imgs[i], k,
+                                           &(adv_mip_desc){ .wrap = a->wrap }),
+                             ADV_OK);
+            long b = m.border >> k, x0 = a->x >> k, y0 = a->y >> k;
+            for (long j = -b; j < (long)own.height + b; j++)
+                for (long q = -b; q < (long)own.width + b; q++) {
+                    const uint8_t* got = adv_image_row_u8(lv, (uint32_t)(y0 + j)) + 4 * (x0 + q);
+                    const uint8_t* want =
+                        adv_image_row_u8(&own, ref_wrap(j, own.height, a->wrap)) +
+                        4 * ref_wrap(q, own.width, a->wrap);
+                    if (memcmp(got, want, 4))
+                        fail_msg("level %u image %d texel (%ld, %ld) differs", k, i, q, j);
+                    covered[(size_t)(y0 + j) * lv->width + (size_t)(x0 + q)] = 1;
+                }
+            adv_image_deinit(&own);
+        }
+        for (uint32_t y = 0; y < lv->height; y++)
+            for (uint32_t x = 0; x < lv->width; x++)
+                if (!covered[(size_t)y * lv->width + x])
+                    assert_int_equal(adv_image_row_u8(lv, y)[4 * x + 3], 0);
+        free(covered);
+    }
+    /* texture matrices: (0, 0) and (1, 1) to the rectangle's corners */
+    for (int i = 0; i < N; i++) {
+        float t[16];
+        adv_mosaic_texture_matrix(t, &m, (size_t)i);
+        const adv_mosaic_rect* a = &m.rects[i];
+        assert_float_equal(t[12], (double)a->x / m.width, 1e-7);
+        assert_float_equal(t[13], (double)a->y / m.height, 1e-7);
+        assert_float_equal(t[0] + t[12], (double)(a->x + a->width) / m.width, 1e-7);
+        assert_float_equal(t[5] + t[13], (double)(a->y + a->height) / m.height, 1e-7);
+        assert_true(t[1] == 0 && t[4] == 0 && t[10] == 1 && t[15] == 1);
+    }
+    adv_mosaic_deinit(&m);
+    adv_mosaic_deinit(&m); /* safe twice */
+    for (int i = 0; i < N; i++)
+        adv_image_deinit(&imgs[i]);
+    assert_int_equal(adv_test_log_error_count(), 0);
+}
+
+static void test_mosaic_keeps_fewer_levels(void** state)
+{
+    (void)state;
+    setup_log();
+    adv_image a = random_image(16, 16, 3, 1), b = random_image(16, 12, 3, 2);
+    adv_mosaic_image in[2] = { { &a, ADV_MIP_WRAP_CLAMP }, { &b, ADV_MIP_WRAP_REPEAT } };
+    adv_mosaic m;
+    /* 12 = 4 * 3: levels 0..2 only (said at INFO) */
+    adv_log_level was = adv_log_get_level();
+    adv_log_set_level(ADV_LOG_INFO);
+    assert_int_equal(adv_mosaic_build(&m, in, 2, &(adv_mosaic_desc){ .levels = 5 }), ADV_OK);
+    assert_int_equal(m.chain.level_count, 3);
+    assert_true(adv_test_log_contains("images[1] (16 x 12) keeps 3 levels"));
+    adv_log_set_level(was);
+    adv_mosaic_deinit(&m);
+    /* border 2 keeps two levels; default levels (1): border 1 */
+    assert_int_equal(
+        adv_mosaic_build(&m, in, 2, &(adv_mosaic_desc){ .levels = 4, .border = 2 }), ADV_OK);
+    assert_int_equal(m.chain.level_count, 2);
+    adv_mosaic_deinit(&m);
+    assert_int_equal(adv_mosaic_build(&m, in, 2, NULL), ADV_OK);
+    assert_int_equal(m.chain.level_count, 1);
+    assert_int_equal(m.border, 1);
+    assert_int_equal(m.width * m.height >= 18 * 18 + 18 * 14, 1);
+    adv_mosaic_deinit(&m);
+    adv_image_deinit(&a);
+    adv_image_deinit(&b);
+}
+
+static void test_mosaic_errors(void** state)
+{
+    (void)state;
+    setup_log();
+    adv_image a = random_image(8, 8, 4, 1), b = random_image(8, 8, 3, 2);
+    adv_mosaic_image in[2] = { { &a, 0 }, { &b, 0 } };
+    adv_mosaic m;
+    adv_test_expect_invalid(adv_mosaic_build(&m, in, 2, NULL), "images[1] has 3 channels");
+    assert_null(m.rects);
+    adv_test_expect_invalid(adv_mosaic_build(&m, in, 1, &(adv_mosaic_desc){ .levels = 17 }),
+                            "desc.levels");
+    adv_test_expect_invalid(
+        adv_mosaic_build(&m, in, 1, &(adv_mosaic_desc){ .filter = (adv_mip_filter)9 }),
+        "desc.filter");
+    in[0].wrap = (adv_mip_wrap)7;
+    adv_test_expect_invalid(adv_mosaic_build(&m, in, 1, NULL), "images[0].wrap");
+    in[0].wrap = ADV_MIP_WRAP_CLAMP;
+    adv_test_expect_invalid(adv_mosaic_build(&m, in, 0, NULL), "no images");
+    /* too large for the maximum atlas */
+    assert_int_equal(adv_mosaic_build(&m, in, 1,
+                                      &(adv_mosaic_desc){ .max_width = 8, .max_height = 8 }),
+                     ADV_ERR_LIMIT);
+    assert_true(adv_test_log_contains("do not fit"));
+    assert_null(m.rects);
+    /* every allocation failing in turn */
+    for (int budget = 0;; budget++) {
+        adv_test_failing f = { .budget = budget };
+        adv_allocator fa = adv_test_failing_allocator(&f);
+        adv_result r = adv_mosaic_build(&m, in, 1,
+                                        &(adv_mosaic_desc){ .levels = 3, .allocator = &fa });
+        if (r == ADV_OK) {
+            adv_mosaic_deinit(&m);
+            assert_int_equal(f.live, 0);
+            break;
+        }
+        assert_int_equal(r, ADV_ERR_OUT_OF_MEMORY);
+        assert_int_equal(f.live, 0);
+        assert_null(m.rects);
+        assert_true(budget < 60);
+    }
+    adv_image_deinit(&a);
+    adv_image_deinit(&b);
+}
+
+/* The border fill against the reference wrap, borders wider than the image included. */
+static void test_fill_border(void** state)
+{
+    (void)state;
+    for (int wrap = 0; wrap < 2; wrap++) {
+        adv_image img = random_image(20, 17, 2, 9);
+        uint32_t x = 7, y = 7, w = 5, h = 3, b = 6;
+        adv_image orig = random_image(20, 17, 2, 9);
+        adv_mosaic_fill_border(&img, x, y, w, h, b, (adv_mip_wrap)wrap);
+        for (long j = -(long)b - 1; j < (long)(h + b + 1); j++)
+            for (long i = -(long)b - 1; i < (long)(w + b + 1); i++) {
+                bool frame = j >= -(long)b && j < (long)(h + b) && i >= -(long)b &&
+                             i < (long)(w + b);
+                uint32_t sx = frame ? x + ref_wrap(i, w, (adv_mip_wrap)wrap) : (uint32_t)(x + i);
+                uint32_t sy = frame ? y + ref_wrap(j, h, (adv_mip_wrap)wrap) : (uint32_t)(y + j);
+                const uint8_t* got = adv_image_row_u8(&img, (uint32_t)(y + j)) + 2 * (x + i);
+                const uint8_t* want = adv_image_row_u8(&orig, sy) + 2 * sx;
+                assert_memory_equal(got, want, 2);
+            }
+        adv_image_deinit(&img);
+        adv_image_deinit(&orig);
+    }
+}
+
+/* The 5.4 rip-map atlas keeps its grid: its cells tile the atlas exactly (their areas sum
+ * to its area), so no packing can be smaller; the packer, given the grid's size, fits them
+ * too (the same area, a different layout). */
+static void test_ripmap_grid_is_already_tight(void** state)
+{
+    (void)state;
+    const uint32_t sizes[] = { 64, 256 };
+    for (int q = 0; q < 2; q++) {
+        uint32_t s = sizes[q], aw, ah, n = 0;
+        adv_ripmap_atlas_size(s, s, &aw, &ah);
+        adv_pack_rect r[100];
+        uint64_t area = 0;
+        for (uint32_t i = 0; (s >> i) > 0; i++)
+            for (uint32_t j = 0; (s >> j) > 0; j++) {
+                adv_ripmap_rect c = adv_ripmap_rect_of(s, s, i, j);
+                r[n] = (adv_pack_rect){ .w = c.width + 2, .h = c.height + 2 };
+                area += (uint64_t)r[n].w * r[n].h;
+                n++;
+            }
+        assert_true(area == (uint64_t)aw * ah);
+        assert_int_equal(adv_pack_rects(r, n, &(adv_pack_desc){ .width = aw, .height = ah }),
+                         ADV_OK);
+        assert_true(adv_pack_occupancy(r, n, aw, ah) == 1.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -324,6 +572,12 @@ int main(void)
         cmocka_unit_test(test_edge_cases),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_allocation),
+        cmocka_unit_test(test_safe_levels),
+        cmocka_unit_test(test_mosaic_levels),
+        cmocka_unit_test(test_mosaic_keeps_fewer_levels),
+        cmocka_unit_test(test_mosaic_errors),
+        cmocka_unit_test(test_fill_border),
+        cmocka_unit_test(test_ripmap_grid_is_already_tight),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

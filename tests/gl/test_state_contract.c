@@ -48,6 +48,7 @@
 #include <advgl/distortion_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
+#include <advgl/mosaic_gl.h>
 #include <advgl/motion_blur_gl.h>
 #include <advgl/raster_pos.h>
 #include <advgl/reflection_gl.h>
@@ -797,6 +798,40 @@ static adv_result call_aniso_draw(void)
     return adv_aniso_draw(&fx.aniso, &fx.classic, &st, &fx.aniso_mesh, NULL);
 }
 static adv_result call_aniso_apply(void) { return adv_aniso_ext_apply(&fx.texture, 4.0f); }
+
+/* mosaic_gl.h: a mosaic of the fixture's image twice (two levels kept apart), made by the
+ * rows' setups and freed by their teardowns */
+static struct {
+    adv_mosaic cpu;
+    adv_mosaic_gl gl, tmp;
+} mosaic_fx;
+static void setup_mosaic_cpu(void)
+{
+    const adv_mosaic_image in[2] = { { &fx.image, ADV_MIP_WRAP_REPEAT },
+                                     { &fx.image, ADV_MIP_WRAP_CLAMP } };
+    ok(adv_mosaic_build(&mosaic_fx.cpu, in, 2, &(adv_mosaic_desc){ .levels = 2 }), "mosaic");
+}
+static void setup_mosaic(void)
+{
+    setup_mosaic_cpu();
+    ok(adv_mosaic_gl_init(&mosaic_fx.gl, &mosaic_fx.cpu, NULL), "mosaic gl");
+}
+static void free_mosaic(void)
+{
+    adv_mosaic_gl_deinit(&mosaic_fx.tmp);
+    adv_mosaic_gl_deinit(&mosaic_fx.gl);
+    adv_mosaic_deinit(&mosaic_fx.cpu);
+}
+static adv_result call_mosaic_gl_init(void)
+{
+    return adv_mosaic_gl_init(&mosaic_fx.tmp, &mosaic_fx.cpu, NULL);
+}
+static adv_result call_mosaic_draw(void)
+{
+    adv_classic_state st;
+    adv_classic_state_default(&st);
+    return adv_mosaic_draw(&mosaic_fx.gl, &mosaic_fx.cpu, 1, &fx.classic, &st, &fx.mesh);
+}
 
 /* capping.h */
 static adv_result call_capping_init(void) { return adv_capping_init(&fx.tmp_capping); }
@@ -2050,6 +2085,15 @@ static const row rows[] = {
     { .name = "adv_aniso_mesh_init", .call = call_aniso_mesh_init, .teardown = free_aniso_mesh },
     { .name = "adv_aniso_draw", .call = call_aniso_draw },
     { .name = "adv_aniso_ext_apply", .call = call_aniso_apply },
+    /* mosaic_gl.h */
+    { .name = "adv_mosaic_gl_init",
+      .call = call_mosaic_gl_init,
+      .setup = setup_mosaic_cpu,
+      .teardown = free_mosaic },
+    { .name = "adv_mosaic_draw",
+      .call = call_mosaic_draw,
+      .setup = setup_mosaic,
+      .teardown = free_mosaic },
     /* capping.h */
     { .name = "adv_capping_init", .call = call_capping_init, .teardown = free_capping },
     { .name = "adv_capping_draw", .call = call_capping_draw, .require = require_capping },
@@ -2518,6 +2562,7 @@ static const struct exempt {
     { "adv_aniso_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_aniso_mesh_deinit", "_deinit: deletes its own objects" },
     { "adv_aniso_ext_max", "pure query (glGetFloatv), no state change" },
+    { "adv_mosaic_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_capping_deinit", "_deinit: deletes its own objects" },
     { "adv_lines_deinit", "_deinit: deletes its own objects" }, /* lines_gl.h (widelines) */
     /* antialias_gl.h (aapolygons) */
