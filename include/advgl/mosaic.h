@@ -19,8 +19,11 @@
  *   1. Each image gets a border of b >= 2^(L-1) texels on every side, holding what its
  *      wrap mode reads there (CLAMP: its edge texels repeated; REPEAT: the opposite edge,
  *      modulo its size; corners from both axes), adv_mosaic_fill_border.
- *   2. The cells (w + 2b) x (h + 2b) are packed (adv_pack_rects_fit, no gutter: the borders
- *      are the gutter) with x and y aligned to 2^(L-1), into the smallest power-of-two atlas.
+ *   2. The cells (w + 2b) x (h + 2b) are packed (no gutter: the borders are the gutter) with
+ *      x and y aligned to 2^(L-1), into the smallest power-of-two atlas (adv_pack_rects_fit),
+ *      whose height and then width are then bisected down to the least multiples of
+ *      2^(L-1) found to hold them (unless desc->power_of_two): level k < L of such an atlas
+ *      is exactly width / 2^k texels wide.
  *   3. Level k of the atlas (k < L) is made image by image: the image's own level k
  *      (adv_mip_generate with desc's filter and the image's wrap mode) at (x >> k, y >> k),
  *      framed by b >> k texels of its border, so level k of the atlas holds, around each
@@ -136,6 +139,9 @@ typedef struct adv_mosaic_desc {
     uint32_t border;   /* texels around each image; 0 (default): 2^(levels - 1), the least
                           that keeps them apart; fewer keeps fewer levels apart */
     uint32_t max_width, max_height; /* the largest atlas; 0 (default): 4096 each */
+    bool power_of_two;              /* default off: the atlas's sides are the least multiples
+                                       of 2^(levels - 1) found to hold the cells; on: the
+                                       least powers of two (adv_pack_rects_fit) */
     adv_mip_filter filter;          /* of the images' levels; default BOX */
     bool srgb;                      /* filter in linear light (adv_mip_desc.srgb); default off */
     float cubic_b, cubic_c;         /* CUBIC's B and C as adv_mip_desc's */
@@ -154,7 +160,8 @@ typedef struct adv_mosaic_rect {
 typedef struct adv_mosaic {
     adv_mip_chain chain;     /* levels[k] = atlas level k, k < chain.level_count (the levels
                                 kept apart, >= 1); the images' channels and type */
-    uint32_t width, height;  /* level 0: powers of two */
+    uint32_t width, height;  /* level 0: multiples of 2^(level_count - 1) (powers of two with
+                                desc.power_of_two) */
     uint32_t border;         /* texels around each image in level 0 */
     bool srgb;               /* desc.srgb: the texels are sRGB-encoded */
     size_t count;

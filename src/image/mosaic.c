@@ -2,6 +2,7 @@
  * (see advgl/mosaic.h; the packer is mosaic_pack.c). */
 #include <advgl/mosaic.h>
 
+#include <math.h>
 #include <string.h>
 
 enum { DEFAULT_MAX_SIZE = 4096 };
@@ -121,6 +122,59 @@ static adv_result check(const adv_mosaic_image* images, size_t count, const adv_
     return ADV_OK;
 }
 
+/* The least multiple of align in [lo, hi] for which fits(v) holds, hi known to fit (a
+ * bisection: the packer's success is nearly monotonic in the bin's size, and the result is
+ * one that was seen to fit). */
+static adv_result least_size(adv_pack_rect* cells, size_t count, adv_pack_desc* pd, bool width,
+                             uint32_t lo, uint32_t hi, uint32_t* out)
+{
+    uint32_t al = pd->align;
+    lo = (lo + al - 1) / al, hi /= al; /* in units of align */
+    while (lo < hi) {
+        uint32_t mid = lo + (hi - lo) / 2;
+        if (width)
+            pd->width = mid * al;
+        else
+            pd->height = mid * al;
+        adv_result r = adv_pack_rects(cells, count, pd);
+        if (r == ADV_OK)
+            hi = mid;
+        else if (r == ADV_ERR_LIMIT)
+            lo = mid + 1;
+        else
+            return r;
+    }
+    *out = hi * al;
+    return ADV_OK;
+}
+
+/* Shrink the power-of-two bin w x h to multiples of align that still hold every cell: the
+ * height first, then the width; the cells packed into the result. */
+static adv_result shrink(adv_pack_rect* cells, size_t count, const adv_pack_desc* base,
+                         uint32_t* w, uint32_t* h)
+{
+    double area = 0;
+    uint32_t wide = 1, tall = 1;
+    for (size_t i = 0; i < count; i++) {
+        area += (double)cells[i].w * cells[i].h;
+        wide = cells[i].w > wide ? cells[i].w : wide;
+        tall = cells[i].h > tall ? cells[i].h : tall;
+    }
+    adv_pack_desc pd = *base;
+    pd.width = *w;
+    uint32_t lo = (uint32_t)ceil(area / *w);
+    adv_result r = least_size(cells, count, &pd, false, lo > tall ? lo : tall, *h, h);
+    if (r != ADV_OK)
+        return r;
+    pd.height = *h;
+    lo = (uint32_t)ceil(area / *h);
+    r = least_size(cells, count, &pd, true, lo > wide ? lo : wide, *w, w);
+    if (r != ADV_OK)
+        return r;
+    pd.width = *w;
+    return adv_pack_rects(cells, count, &pd);
+}
+
 /* Steps 1 and 2: the cells packed into the smallest atlas; m->rects, width, height. */
 static adv_result layout(adv_mosaic* m, const adv_mosaic_image* images, size_t count,
                          uint32_t levels, const adv_mosaic_desc* d)
@@ -141,6 +195,8 @@ static adv_result layout(adv_mosaic* m, const adv_mosaic_image* images, size_t c
     uint32_t max_h = d->max_height ? d->max_height : DEFAULT_MAX_SIZE;
     adv_pack_desc pd = { .align = 1u << (levels - 1), .allocator = a };
     adv_result r = adv_pack_rects_fit(cells, count, &pd, max_w, max_h, &m->width, &m->height);
+    if (r == ADV_OK && !d->power_of_two)
+        r = shrink(cells, count, &pd, &m->width, &m->height);
     if (r == ADV_ERR_LIMIT)
         adv_logf(ADV_LOG_ERROR, "adv_mosaic_build: %zu images with borders of %u do not fit "
                  "desc.max_width x max_height = %u x %u", count, b, max_w, max_h);

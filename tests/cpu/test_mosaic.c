@@ -369,10 +369,18 @@ static void test_mosaic_levels(void** state)
     assert_int_equal(adv_mosaic_build(&m, in, N, &(adv_mosaic_desc){ .levels = 4 }), ADV_OK);
     assert_int_equal(m.chain.level_count, 4);
     assert_int_equal(m.border, 8);
-    assert_int_equal(m.width & (m.width - 1), 0);
-    assert_int_equal(m.height & (m.height - 1), 0);
-    print_message("mosaic of %d images: %u x %u atlas, border %u\n", N, m.width, m.height,
-                  m.border);
+    assert_int_equal(m.width % 8, 0);
+    assert_int_equal(m.height % 8, 0);
+    adv_mosaic p2;
+    assert_int_equal(
+        adv_mosaic_build(&p2, in, N, &(adv_mosaic_desc){ .levels = 4, .power_of_two = true }),
+        ADV_OK);
+    assert_int_equal(p2.width & (p2.width - 1), 0);
+    assert_int_equal(p2.height & (p2.height - 1), 0);
+    assert_true((uint64_t)m.width * m.height <= (uint64_t)p2.width * p2.height);
+    print_message("mosaic of %d images: %u x %u atlas (power of two: %u x %u), border %u\n", N,
+                  m.width, m.height, p2.width, p2.height, m.border);
+    adv_mosaic_deinit(&p2);
     /* the cells (image + border) apart, aligned, inside */
     for (int i = 0; i < N; i++) {
         const adv_mosaic_rect* a = &m.rects[i];
