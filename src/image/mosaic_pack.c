@@ -190,9 +190,10 @@ static adv_result check_rects(const char* fn, const adv_pack_rect* rects, size_t
 /* One pass: the rects in order ord by rule into out (a copy of the input sizes); returns
  * false when out of memory. *missed counts the unpacked, *area sums the packed. */
 static bool attempt(adv_pack_rect* out, const order* ord, size_t count, const adv_pack_desc* d,
-                    pack_rule rule, box_list* free_list, box_list* fresh, size_t* missed,
-                    uint64_t* area)
+                    pack_rule rule, box_list* free_list, box_list* fresh, uint64_t give_up,
+                    size_t* missed, uint64_t* area)
 {
+    uint64_t missed_area = 0;
     uint32_t align = d->align ? d->align : 1, g = d->gutter;
     free_list->n = 0;
     if (!list_push(free_list, (box){ 0, 0, d->width + g, d->height + g }))
@@ -208,6 +209,11 @@ static bool attempt(adv_pack_rect* out, const order* ord, size_t count, const ad
             continue;
         if (!find_position(free_list, rc->w + g, rc->h + g, align, rule, &at)) {
             (*missed)++;
+            missed_area += (uint64_t)rc->w * rc->h;
+            if (missed_area >= give_up) { /* it cannot pack more than the best pass */
+                *area = 0;
+                return true;
+            }
             continue;
         }
         if (!place(free_list, fresh, at))
@@ -244,14 +250,17 @@ static adv_result pack(adv_pack_rect* rects, size_t count, const adv_pack_desc* 
     memcpy(cur, rects, count * sizeof *cur);
     memcpy(best, rects, count * sizeof *best);
     size_t best_missed = SIZE_MAX;
-    uint64_t best_area = 0;
+    uint64_t best_area = 0, total = 0;
+    for (size_t i = 0; i < count; i++)
+        total += (uint64_t)rects[i].w * rects[i].h;
     for (int o = 0; o < ORDER_COUNT && best_missed; o++) {
         sort_order(ord, rects, count, (pack_order)o);
         for (int u = 0; u < RULE_COUNT && best_missed; u++) {
             size_t missed;
             uint64_t area;
-            if (!attempt(cur, ord, count, desc, (pack_rule)u, &free_list, &fresh, &missed,
-                         &area))
+            uint64_t give_up = best_missed == SIZE_MAX ? UINT64_MAX : total - best_area;
+            if (!attempt(cur, ord, count, desc, (pack_rule)u, &free_list, &fresh, give_up,
+                         &missed, &area))
                 goto done;
             if (best_missed == SIZE_MAX || area > best_area || missed == 0) {
                 adv_pack_rect* t = best;
