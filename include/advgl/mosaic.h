@@ -36,7 +36,8 @@
  * is the number of levels exact for one placement; the mosaic keeps the least over its
  * images (m->chain.level_count, logged at INFO when below desc->levels). Then any draw
  * through the atlas samples what the image alone samples, for texture coordinates in [0, 1]
- * (a REPEAT image's coordinates may go up to b >> (L-1) - 1/2 texels of level L - 1 beyond).
+ * (what gl.mosaic checks; by the same reasoning a lookup at level k may reach (b >> k) - 1/2
+ * texels of that level beyond the edge before it leaves the border).
  * One level more, made by filtering the atlas itself (glGenerateMipmap's way), averages the
  * border with what lies beyond it and bleeds (gl.mosaic shows both).
  * Cost: one mipmap chain per image and a copy per level; the atlas's levels 0 .. L - 1
@@ -65,7 +66,8 @@
  *      parts outside it; free rectangles contained in another are dropped.
  *   5. The passes (5 orders x 4 rules, in that fixed list) stop at the first that packs
  *      every rectangle; if none does, the result is the pass that packed the most area
- *      (the first of equals).
+ *      (the first of equals; a pass stops early once it has missed so much area that it
+ *      cannot pack more than the best before it).
  * The result is deterministic: the same on every platform for the same input. A rectangle
  * that fits no free rectangle stays unpacked and the rest go on, so a set too large for the
  * bin packs as much as it can. Zero-area rectangles are packed at (0, 0) and occupy nothing.
