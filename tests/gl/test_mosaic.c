@@ -306,6 +306,37 @@ static void test_one_level_beyond_bleeds(void** state)
     fixture_deinit(&f);
 }
 
+/* The object's own texture matrix applies first: flipped and shifted coordinates within
+ * [0, 1] draw through the atlas as they draw alone. */
+static void test_own_texture_matrix_applies_first(void** state)
+{
+    (void)state;
+    fixture f;
+    fixture_init(&f);
+    for (int i = 0; i < 3; i++) {
+        GLuint alone = alone_texture(&f.imgs[i], wrap_of(i), LEVELS);
+        adv_classic_state st;
+        float p[12];
+        flat_scene(&st, p, &f.imgs[i], MAGNIFIED);
+        /* u' = 1 - u, v' = 0.25 + v / 2 */
+        glm_mat4_identity(st.texture_matrix);
+        st.texture_matrix[0][0] = -1.0f;
+        st.texture_matrix[3][0] = 1.0f;
+        st.texture_matrix[1][1] = 0.5f;
+        st.texture_matrix[3][1] = 0.25f;
+        adv_gl_mesh mesh;
+        quad_mesh(&mesh, p);
+        adv_image a = draw(&f, &st, &mesh, alone, NULL, i, 1.0f);
+        adv_image b = draw(&f, &st, &mesh, 0, &f.g, i, 1.0f);
+        adv_test_assert_images_close("mosaic_own_matrix", &b, &a, 1.0 / 255.0);
+        adv_image_deinit(&a);
+        adv_image_deinit(&b);
+        adv_gl_mesh_deinit(&mesh);
+        glDeleteTextures(1, &alone);
+    }
+    fixture_deinit(&f);
+}
+
 static void test_texture_levels(void** state)
 {
     (void)state;
@@ -348,6 +379,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_image_equals_it_drawn_alone),
         cmocka_unit_test(test_one_level_beyond_bleeds),
+        cmocka_unit_test(test_own_texture_matrix_applies_first),
         cmocka_unit_test(test_texture_levels),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
