@@ -59,6 +59,8 @@ advgl_dependency(JANSSON jansson)       # scene files (advgl_io)
 advgl_dependency(ZLIB zlib)             # deflate tiles read (advgl_io)
 advgl_dependency(TIFF libtiff-4)        # tiled (Big)TIFF files (advgl_io)
 advgl_dependency(DEFLATE libdeflate)    # deflating TIFF tiles (advgl_io)
+advgl_dependency(FREETYPE freetype2)    # glyphs, advances, kerning, SDF glyphs (advgl_io)
+advgl_dependency(FONTCONFIG fontconfig) # finding a font file by family name (advgl_io)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)                              # the TIFF writer's threads
 find_library(MATH_LIBRARY m REQUIRED)
@@ -104,6 +106,7 @@ advgl_layer(advgl_geom     geom     GL_FREE USES advgl_core PkgConfig::CGLM ${MA
 advgl_layer(advgl_image    image    GL_FREE USES advgl_core ${MATH_LIBRARY})
 advgl_layer(advgl_io       io       GL_FREE USES advgl_geom advgl_image PkgConfig::SPNG PkgConfig::ASSIMP
                                    PkgConfig::JANSSON PkgConfig::ZLIB PkgConfig::TIFF PkgConfig::DEFLATE
+                                   PkgConfig::FREETYPE PkgConfig::FONTCONFIG
                                    Threads::Threads)
 advgl_layer(advgl_gl       gl       USES advgl_geom advgl_image PkgConfig::EPOXY PkgConfig::GLU)
 advgl_layer(advgl_platform platform USES advgl_gl PkgConfig::EPOXY PkgConfig::GLFW)

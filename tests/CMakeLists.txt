@@ -50,6 +50,9 @@ set_tests_properties(cpu.mesh_io PROPERTIES FIXTURES_REQUIRED comma_locale
 set_tests_properties(cpu.paint_io PROPERTIES FIXTURES_REQUIRED comma_locale
                      ENVIRONMENT "${ADVGL_TEST_ENV};LOCPATH=${CMAKE_BINARY_DIR}/locale")
 advgl_add_tests(gl)
+# font: the tests compare with FreeType itself, on a face of their own.
+target_link_libraries(cpu_test_font PRIVATE PkgConfig::FREETYPE)
+target_link_libraries(gl_test_font PRIVATE PkgConfig::FREETYPE)
 # gl.state_contract parses the headers for the entry points its table must cover.
 target_compile_definitions(gl_test_state_contract PRIVATE
                            ADVGL_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include/advgl")

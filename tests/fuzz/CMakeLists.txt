@@ -55,3 +55,6 @@ advgl_fuzzer(lic_field tests/data/lic)
 # Stroke files (advgl/paint_io.h) through adv_paint_strokes_parse; seeds: a valid file and
 # malformed ones (tests/data/paint).
 advgl_fuzzer(paint_strokes tests/data/paint)
+# UTF-8 text through adv_utf8_decode and the layout (advgl/glyph_atlas.h); seeds: valid,
+# malformed and truncated UTF-8 (tests/data/utf8).
+advgl_fuzzer(text_layout tests/data/utf8)

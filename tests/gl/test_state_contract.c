@@ -46,6 +46,8 @@
 #include <advgl/paint_gl.h>
 #include <advgl/demo.h>
 #include <advgl/distortion_gl.h>
+#include <advgl/font.h>
+#include <advgl/font_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
 #include <advgl/motion_blur_gl.h>
@@ -1175,6 +1177,43 @@ static adv_result call_square(void) { return adv_gl_mesh_init_square(&fx.tmp_mes
 static adv_result call_text_init(void) { return adv_text_init(&fx.tmp_text); }
 static void free_text(void) { adv_text_deinit(&fx.tmp_text); }
 static adv_result call_text_draw(void) { return adv_text_draw(&fx.text, 2, 3, "state", NULL); }
+
+/* font_gl.h (text helper, course 5.8): a DejaVu coverage atlas or an SDF one, made per row. */
+static adv_glyph_atlas font_atlas;
+static adv_font_gl font_gl, font_gl_tmp;
+static void font_setup(adv_glyph_mode mode)
+{
+    adv_font* font = NULL;
+    ok(adv_font_create(&font, &(adv_font_desc){ .pixel_size = 12 }), "font");
+    ok(adv_font_atlas_init(&font_atlas, font, &(adv_font_atlas_desc){ .mode = mode }), "atlas");
+    adv_font_destroy(font);
+    ok(adv_font_gl_init(&font_gl, &font_atlas), "font_gl");
+}
+static void setup_font_coverage(void) { font_setup(ADV_GLYPH_COVERAGE); }
+static void setup_font_sdf(void) { font_setup(ADV_GLYPH_SDF); }
+static void free_font(void)
+{
+    adv_font_gl_deinit(&font_gl_tmp);
+    adv_font_gl_deinit(&font_gl);
+    adv_glyph_atlas_deinit(&font_atlas);
+}
+static adv_result call_font_gl_init(void) { return adv_font_gl_init(&font_gl_tmp, &font_atlas); }
+static const float font_transform[16] = { 0.05f, 0.01f, 0, 0, -0.01f, 0.05f, 0, 0.02f,
+                                          0, 0, 1, 0, -0.5f, -0.2f, 0.1f, 1 };
+static adv_result call_font_gl_draw(void)
+{
+    return adv_font_gl_draw(&font_gl, font_transform, "AVo\n\xc3\xa9!",
+                            &(adv_font_gl_style){ .background = { 0, 0, 0, 0.5f } });
+}
+static adv_result call_font_gl_draw_depth(void)
+{
+    return adv_font_gl_draw(&font_gl, font_transform, "Wa", &(adv_font_gl_style){ .depth_test = true });
+}
+static adv_result call_font_gl_draw_label(void)
+{
+    return adv_font_gl_draw_label(&font_gl, &(adv_font_gl_label){ .x = 3, .y = 2, .padding = 1 },
+                                  "label", &(adv_font_gl_style){ .background = { 0, 0, 0, 1 } });
+}
 
 /* texture.h */
 static adv_result texture_of(GLenum target, size_t layers)
@@ -2430,6 +2469,15 @@ static const row rows[] = {
     { .name = "adv_gl_mesh_init_from_mesh", .call = call_from_mesh, .teardown = free_mesh },
     { .name = "adv_gl_mesh_init_square", .call = call_square, .teardown = free_mesh },
     /* text.h */
+    /* font_gl.h (text helper) */
+    { .name = "adv_font_gl_init", .call = call_font_gl_init, .setup = setup_font_coverage,
+      .teardown = free_font },
+    { .name = "adv_font_gl_draw (coverage, box)", .call = call_font_gl_draw,
+      .setup = setup_font_coverage, .teardown = free_font },
+    { .name = "adv_font_gl_draw (SDF, depth test)", .call = call_font_gl_draw_depth,
+      .setup = setup_font_sdf, .teardown = free_font },
+    { .name = "adv_font_gl_draw_label", .call = call_font_gl_draw_label,
+      .setup = setup_font_coverage, .teardown = free_font },
     { .name = "adv_text_init", .call = call_text_init, .teardown = free_text },
     { .name = "adv_text_draw", .call = call_text_draw },
     /* texture.h */
@@ -2590,6 +2638,7 @@ static const struct exempt {
     { "adv_pixel_footprint_compute", "no GL call: pure arithmetic" },
     { "adv_pixels_deinit", "_deinit: deletes its own objects" },
     { "adv_mesh_triangulate", "no GL context needed: GLU's tessellator is CPU code" },
+    { "adv_font_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_text_deinit", "_deinit: deletes its own objects" },
     { "adv_texture_deinit", "_deinit: deletes its own objects" },
     { "adv_tex_common_formats", "no GL call: a static table" },
@@ -2794,10 +2843,12 @@ static char* strip_comments(const char* text)
 }
 
 /* Whether a header belongs to the contract: its Layer: line names advgl_gl, or it is the
- * platform's context.h or the demo driver's demo.h (its panels set GL state). */
+ * platform's context.h or the demo driver's demo.h (its panels set GL state) and text.h (its
+ * labels draw). */
 static bool in_contract(const char* file, const char* text)
 {
-    if (strcmp(file, "context.h") == 0 || strcmp(file, "demo.h") == 0)
+    if (strcmp(file, "context.h") == 0 || strcmp(file, "demo.h") == 0 ||
+        strcmp(file, "text.h") == 0)
         return true;
     const char* layer = strstr(text, "Layer: ");
     if (!layer)
