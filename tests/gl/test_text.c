@@ -42,7 +42,8 @@ static void test_text_matches_cpu_font(void** state)
     assert_int_equal(adv_text_init(&t), ADV_OK);
     adv_target rt = { 0 };
     begin(&rt);
-    const adv_text_style st = { .scale = 2, .color = { 1, 1, 0, 1 }, .background_none = true };
+    const adv_text_style st = { .scale = 2, .color = { 1, 1, 0, 1 }, .background_none = true,
+                                .bitmap = true };
     assert_int_equal(adv_text_draw(&t, 7, 5, "Ag 1.5\nlevel 3", &st), ADV_OK);
     adv_image want = { 0 };
     expected_backdrop(&want);
@@ -67,7 +68,8 @@ static void test_text_in_panel_with_box(void** state)
     glViewport(W / 2, 0, W / 2, H);
     glScissor(W / 2, 0, W / 2, H);
     glEnable(GL_SCISSOR_TEST);
-    const adv_text_style st = { .scale = 1, .color = { 1, 1, 1, 1 }, .background = { 0, 0, 0, 1 } };
+    const adv_text_style st = { .scale = 1, .color = { 1, 1, 1, 1 }, .background = { 0, 0, 0, 1 },
+                                .bitmap = true };
     assert_int_equal(adv_text_draw(&t, 50, 20, "clipped label", &st), ADV_OK);
     /* The caller's state: viewport, scissor, blending and program as before. */
     GLint vp[4], program;
