@@ -7,9 +7,9 @@
  *
  * Steps: 1. adv_font_create (fontconfig turns "DejaVu Sans" into a file; FreeType opens it at
  * pixel_size). 2. adv_font_atlas_init: each glyph rendered once (hinted, as FreeType renders it
- * for the screen), the rectangles packed into one image, the advances and the non-zero kerning
- * pairs of the glyphs copied into the atlas. 3. The font may be destroyed; the atlas is
- * self-contained.
+ * for the screen), the rectangles packed into the smallest power-of-two image by the mosaic
+ * packer (adv_pack_rects_fit, advgl/mosaic.h), the advances and the non-zero kerning pairs of
+ * the glyphs copied into the atlas. 3. The font may be destroyed; the atlas is self-contained.
  *
  * Picking a font: desc.path names a file (anything FreeType opens: .ttf, .otf, .pfb, ...);
  * without it desc.family is a fontconfig pattern ("DejaVu Sans", "DejaVu Serif:bold",
@@ -58,7 +58,7 @@ typedef struct adv_font_atlas_desc {
                                    Codepoints the font lacks are left out. */
     size_t codepoint_count;
     uint32_t sdf_spread;        /* SDF: texels of distance each way, 2..32, default (0) 8 */
-    uint32_t padding;           /* empty texels around each glyph, default (0) 1 */
+    uint32_t padding;           /* empty texels between glyphs (the packer's gutter), default 1 */
 } adv_font_atlas_desc;
 
 /* Build the atlas of font at its size. The fallback glyph is U+FFFD's when the font has it,

@@ -1,5 +1,6 @@
 /* advgl_io: fonts through FreeType and fontconfig, and their glyph atlases (advgl/font.h). */
 #include <advgl/font.h>
+#include <advgl/mosaic.h>
 
 #include <errno.h>
 #include <fontconfig/fontconfig.h>
@@ -187,30 +188,6 @@ typedef struct rendered {
     uint32_t x, y;   /* its place in the atlas */
 } rendered;
 
-/* Placement of the glyph rectangles (each w + padding wide and h + padding tall) in a
- * width x height bin. TODO(mosaic): adv_pack_rects from advgl/mosaic.h replaces this simple
- * shelf placement once that packer is merged; the interface is the same. */
-static bool place(rendered* g, size_t count, uint32_t width, uint32_t height, uint32_t pad)
-{
-    uint32_t x = pad, y = pad, shelf = 0;
-    for (size_t i = 0; i < count; i++) {
-        if (!g[i].w || !g[i].h)
-            continue;
-        if (x + g[i].w + pad > width) {
-            x = pad;
-            y += shelf + pad;
-            shelf = 0;
-        }
-        if (x + g[i].w + pad > width || y + g[i].h + pad > height)
-            return false;
-        g[i].x = x, g[i].y = y;
-        x += g[i].w + pad;
-        if (g[i].h > shelf)
-            shelf = g[i].h;
-    }
-    return true;
-}
-
 static adv_result render_glyph(rendered* out, adv_font* font, uint32_t codepoint,
                                uint32_t glyph_index, adv_glyph_mode mode)
 {
@@ -247,28 +224,22 @@ static adv_result render_glyph(rendered* out, adv_font* font, uint32_t codepoint
     return ADV_OK;
 }
 
-/* The smallest power-of-two width whose square holds the glyphs' area twice, then the
- * shortest power-of-two height they fit. */
+/* The glyphs' rectangles packed by the mosaic packer (advgl/mosaic.h) into the smallest
+ * power-of-two bin, `pad` texels apart. */
 static adv_result place_all(rendered* g, size_t count, uint32_t pad, uint32_t* width,
                             uint32_t* height)
 {
-    uint64_t area = 0;
-    uint32_t widest = 1;
-    for (size_t i = 0; i < count; i++) {
-        area += (uint64_t)(g[i].w + pad) * (g[i].h + pad);
-        if (g[i].w + 2 * pad > widest)
-            widest = g[i].w + 2 * pad;
-    }
-    uint32_t w = 16;
-    while (w < widest || (uint64_t)w * w < 2 * area)
-        w *= 2;
-    for (uint32_t h = w / 4 > 16 ? w / 4 : 16; w <= 8192 && h <= 8192; h *= 2) {
-        if (place(g, count, w, h, pad)) {
-            *width = w, *height = h;
-            return ADV_OK;
-        }
-    }
-    return ADV_ERR_LIMIT;
+    adv_pack_rect* rects = calloc(count, sizeof *rects);
+    if (!rects)
+        return ADV_ERR_OUT_OF_MEMORY;
+    for (size_t i = 0; i < count; i++)
+        rects[i] = (adv_pack_rect){ .w = g[i].w, .h = g[i].h };
+    adv_result r = adv_pack_rects_fit(rects, count, &(adv_pack_desc){ .gutter = pad }, 8192,
+                                      8192, width, height);
+    for (size_t i = 0; r == ADV_OK && i < count; i++)
+        g[i].x = rects[i].x, g[i].y = rects[i].y;
+    free(rects);
+    return r;
 }
 
 static adv_result collect_kerning(adv_glyph_atlas* atlas, FT_Face face, const rendered* g,
@@ -342,7 +313,7 @@ adv_result adv_font_atlas_init(adv_glyph_atlas* atlas, adv_font* font,
         r = ADV_ERR_FORMAT;
     }
     uint32_t width = 0, height = 0;
-    if (r == ADV_OK && (r = place_all(g, count, d.padding, &width, &height)) != ADV_OK)
+    if (r == ADV_OK && (r = place_all(g, count, d.padding, &width, &height)) == ADV_ERR_LIMIT)
         adv_logf(ADV_LOG_ERROR, "%s: %zu glyphs at %u px do not fit 8192 x 8192 texels",
                  font->path, count, font->pixel_size);
     if (r == ADV_OK)
