@@ -2,11 +2,13 @@
  * 1:1 from the coverage atlas matches FT_Render_Glyph's anti-aliased bitmap of it at that size
  * (rendered here on the test's own FT_Face) with RMS under 0.05; SDF glyphs magnified 16x keep
  * an edge under 1.5 px wide (pixels of its 10%-90% rise) where the coverage atlas's is over 8. Negative controls: a glyph
- * compared with another glyph's bitmap, and with its own shifted by a pixel, fail the bound. */
+ * compared with another glyph's bitmap, and with its own shifted by a pixel, fail the bound.
+ * A panel label (advgl/text.h) is FreeType's text with its kerning, where the header says. */
 #include "advgl_test.h"
 
 #include <advgl/font.h>
 #include <advgl/font_gl.h>
+#include <advgl/text.h>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -173,11 +175,92 @@ static void test_sdf_edges_stay_sharp_at_16x(void** state)
     adv_test_assert_no_gl_errors(adv_test_ctx(), "font_sdf");
 }
 
+enum { LW = 200, LH = 64 };
+
+/* RMS between img (LW x LH) and text composed from FreeType's bitmaps, white "over" black, pen
+ * starting at pen (26.6) on baseline (pixels from the top), with or without kerning. */
+static double label_rms(const adv_image* img, FT_Face face, const char* text, long pen,
+                        long baseline, bool kerning)
+{
+    static double want[LH][LW]; /* rows from the top */
+    memset(want, 0, sizeof want);
+    FT_UInt prev = 0;
+    for (const char* c = text; *c; c++) {
+        FT_UInt g = FT_Get_Char_Index(face, (FT_ULong)*c);
+        FT_Vector k = { 0, 0 };
+        if (prev && kerning)
+            FT_Get_Kerning(face, prev, g, FT_KERNING_DEFAULT, &k);
+        pen += k.x;
+        assert_int_equal(FT_Load_Glyph(face, g, FT_LOAD_RENDER), 0);
+        const FT_Bitmap* bm = &face->glyph->bitmap;
+        for (int r = 0; r < (int)bm->rows; r++)
+            for (int col = 0; col < (int)bm->width; col++) {
+                int x = (int)(pen / 64) + face->glyph->bitmap_left + col;
+                int y = (int)baseline - face->glyph->bitmap_top + r;
+                double a = bm->buffer[(ptrdiff_t)r * bm->pitch + col] / 255.0;
+                if (x >= 0 && x < LW && y >= 0 && y < LH)
+                    want[y][x] = a + (1 - a) * want[y][x];
+            }
+        pen += face->glyph->advance.x;
+        prev = g;
+    }
+    double sum = 0;
+    for (int y = 0; y < LH; y++)
+        for (int x = 0; x < LW; x++) {
+            double d = adv_image_row_u8(img, (uint32_t)y)[4 * x] / 255.0 - want[y][x];
+            sum += d * d;
+        }
+    return sqrt(sum / (LW * LH));
+}
+
+/* A label (advgl/text.h, default font, scale 2: DejaVu Sans at 19 px) is FreeType's glyphs at
+ * the pen positions of its advances and kerning, the first baseline `scale` + ascender pixels
+ * below the box's top: composed here from FT_Render_Glyph bitmaps, white "over" black. */
+static void test_label_is_freetype_text(void** state)
+{
+    (void)state;
+    enum { X = 5, Y = 7, S = 2, PX = 9 * S + 1 };
+    static const char text[] = "AVATAR To";
+    adv_text t;
+    assert_int_equal(adv_text_init(&t), ADV_OK);
+    adv_target rt = { 0 };
+    begin(&rt, LW, LH);
+    assert_int_equal(adv_text_draw(&t, X, Y, text,
+                                   &(adv_text_style){ .scale = S, .background_none = true }),
+                     ADV_OK);
+    adv_image got = { 0 };
+    assert_int_equal(adv_target_read(&rt, &got, ADV_PIXEL_U8), ADV_OK);
+    adv_text_deinit(&t);
+
+    FT_Library lib;
+    FT_Face face;
+    char path[4096];
+    assert_int_equal(adv_font_find(path, sizeof path, NULL), ADV_OK);
+    assert_int_equal(FT_Init_FreeType(&lib), 0);
+    assert_int_equal(FT_New_Face(lib, path, 0, &face), 0);
+    assert_int_equal(FT_Set_Pixel_Sizes(face, 0, PX), 0);
+    double rms = label_rms(&got, face, text, (X + S) * 64,
+                           Y + S + face->size->metrics.ascender / 64, true);
+    print_message("label against FreeType: RMS %.5f over %d x %d\n", rms, LW, LH);
+    assert_true(rms < 0.01);
+    /* Negative control: the same text composed without its kerning. */
+    double unkerned = label_rms(&got, face, text, (X + S) * 64,
+                                Y + S + face->size->metrics.ascender / 64, false);
+    print_message("without kerning: RMS %.5f\n", unkerned);
+    assert_true(unkerned > 0.02);
+    FT_Done_Face(face);
+    FT_Done_FreeType(lib);
+    adv_image_deinit(&got);
+    adv_target_deinit(&rt);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "font_label");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_glyphs_match_freetype_at_one_to_one),
         cmocka_unit_test(test_sdf_edges_stay_sharp_at_16x),
+        cmocka_unit_test(test_label_is_freetype_text),
     };
     return cmocka_run_group_tests(tests, adv_test_gl_setup, adv_test_gl_teardown);
 }
