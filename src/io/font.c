@@ -19,10 +19,24 @@ struct adv_font {
     char* path;
 };
 
+/* FreeType's error messages, by the table-building recipe of its fterrors.h (FT_Error_String
+ * is NULL unless FreeType was built with FT_CONFIG_OPTION_ERROR_STRINGS, as Debian's is not). */
+#undef FTERRORS_H_
+#define FT_ERRORDEF(e, v, s) { e, s },
+#define FT_ERROR_START_LIST {
+#define FT_ERROR_END_LIST { 0, NULL } };
+static const struct {
+    int code;
+    const char* message;
+} ft_errors[] =
+#include FT_ERRORS_H
+
 static const char* ft_error_text(FT_Error e)
 {
-    const char* s = FT_Error_String(e); /* NULL unless FreeType was built with its strings */
-    return s ? s : "FreeType error";
+    for (size_t i = 0; ft_errors[i].message; i++)
+        if (ft_errors[i].code == e)
+            return ft_errors[i].message;
+    return "FreeType error";
 }
 
 adv_result adv_font_find(char* dst, size_t capacity, const char* pattern)
