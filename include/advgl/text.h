@@ -33,7 +33,8 @@ void adv_text_deinit(adv_text* t);
 
 typedef struct adv_text_style {
     int scale;           /* size: the line height of plot.h's font times scale (9 * scale
-                            pixels; DejaVu Sans at 9 * scale + 1 pixels per em), default (0) 2 */
+                            pixels; DejaVu Sans at 9 * scale + 1 pixels per em, up to
+                            scale 16), default (0) 2 */
     float color[4];      /* default (all 0) opaque white */
     float background[4]; /* a box behind the text, padded by `scale` pixels; alpha 0: none
                              (default: translucent black, set background_none for none) */

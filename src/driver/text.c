@@ -6,7 +6,7 @@
 
 #include <stdlib.h>
 
-enum { SCALES = 8 }; /* scales 1..8 get their own atlas; larger ones use the 8's */
+enum { SCALES = 16 }; /* scales 1..16 get their own atlas; larger ones use the 16's */
 
 typedef struct sized {
     adv_glyph_atlas atlas;
