@@ -26,7 +26,7 @@ static const char* const glyph_choices[] = { "g", "a", "R", "&", "@", NULL };
 static const adv_param params[P_COUNT] = {
     [P_MODE] = { "mode", "the paragraph's atlas: coverage (FreeType's anti-aliasing) or signed "
                  "distance field", ADV_PARAM_CHOICE, MODE_SDF, 0, 0, 0, mode_choices },
-    [P_SIZE] = { "size", "font size of the atlases in pixels per em", ADV_PARAM_INT, 24, 8, 64,
+    [P_SIZE] = { "size", "font size of the atlases in pixels per em", ADV_PARAM_INT, 24, 8, 48,
                  1, NULL },
     [P_MAGNIFY] = { "magnify", "magnification of the glyph at the bottom right", ADV_PARAM_FLOAT,
                     12.0f, 2.0f, 32.0f, 1.0f, NULL },
