@@ -21,7 +21,7 @@ enum { P_MODE, P_SIZE, P_MAGNIFY, P_GLYPH, P_COUNT };
 enum { MODE_COVERAGE, MODE_SDF };
 
 static const char* const mode_choices[] = { "coverage", "sdf", NULL };
-static const char* const glyph_choices[] = { "g", "a", "R", "&", "@", NULL };
+static const char* const glyph_choices[] = { "g", "R", "&", NULL };
 
 static const adv_param params[P_COUNT] = {
     [P_MODE] = { "mode", "the paragraph's atlas: coverage (FreeType's anti-aliasing) or signed "
@@ -185,14 +185,15 @@ static void draw_atlas(const adv_panel* p)
     st.texture_target = ADV_TEXTURE_2D;
     st.texture = s.gl[MODE_COVERAGE].texture.id;
     st.texenv = ADV_TEXENV_REPLACE;
-    /* The square spans clip -1..1; scale it to the image's aspect inside the panel, 90%, and
+    /* The square spans clip -1..1; scale it to the image's aspect inside the panel, 80%, and
      * flip t (the image's top row is t = 0). */
-    float sx = 0.9f, sy = 0.9f;
+    float sx = 0.8f, sy = 0.8f;
     if (ia > p->aspect)
         sy *= p->aspect / ia;
     else
         sx *= ia / p->aspect;
     glm_scale_make(st.projection, (vec3){ sx, -sy, 1 });
+    st.projection[3][1] = -0.12f; /* below the label */
     adv_classic_draw(&s.classic, &st, &s.square);
 }
 
@@ -210,6 +211,9 @@ static void draw_magnified(const adv_panel* p, int mode, const char* glyph, floa
     const float m[16] = { sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 1, 0, -cx * sx, -cy * sy, 0, 1 };
     adv_font_gl_draw(&s.small_gl[mode], m, glyph, &(adv_font_gl_style){ .color = { 0, 0, 0, 1 } });
 }
+
+/* The small panels' labels: scale 1, white on translucent black. */
+#define SMALL_LABEL (&(adv_text_style){ .scale = 1, .background = { 0, 0, 0, 0.6f } })
 
 static void frame(adv_demo_ctx* ctx)
 {
@@ -240,14 +244,13 @@ static void frame(adv_demo_ctx* ctx)
     draw_atlas(&atlas);
     snprintf(label, sizeof label, "atlas %ux%u\n%zu glyphs", s.atlas[0].image.width,
              s.atlas[0].image.height, s.atlas[0].glyph_count);
-    adv_text_draw(&s.text, 4, 4, label, &(adv_text_style){ .scale = 1 });
+    adv_text_draw(&s.text, 4, 4, label, SMALL_LABEL);
     for (int i = 0; i < 2; i++) {
         adv_panel p = adv_demo_panel(ctx, 1 + i, 2, 3, 3, 2);
         draw_magnified(&p, i, glyph, mag);
         snprintf(label, sizeof label, "%s %d px, %gx", i ? "SDF" : "coverage", MAGNIFIED,
                  (double)mag);
-        adv_text_draw(&s.text, 4, 4, label,
-                      &(adv_text_style){ .scale = 1, .background = { 0, 0, 0, 0.6f } });
+        adv_text_draw(&s.text, 4, 4, label, SMALL_LABEL);
     }
     adv_demo_panels_end(ctx);
 }
