@@ -39,6 +39,7 @@
 #include <advgl/nth_surface_gl.h>
 #include <advgl/noise_gl.h>
 #include <advgl/depth_complexity_gl.h>
+#include <advgl/contour_gl.h>
 #include <advgl/cutaway_gl.h>
 #include <advgl/dissolve_gl.h>
 #include <advgl/composite_gl.h>
@@ -1995,6 +1996,67 @@ static adv_result call_noise_gl_eval(void)
 
 /* ---- the table --------------------------------------------------------------------------------- */
 
+/* contour_gl.h: textures made and freed per row; the sphere drawn with lines and bands, the
+ * tick pass over it, the legend. */
+static adv_texture contour_tex;
+static adv_contour_gl contour_gl;
+static void free_contour(void)
+{
+    adv_texture_deinit(&contour_tex);
+    adv_contour_gl_deinit(&contour_gl);
+}
+static adv_result call_contour_lines_texture(void)
+{
+    return adv_contour_lines_texture_init(&contour_tex, &(adv_contour_lines_desc){ .size = 16 },
+                                          ADV_CONTOUR_FILTER_CONSTANT_WIDTH);
+}
+static adv_result call_contour_ticks_texture(void)
+{
+    return adv_contour_lines_texture_init(
+        &contour_tex, &(adv_contour_lines_desc){ .size = 16, .dims = 2 },
+        ADV_CONTOUR_FILTER_BOX_MIPMAPS);
+}
+static adv_result call_contour_colormap_texture(void)
+{
+    return adv_contour_colormap_texture_init(&contour_tex, ADV_COLORMAP_TERRAIN, 5, 0);
+}
+static void make_contour(void)
+{
+    ok(adv_contour_gl_init(&contour_gl), "contour_gl");
+    ok(call_contour_colormap_texture(), "contour table");
+}
+static void make_contour_ticks(void) { ok(call_contour_ticks_texture(), "contour ticks"); }
+static adv_result call_contour_gl_init(void) { return adv_contour_gl_init(&contour_gl); }
+static adv_result call_contour_gl_draw(void)
+{
+    mat4 view, proj;
+    glm_translate_make(view, (vec3){ 0, 0, -3 });
+    glm_perspective(glm_rad(60.0f), 1.0f, 0.5f, 10.0f, proj);
+    return adv_contour_gl_draw(&contour_gl, &fx.mesh,
+                               &(adv_contour_draw_desc){ .modelview = &view[0][0],
+                                                         .projection = &proj[0][0],
+                                                         .source = ADV_CONTOUR_POINT,
+                                                         .lines = { 4, 0 },
+                                                         .colormap = contour_tex.id,
+                                                         .bands = { 0.5f, 0.25f } });
+}
+static adv_result call_contour_ticks_pass(void)
+{
+    const float sp[4] = { 4, 0, 0, 0 }, tp[4] = { 0, 4, 0, 0 };
+    return adv_contour_ticks_pass(&fx.classic, &fx.lit, &fx.mesh, &contour_tex, sp, tp);
+}
+static adv_result call_contour_legend(void)
+{
+    return adv_contour_legend_draw(&fx.text, &(adv_contour_legend_desc){ .x = 2,
+                                                                          .y = 12,
+                                                                          .width = 6,
+                                                                          .height = 30,
+                                                                          .bands = 4,
+                                                                          .lo = 0,
+                                                                          .hi = 1,
+                                                                          .title = "t" });
+}
+
 typedef struct row {
     const char* name; /* the entry point(s) called: "adv_x" or "adv_x + adv_y (note)" */
     adv_result (*call)(void);
@@ -2284,6 +2346,26 @@ static const row rows[] = {
       .call = call_noise_gl_eval,
       .setup = make_noise_gl,
       .teardown = free_noise_gl },
+    /* contour_gl.h */
+    { .name = "adv_contour_lines_texture_init",
+      .call = call_contour_lines_texture,
+      .teardown = free_contour },
+    { .name = "adv_contour_lines_texture_init (2D, box mipmaps)",
+      .call = call_contour_ticks_texture,
+      .teardown = free_contour },
+    { .name = "adv_contour_colormap_texture_init",
+      .call = call_contour_colormap_texture,
+      .teardown = free_contour },
+    { .name = "adv_contour_gl_init", .call = call_contour_gl_init, .teardown = free_contour },
+    { .name = "adv_contour_gl_draw",
+      .call = call_contour_gl_draw,
+      .setup = make_contour,
+      .teardown = free_contour },
+    { .name = "adv_contour_ticks_pass",
+      .call = call_contour_ticks_pass,
+      .setup = make_contour_ticks,
+      .teardown = free_contour },
+    { .name = "adv_contour_legend_draw", .call = call_contour_legend },
     /* cutaway_gl.h */
     { .name = "adv_cutaway_gl_init", .call = call_cutaway_init, .teardown = free_cutaway },
     { .name = "adv_cutaway_gl_draw",
@@ -2507,6 +2589,8 @@ static const struct exempt {
     { "adv_demo_run", "runs a demo in a context of its own, made and destroyed inside the call" },
     { "adv_program_deinit", "_deinit: deletes its own objects" },
     { "adv_mesh_edges_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_contour_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_contour_classic_setup", "pure: fills classic state fields, no GL call" },
     { "adv_cutaway_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_program_uniform", "pure query (glGetUniformLocation), no state change" },
     { "adv_target_deinit", "_deinit: deletes its own objects" },
