@@ -1,11 +1,12 @@
 /* metrics: annotating metrics (course 5.12). Left: a torus colour-coded by its measured
  * curvature in exact bands (the value per vertex in s, a 1D table), with tick marks every
  * `ticks` units from the reference planes x = 0 and z = 0 multiplied in by the course's
- * second pass. Right: an ellipsoid colour-coded by its wall thickness, lines of constant
+ * second pass. Right: a pear colour-coded by its wall thickness, lines of constant
  * thickness at the band edges by derivatives. Each with its legend. */
 #include <advgl/classic.h>
 #include <advgl/contour_gl.h>
 #include <advgl/demo.h>
+#include <advgl/normals.h>
 #include <advgl/solids.h>
 #include <advgl/text.h>
 
@@ -29,7 +30,7 @@ static struct state {
     adv_classic classic;
     adv_contour_gl contour;
     adv_text text;
-    model torus, ellipsoid;
+    model torus, pear;
     adv_texture ticks, curvature_table, thickness_table;
     int bands;
 } s;
@@ -56,6 +57,8 @@ static adv_result make_model(model* out, adv_mesh* m, const float matrix[16], fi
         r = field(f, m);
     if (r == ADV_OK) {
         adv_contour_field_range(f, m->vertex_count, &out->lo, &out->hi);
+        if (!(out->hi > out->lo)) /* a constant field still gets a legend */
+            out->hi = out->lo + 1.0f;
         adv_contour_field_texcoords(tc, f, m->vertex_count, (adv_contour_map){ 1, 0 });
         r = adv_gl_mesh_init(&out->mesh,
                              &(adv_gl_mesh_desc){ .positions = m->positions,
@@ -69,6 +72,27 @@ static adv_result make_model(model* out, adv_mesh* m, const float matrix[16], fi
     free(f);
     free(tc);
     adv_mesh_deinit(m);
+    return r;
+}
+
+/* A pear: the unit sphere (axis z) stretched along its axis, which is turned to x, and narrowed
+ * towards one end; smooth normals computed for the new shape. */
+static adv_result make_pear(adv_mesh* out)
+{
+    adv_mesh sphere;
+    adv_result r = adv_solid_sphere(&sphere, 64, 32, NULL);
+    if (r != ADV_OK)
+        return r;
+    for (size_t i = 0; i < sphere.vertex_count; i++) {
+        float* p = sphere.positions + 3 * i;
+        float f = 0.7f + 0.3f * p[2];
+        float x = p[0], y = p[1], z = p[2];
+        p[0] = 1.4f * z, p[1] = x * f, p[2] = y * f; /* a cyclic turn keeps the faces' winding */
+    }
+    r = adv_mesh_normals(
+        out, &sphere,
+        &(adv_normals_desc){ .crease_degrees = 180, .weight = ADV_NORMAL_WEIGHT_ANGLE });
+    adv_mesh_deinit(&sphere);
     return r;
 }
 
@@ -87,11 +111,11 @@ static adv_result init(adv_demo_ctx* ctx)
         r = adv_solid_torus(&m, 1.0f, 0.45f, 96, 48, NULL);
     if (r == ADV_OK)
         r = make_model(&s.torus, &m, flat, curvature);
-    const float squash[16] = { 1.2f, 0, 0, 0, 0, 0.9f, 0, 0, 0, 0, 0.6f, 0, 0, 0, 0, 1 };
+    const float shrink[16] = { 0.8f, 0, 0, 0, 0, 0.8f, 0, 0, 0, 0, 0.8f, 0, 0, 0, 0, 1 };
     if (r == ADV_OK)
-        r = adv_solid_sphere(&m, 64, 32, NULL);
+        r = make_pear(&m);
     if (r == ADV_OK)
-        r = make_model(&s.ellipsoid, &m, squash, thickness);
+        r = make_model(&s.pear, &m, shrink, thickness);
     if (r == ADV_OK)
         r = adv_contour_lines_texture_init(&s.ticks,
                                            &(adv_contour_lines_desc){ .size = 128, .dims = 2 },
@@ -136,18 +160,18 @@ static void torus_panel(adv_demo_ctx* ctx, float aspect)
     adv_contour_ticks_pass(&s.classic, &st, &s.torus.mesh, &s.ticks, sp, tp);
 }
 
-static void ellipsoid_panel(adv_demo_ctx* ctx, float aspect)
+static void pear_panel(adv_demo_ctx* ctx, float aspect)
 {
     mat4 proj;
     glm_perspective(glm_rad(35.0f), aspect, 0.1f, 50.0f, proj);
     glm_scale(proj, (vec3){ 1.1f, 1.1f, 1 });
     vec4 light = { 0.3f, 1.0f, 0.6f, 0 };
     glm_mat4_mulv(ctx->view, light, light);
-    adv_contour_map bands = adv_contour_map_range(s.ellipsoid.lo, s.ellipsoid.hi);
+    adv_contour_map bands = adv_contour_map_range(s.pear.lo, s.pear.hi);
     /* lines at the band edges: iso-values lo + k (hi - lo) / bands */
     adv_contour_map lines =
-        adv_contour_map_iso(s.ellipsoid.lo, (s.ellipsoid.hi - s.ellipsoid.lo) / (float)s.bands);
-    adv_contour_gl_draw(&s.contour, &s.ellipsoid.mesh,
+        adv_contour_map_iso(s.pear.lo, (s.pear.hi - s.pear.lo) / (float)s.bands);
+    adv_contour_gl_draw(&s.contour, &s.pear.mesh,
                         &(adv_contour_draw_desc){ .modelview = &ctx->view[0][0],
                                                   .projection = &proj[0][0],
                                                   .source = ADV_CONTOUR_VERTEX,
@@ -170,11 +194,11 @@ static void frame(adv_demo_ctx* ctx)
     for (int p = 0; p < 2; p++) {
         adv_panel panel = adv_demo_panel(ctx, p, 0, 2, 1, 4);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        const model* m = p == 0 ? &s.torus : &s.ellipsoid;
+        const model* m = p == 0 ? &s.torus : &s.pear;
         if (p == 0)
             torus_panel(ctx, panel.aspect);
         else
-            ellipsoid_panel(ctx, panel.aspect);
+            pear_panel(ctx, panel.aspect);
         char ticks[32];
         snprintf(ticks, sizeof ticks, "ticks %.2f u", (double)adv_demo_param_float(ctx, P_TICKS));
         adv_text_draw(&s.text, 8, 8, p == 0 ? "curvature" : "wall thickness", NULL);
@@ -183,9 +207,9 @@ static void frame(adv_demo_ctx* ctx)
         adv_contour_legend_draw(
             &s.text, &(adv_contour_legend_desc){
                          .x = 14,
-                         .y = panel.height - panel.height / 3 - 16,
+                         .y = panel.height - panel.height / 4 - 20,
                          .width = 16,
-                         .height = panel.height / 3,
+                         .height = panel.height / 4,
                          .colormap = p == 0 ? ADV_COLORMAP_COOLWARM : ADV_COLORMAP_VIRIDIS,
                          .bands = (uint32_t)bands,
                          .lo = m->lo,
@@ -206,7 +230,7 @@ static void cleanup(adv_demo_ctx* ctx)
     adv_texture_deinit(&s.thickness_table);
     s.bands = 0;
     adv_gl_mesh_deinit(&s.torus.mesh);
-    adv_gl_mesh_deinit(&s.ellipsoid.mesh);
+    adv_gl_mesh_deinit(&s.pear.mesh);
     adv_text_deinit(&s.text);
     adv_contour_gl_deinit(&s.contour);
     adv_classic_deinit(&s.classic);
@@ -217,10 +241,11 @@ const adv_demo adv_demo_metrics = {
     .section = "5.12",
     .title = "Annotating Metrics",
     .summary = "A torus in bands of measured curvature with tick marks at a known spacing "
-               "(second pass); an ellipsoid coloured by wall thickness; legends.",
+               "(second pass); a pear coloured by wall thickness; legends.",
     .params = params,
     .param_count = P_COUNT,
-    .camera = { .fovy = 35, .orbit = { .yaw = 15, .pitch = 38, .distance = 9.0f } },
+    .camera = { .fovy = 35,
+                .orbit = { .yaw = 15, .pitch = 38, .distance = 10.5f, .target = { 0, -0.8f, 0 } } },
     .init = init,
     .frame = frame,
     .cleanup = cleanup,
