@@ -7,6 +7,8 @@
  *    the distance from a point, per fragment) and for the course's classic texgen into the
  *    constant-width mip chain. Negative control: the distance from a point given per vertex
  *    of a coarse grid (interpolated linearly) puts rings more than 1 px off.
+ *  - Tick marks (5.12): the grid of the second pass, planes x = 0 and z = 0 at a spacing of
+ *    1.25, lies at x, z = 1.25 k within 0.5 px; measured against a spacing 2% off it fails.
  *  - Bands: every pixel's colour is the table colour of the band its exact value lies in
  *    (pixels within 1e-3 of a band edge skipped), drawn by derivatives' program and by classic
  *    texgen; negative control: per-vertex colours (Gouraud) leave many pixels in no band.
@@ -103,6 +105,20 @@ static double s_at(const field* fl, double x, double y)
 
 /* ---- GL side ----------------------------------------------------------------------------- */
 
+/* Two triangles per cell of an n x n grid of (n + 1)^2 vertices, rows of n + 1. */
+static size_t grid_indices(uint32_t* idx, int n)
+{
+    size_t k = 0;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            uint32_t a = (uint32_t)(j * (n + 1) + i), b = a + 1, c = a + (uint32_t)n + 1, d = c + 1;
+            const uint32_t t[6] = { a, c, b, b, c, d };
+            for (int q = 0; q < 6; q++)
+                idx[k++] = t[q];
+        }
+    return k;
+}
+
 static void grid(adv_gl_mesh* m, int n, const field* per_vertex)
 {
     size_t vc = (size_t)(n + 1) * (n + 1);
@@ -124,14 +140,7 @@ static void grid(adv_gl_mesh* m, int n, const field* per_vertex)
                     (float)sqrt(dx * dx + dz * dz + per_vertex->point[1] * per_vertex->point[1]);
             }
         }
-    size_t k = 0;
-    for (int j = 0; j < n; j++)
-        for (int i = 0; i < n; i++) {
-            uint32_t a = (uint32_t)(j * (n + 1) + i), b = a + 1, c = a + (uint32_t)n + 1, d = c + 1;
-            uint32_t t[6] = { a, c, b, b, c, d };
-            for (int q = 0; q < 6; q++)
-                idx[k++] = t[q];
-        }
+    size_t k = grid_indices(idx, n);
     assert_int_equal(adv_gl_mesh_init(m, &(adv_gl_mesh_desc){ .positions = pos,
                                                               .normals = nor,
                                                               .texcoords = tc,
@@ -245,10 +254,21 @@ static double s_scan(const field* fl, int axis, double t, double line)
     return axis == 0 ? s_at(fl, t, line) : s_at(fl, line, t);
 }
 
+/* Whether no line of fl lies within m px of (t, line) on the scan line's grid: s's integer
+ * part is the same at the window's four corners. */
+static bool clear_of(const field* fl, int axis, double t, double line, double m)
+{
+    double s0 = floor(s_scan(fl, axis, t - m, line - m));
+    return s0 == floor(s_scan(fl, axis, t + m, line - m)) &&
+           s0 == floor(s_scan(fl, axis, t - m, line + m)) &&
+           s0 == floor(s_scan(fl, axis, t + m, line + m));
+}
+
 /* The largest distance between a line's darkness centroid and its exact position, over the
  * crossings of integer s along rows and columns that the measurement can resolve (the line
- * crossing the scan line steeply, apart from its neighbours); *count: how many. */
-static double max_line_error(const adv_image* img, const field* fl, int* count)
+ * crossing the scan line steeply, apart from its neighbours and from the lines of `other`, a
+ * second field drawn too, when not NULL); *count: how many. */
+static double max_line_error(const adv_image* img, const field* fl, const field* other, int* count)
 {
     enum { R = 5 };
     double worst = 0.0;
@@ -286,6 +306,8 @@ static double max_line_error(const adv_image* img, const field* fl, int* count)
                 double gb = s_scan(fl, axis, x, y + 0.5) - s_scan(fl, axis, x, y - 0.5);
                 if (!(fabs(ga) > 0.7 * sqrt(ga * ga + gb * gb)))
                     continue;
+                if (other && !clear_of(other, axis, x, y, R + 4))
+                    continue;
                 double sum = 0.0, moment = 0.0;
                 for (int i = (int)floor(x) - R; i <= (int)floor(x) + R; i++) {
                     double dd = axis == 0 ? dark(img, i, j) : dark(img, j, i);
@@ -310,7 +332,7 @@ static void test_lines_at_iso_values(void** state)
     int count;
 
     draw_lines(&img, ADV_CONTOUR_PLANE, &tilted, &fx.ground, "derivative plane");
-    double e_plane = max_line_error(&img, &tilted, &count);
+    double e_plane = max_line_error(&img, &tilted, NULL, &count);
     print_message("derivative lines, tilted plane: %d crossings, max error %.3f px\n", count,
                   e_plane);
     assert_true(count > 100);
@@ -318,7 +340,7 @@ static void test_lines_at_iso_values(void** state)
     adv_image_deinit(&img);
 
     draw_lines(&img, ADV_CONTOUR_POINT, &point_field, &fx.ground, "derivative point");
-    double e_point = max_line_error(&img, &point_field, &count);
+    double e_point = max_line_error(&img, &point_field, NULL, &count);
     print_message("derivative lines, distance from a point: %d crossings, max error %.3f px\n",
                   count, e_point);
     assert_true(count > 100);
@@ -330,7 +352,7 @@ static void test_lines_at_iso_values(void** state)
                                                     ADV_CONTOUR_FILTER_CONSTANT_WIDTH),
                      ADV_OK);
     draw_classic_lines(&img, &tilted, &chain, "classic chain");
-    double e_chain = max_line_error(&img, &tilted, &count);
+    double e_chain = max_line_error(&img, &tilted, NULL, &count);
     print_message("classic texgen, constant-width chain: %d crossings, max error %.3f px\n", count,
                   e_chain);
     assert_true(count > 100);
@@ -341,12 +363,50 @@ static void test_lines_at_iso_values(void** state)
     /* Negative control: the distance per vertex of a 4 x 4 grid, interpolated. */
     field vertex = point_field;
     draw_lines(&img, ADV_CONTOUR_VERTEX, &vertex, &fx.coarse, "per-vertex distance");
-    double e_vertex = max_line_error(&img, &point_field, &count);
+    double e_vertex = max_line_error(&img, &point_field, NULL, &count);
     print_message(
         "negative control, per-vertex distance: max error %.3f px (6: no line within 5 px)\n",
         e_vertex);
     assert_true(e_vertex > 1.0);
     adv_image_deinit(&img);
+}
+
+/* Tick marks (5.12): the lit ground, then the grid of the 2D chain multiplied in by the second
+ * pass, planes x = 0 and z = 0 scaled to a spacing of 1.25: the x lines where x / 1.25 is an
+ * integer, the z lines likewise, within 0.5 px (each family measured away from the other's). */
+static void test_ticks_at_known_spacing(void** state)
+{
+    (void)state;
+    const field xs = { .kind = 0, .plane = { 1, 0, 0, 0 }, .spacing = 1.25 };
+    const field zs = { .kind = 0, .plane = { 0, 0, 1, 0 }, .spacing = 1.25 };
+    adv_texture ticks;
+    assert_int_equal(adv_contour_lines_texture_init(&ticks, &(adv_contour_lines_desc){ .dims = 2 },
+                                                    ADV_CONTOUR_FILTER_CONSTANT_WIDTH),
+                     ADV_OK);
+    begin();
+    adv_classic_state st;
+    adv_classic_state_default(&st);
+    memcpy(st.modelview, fx.view, sizeof st.modelview);
+    memcpy(st.projection, fx.proj, sizeof st.projection);
+    assert_int_equal(adv_classic_draw(&fx.classic, &st, &fx.ground), ADV_OK);
+    adv_contour_map map = adv_contour_map_iso(0.0f, 1.25f);
+    float sp[4], tp[4];
+    adv_contour_map_plane(sp, map, (float[3]){ 1, 0, 0 }, 0.0f);
+    adv_contour_map_plane(tp, map, (float[3]){ 0, 0, 1 }, 0.0f);
+    assert_int_equal(adv_contour_ticks_pass(&fx.classic, &st, &fx.ground, &ticks, sp, tp), ADV_OK);
+    adv_image img;
+    end(&img, "ticks");
+    int nx, nz;
+    double ex = max_line_error(&img, &xs, &zs, &nx), ez = max_line_error(&img, &zs, &xs, &nz);
+    print_message("tick marks: x lines %d crossings, max error %.3f px; z lines %d, %.3f px\n", nx,
+                  ex, nz, ez);
+    assert_true(nx >= 15 && nz >= 30);
+    assert_true(ex < 0.5 && ez < 0.5);
+    /* negative control: measured against a spacing 2% off, the far lines miss */
+    const field wrong = { .kind = 0, .plane = { 1, 0, 0, 0 }, .spacing = 1.25 * 1.02 };
+    assert_true(max_line_error(&img, &wrong, &zs, &nx) > 0.5);
+    adv_image_deinit(&img);
+    adv_texture_deinit(&ticks);
 }
 
 /* ---- bands ----------------------------------------------------------------------------- */
@@ -441,7 +501,6 @@ static void test_bands_classification(void** state)
     size_t vc = (N + 1) * (N + 1);
     float pos[(N + 1) * (N + 1) * 3], col[(N + 1) * (N + 1) * 4];
     uint32_t idx[N * N * 6];
-    size_t k = 0;
     for (int j = 0; j <= N; j++)
         for (int i = 0; i <= N; i++) {
             size_t v = (size_t)j * (N + 1) + i;
@@ -453,13 +512,7 @@ static void test_bands_classification(void** state)
                 col[4 * v + c] = adv_image_row_u8(&table, 0)[3 * b + c] / 255.0f;
             col[4 * v + 3] = 1.0f;
         }
-    for (int j = 0; j < N; j++)
-        for (int i = 0; i < N; i++) {
-            uint32_t a = (uint32_t)(j * (N + 1) + i), b = a + 1, c = a + N + 1, d = c + 1;
-            uint32_t t[6] = { a, c, b, b, c, d };
-            for (int q = 0; q < 6; q++)
-                idx[k++] = t[q];
-        }
+    size_t k = grid_indices(idx, N);
     adv_gl_mesh gouraud;
     assert_int_equal(adv_gl_mesh_init(&gouraud, &(adv_gl_mesh_desc){ .positions = pos,
                                                                      .colors = col,
@@ -565,6 +618,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_lines_at_iso_values),
+        cmocka_unit_test(test_ticks_at_known_spacing),
         cmocka_unit_test(test_bands_classification),
         cmocka_unit_test(test_width_across_depth),
     };
