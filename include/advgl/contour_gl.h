@@ -21,6 +21,14 @@
  *      exactly line_width pixels, antialiased, at any depth. It also evaluates the distance
  *      from a point per fragment (texgen is linear; a radial distance is not), and colours
  *      bands through a 1D table in the same pass.
+ * Compared (gl.contour, a ground plane in perspective, lines over a 2.7x range of pitch; the
+ * width is a line's integrated darkness in pixels): derivatives hold 1.47-1.51 px for 1.5 asked
+ * and put line centres within 0.09 px of the iso-values; the chain (2 texels) holds 1.87-2.00
+ * px (in theory 2 to 2.12 across an octave of trilinear blending) within 0.10 px, in the fixed
+ * pipeline, but only while minified: nearer than level 0's one texel per pixel its lines grow
+ * as the course's do, and a 2D grid is filtered isotropically, so at a grazing angle the
+ * lines across the compressed direction come out wider (the level is chosen by the larger
+ * footprint); the one-level stripe aliases (0 to 1 px, lines missing) and grows up close.
  * Annotating metrics (5.12): a 2D grid texture (dims 2) with object-linear s and t planes from
  * two reference planes, scaled so a unit of s or t is one tick spacing; drawn modulating the
  * lit surface in one classic pass (adv_contour_classic_setup with texenv MODULATE), or over a
