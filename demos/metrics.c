@@ -80,7 +80,7 @@ static adv_result make_model(model* out, adv_mesh* m, const float matrix[16], fi
 static adv_result make_pear(adv_mesh* out)
 {
     adv_mesh sphere;
-    adv_result r = adv_solid_sphere(&sphere, 64, 32, NULL);
+    adv_result r = adv_solid_sphere(&sphere, 48, 24, NULL);
     if (r != ADV_OK)
         return r;
     for (size_t i = 0; i < sphere.vertex_count; i++) {

@@ -88,7 +88,8 @@ typedef struct adv_contour_thickness_desc {
  * other surface of the mesh (every face, fan-triangulated, is tested: O(vertices x faces),
  * meant for models of some thousands of vertices). A closed model's wall thickness; for a
  * sphere of radius r, 2r; for a torus, twice its tube radius. The mesh needs normals
- * (ADV_ERR_INVALID_ARGUMENT, logged, otherwise). desc may be NULL. */
+ * (ADV_ERR_INVALID_ARGUMENT, logged, otherwise); ADV_ERR_OUT_OF_MEMORY for the triangle table.
+ * desc may be NULL. */
 adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
                                        const adv_contour_thickness_desc* desc);
 

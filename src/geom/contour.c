@@ -79,30 +79,33 @@ static void cross3(double out[3], const double a[3], const double b[3])
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* Moller-Trumbore: the ray parameter of the hit of o + t dir with triangle (a, b, c), or -1.
- * Edges and corners count, with a little slack: a ray through a shared vertex (an antipode on
- * a sphere) must not slip between the triangles around it by rounding. */
+/* A triangle as Moller-Trumbore reads it: a corner and the two edges from it. */
+typedef struct ray_tri {
+    double a[3], e1[3], e2[3];
+} ray_tri;
+
+/* The ray parameter of the hit of o + t dir with triangle tri, or -1. Edges and corners
+ * count, with a little slack: a ray through a shared vertex (an antipode on a sphere) must
+ * not slip between the triangles around it by rounding. */
 #define TOL 1e-9
-static double ray_triangle(const float* o, const double dir[3], const float* a, const float* b,
-                           const float* c)
+static double ray_triangle(const double o[3], const double dir[3], const ray_tri* tri)
 {
-    double e1[3], e2[3], pv[3], tv[3], qv[3];
-    sub3(e1, b, a);
-    sub3(e2, c, a);
-    cross3(pv, dir, e2);
-    double det = dot3(e1, pv);
+    double pv[3], tv[3], qv[3];
+    cross3(pv, dir, tri->e2);
+    double det = dot3(tri->e1, pv);
     if (fabs(det) < 1e-300)
         return -1.0;
     double inv = 1.0 / det;
-    sub3(tv, o, a);
+    for (int k = 0; k < 3; k++)
+        tv[k] = o[k] - tri->a[k];
     double u = dot3(tv, pv) * inv;
     if (u < -TOL || u > 1.0 + TOL)
         return -1.0;
-    cross3(qv, tv, e1);
+    cross3(qv, tv, tri->e1);
     double v = dot3(dir, qv) * inv;
     if (v < -TOL || u + v > 1.0 + TOL)
         return -1.0;
-    return dot3(e2, qv) * inv;
+    return dot3(tri->e2, qv) * inv;
 }
 
 adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
@@ -122,29 +125,46 @@ adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
             sub3(diag, hi, lo);
         eps = 1e-4 * sqrt(dot3(diag, diag));
     }
+    /* Every face as a fan of triangles, set up once. */
+    size_t tris = 0;
+    for (size_t f = 0; f < m->face_count; f++) {
+        uint32_t count = m->face_offsets[f + 1] - m->face_offsets[f];
+        tris += count >= 3 ? count - 2 : 0;
+    }
+    ray_tri* tri = malloc((tris ? tris : 1) * sizeof *tri);
+    if (!tri)
+        return ADV_ERR_OUT_OF_MEMORY;
+    size_t t = 0;
+    for (size_t f = 0; f < m->face_count; f++) {
+        const uint32_t* idx = m->indices + m->face_offsets[f];
+        uint32_t count = m->face_offsets[f + 1] - m->face_offsets[f];
+        const float* a = m->positions + 3 * idx[0];
+        for (uint32_t k = 2; k < count; k++, t++) {
+            for (int c = 0; c < 3; c++)
+                tri[t].a[c] = a[c];
+            sub3(tri[t].e1, m->positions + 3 * idx[k - 1], a);
+            sub3(tri[t].e2, m->positions + 3 * idx[k], a);
+        }
+    }
     for (size_t i = 0; i < m->vertex_count; i++) {
         const float* p = m->positions + 3 * i;
         const float* n = m->normals + 3 * i;
+        double o[3] = { p[0], p[1], p[2] };
         double dir[3] = { -(double)n[0], -(double)n[1], -(double)n[2] };
         double len = sqrt(dot3(dir, dir));
         double best = DBL_MAX;
         if (len > 0.0) {
             for (int k = 0; k < 3; k++)
                 dir[k] /= len;
-            for (size_t f = 0; f < m->face_count; f++) {
-                const uint32_t* idx = m->indices + m->face_offsets[f];
-                uint32_t count = m->face_offsets[f + 1] - m->face_offsets[f];
-                for (uint32_t k = 2; k < count; k++) {
-                    double t =
-                        ray_triangle(p, dir, m->positions + 3 * idx[0],
-                                     m->positions + 3 * idx[k - 1], m->positions + 3 * idx[k]);
-                    if (t > eps && t < best)
-                        best = t;
-                }
+            for (size_t k = 0; k < tris; k++) {
+                double h = ray_triangle(o, dir, &tri[k]);
+                if (h > eps && h < best)
+                    best = h;
             }
         }
         dst[i] = best == DBL_MAX ? d.miss : (float)best;
     }
+    free(tri);
     return ADV_OK;
 }
 
