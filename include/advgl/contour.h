@@ -32,7 +32,7 @@
  * whose every level holds a line of the same number of texels (so a line's width in s doubles
  * per level; GL's level of detail then picks the level whose texels are about a pixel, and the
  * line stays 1 to 2 texels, so 1x to 2x its nominal width across each octave, and never fades
- * to grey as a box-filtered chain does: adv_contour_lines_desc.levels), or screen-space
+ * to grey as a box-filtered chain does: adv_contour_lines_levels), or screen-space
  * derivatives in a shader (advgl/contour_gl.h), which hold the width exactly.
  *
  * Sources: the course notes, 5.11 and 5.12; M. Teschner, "Texture Mapping: a New Tool for

@@ -208,17 +208,28 @@ adv_result adv_contour_gl_draw(adv_contour_gl* c, const adv_gl_mesh* mesh,
                  d.modelview ? "projection" : "modelview");
         return ADV_ERR_INVALID_ARGUMENT;
     }
-    const float numbers[] = { d.plane[0],     d.plane[1],   d.plane[2],    d.plane[3],
-                              d.point[0],     d.point[1],   d.point[2],    d.lines.scale,
-                              d.lines.offset, d.line_width, d.bands.scale, d.bands.offset,
-                              d.light[0],     d.light[1],   d.light[2],    d.ambient };
-    adv_result r = adv__check_finite(who, "desc", numbers, 1, 16, "numbers");
-    if (r == ADV_OK)
-        r = adv__check_finite(who, "desc.modelview", d.modelview, 1, 16, "matrix");
-    if (r == ADV_OK)
-        r = adv__check_finite(who, "desc.projection", d.projection, 1, 16, "matrix");
-    if (r != ADV_OK)
-        return r;
+    const struct {
+        const char* name;
+        const float* v;
+        int n;
+    } fields[] = {
+        { "desc.modelview", d.modelview, 16 },
+        { "desc.projection", d.projection, 16 },
+        { "desc.plane", d.plane, 4 },
+        { "desc.point", d.point, 3 },
+        { "desc.lines", &d.lines.scale, 1 },
+        { "desc.lines.offset", &d.lines.offset, 1 },
+        { "desc.line_width", &d.line_width, 1 },
+        { "desc.bands", &d.bands.scale, 1 },
+        { "desc.bands.offset", &d.bands.offset, 1 },
+        { "desc.light", d.light, 3 },
+        { "desc.ambient", &d.ambient, 1 },
+    };
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        adv_result r = adv__check_finite(who, fields[i].name, fields[i].v, 1, fields[i].n, "value");
+        if (r != ADV_OK)
+            return r;
+    }
     if (d.line_width < 0.0f) {
         adv_logf(ADV_LOG_ERROR, "%s: desc.line_width %g is negative", who, (double)d.line_width);
         return ADV_ERR_INVALID_ARGUMENT;

@@ -614,6 +614,28 @@ static void test_width_across_depth(void** state)
     adv_texture_deinit(&single);
 }
 
+/* Bad input: a clear message naming the field, nothing drawn. */
+static void test_errors(void** state)
+{
+    (void)state;
+    adv_test_log_capture();
+    adv_contour_draw_desc d = { .projection = &fx.proj[0][0] };
+    adv_test_expect_invalid(adv_contour_gl_draw(&fx.contour, &fx.ground, &d), "desc.modelview");
+    d.modelview = &fx.view[0][0];
+    d.line_width = -1.0f;
+    adv_test_expect_invalid(adv_contour_gl_draw(&fx.contour, &fx.ground, &d), "line_width");
+    d.line_width = 1.0f;
+    d.point[1] = NAN;
+    adv_test_expect_invalid(adv_contour_gl_draw(&fx.contour, &fx.ground, &d), "desc.point");
+    adv_text text;
+    assert_int_equal(adv_text_init(&text), ADV_OK);
+    adv_test_expect_invalid(
+        adv_contour_legend_draw(&text, &(adv_contour_legend_desc){ .lo = 1, .hi = 1 }),
+        "lo 1, hi 1");
+    adv_text_deinit(&text);
+    adv_test_assert_no_gl_errors(adv_test_ctx(), "errors");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -621,6 +643,7 @@ int main(void)
         cmocka_unit_test(test_ticks_at_known_spacing),
         cmocka_unit_test(test_bands_classification),
         cmocka_unit_test(test_width_across_depth),
+        cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
