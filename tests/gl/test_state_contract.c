@@ -30,6 +30,7 @@
 #include <advgl/decal.h>
 #include <advgl/haloed_gl.h>
 #include <advgl/lines_gl.h>
+#include <advgl/alpha_trim_gl.h>
 #include <advgl/antialias_gl.h>
 #include <advgl/points_gl.h>
 #include <advgl/aa_texture_gl.h>
@@ -1993,6 +1994,35 @@ static adv_result call_noise_gl_eval(void)
         &(adv_noise_eval_desc){ .type = ADV_NOISE_SIMPLEX, .three = true, .octaves = 2 });
 }
 
+/* alpha_trim_gl.h (cutout): cut-outs of fx.texture, one quad and three instances */
+static adv_alpha_trim alpha_trim;
+static adv_result call_alpha_trim_init(void) { return adv_alpha_trim_init(&alpha_trim); }
+static void make_alpha_trim(void) { ok(call_alpha_trim_init(), "alpha trim"); }
+static void free_alpha_trim(void) { adv_alpha_trim_deinit(&alpha_trim); }
+static adv_result alpha_trim_draw(adv_trim_mode mode, size_t count, bool distance_field)
+{
+    float models[3][16];
+    for (size_t i = 0; i < 3; i++) {
+        memcpy(models[i], aa_mvp, sizeof models[i]);
+        models[i][12] = 0.1f * (float)i;
+    }
+    return adv_alpha_trim_draw(&alpha_trim, &(adv_alpha_trim_desc){ .view_proj = aa_mvp,
+                                                                     .models = count ? models[0] : NULL,
+                                                                     .count = count,
+                                                                     .texture = fx.texture.id,
+                                                                     .mode = mode,
+                                                                     .distance_field = distance_field });
+}
+static adv_result call_alpha_trim_test(void) { return alpha_trim_draw(ADV_TRIM_ALPHA_TEST, 0, false); }
+static adv_result call_alpha_trim_premultiplied(void)
+{
+    return alpha_trim_draw(ADV_TRIM_PREMULTIPLIED, 3, true);
+}
+static adv_result call_alpha_trim_coverage(void)
+{
+    return alpha_trim_draw(ADV_TRIM_ALPHA_TO_COVERAGE, 3, false);
+}
+
 /* ---- the table --------------------------------------------------------------------------------- */
 
 typedef struct row {
@@ -2125,6 +2155,20 @@ static const row rows[] = {
       .teardown = free_aa_cutout },
     { .name = "adv_fxaa_init", .call = call_fxaa_init, .teardown = free_fxaa },
     { .name = "adv_fxaa_draw", .call = call_fxaa_draw, .setup = make_fxaa, .teardown = free_fxaa },
+    /* alpha_trim_gl.h (cutout) */
+    { .name = "adv_alpha_trim_init", .call = call_alpha_trim_init, .teardown = free_alpha_trim },
+    { .name = "adv_alpha_trim_draw (alpha test, one quad)",
+      .call = call_alpha_trim_test,
+      .setup = make_alpha_trim,
+      .teardown = free_alpha_trim },
+    { .name = "adv_alpha_trim_draw (premultiplied, distance field, 3 instances)",
+      .call = call_alpha_trim_premultiplied,
+      .setup = make_alpha_trim,
+      .teardown = free_alpha_trim },
+    { .name = "adv_alpha_trim_draw (alpha to coverage, 3 instances)",
+      .call = call_alpha_trim_coverage,
+      .setup = make_alpha_trim,
+      .teardown = free_alpha_trim },
     /* points_gl.h, aa_texture_gl.h (aalines) */
     { .name = "adv_points_init", .call = call_points_init, .teardown = free_points },
     { .name = "adv_points_draw",
@@ -2523,6 +2567,7 @@ static const struct exempt {
     /* antialias_gl.h (aapolygons) */
     { "adv_aa_mesh_deinit", "_deinit: deletes its own objects" },
     { "adv_aa_cutout_deinit", "_deinit: deletes its own objects" },
+    { "adv_alpha_trim_deinit", "_deinit: deletes its own objects" }, /* cutout */
     { "adv_fxaa_deinit", "_deinit: deletes its own objects" },
     /* points_gl.h, aa_texture_gl.h (aalines) */
     { "adv_points_deinit", "_deinit: deletes its own objects" },
