@@ -67,7 +67,8 @@ typedef struct adv_distance_field_desc {
 } adv_distance_field_desc;
 
 /* dst (initialised here, one channel) = src's shape as a signed distance field (see above).
- * desc may be NULL. An empty shape gives 0 everywhere, a full one 1. ADV_ERR_INVALID_ARGUMENT
+ * desc may be NULL. An empty shape gives 0 everywhere, a full one 1 (U8; F32 gives values far
+ * below 0 or above 1: the distance to an edge that is not there). ADV_ERR_INVALID_ARGUMENT
  * (logged, naming the field) for a channel beyond src's, a negative spread or threshold
  * outside 0..1; what adv_image_init and adv_distance_transform return. *dst is zeroed on
  * failure. */
