@@ -180,8 +180,8 @@ typedef enum adv_cutout_mode {
 } adv_cutout_mode;
 
 typedef struct adv_aa_cutout {
-    adv_program program; /* aa_cutout.vert + aa_cutout.frag */
-    GLint uniforms[4];
+    adv_program program; /* aa_cutout.vert + alpha_trim.frag (advgl/alpha_trim_gl.h's) */
+    GLint uniforms[5];
     GLuint vao; /* no buffers: the quad's corners come from gl_VertexID */
 } adv_aa_cutout;
 

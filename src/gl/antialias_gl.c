@@ -327,13 +327,15 @@ adv_result adv_aa_cutout_init(adv_aa_cutout* c)
 {
     ADV_ASSERT(c);
     *c = (adv_aa_cutout){ 0 };
+    /* the fragment shader is advgl/alpha_trim_gl.h's: one cut-out shader for both */
     adv_result r = adv_program_init(&c->program, &(adv_program_desc){ .vs = &adv_glsl_aa_cutout_vert,
-                                                                      .fs = &adv_glsl_aa_cutout_frag,
+                                                                      .fs = &adv_glsl_alpha_trim_frag,
                                                                       .label = "adv_aa_cutout" });
     if (r != ADV_OK)
         return r;
-    static const char* const names[] = { "u_mvp", "u_texture", "u_mode", "u_sharpen" };
-    for (int i = 0; i < 4; i++)
+    static const char* const names[] = { "u_mvp", "u_texture", "u_mode", "u_distance_field",
+                                         "u_threshold" };
+    for (int i = 0; i < 5; i++)
         c->uniforms[i] = adv_program_uniform(&c->program, names[i]);
     adv__gl_state saved;
     adv__gl_state_save_only(&saved, ADV__GL_VERTEX);
@@ -370,8 +372,11 @@ adv_result adv_aa_cutout_draw(const adv_aa_cutout* c, const adv_cutout_desc* d)
     glUseProgram(c->program.id);
     glUniformMatrix4fv(c->uniforms[0], 1, GL_FALSE, d->mvp);
     glUniform1i(c->uniforms[1], 0);
-    glUniform1i(c->uniforms[2], (GLint)d->mode);
+    /* alpha_trim.frag's modes: 0 alpha test, 1 straight blend, 3 coverage (the same output) */
+    static const GLint frag_mode[ADV_CUTOUT_MODE_COUNT] = { 0, 3, 1 };
+    glUniform1i(c->uniforms[2], frag_mode[d->mode]);
     glUniform1i(c->uniforms[3], d->sharpen);
+    glUniform1f(c->uniforms[4], 0.5f);
     glDisable(GL_COLOR_LOGIC_OP);
     glEnable(GL_MULTISAMPLE);
     adv__gl_set_enabled(GL_SAMPLE_ALPHA_TO_COVERAGE, d->mode == ADV_CUTOUT_ALPHA_TO_COVERAGE);

@@ -7,7 +7,8 @@
  *  - the fringe: a white cut-out on white shows a dark halo blended with straight alpha and
  *    black transparent texels, none premultiplied or dilated;
  *  - alpha test, alpha to coverage (4x MSAA) and the distance-field ramp give the very pixels
- *    of advgl/antialias_gl.h's cut-out (an independent implementation of the same modes);
+ *    of advgl/antialias_gl.h's cut-out (its own vertex shader, draw and state; the two share
+ *    the fragment shader);
  *  - many quads in one instanced draw equal them drawn one by one. */
 #include "advgl_test.h"
 #include "test_canvas.h"

@@ -1,7 +1,8 @@
 #version 330 core
-/* A cut-out texel (advgl/alpha_trim_gl.h): mode 0 alpha test, 1 straight blend, 2
- * premultiplied blend, 3 alpha to coverage (GL turns the alpha into samples); a distance-field
- * alpha remapped to a one-pixel ramp around its 1/2 crossing first. */
+/* A cut-out texel (advgl/alpha_trim_gl.h, and advgl/antialias_gl.h's adv_aa_cutout_draw):
+ * mode 0 alpha test, 1 straight blend, 2 premultiplied blend, 3 alpha to coverage (GL turns
+ * the alpha into samples); a distance-field alpha remapped to a one-pixel ramp around its 1/2
+ * crossing first. */
 in vec2 v_uv;
 uniform sampler2D u_texture;
 uniform int u_mode;
