@@ -31,7 +31,7 @@ static const adv_param params[P_COUNT] = {
                     ADV_PARAM_FLOAT, 10, 2, 40, 1, NULL },
 };
 
-enum { PANELS = 6, TREE = 80, SMALL = 64, BIG = 1024 };
+enum { PANELS = 6, TREE = 80, SMALL = 64, BIG = 512 };
 
 static const float sky[4] = { 0.62f, 0.78f, 0.93f, 1 };
 
@@ -53,7 +53,7 @@ static adv_result upload(adv_texture* t, adv_image* img)
 
 /* The tree five ways: straight with black transparent texels (the fringe), premultiplied,
  * with its colour dilated into the transparent texels (alpha test, alpha to coverage), and
- * at 64 x 64 as a bitmap and as a distance field (from a 1024 x 1024 painting), both with
+ * at 64 x 64 as a bitmap and as a distance field (from a 512 x 512 painting), both with
  * their colour dilated. */
 static adv_result make_textures(void)
 {

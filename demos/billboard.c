@@ -82,12 +82,12 @@ static adv_result make_cloud(adv_image* img)
 
 static adv_result make_grass(adv_image* img)
 {
-    enum { G = 256 };
+    enum { G = 128 };
     adv_result r = adv_image_init(img, G, G, 4, ADV_PIXEL_U8, NULL);
     for (int y = 0; r == ADV_OK && y < G; y++)
         for (int x = 0; x < G; x++) {
-            double n = adv_fbm2(x / 24.0, y / 24.0, &(adv_fbm_desc){ .octaves = 5, .seed = 2 });
-            double fine = adv_gradient_noise2(x / 2.5, y / 2.5);
+            double n = adv_fbm2(x / 12.0, y / 12.0, &(adv_fbm_desc){ .octaves = 4, .seed = 2 });
+            double fine = adv_gradient_noise2(x / 1.5, y / 1.5);
             double g = 0.8 + 0.35 * n + 0.1 * fine;
             uint8_t* p = adv_image_row_u8(img, (uint32_t)y) + 4 * x;
             p[0] = (uint8_t)lround(fmin(255 * 0.30 * g, 255)), p[1] = (uint8_t)lround(fmin(255 * 0.50 * g, 255));
@@ -140,14 +140,15 @@ static void plant(int count, int seed)
 {
     uint32_t r = (uint32_t)seed * 2654435761u + 1u;
     int n = 0;
-    for (int tries = 0; n < count && tries < 200 * MAX_TREES; tries++) {
+    for (int tries = 0; n < count && tries < 20 * count; tries++) { /* darts; a full disc stops */
         float x = (uniform(&r) * 2 - 1) * FOREST_RADIUS, z = (uniform(&r) * 2 - 1) * FOREST_RADIUS;
         float d = sqrtf(x * x + z * z);
         if (d > FOREST_RADIUS || d < 2.0f)
             continue;
         bool free_spot = true;
         for (int j = 0; j < n && free_spot; j++)
-            free_spot = hypotf(s.centers[j][0] - x, s.centers[j][2] - z) > 0.9f;
+            free_spot = (s.centers[j][0] - x) * (s.centers[j][0] - x) +
+                            (s.centers[j][2] - z) * (s.centers[j][2] - z) > 0.81f;
         if (!free_spot)
             continue;
         s.centers[n][0] = x, s.centers[n][1] = 0, s.centers[n][2] = z;

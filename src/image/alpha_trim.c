@@ -72,6 +72,7 @@ enum { CLUSTERS = 34, BRANCHES = 6 };
 typedef struct tree {
     double cx[CLUSTERS], cy[CLUSTERS], cr[CLUSTERS];
     double bx0[BRANCHES], by0[BRANCHES], bx1[BRANCHES], by1[BRANCHES];
+    double crown_box[4]; /* u0, v0, u1, v1: what the clusters can reach */
     uint32_t seed;
 } tree;
 
@@ -111,6 +112,14 @@ static void tree_layout(tree* t, uint32_t seed)
         if (i < BRANCHES)
             t->cx[i] = t->bx1[i], t->cy[i] = t->by1[i];
     }
+    t->crown_box[0] = t->crown_box[1] = 1.0, t->crown_box[2] = t->crown_box[3] = 0.0;
+    for (int i = 0; i < CLUSTERS; i++) {
+        double reach = 1.35 * t->cr[i];
+        t->crown_box[0] = fmin(t->crown_box[0], t->cx[i] - reach);
+        t->crown_box[1] = fmin(t->crown_box[1], t->cy[i] - reach);
+        t->crown_box[2] = fmax(t->crown_box[2], t->cx[i] + reach);
+        t->crown_box[3] = fmax(t->crown_box[3], t->cy[i] + reach);
+    }
 }
 
 /* Distance from p to the segment a-b, and where along it (0..1). */
@@ -127,11 +136,21 @@ static double segment_distance(double px, double py, double ax, double ay, doubl
 /* The tree at (u, v) in [0, 1]^2, v up: alpha 0 or 1 and the colour. */
 static bool tree_texel(const tree* t, double u, double v, double rgb[3])
 {
-    /* crown: the last cluster that holds the point, with a ragged edge, and leaf-sized holes */
-    double ragged = adv_gradient_noise2(u * 26.0 + t->seed, v * 26.0);
-    double leaves = adv_gradient_noise2(u * 44.0, v * 44.0 + 3.7 * t->seed);
-    for (int i = CLUSTERS - 1; i >= 0; i--) {
+    /* crown: the last cluster that holds the point, with a ragged edge (noise in [-1, 1]
+     * moves it by up to 0.35 radii, so farther points skip the noise), and leaf-sized holes */
+    double ragged = 0.0, leaves = 0.0;
+    bool noise = false;
+    const double* box = t->crown_box;
+    bool in_crown = u >= box[0] && u <= box[2] && v >= box[1] && v <= box[3];
+    for (int i = in_crown ? CLUSTERS - 1 : -1; i >= 0; i--) {
         double dx = (u - t->cx[i]) / t->cr[i], dy = (v - t->cy[i]) / t->cr[i];
+        if (dx * dx + dy * dy > 1.35 * 1.35)
+            continue;
+        if (!noise) {
+            ragged = adv_gradient_noise2(u * 26.0 + t->seed, v * 26.0);
+            leaves = adv_gradient_noise2(u * 44.0, v * 44.0 + 3.7 * t->seed);
+            noise = true;
+        }
         double d = sqrt(dx * dx + dy * dy);
         if (d > 1.0 + 0.35 * ragged)
             continue;
