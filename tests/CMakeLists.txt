@@ -53,6 +53,14 @@ advgl_add_tests(gl)
 # gl.state_contract parses the headers for the entry points its table must cover.
 target_compile_definitions(gl_test_state_contract PRIVATE
                            ADVGL_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include/advgl")
+# dewarp (5.15): gl.dewarp's peer is OpenCV (libopencv-dev, C++: cv::undistort,
+# cv::fisheye::undistortImage, cv::projectPoints, cv::undistortPoints), reached through
+# tests/gl/dewarp_opencv.cpp; only this test links it, never libadvgl.
+enable_language(CXX)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+target_sources(gl_test_dewarp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gl/dewarp_opencv.cpp)
+target_include_directories(gl_test_dewarp SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gl_test_dewarp PRIVATE opencv_core opencv_imgproc opencv_calib3d)
 
 # Every registered demo, headless: no GL error, and a picture that is not uniform.
 add_executable(test_demo demo/test_demo.c)

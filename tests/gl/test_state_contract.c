@@ -46,6 +46,7 @@
 #include <advgl/paint_gl.h>
 #include <advgl/demo.h>
 #include <advgl/distortion_gl.h>
+#include <advgl/dewarp_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
 #include <advgl/motion_blur_gl.h>
@@ -2011,6 +2012,25 @@ typedef struct row {
         "attrib 2 GL_CURRENT_VERTEX_ATTRIB", "attrib 3 GL_CURRENT_VERTEX_ATTRIB",                  \
         "unit 0 GL_TEXTURE_BINDING_2D", "unit 1 GL_TEXTURE_BINDING_2D", "GL_ACTIVE_TEXTURE"
 
+/* dewarp_gl.h (course 5.15): the object is made by each row's setup, freed by its teardown */
+static adv_dewarp_gl dewarp_fx;
+static void make_dewarp(void) { ok(adv_dewarp_gl_init(&dewarp_fx), "dewarp"); }
+static void free_dewarp(void) { adv_dewarp_gl_deinit(&dewarp_fx); }
+static adv_result call_dewarp_init(void) { return adv_dewarp_gl_init(&dewarp_fx); }
+static adv_result call_dewarp_grid(void)
+{
+    adv_dewarp_draw_grid(&dewarp_fx, fx.texture.id, &fx.square);
+    return ADV_OK;
+}
+static adv_result call_dewarp_pixels(void)
+{
+    adv_dewarp_draw_pixels(&dewarp_fx, fx.texture.id,
+                           &(adv_dewarp_desc){ .lens = { .k = { 20, 20, 16, 16 }, .k1 = -0.2 },
+                                               .width = 32,
+                                               .height = 32 });
+    return ADV_OK;
+}
+
 static const row rows[] = {
     /* gl.h */
     { .name = "adv_program_init", .call = call_program_init, .teardown = free_program },
@@ -2472,6 +2492,16 @@ static const row rows[] = {
     /* tiling_gl.h */
     { .name = "adv_tile_default_size", .call = call_tile_default_size },
     { .name = "adv_tile_render", .call = call_tile_render, .require = require_no_discard },
+    /* dewarp_gl.h */
+    { .name = "adv_dewarp_gl_init", .call = call_dewarp_init, .teardown = free_dewarp },
+    { .name = "adv_dewarp_draw_grid",
+      .call = call_dewarp_grid,
+      .setup = make_dewarp,
+      .teardown = free_dewarp },
+    { .name = "adv_dewarp_draw_pixels",
+      .call = call_dewarp_pixels,
+      .setup = make_dewarp,
+      .teardown = free_dewarp },
     /* demo.h */
     { .name = "adv_demo_panel",
       .call = call_demo_panel,
@@ -2581,6 +2611,7 @@ static const struct exempt {
     { "adv_nth_surface_layer", "no GL call: reads the struct" },
     { "adv_csg_renderer_destroy", "_destroy: deletes its own objects" },
     { "adv_distortion_warp_deinit", "_deinit: deletes its own objects" },
+    { "adv_dewarp_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_cube_capture_deinit", "_deinit: deletes its own objects" },
     { "adv_sphere_map_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_gpu_mipmap_deinit", "_deinit: deletes its own objects" },
