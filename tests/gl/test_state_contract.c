@@ -47,6 +47,7 @@
 #include <advgl/demo.h>
 #include <advgl/distortion_gl.h>
 #include <advgl/dewarp_gl.h>
+#include <advgl/solid_texture_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
 #include <advgl/motion_blur_gl.h>
@@ -2030,6 +2031,17 @@ static adv_result call_dewarp_pixels(void)
                                                .height = 32 });
     return ADV_OK;
 }
+/* solid_texture_gl.h (course 5.16) */
+static adv_result call_solid_texture_init(void)
+{
+    return adv_solid_texture_init(&fx.tmp_texture, &(adv_solid_desc){ .size = 8 }, NULL);
+}
+static adv_result call_table3_texture_init(void)
+{
+    adv_point_light light = { .position = { 0.5, 0.5, 0.5 }, .constant = 1, .quadratic = 1 };
+    return adv_table3_texture_init(&fx.tmp_texture, adv_point_light_intensity, &light,
+                                   &(adv_table3_desc){ .size = { 4, 4, 4 } }, NULL);
+}
 
 static const row rows[] = {
     /* gl.h */
@@ -2502,6 +2514,13 @@ static const row rows[] = {
       .call = call_dewarp_pixels,
       .setup = make_dewarp,
       .teardown = free_dewarp },
+    /* solid_texture_gl.h */
+    { .name = "adv_solid_texture_init",
+      .call = call_solid_texture_init,
+      .teardown = free_texture },
+    { .name = "adv_table3_texture_init",
+      .call = call_table3_texture_init,
+      .teardown = free_texture },
     /* demo.h */
     { .name = "adv_demo_panel",
       .call = call_demo_panel,
@@ -2612,6 +2631,8 @@ static const struct exempt {
     { "adv_csg_renderer_destroy", "_destroy: deletes its own objects" },
     { "adv_distortion_warp_deinit", "_deinit: deletes its own objects" },
     { "adv_dewarp_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_solid_carve", "no GL call: sets fields of a classic state" },
+    { "adv_table3_carve", "no GL call: sets fields of a classic state" },
     { "adv_cube_capture_deinit", "_deinit: deletes its own objects" },
     { "adv_sphere_map_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_gpu_mipmap_deinit", "_deinit: deletes its own objects" },
