@@ -141,6 +141,10 @@ typedef struct adv_dewarp_desc {
     adv_dewarp_direction direction; /* default UNDO */
     uint32_t width, height;         /* the output image, pixels; required, 1 .. 16384 */
     uint32_t source_width, source_height; /* the source image; 0: width, height */
+    bool source_bottom_up;          /* the source texture's rows run bottom-up, GL's own order
+                                       (a render target, e.g. another warp's output); default
+                                       false: its first row at t = 0, as adv_texture_init
+                                       uploads an adv_image */
     adv_pinhole view;               /* the perspective view; all 0: the lens's camera matrix
                                        (with a fisheye, pick a focal length for the field of
                                        view wanted: f = (width / 2) / tan(fov / 2)) */
@@ -167,7 +171,9 @@ bool adv_dewarp_map(const adv_dewarp_desc* desc, const double dst[2], double src
  * (rows + 1) vertices uniform over the output, positions its NDC (x, y, 0) with the output's
  * first row at the top (y = +1), texcoords the source position as adv_texture_init addresses
  * the source image ((u + 0.5) / source_width, (v + 0.5) / source_height: its first row at
- * t = 0), so that adv_target_read returns the output in adv_image order. Two triangles per
+ * t = 0; 1 - that with source_bottom_up), so that adv_target_read returns the output in
+ * adv_image order. A render target drawn this way holds the output's first row at t = 1: a
+ * second warp reading it sets source_bottom_up. Two triangles per
  * cell (diagonal from the cell's first vertex to its opposite one); a cell with a vertex that
  * adv_dewarp_map cannot place is dropped (the vertex stays, with texcoords (-1, -1)). Errors
  * as adv_dewarp_check; ADV_ERR_INVALID_ARGUMENT (logged) when no cell is left;

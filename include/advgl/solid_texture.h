@@ -63,7 +63,7 @@ typedef struct adv_solid_desc {
     double wander;      /* how far noise moves a ring, in ring widths; default 0: 0.6 */
     /* marble */
     double veins;       /* veins across the cube along x; default 0: 2.5 */
-    double turbulence;  /* phase shift of the veins by turbulence, in periods; default 0: 1.6 */
+    double turbulence;  /* phase shift of the veins by turbulence, in periods; default 0: 0.9 */
     /* colours (linear RGB in [0, 1]); all 0: the material's own */
     float light[3];     /* wood: earlywood; marble: the white */
     float dark[3];      /* wood: latewood; marble: the veins */

@@ -337,7 +337,8 @@ adv_result adv_dewarp_grid_build(adv_mesh* dst, const adv_dewarp_desc* d,
             m.positions[3 * k + 1] = (float)(1 - 2 * (p[1] + 0.5) / d->height);
             m.positions[3 * k + 2] = 0;
             m.texcoords[2 * k + 0] = ok[k] ? (float)((s[0] + 0.5) / g.sw) : -1.0f;
-            m.texcoords[2 * k + 1] = ok[k] ? (float)((s[1] + 0.5) / g.sh) : -1.0f;
+            const double t = (s[1] + 0.5) / g.sh;
+            m.texcoords[2 * k + 1] = ok[k] ? (float)(d->source_bottom_up ? 1 - t : t) : -1.0f;
         }
     size_t faces = 0;
     for (uint32_t j = 0; j < g.rows; j++)

@@ -77,6 +77,7 @@ void adv_dewarp_draw_pixels(const adv_dewarp_gl* d, GLuint source, const adv_dew
     glUniformMatrix3fv(adv_program_uniform(p, "rotation"), 1, GL_FALSE, rot);
     glUniform2f(adv_program_uniform(p, "dst_size"), (float)desc->width, (float)desc->height);
     glUniform2f(adv_program_uniform(p, "src_size"), sw, sh);
+    glUniform1i(adv_program_uniform(p, "bottom_up"), desc->source_bottom_up);
     adv_fullscreen_draw(&d->triangle);
     adv__gl_state_restore(&saved);
 }

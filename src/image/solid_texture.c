@@ -68,8 +68,8 @@ static void wood(const adv_solid_desc* d, double x, double y, double z, float rg
                                                              (1 - smooth(0.96, 1.0, ring));
     mix3(rgb, colour_or(d->light, early), colour_or(d->dark, late), dark);
     /* the grain: fine streaks along z */
-    const double g = adv_gradient_noise3(60 * x + 17.0 * d->seed, 60 * y, 3 * z);
-    const double shade = 1 - 0.10 * (0.5 + 0.5 * g);
+    const double g = adv_gradient_noise3(20 * x + 17.0 * d->seed, 20 * y, 2 * z);
+    const double shade = 1 - 0.12 * (0.5 + 0.5 * g);
     for (int i = 0; i < 3; i++)
         rgb[i] *= (float)shade;
 }
@@ -78,13 +78,13 @@ static void marble(const adv_solid_desc* d, double x, double y, double z, float 
 {
     static const float white[3] = { 0.93f, 0.92f, 0.89f }, vein[3] = { 0.22f, 0.25f, 0.28f };
     const double veins = d->veins > 0 ? d->veins : 2.5;
-    const double turb = d->turbulence > 0 ? d->turbulence : 1.6;
-    const adv_fbm_desc f = { .octaves = 5, .seed = d->seed };
-    const double t = adv_turbulence3(3 * x, 3 * y, 3 * z, &f);
+    const double turb = d->turbulence > 0 ? d->turbulence : 0.9;
+    const adv_fbm_desc f = { .octaves = 4, .seed = d->seed };
+    const double t = adv_turbulence3(1.7 * x, 1.7 * y, 1.7 * z, &f);
     const double s = sin(PI * (veins * (x + 0.35 * y) + 2 * turb * t));
     /* dark where the sine crosses zero, with a soft halo; the white mottled by fBm */
-    const double v = pow(1 - fabs(s), 10) * 0.85 + pow(1 - fabs(s), 3) * 0.15;
-    const adv_fbm_desc m = { .octaves = 3, .seed = d->seed + 1 };
+    const double v = pow(1 - fabs(s), 14) * 0.8 + pow(1 - fabs(s), 4) * 0.25;
+    const adv_fbm_desc m = { .octaves = 2, .seed = d->seed + 1 };
     const double mottle = 1 - 0.06 * (0.5 + 0.5 * adv_fbm3(6 * x, 6 * y, 6 * z, &m));
     float base[3];
     const float* w = colour_or(d->light, white);

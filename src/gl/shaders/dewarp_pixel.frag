@@ -11,6 +11,7 @@ uniform vec2 tangential; // p1, p2
 uniform vec4 view_k;     // fx, fy, cx, cy of the perspective view
 uniform mat3 rotation;   // view ray -> lens ray
 uniform vec2 dst_size, src_size;
+uniform bool bottom_up; // the source's rows run bottom-up (t = 1 - ...)
 in vec2 uv; // 0..1 over the viewport (fullscreen.vert)
 out vec4 color;
 
@@ -127,5 +128,5 @@ void main()
     vec2 st = (src + 0.5) / src_size;
     if (!ok || any(lessThan(st, vec2(0.0))) || any(greaterThan(st, vec2(1.0))))
         discard;
-    color = texture(image, st);
+    color = texture(image, bottom_up ? vec2(st.x, 1.0 - st.y) : st);
 }
