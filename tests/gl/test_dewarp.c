@@ -325,6 +325,37 @@ static void test_matches_cv_undistort(void** state)
     free(ideal), free(distorted), free(ref), free(result);
 }
 
+/* A source whose rows run bottom-up (a render target) read with source_bottom_up gives the
+ * same output as the top-down upload. */
+static void test_bottom_up_source(void** state)
+{
+    (void)state;
+    uint8_t* ideal = malloc(W * H);
+    uint8_t* distorted = malloc(W * H);
+    uint8_t* flipped = malloc(W * H);
+    uint8_t* a = malloc(W * H);
+    uint8_t* b = malloc(W * H);
+    assert_non_null(ideal), assert_non_null(distorted), assert_non_null(flipped);
+    assert_non_null(a), assert_non_null(b);
+    make_boards(ideal, distorted, NULL);
+    for (int y = 0; y < H; y++)
+        memcpy(flipped + (size_t)y * W, distorted + (size_t)(H - 1 - y) * W, W);
+    adv_texture down = { 0 }, up = { 0 };
+    upload(&down, distorted, W, H);
+    upload(&up, flipped, W, H);
+    adv_dewarp_desc d = undo_desc(0, 0);
+    for (int p = GRID; p <= PIXELS; p++) {
+        d.source_bottom_up = false;
+        warp(a, down.id, &d, (path)p);
+        d.source_bottom_up = true;
+        warp(b, up.id, &d, (path)p);
+        int n;
+        assert_true(max_diff_inside(a, b, &d, &n) <= 1);
+    }
+    adv_texture_deinit(&down), adv_texture_deinit(&up);
+    free(ideal), free(distorted), free(flipped), free(a), free(b);
+}
+
 /* ---- producing the distortion ------------------------------------------------------------- */
 
 static void test_produces_distortion(void** state)
@@ -413,6 +444,7 @@ int main(void)
         cmocka_unit_test(test_model_matches_opencv),
         cmocka_unit_test(test_lines_come_out_straight),
         cmocka_unit_test(test_matches_cv_undistort),
+        cmocka_unit_test(test_bottom_up_source),
         cmocka_unit_test(test_produces_distortion),
         cmocka_unit_test(test_fisheye_matches_opencv),
     };
