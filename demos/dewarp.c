@@ -47,12 +47,12 @@ static struct state {
     adv_text text;
 } s;
 
-static adv_result target(adv_target* t, int w, int h, bool depth)
-{
-    return adv_target_init(t, &(adv_target_desc){ .width = w, .height = h,
-                                                  .depth = depth ? ADV_DEPTH_24_STENCIL_8
-                                                                 : ADV_DEPTH_NONE });
-}
+/* The six render targets: size, and whether it needs depth (the two rendered views). */
+static adv_target* const targets[] = { &s.scene, &s.wide, &s.lens, &s.undone, &s.fisheye,
+                                       &s.perspective };
+static const int target_size[6][3] = { { SCENE_W, SCENE_H, 1 }, { WIDE, WIDE, 1 },
+                                       { IMG_W, IMG_H, 0 },     { IMG_W, IMG_H, 0 },
+                                       { FISH, FISH, 0 },       { IMG_W, IMG_H, 0 } };
 
 static adv_result init(adv_demo_ctx* ctx)
 {
@@ -62,18 +62,12 @@ static adv_result init(adv_demo_ctx* ctx)
     s.st.lights[0].enabled = true;
     if (r == ADV_OK)
         r = demo_prop_meshes_init(&s.meshes, "dewarp checker");
-    if (r == ADV_OK)
-        r = target(&s.scene, SCENE_W, SCENE_H, true);
-    if (r == ADV_OK)
-        r = target(&s.wide, WIDE, WIDE, true);
-    if (r == ADV_OK)
-        r = target(&s.lens, IMG_W, IMG_H, false);
-    if (r == ADV_OK)
-        r = target(&s.undone, IMG_W, IMG_H, false);
-    if (r == ADV_OK)
-        r = target(&s.fisheye, FISH, FISH, false);
-    if (r == ADV_OK)
-        r = target(&s.perspective, IMG_W, IMG_H, false);
+    for (int i = 0; i < 6 && r == ADV_OK; i++)
+        r = adv_target_init(targets[i],
+                            &(adv_target_desc){ .width = target_size[i][0],
+                                                .height = target_size[i][1],
+                                                .depth = target_size[i][2] ? ADV_DEPTH_24_STENCIL_8
+                                                                           : ADV_DEPTH_NONE });
     if (r == ADV_OK)
         r = adv_dewarp_gl_init(&s.dewarp);
     if (r == ADV_OK)
@@ -250,12 +244,8 @@ static void cleanup(adv_demo_ctx* ctx)
     (void)ctx;
     adv_text_deinit(&s.text);
     adv_dewarp_gl_deinit(&s.dewarp);
-    adv_target_deinit(&s.perspective);
-    adv_target_deinit(&s.fisheye);
-    adv_target_deinit(&s.undone);
-    adv_target_deinit(&s.lens);
-    adv_target_deinit(&s.wide);
-    adv_target_deinit(&s.scene);
+    for (int i = 0; i < 6; i++)
+        adv_target_deinit(targets[i]);
     demo_prop_meshes_deinit(&s.meshes);
     adv_classic_deinit(&s.classic);
 }
