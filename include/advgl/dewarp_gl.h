@@ -45,7 +45,7 @@ extern "C" {
 
 typedef struct adv_dewarp_gl {
     adv_distortion_warp warp; /* the grid pass (advgl/distortion_gl.h) */
-    adv_program pixel;        /* fullscreen.vert + dewarp_pixel.frag */
+    adv_program pixel[2];     /* fullscreen.vert + dewarp_pixel.frag, per adv_dewarp_direction */
     adv_fullscreen triangle;
 } adv_dewarp_gl;
 

@@ -11,10 +11,13 @@ adv_result adv_dewarp_gl_init(adv_dewarp_gl* d)
     ADV_ASSERT(d);
     *d = (adv_dewarp_gl){ 0 };
     adv_result r = adv_distortion_warp_init(&d->warp);
-    if (r == ADV_OK)
-        r = adv_program_init(&d->pixel, &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
-                                                             .fs = &adv_glsl_dewarp_pixel_frag,
-                                                             .label = "dewarp per pixel" });
+    static const char* const defines[2] = { "#define PRODUCE 0\n", "#define PRODUCE 1\n" };
+    static const char* const labels[2] = { "dewarp per pixel (undo)", "dewarp per pixel (produce)" };
+    for (int i = 0; i < 2 && r == ADV_OK; i++)
+        r = adv_program_init(&d->pixel[i], &(adv_program_desc){ .vs = &adv_glsl_fullscreen_vert,
+                                                                .fs = &adv_glsl_dewarp_pixel_frag,
+                                                                .defines = defines[i],
+                                                                .label = labels[i] });
     if (r == ADV_OK)
         r = adv_fullscreen_init(&d->triangle);
     if (r != ADV_OK)
@@ -26,7 +29,8 @@ void adv_dewarp_gl_deinit(adv_dewarp_gl* d)
 {
     ADV_ASSERT(d);
     adv_distortion_warp_deinit(&d->warp);
-    adv_program_deinit(&d->pixel);
+    adv_program_deinit(&d->pixel[0]);
+    adv_program_deinit(&d->pixel[1]);
     adv_fullscreen_deinit(&d->triangle);
 }
 
@@ -60,13 +64,12 @@ void adv_dewarp_draw_pixels(const adv_dewarp_gl* d, GLuint source, const adv_dew
     glDisable(GL_COLOR_LOGIC_OP);
     glDisable(GL_STENCIL_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    const adv_program* p = &d->pixel;
+    const adv_program* p = &d->pixel[desc->direction == ADV_DEWARP_PRODUCE];
     glUseProgram(p->id);
     glBindTexture(GL_TEXTURE_2D, source);
     glBindSampler(0, 0);
     glUniform1i(adv_program_uniform(p, "image"), 0);
     glUniform1i(adv_program_uniform(p, "model"), (GLint)L->model);
-    glUniform1i(adv_program_uniform(p, "direction"), (GLint)desc->direction);
     glUniform4f(adv_program_uniform(p, "lens_k"), (float)L->k.fx, (float)L->k.fy, (float)L->k.cx,
                 (float)L->k.cy);
     glUniform3f(adv_program_uniform(p, "radial"), (float)L->k1, (float)L->k2, (float)L->k3);

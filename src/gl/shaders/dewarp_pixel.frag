@@ -1,9 +1,10 @@
 #version 330 core
 // The per-pixel path of advgl/dewarp_gl.h: advgl/dewarp.h's inverse mapping evaluated per
 // fragment (the same formulas in float), then one lookup of the source image there.
+// PRODUCE (a define, 0 or 1) picks the direction: a variant each, so undoing a lens runs no
+// Newton loop (llvmpipe executes uniform branches' both sides).
 uniform sampler2D image;
 uniform int model;       // 0 pinhole (OpenCV), 1 fisheye (OpenCV), 2 ideal equisolid
-uniform int direction;   // 0 undo the lens (output: the perspective view), 1 produce it
 uniform vec4 lens_k;     // fx, fy, cx, cy of the lens
 uniform vec3 radial;     // k1, k2, k3
 uniform vec3 rational;   // k4, k5, k6
@@ -47,6 +48,7 @@ float theta_d(float t, out float slope)
     return t * (1.0 + t2 * (radial.x + t2 * (radial.y + t2 * (radial.z + t2 * rational.x))));
 }
 
+#if !PRODUCE
 bool project(vec3 dir, out vec2 px)
 {
     vec2 xd;
@@ -70,6 +72,9 @@ bool project(vec3 dir, out vec2 px)
     return true;
 }
 
+#endif
+
+#if PRODUCE
 bool unproject(vec2 px, out vec3 dir)
 {
     vec2 xd = (px - lens_k.zw) / lens_k.xy;
@@ -109,22 +114,23 @@ bool unproject(vec2 px, out vec3 dir)
     dir = td > 0.0 ? vec3(xd * (sin(t) / td), cos(t)) : vec3(0.0, 0.0, 1.0);
     return true;
 }
+#endif
 
 void main()
 {
     vec2 dst = vec2(uv.x * dst_size.x - 0.5, (1.0 - uv.y) * dst_size.y - 0.5);
     vec2 src = vec2(0.0);
     bool ok;
-    if (direction == 0) {
-        ok = project(rotation * vec3((dst - view_k.zw) / view_k.xy, 1.0), src);
-    } else {
-        vec3 d;
-        ok = unproject(dst, d);
-        vec3 q = transpose(rotation) * d;
-        ok = ok && q.z > 1e-6;
-        if (ok)
-            src = view_k.xy * q.xy / q.z + view_k.zw;
-    }
+#if PRODUCE
+    vec3 d;
+    ok = unproject(dst, d);
+    vec3 q = transpose(rotation) * d;
+    ok = ok && q.z > 1e-6;
+    if (ok)
+        src = view_k.xy * q.xy / q.z + view_k.zw;
+#else
+    ok = project(rotation * vec3((dst - view_k.zw) / view_k.xy, 1.0), src);
+#endif
     vec2 st = (src + 0.5) / src_size;
     if (!ok || any(lessThan(st, vec2(0.0))) || any(greaterThan(st, vec2(1.0))))
         discard;
