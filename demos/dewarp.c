@@ -23,7 +23,7 @@
 enum { P_K1, P_PATH, P_CELLS, P_YAW, P_COUNT };
 enum { PATH_GRID, PATH_PIXELS };
 /* the ideal scene (wider than the lens sees), the photographs and their dewarped views */
-enum { SCENE_W = 640, SCENE_H = 480, IMG_W = 480, IMG_H = 360, WIDE = 640, FISH = 480 };
+enum { SCENE_W = 480, SCENE_H = 360, IMG_W = 400, IMG_H = 300, WIDE = 512, FISH = 400 };
 
 static const char* const path_names[] = { "grid", "per_pixel", NULL };
 
@@ -147,11 +147,11 @@ static void warp(const adv_demo_ctx* ctx, adv_target* t, GLuint source, const ad
     adv_mesh_deinit(&m);
 }
 
-/* The lenses: a barrel lens on a 480 x 360 sensor, focal length 300 px; an equidistant
- * fisheye on 480 x 480 reaching 90 degrees at the image's edge. */
+/* The lenses: a barrel lens on a 400 x 300 sensor, focal length 250 px; an equidistant
+ * fisheye on 400 x 400 reaching 90 degrees at the image's edge. */
 static adv_lens barrel(const adv_demo_ctx* ctx)
 {
-    return (adv_lens){ .k = { 300, 300, IMG_W / 2.0 - 0.5, IMG_H / 2.0 - 0.5 },
+    return (adv_lens){ .k = { 250, 250, IMG_W / 2.0 - 0.5, IMG_H / 2.0 - 0.5 },
                        .k1 = adv_demo_param_float(ctx, P_K1),
                        .k2 = 0.08,
                        .p1 = 0.002,
@@ -159,14 +159,14 @@ static adv_lens barrel(const adv_demo_ctx* ctx)
 }
 
 static const adv_lens fisheye = { .model = ADV_LENS_FISHEYE,
-                                  .k = { 152.8, 152.8, FISH / 2.0 - 0.5, FISH / 2.0 - 0.5 },
+                                  .k = { 127.3, 127.3, FISH / 2.0 - 0.5, FISH / 2.0 - 0.5 },
                                   .k1 = -0.01 };
 
 static void make_pictures(const adv_demo_ctx* ctx)
 {
-    /* the ideal pictures: 640 x 480 with focal length 250 (wider than the lens's 300 on 480,
+    /* the ideal pictures: 480 x 360 with focal length 200 (wider than the lens's 250 on 400,
      * so the barrel's corners have something to show), and a 140-degree square one */
-    const float fovy = (float)(2 * atan((SCENE_H / 2.0) / 250.0) * 180 / GLM_PI);
+    const float fovy = (float)(2 * atan((SCENE_H / 2.0) / 200.0) * 180 / GLM_PI);
     render_room(&s.scene, fovy);
     render_room(&s.wide, 140.0f);
     const adv_lens lens = barrel(ctx);
@@ -177,7 +177,7 @@ static void make_pictures(const adv_demo_ctx* ctx)
                              .height = IMG_H,
                              .source_width = SCENE_W,
                              .source_height = SCENE_H,
-                             .view = { 250, 250, SCENE_W / 2.0 - 0.5, SCENE_H / 2.0 - 0.5 } });
+                             .view = { 200, 200, SCENE_W / 2.0 - 0.5, SCENE_H / 2.0 - 0.5 } });
     warp(ctx, &s.undone, s.lens.color_tex,
          &(adv_dewarp_desc){ .lens = lens, .width = IMG_W, .height = IMG_H });
     const double f_wide = (WIDE / 2.0) / tan(70 * GLM_PI / 180);
@@ -195,7 +195,7 @@ static void make_pictures(const adv_demo_ctx* ctx)
                              .height = IMG_H,
                              .source_width = FISH,
                              .source_height = FISH,
-                             .view = { 240, 240, IMG_W / 2.0 - 0.5, IMG_H / 2.0 - 0.5 },
+                             .view = { 200, 200, IMG_W / 2.0 - 0.5, IMG_H / 2.0 - 0.5 },
                              .yaw_degrees = adv_demo_param_float(ctx, P_YAW) });
 }
 

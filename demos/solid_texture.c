@@ -30,7 +30,7 @@ static const adv_param params[P_COUNT] = {
     [P_NEAREST] = { "nearest", "GL_NEAREST: show the 3D texels", ADV_PARAM_BOOL, 0, 0, 1, 1,
                     NULL },
     [P_SIZE] = { "size", "texels per edge of the wood and marble blocks", ADV_PARAM_INT, 48, 16,
-                 64, 8, NULL },
+                 56, 8, NULL },
 };
 
 /* The beam: 0.7 x 0.5 x 1.8, its grain along z; carved from the block [-1, 1]^3. */

@@ -58,7 +58,7 @@ static void wood(const adv_solid_desc* d, double x, double y, double z, float rg
 {
     static const float early[3] = { 0.82f, 0.62f, 0.38f }, late[3] = { 0.47f, 0.27f, 0.12f };
     const double rings = d->rings > 0 ? d->rings : 7, wander = d->wander > 0 ? d->wander : 0.6;
-    const adv_fbm_desc fbm = { .octaves = 3, .seed = d->seed };
+    const adv_fbm_desc fbm = { .octaves = 2, .seed = d->seed };
     /* the rings: radius from the pith, moved by slow noise (slower along the grain, z) */
     const double n = adv_fbm3(1.6 * x, 1.6 * y, 0.4 * z, &fbm);
     const double r = hypot(x - d->pith_x, y - d->pith_y) * rings + wander * n;
@@ -79,12 +79,12 @@ static void marble(const adv_solid_desc* d, double x, double y, double z, float 
     static const float white[3] = { 0.93f, 0.92f, 0.89f }, vein[3] = { 0.22f, 0.25f, 0.28f };
     const double veins = d->veins > 0 ? d->veins : 2.5;
     const double turb = d->turbulence > 0 ? d->turbulence : 0.9;
-    const adv_fbm_desc f = { .octaves = 4, .seed = d->seed };
+    const adv_fbm_desc f = { .octaves = 3, .seed = d->seed };
     const double t = adv_turbulence3(1.7 * x, 1.7 * y, 1.7 * z, &f);
     const double s = sin(PI * (veins * (x + 0.35 * y) + 2 * turb * t));
     /* dark where the sine crosses zero, with a soft halo; the white mottled by fBm */
     const double v = pow(1 - fabs(s), 14) * 0.8 + pow(1 - fabs(s), 4) * 0.25;
-    const adv_fbm_desc m = { .octaves = 2, .seed = d->seed + 1 };
+    const adv_fbm_desc m = { .octaves = 1, .seed = d->seed + 1 };
     const double mottle = 1 - 0.06 * (0.5 + 0.5 * adv_fbm3(6 * x, 6 * y, 6 * z, &m));
     float base[3];
     const float* w = colour_or(d->light, white);
