@@ -17,6 +17,8 @@
  *      adv_dewarp_draw_grid or adv_dewarp_draw_pixels. Output pixels whose source lies
  *      outside the source image (or that have none) keep the clear colour.
  *   adv_target_read then gives the output in adv_image order (its first row at the top).
+ *   A source that is itself a render target (a rendered view, another warp's output) has its
+ *   rows bottom-up: set desc->source_bottom_up (demos/dewarp.c chains four warps so).
  *
  * Grid against per pixel: the grid interpolates the source position linearly per cell (an
  * error falling as h^2, advgl/dewarp.h), the per-pixel path has only float rounding; both
