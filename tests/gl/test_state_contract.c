@@ -50,6 +50,8 @@
 #include <advgl/distortion_gl.h>
 #include <advgl/font.h>
 #include <advgl/font_gl.h>
+#include <advgl/dewarp_gl.h>
+#include <advgl/solid_texture_gl.h>
 #include <advgl/mipmap.h>
 #include <advgl/mipmap_gl.h>
 #include <advgl/mosaic_gl.h>
@@ -2242,6 +2244,36 @@ typedef struct row {
         "attrib 2 GL_CURRENT_VERTEX_ATTRIB", "attrib 3 GL_CURRENT_VERTEX_ATTRIB",                  \
         "unit 0 GL_TEXTURE_BINDING_2D", "unit 1 GL_TEXTURE_BINDING_2D", "GL_ACTIVE_TEXTURE"
 
+/* dewarp_gl.h (course 5.15): the object is made by each row's setup, freed by its teardown */
+static adv_dewarp_gl dewarp_fx;
+static void make_dewarp(void) { ok(adv_dewarp_gl_init(&dewarp_fx), "dewarp"); }
+static void free_dewarp(void) { adv_dewarp_gl_deinit(&dewarp_fx); }
+static adv_result call_dewarp_init(void) { return adv_dewarp_gl_init(&dewarp_fx); }
+static adv_result call_dewarp_grid(void)
+{
+    adv_dewarp_draw_grid(&dewarp_fx, fx.texture.id, &fx.square);
+    return ADV_OK;
+}
+static adv_result call_dewarp_pixels(void)
+{
+    adv_dewarp_draw_pixels(&dewarp_fx, fx.texture.id,
+                           &(adv_dewarp_desc){ .lens = { .k = { 20, 20, 16, 16 }, .k1 = -0.2 },
+                                               .width = 32,
+                                               .height = 32 });
+    return ADV_OK;
+}
+/* solid_texture_gl.h (course 5.16) */
+static adv_result call_solid_texture_init(void)
+{
+    return adv_solid_texture_init(&fx.tmp_texture, &(adv_solid_desc){ .size = 8 }, NULL);
+}
+static adv_result call_table3_texture_init(void)
+{
+    adv_point_light light = { .position = { 0.5, 0.5, 0.5 }, .constant = 1, .quadratic = 1 };
+    return adv_table3_texture_init(&fx.tmp_texture, adv_point_light_intensity, &light,
+                                   &(adv_table3_desc){ .size = { 4, 4, 4 } }, NULL);
+}
+
 static const row rows[] = {
     /* gl.h */
     { .name = "adv_program_init", .call = call_program_init, .teardown = free_program },
@@ -2774,6 +2806,23 @@ static const row rows[] = {
     /* tiling_gl.h */
     { .name = "adv_tile_default_size", .call = call_tile_default_size },
     { .name = "adv_tile_render", .call = call_tile_render, .require = require_no_discard },
+    /* dewarp_gl.h */
+    { .name = "adv_dewarp_gl_init", .call = call_dewarp_init, .teardown = free_dewarp },
+    { .name = "adv_dewarp_draw_grid",
+      .call = call_dewarp_grid,
+      .setup = make_dewarp,
+      .teardown = free_dewarp },
+    { .name = "adv_dewarp_draw_pixels",
+      .call = call_dewarp_pixels,
+      .setup = make_dewarp,
+      .teardown = free_dewarp },
+    /* solid_texture_gl.h */
+    { .name = "adv_solid_texture_init",
+      .call = call_solid_texture_init,
+      .teardown = free_texture },
+    { .name = "adv_table3_texture_init",
+      .call = call_table3_texture_init,
+      .teardown = free_texture },
     /* demo.h */
     { .name = "adv_demo_panel",
       .call = call_demo_panel,
@@ -2887,6 +2936,9 @@ static const struct exempt {
     { "adv_nth_surface_layer", "no GL call: reads the struct" },
     { "adv_csg_renderer_destroy", "_destroy: deletes its own objects" },
     { "adv_distortion_warp_deinit", "_deinit: deletes its own objects" },
+    { "adv_dewarp_gl_deinit", "_deinit: deletes its own objects" },
+    { "adv_solid_carve", "no GL call: sets fields of a classic state" },
+    { "adv_table3_carve", "no GL call: sets fields of a classic state" },
     { "adv_cube_capture_deinit", "_deinit: deletes its own objects" },
     { "adv_sphere_map_gl_deinit", "_deinit: deletes its own objects" },
     { "adv_projector_gl_deinit", "_deinit: deletes its own objects" },
