@@ -3,7 +3,8 @@
  * towards the eye so that it stays upright however the camera pitches, all of one kind drawn
  * in one instanced draw with alpha to coverage into a 4x multisampled target (depth-correct,
  * no sort); above them clouds as spherical billboards facing the eye, blended premultiplied
- * and drawn back to front (adv_billboard_sort). `trees` picks the trees' kind: spherical ones
+ * and drawn back to front (adv_billboard_sort); round the inner grove a picket fence (5.6's
+ * other classic cut-out, fixed quads by the alpha test). `trees` picks the trees' kind: spherical ones
  * lean back as the camera rises, screen-aligned ones roll with it. */
 #include <advgl/alpha_trim.h>
 #include <advgl/alpha_trim_gl.h>
@@ -32,12 +33,16 @@ static const adv_param params[P_COUNT] = {
 };
 
 enum { SPECIES = 4, MAX_TREES = 1000, CLOUDS = 12, TREE = 256, FOREST_RADIUS = 15 };
+/* a fence round the inner grove: FENCE_PANELS panels of one cut-out image each, on a ring
+ * the trees keep clear of */
+enum { FENCE_PANELS = 56 };
+static const float fence_radius = 9.0f, fence_height = 0.8f;
 
 static const float sky[4] = { 0.58f, 0.75f, 0.93f, 1 };
 
 static struct state {
     adv_alpha_trim trim;
-    adv_texture tree[SPECIES], cloud, grass;
+    adv_texture tree[SPECIES], cloud, grass, fence;
     adv_text text;
     adv_target msaa;
     float centers[MAX_TREES][3], sizes[MAX_TREES];
@@ -121,6 +126,13 @@ static adv_result init(adv_demo_ctx* ctx)
         r = upload(&s.grass, &img);
     adv_image_deinit(&img);
     if (r == ADV_OK)
+        r = adv_cutout_fence(&img, 256, 128, &(adv_cutout_fence_desc){ .pickets = 6 });
+    if (r == ADV_OK)
+        r = adv_alpha_dilate(&img, NULL);
+    if (r == ADV_OK)
+        r = upload(&s.fence, &img);
+    adv_image_deinit(&img);
+    if (r == ADV_OK)
         r = adv_text_init(&s.text);
     s.models = calloc(16 * MAX_TREES, sizeof(float));
     if (r == ADV_OK && !s.models)
@@ -135,7 +147,8 @@ static adv_result init(adv_demo_ctx* ctx)
     return r;
 }
 
-/* Trees scattered over the disc, none closer than 0.9 to another or to the middle's clearing. */
+/* Trees scattered over the disc, none closer than 0.9 to another, in the middle's clearing or
+ * on the fence. */
 static void plant(int count, int seed)
 {
     uint32_t r = (uint32_t)seed * 2654435761u + 1u;
@@ -143,7 +156,7 @@ static void plant(int count, int seed)
     for (int tries = 0; n < count && tries < 20 * count; tries++) { /* darts; a full disc stops */
         float x = (uniform(&r) * 2 - 1) * FOREST_RADIUS, z = (uniform(&r) * 2 - 1) * FOREST_RADIUS;
         float d = sqrtf(x * x + z * z);
-        if (d > FOREST_RADIUS || d < 2.0f)
+        if (d > FOREST_RADIUS || d < 2.0f || fabsf(d - fence_radius) < 0.6f)
             continue;
         bool free_spot = true;
         for (int j = 0; j < n && free_spot; j++)
@@ -164,6 +177,17 @@ static void ground_model(float m[16])
     const float r = FOREST_RADIUS + 5;
     const float g[16] = { 2 * r, 0, 0, 0, 0, 0, -2 * r, 0, 0, 1, 0, 0, -r, 0, r, 1 };
     memcpy(m, g, sizeof g);
+}
+
+/* Fence panel i: the unit quad stood on the chord from angle i to angle i + 1 of the ring,
+ * fence_height tall (a fixed cut-out, not a billboard: it keeps its place and facing). */
+static void fence_model(float m[16], int i)
+{
+    float a0 = 6.2831853f * (float)i / FENCE_PANELS, a1 = 6.2831853f * (float)(i + 1) / FENCE_PANELS;
+    float x0 = fence_radius * cosf(a0), z0 = fence_radius * sinf(a0);
+    float x1 = fence_radius * cosf(a1), z1 = fence_radius * sinf(a1);
+    const float f[16] = { x1 - x0, 0, z1 - z0, 0, 0, fence_height, 0, 0, 0, 0, 1, 0, x0, 0, z0, 1 };
+    memcpy(m, f, sizeof f);
 }
 
 static void frame(adv_demo_ctx* ctx)
@@ -190,6 +214,14 @@ static void frame(adv_demo_ctx* ctx)
     adv_alpha_trim_draw(&s.trim, &(adv_alpha_trim_desc){ .view_proj = &view_proj[0][0],
                                                          .models = ground, .count = 1,
                                                          .texture = s.grass.id });
+    /* the fence: cut out by the alpha test, depth-correct like the trees */
+    for (int i = 0; i < FENCE_PANELS; i++)
+        fence_model(s.models + 16 * i, i);
+    adv_alpha_trim_draw(&s.trim, &(adv_alpha_trim_desc){ .view_proj = &view_proj[0][0],
+                                                         .models = s.models,
+                                                         .count = FENCE_PANELS,
+                                                         .texture = s.fence.id,
+                                                         .mode = ADV_TRIM_ALPHA_TEST });
     /* the trees: one instanced draw per species, alpha to coverage, in any order */
     static const adv_billboard_kind tree_kinds[3] = { ADV_BILLBOARD_CYLINDRICAL,
                                                       ADV_BILLBOARD_SPHERICAL,
@@ -226,7 +258,7 @@ static void frame(adv_demo_ctx* ctx)
     adv_target_blit(ctx->fbo, &s.msaa);
     glViewport(0, 0, ctx->width, ctx->height);
     char label[96];
-    snprintf(label, sizeof label, "%d %s trees, sorted clouds", s.count,
+    snprintf(label, sizeof label, "%d %s trees, sorted clouds,\nalpha-tested fence", s.count,
              kinds[adv_demo_param_choice(ctx, P_TREES)]);
     adv_text_draw(&s.text, 6, 6, label, NULL);
 }
@@ -240,6 +272,7 @@ static void cleanup(adv_demo_ctx* ctx)
         adv_texture_deinit(&s.tree[i]);
     adv_texture_deinit(&s.cloud);
     adv_texture_deinit(&s.grass);
+    adv_texture_deinit(&s.fence);
     adv_alpha_trim_deinit(&s.trim);
     free(s.models);
     memset(&s, 0, sizeof s);

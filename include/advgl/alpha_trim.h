@@ -22,7 +22,8 @@
  *     alpha is not a coverage at all.
  * adv_cutout_tree paints the cut-out used by the demos: a trunk with branches and a crown of
  * leaf clusters with gaps the background shows through, transparent texels black (so the
- * fringe shows until it is fixed).
+ * fringe shows until it is fixed); adv_cutout_fence the other classic cut-out, a picket fence
+ * that tiles along its length.
  *
  * Sources: the course, section 5.6; T. Porter and T. Duff, "Compositing Digital Images",
  * SIGGRAPH 1984; J. Blinn, "Compositing, Part 1: Theory", IEEE CG&A 1994.
@@ -63,6 +64,24 @@ typedef struct adv_cutout_tree_desc {
  * 0 (and colour black) elsewhere. size 16 or more (ADV_ERR_INVALID_ARGUMENT, logged);
  * desc may be NULL. What adv_image_init returns. */
 adv_result adv_cutout_tree(adv_image* dst, uint32_t size, const adv_cutout_tree_desc* desc);
+
+typedef struct adv_cutout_fence_desc {
+    uint32_t pickets;               /* boards across the image, default (0) 5, at most width / 4 */
+    uint32_t seed;                  /* the boards' grain and shade; 0 is a seed like any */
+    const adv_allocator* allocator; /* dst; NULL: malloc */
+} adv_cutout_fence_desc;
+
+/* dst (initialised here) = a width x height RGBA U8 picket fence with straight alpha, upright
+ * (row 0 at the top), made to tile along its width: `pickets` boards, board i centred at
+ * u = (i + 1/2) / pickets and 0.64 / pickets wide, from the foot (v = 0) to v = 0.86 at their
+ * sides and a point at v = 0.98 on their centre line; two rails behind them across the whole
+ * width, v in [0.18, 0.28] and [0.62, 0.72]. Alpha 1 on wood, 0 (colour black) in the gaps:
+ * between the boards away from the rails, above the boards, at both side edges between the
+ * rails (so panels side by side show a gap, not a double board). width and height 16 or more
+ * and pickets <= width / 4 (ADV_ERR_INVALID_ARGUMENT, logged); desc may be NULL. What
+ * adv_image_init returns. */
+adv_result adv_cutout_fence(adv_image* dst, uint32_t width, uint32_t height,
+                            const adv_cutout_fence_desc* desc);
 
 #ifdef __cplusplus
 }

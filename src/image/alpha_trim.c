@@ -214,3 +214,61 @@ adv_result adv_cutout_tree(adv_image* dst, uint32_t size, const adv_cutout_tree_
     }
     return ADV_OK;
 }
+
+/* ---- the picket fence ------------------------------------------------------------------ */
+
+enum { FENCE_BOARD_SHADES = 64 };
+
+/* Wood at (u, v) of the fence, false in a gap; rgb its colour. Board i of n: |u - c_i| <=
+ * 0.32 / n under its pointed top; the rails behind. shade[] varies the boards. */
+static bool fence_texel(double u, double v, uint32_t n, const double* shade, double rgb[3])
+{
+    double cell = u * n;
+    uint32_t i = (uint32_t)fmin(floor(cell), n - 1.0);
+    double off = fabs(cell - (i + 0.5)); /* in cells; the board's half width is 0.32 */
+    double top = 0.86 + (0.98 - 0.86) * (1.0 - off / 0.32);
+    bool board = off <= 0.32 && v <= top;
+    bool rail = (v >= 0.18 && v <= 0.28) || (v >= 0.62 && v <= 0.72);
+    if (!board && !rail)
+        return false;
+    /* weathered white paint, a little grain along the boards; the rails in shadow */
+    double k = board ? shade[i % FENCE_BOARD_SHADES] : 0.62;
+    double grain = 0.04 * sin(v * 90.0 + 7.0 * sin(cell * 11.0 + i)) * (board ? 1.0 : 0.5);
+    double edge = board ? 0.9 + 0.1 * fmin(1.0, (0.32 - off) / 0.08) : 1.0;
+    rgb[0] = (0.86 + grain) * k * edge, rgb[1] = (0.84 + grain) * k * edge;
+    rgb[2] = (0.78 + grain) * k * edge;
+    return true;
+}
+
+adv_result adv_cutout_fence(adv_image* dst, uint32_t width, uint32_t height,
+                            const adv_cutout_fence_desc* desc)
+{
+    ADV_ASSERT(dst);
+    *dst = (adv_image){ 0 };
+    adv_cutout_fence_desc d = desc ? *desc : (adv_cutout_fence_desc){ 0 };
+    uint32_t n = d.pickets ? d.pickets : 5;
+    if (width < 16 || height < 16 || n > width / 4) {
+        adv_logf(ADV_LOG_ERROR, "adv_cutout_fence: %u x %u with %u pickets (16 x 16 or more, at "
+                 "most width / 4 pickets)", width, height, n);
+        return ADV_ERR_INVALID_ARGUMENT;
+    }
+    adv_result r = adv_image_init(dst, width, height, 4, ADV_PIXEL_U8, d.allocator);
+    if (r != ADV_OK)
+        return r;
+    double shade[FENCE_BOARD_SHADES];
+    uint32_t seed = d.seed * 2654435761u + 7u;
+    for (int i = 0; i < FENCE_BOARD_SHADES; i++)
+        shade[i] = 0.86 + 0.14 * uniform(&seed);
+    for (uint32_t y = 0; y < height; y++) {
+        uint8_t* row = adv_image_row_u8(dst, y);
+        for (uint32_t x = 0; x < width; x++) {
+            double rgb[3];
+            if (!fence_texel((x + 0.5) / width, 1.0 - (y + 0.5) / height, n, shade, rgb))
+                continue; /* transparent black */
+            for (int c = 0; c < 3; c++)
+                row[4 * x + c] = (uint8_t)lround(fmin(fmax(rgb[c], 0.0), 1.0) * 255.0);
+            row[4 * x + 3] = 255;
+        }
+    }
+    return ADV_OK;
+}

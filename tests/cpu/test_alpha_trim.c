@@ -140,12 +140,66 @@ static void test_tree(void** st)
     adv_image_deinit(&t), adv_image_deinit(&again), adv_image_deinit(&other);
 }
 
+/* Opaque runs along row y (top row 0) of a cut-out, and whether both ends are transparent. */
+static int opaque_runs(const adv_image* img, uint32_t y, bool* ends_clear)
+{
+    const uint8_t* row = adv_image_row_u8(img, y);
+    int runs = 0;
+    for (uint32_t x = 0; x < img->width; x++)
+        runs += row[4 * x + 3] && (x == 0 || !row[4 * (x - 1) + 3]);
+    *ends_clear = !row[3] && !row[4 * (img->width - 1) + 3];
+    return runs;
+}
+
+/* The fence as its header draws it, checked at heights in the header's units (v = 0 at the
+ * foot): between the rails one board per picket and a gap at both edges, so panels tile; a
+ * rail is solid across; above the points nothing. */
+static void test_fence(void** st)
+{
+    (void)st;
+    enum { W = 200, H = 100 };
+    adv_image f;
+    assert_int_equal(adv_cutout_fence(&f, W, H, &(adv_cutout_fence_desc){ .pickets = 7 }), ADV_OK);
+#define ROW_AT(v) ((uint32_t)((1.0 - (v)) * H))
+    bool ends_clear = false;
+    assert_int_equal(opaque_runs(&f, ROW_AT(0.45), &ends_clear), 7); /* between the rails */
+    assert_true(ends_clear);
+    assert_int_equal(opaque_runs(&f, ROW_AT(0.08), &ends_clear), 7); /* below the low rail */
+    assert_int_equal(opaque_runs(&f, ROW_AT(0.23), &ends_clear), 1); /* a rail: one run */
+    assert_false(ends_clear);
+    assert_int_equal(opaque_runs(&f, ROW_AT(0.67), &ends_clear), 1);
+    assert_int_equal(opaque_runs(&f, ROW_AT(0.995), &ends_clear), 0); /* above the points */
+    /* the points: at v = 0.92 each board is narrower than at its sides' top */
+    int wide = 0, narrow = 0;
+    for (uint32_t x = 0; x < W; x++) {
+        wide += adv_image_row_u8(&f, ROW_AT(0.80))[4 * x + 3] != 0;
+        narrow += adv_image_row_u8(&f, ROW_AT(0.94))[4 * x + 3] != 0;
+    }
+    print_message("fence: %d opaque texels across at v 0.80, %d at v 0.94\n", wide, narrow);
+    assert_true(narrow > 0 && narrow < wide / 2);
+    /* gaps are transparent black; wood is light (painted) */
+    for (uint32_t y = 0; y < H; y++)
+        for (uint32_t x = 0; x < W; x++) {
+            const uint8_t* p = adv_image_row_u8(&f, y) + 4 * x;
+            assert_true(p[3] == 0 || p[3] == 255);
+            assert_true(p[3] ? p[0] > 100 : (p[0] | p[1] | p[2]) == 0);
+        }
+#undef ROW_AT
+    adv_test_log_capture();
+    adv_image bad;
+    adv_test_expect_invalid(adv_cutout_fence(&bad, 16, 16, &(adv_cutout_fence_desc){ .pickets = 5 }),
+                            "5 pickets");
+    adv_test_expect_invalid(adv_cutout_fence(&bad, 8, 64, NULL), "8 x 64");
+    adv_image_deinit(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_premultiply),
         cmocka_unit_test(test_dilate_nearest),
         cmocka_unit_test(test_tree),
+        cmocka_unit_test(test_fence),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
