@@ -20,8 +20,11 @@ deps:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS)
 
+# -O1: the sanitizers' own advice for usable speed (the suite runs in 4 minutes instead of 5),
+# and gcc's -Wformat-truncation sees more at -O1 than at -O0.
 $(ASAN)/CMakeCache.txt:
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DADVGL_SANITIZE=address,undefined $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG="-g -O1" \
+	    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DADVGL_SANITIZE=address,undefined $(CMAKE_FLAGS)
 
 # The whole suite twice: a normal build, then under AddressSanitizer + UBSan, with the
 # libFuzzer targets run for a bounded time (clang) in between. The last lines are CTest's

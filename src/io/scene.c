@@ -308,8 +308,8 @@ static adv_result place(const adv__scene_ctx* c, const char* path, adv_scene_pri
     bool finite = true;
     for (int i = 0; i < 16; i++)
         finite = finite && isfinite(p->transform[i]);
-    char tpath[64];
-    snprintf(tpath, sizeof tpath, "%s.transform", path);
+    char tpath[96]; /* path is a JSON path of at most 63 characters (the callers' buffers) */
+    snprintf(tpath, sizeof tpath, "%.63s.transform", path);
     if (!finite || det3(p->transform) == 0.0 || !isfinite(det3(p->transform)))
         return adv__scene_fail(c, ADV_ERR_FORMAT, tpath,
                                "the composed matrix is singular or not finite");

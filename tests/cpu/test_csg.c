@@ -1068,7 +1068,7 @@ static void test_normalize_limit(void** st)
     (void)st;
     setup_log();
     /* (p0 | p1) & (p2 | p3) & ... 18 times: 2^18 products of 18 terms is far over the limit. */
-    char names_buf[36][8];
+    char names_buf[36][16];
     const char* names[36];
     char expr[1024] = "";
     for (int i = 0; i < 36; i++) {
@@ -1076,7 +1076,7 @@ static void test_normalize_limit(void** st)
         names[i] = names_buf[i];
     }
     for (int i = 0; i < 18; i++) {
-        char part[32];
+        char part[48];
         snprintf(part, sizeof part, "%s(p%d | p%d)", i ? " & " : "", 2 * i, 2 * i + 1);
         strcat(expr, part);
     }
