@@ -96,12 +96,8 @@ static void begin(const adv_aa_texture* t, adv__gl_state* saved, const adv_progr
                                        ADV__GL_RASTER | ADV__GL_TEXTURES | ADV__GL_UNITS(2));
     adv__gl_pass_raster();
     glUseProgram(p->id);
-    glActiveTexture(GL_TEXTURE1);
-    glBindSampler(1, 0);
-    glBindTexture(GL_TEXTURE_2D, t->disc.id);
-    glActiveTexture(GL_TEXTURE0);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_1D, t->strip.id);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, t->disc.id, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_1D, t->strip.id, 0);
     adv__gl_blend_coverage();
 }
 

@@ -70,8 +70,7 @@ static void run_pass(const adv_accum* a, const pass_desc* p)
     if (p->texture) {
         glUniform2f(p->u_uv_scale, (float)a->width / (float)p->tex_w,
                     (float)a->height / (float)p->tex_h);
-        glBindTexture(GL_TEXTURE_2D, p->texture);
-        glBindSampler(0, a->nearest);
+        adv__gl_bind_texture(0, GL_TEXTURE_2D, p->texture, a->nearest);
     }
     glBindVertexArray(a->triangle.vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);

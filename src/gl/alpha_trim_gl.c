@@ -78,9 +78,7 @@ adv_result adv_alpha_trim_draw(adv_alpha_trim* t, const adv_alpha_trim_desc* d)
         glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)bytes, models);
     }
     adv__gl_pass_raster();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, d->texture);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, d->texture, 0);
     glUseProgram(t->program.id);
     glUniformMatrix4fv(t->uniforms[U_VIEW_PROJ], 1, GL_FALSE, d->view_proj);
     glUniform1i(t->uniforms[U_TEXTURE], 0);

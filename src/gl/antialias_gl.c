@@ -366,9 +366,7 @@ adv_result adv_aa_cutout_draw(const adv_aa_cutout* c, const adv_cutout_desc* d)
     adv__gl_state_save_only(&saved, ADV__GL_PROGRAM | ADV__GL_VERTEX | ADV__GL_TEXTURES |
                                         ADV__GL_UNITS(1) | ADV__GL_BLEND | ADV__GL_RASTER);
     adv__gl_pass_raster();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, d->texture);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, d->texture, 0);
     glUseProgram(c->program.id);
     glUniformMatrix4fv(c->uniforms[0], 1, GL_FALSE, d->mvp);
     glUniform1i(c->uniforms[1], 0);
@@ -438,9 +436,7 @@ adv_result adv_fxaa_draw(const adv_fxaa* f, GLuint src, int width, int height,
     glDisable(GL_STENCIL_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_COLOR_LOGIC_OP);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, src);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, src, 0);
     GLint min_filter, mag_filter; /* the texture's own state: put back below */
     glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &min_filter);
     glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &mag_filter);

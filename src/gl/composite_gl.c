@@ -162,8 +162,7 @@ static void copy_pass(const adv_composite_gl* c, GLuint tex, int mode)
     glUniform1i(adv_program_uniform(&c->copy, "u_image"), 0);
     glUniform1i(adv_program_uniform(&c->copy, "u_mode"), mode);
     glUniform2i(adv_program_uniform(&c->copy, "u_origin"), vp[0], vp[1]);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_2D, tex);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, tex, 0);
     adv_fullscreen_draw(&c->triangle);
 }
 
@@ -374,8 +373,7 @@ adv_result adv_transition_gl_draw(adv_composite_gl* c, GLuint a_tex, GLuint b_te
         glUniform3fv(adv_program_uniform(&c->wipe, "u_line"), 1, line);
         glUniform1f(adv_program_uniform(&c->wipe, "u_t"), t);
         glUniform1f(adv_program_uniform(&c->wipe, "u_soft"), d.softness);
-        glBindSampler(0, 0);
-        glBindTexture(GL_TEXTURE_2D, b_tex);
+        adv__gl_bind_texture(0, GL_TEXTURE_2D, b_tex, 0);
         adv_fullscreen_draw(&c->triangle);
         adv__gl_state_restore(&buffers);
     } else {

@@ -414,12 +414,8 @@ static void resolve_surface(adv_csg_renderer* r, const adv__csg_scs_product* s)
     glUseProgram(r->resolve.id);
     glUniform2f(r->resolve_origin, (float)r->out_x, (float)r->out_y);
     glUniform1i(r->resolve_with_ids, r->ids);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r->scs_color);
-    glBindSampler(1, 0);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, r->scs_id);
-    glBindSampler(2, 0);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, r->scs_color, 0);
+    adv__gl_bind_texture(2, GL_TEXTURE_2D, r->scs_id, 0);
     glActiveTexture(GL_TEXTURE0);
     scissor(r, s->rect);
     adv_fullscreen_draw(&r->triangle);
@@ -431,9 +427,7 @@ static void resolve_surface(adv_csg_renderer* r, const adv__csg_scs_product* s)
 static void redraw_terms(adv_csg_renderer* r, const adv__csg_scs_product* s)
 {
     glEnable(GL_CULL_FACE);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, r->scs_id);
-    glBindSampler(2, 0);
+    adv__gl_bind_texture(2, GL_TEXTURE_2D, r->scs_id, 0);
     glActiveTexture(GL_TEXTURE0);
     const adv__csg_target_program* tp = &r->target[ADV__CSG_TARGET_SCS_REDRAW];
     glUseProgram(tp->program.id);
@@ -619,12 +613,8 @@ void adv__csg_copy_result(adv_csg_renderer* r, const GLint vp[4], bool blit)
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
     glUseProgram(r->copy.id);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r->result.depth);
-    glBindSampler(1, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r->result.color);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, r->result.depth, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, r->result.color, 0);
     glUniform1i(r->copy_color, 0);
     glUniform1i(r->copy_depth, 1);
     glUniform4i(r->copy_size, vp[0], vp[1], r->width, r->height);

@@ -260,15 +260,9 @@ adv_result adv_cutaway_gl_draw(adv_cutaway_gl* c, const adv_gl_mesh* shell,
         glEnable(GL_SCISSOR_TEST);
     adv__gl_pass_raster();
     set_uniforms(c, d, ce);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, d->cut_texture);
-    glBindSampler(2, 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, d->texture);
-    glBindSampler(1, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_1D, c->ramp);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(2, GL_TEXTURE_2D, d->cut_texture, 0);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, d->texture, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_1D, c->ramp, 0);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);

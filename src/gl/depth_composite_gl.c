@@ -179,12 +179,8 @@ static void composite(const adv_depth_composite* dc, const adv_depth_layer_gl* i
     glUniform1i(dc->u_depth, 1);
     glUniform4i(dc->u_size, vp[0], vp[1], img->width, img->height);
     glUniform1i(dc->u_background, mode == ADV_DEPTH_COMPOSITE_REPLACE);
-    glActiveTexture(GL_TEXTURE1);
-    glBindSampler(1, 0);
-    glBindTexture(GL_TEXTURE_2D, img->depth_tex);
-    glActiveTexture(GL_TEXTURE0);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_2D, img->color_tex);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, img->depth_tex, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, img->color_tex, 0);
     adv__gl_pass_raster();
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);

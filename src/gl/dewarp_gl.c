@@ -66,8 +66,7 @@ void adv_dewarp_draw_pixels(const adv_dewarp_gl* d, GLuint source, const adv_dew
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const adv_program* p = &d->pixel[desc->direction == ADV_DEWARP_PRODUCE];
     glUseProgram(p->id);
-    glBindTexture(GL_TEXTURE_2D, source);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, source, 0);
     glUniform1i(adv_program_uniform(p, "image"), 0);
     glUniform1i(adv_program_uniform(p, "model"), (GLint)L->model);
     glUniform4f(adv_program_uniform(p, "lens_k"), (float)L->k.fx, (float)L->k.fy, (float)L->k.cx,

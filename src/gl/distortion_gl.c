@@ -68,8 +68,7 @@ static void pass_begin(adv__gl_state* saved, const adv_program* p, GLuint textur
     glDisable(GL_STENCIL_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glUseProgram(p->id);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glBindSampler(0, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, texture, 0);
     glUniform1i(adv_program_uniform(p, "image"), 0);
     glUniform4fv(adv_program_uniform(p, "outside"), 1, outside);
 }

@@ -131,8 +131,7 @@ static adv_result draw(adv_font_gl* f, const float transform[16], const char* te
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBlendEquation(GL_FUNC_ADD);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_2D, f->texture.id);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, f->texture.id, 0);
     glBindVertexArray(f->vao);
     glBindBuffer(GL_ARRAY_BUFFER, f->vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(quads * 24 * sizeof *v), v, GL_STREAM_DRAW);

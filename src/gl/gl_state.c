@@ -471,3 +471,10 @@ void adv__gl_pass_raster(void)
     for (GLint i = 0; i < clips; i++)
         glDisable((GLenum)(GL_CLIP_DISTANCE0 + i));
 }
+
+void adv__gl_bind_texture(GLuint unit, GLenum target, GLuint texture, GLuint sampler)
+{
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(target, texture);
+    glBindSampler(unit, sampler);
+}

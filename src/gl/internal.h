@@ -222,6 +222,11 @@ adv_result adv__gl_read_begin(const char* who, GLuint fbo, int x, int y, int wid
  * each pass's own choice. Save ADV__GL_RASTER around it. */
 void adv__gl_pass_raster(void);
 
+/* Bind texture (of target) and sampler (0: the texture's own parameters, whatever sampler the
+ * caller left) to unit, which stays the active unit. Binding several units, bind unit 0 last
+ * so that later glBindTexture calls go to it. Save ADV__GL_TEXTURES (and the units) around. */
+void adv__gl_bind_texture(GLuint unit, GLenum target, GLuint texture, GLuint sampler);
+
 /* Every one of items * per_item floats finite, or ADV_ERR_INVALID_ARGUMENT logged as
  * "WHO: FIELD[i] (ITEM n) is not finite" (src/gl/lines_gl.c; the uploads of lines and points). */
 adv_result adv__check_finite(const char* who, const char* field, const float* values, size_t items,

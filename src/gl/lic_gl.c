@@ -276,12 +276,8 @@ adv_result adv_lic_gl_draw(const adv_lic_gl* l, const adv_lic_gl_draw_desc* desc
     glUniform1f(l->r_contrast, d.contrast > 0 ? d.contrast : 4.0f);
     glUniform1i(l->r_color, d.color ? 1 : 0);
     glUniform1f(l->r_inv_max, l->max_magnitude > 0 ? 1.0f / l->max_magnitude : 0.0f);
-    glBindSampler(0, 0);
-    glBindSampler(1, 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, l->field);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, l->acc);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, l->field, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, l->acc, 0);
     adv_fullscreen_draw(&l->triangle);
     adv__gl_state_restore(&saved);
     return ADV_OK;

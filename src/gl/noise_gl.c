@@ -159,8 +159,7 @@ adv_result adv_noise_gl_lattice(const adv_noise_gl* n, const adv_noise_lattice_d
     glUniform1i(n->u_l_size, (GLint)n->size);
     glUniform1i(n->u_l_smooth, d.smooth);
     glUniform1i(n->u_l_random, 0);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_2D, n->random);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, n->random, 0);
     double norm = 0, amp = 1;
     for (int o = 0; o < d.octaves; o++, amp *= d.persistence)
         norm += amp;

@@ -150,12 +150,8 @@ static void keep(adv_nth_surface* ns, int k, bool test)
     glUseProgram(ns->keep.id);
     glUniform1i(adv_program_uniform(&ns->keep, "u_color"), 0);
     glUniform1i(adv_program_uniform(&ns->keep, "u_depth"), 1);
-    glActiveTexture(GL_TEXTURE1);
-    glBindSampler(1, 0);
-    glBindTexture(GL_TEXTURE_2D, ns->scratch.depth_tex);
-    glActiveTexture(GL_TEXTURE0);
-    glBindSampler(0, 0);
-    glBindTexture(GL_TEXTURE_2D, ns->scratch.color_tex);
+    adv__gl_bind_texture(1, GL_TEXTURE_2D, ns->scratch.depth_tex, 0);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, ns->scratch.color_tex, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_FALSE);
     glDisable(GL_DEPTH_TEST);

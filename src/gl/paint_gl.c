@@ -160,9 +160,7 @@ static void set_pass_state(const adv_paint_gl* p, const adv_target* canvas, cons
     glUniform2f(p->u_canvas, (float)canvas->width, (float)canvas->height);
     glUniform1i(p->u_mode, (GLint)b->mode);
     glUniform3f(p->u_color, b->color[0], b->color[1], b->color[2]);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, p->footprint);
-    glBindSampler(0, p->sampler);
+    adv__gl_bind_texture(0, GL_TEXTURE_2D, p->footprint, p->sampler);
     glBindSampler(1, p->sampler);
     glBindVertexArray(p->vao);
     glBindBuffer(GL_ARRAY_BUFFER, p->vbo);
