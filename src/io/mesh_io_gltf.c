@@ -236,6 +236,22 @@ static json_int_t accessor_count(const json_t* root, const json_t* index)
  * a strip, loop or fan by count - 1 or count - 2 before it checks, so a line strip without
  * vertices asks for 2^32 faces (found by fuzz_mesh; 64 GiB, which only an overcommitting
  * system grants). Advgl skips points and lines anyway, but assimp builds them first. */
+/* Every accessor's count an integer of at least 1, as glTF 2.0 requires (assimp's importer
+ * computes count - 1 elements' offsets unchecked, and a count of 0 wraps). */
+static adv_result check_accessors(const adv__mesh_source* src, const json_t* root)
+{
+    json_t* accessors = json_object_get(root, "accessors");
+    for (size_t i = 0; i < json_array_size(accessors); i++) {
+        json_t* count = json_object_get(json_array_get(accessors, i), "count");
+        if (!json_is_integer(count) || json_integer_value(count) < 1)
+            return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
+                                "accessors[%zu].count is %s; glTF requires an integer of at "
+                                "least 1",
+                                i, !count ? "missing" : json_is_integer(count) ? "below 1" : "not an integer");
+    }
+    return ADV_OK;
+}
+
 static adv_result check_primitives(const adv__mesh_source* src, const json_t* root)
 {
     json_t* meshes = json_object_get(root, "meshes");
@@ -272,7 +288,10 @@ static adv_result check_gltf_asset(const adv__mesh_source* src, const char* p, c
                                    size_t flags)
 {
     json_error_t err;
-    json_t* root = json_loadb(p, (size_t)(end - p), flags, &err);
+    /* Duplicate keys refused: jansson keeps the last, assimp's parser the first, so a file
+     * could pass these checks with one value and be read with another (fuzz_mesh: a second
+     * "count" hid a count of 0, on which assimp asked for 64 GiB). */
+    json_t* root = json_loadb(p, (size_t)(end - p), flags | JSON_REJECT_DUPLICATES, &err);
     if (!root)
         return adv__fail_at(ADV_ERR_FORMAT, src->name, (size_t)(err.line > 0 ? err.line : 0),
                             "malformed JSON: %s", err.text);
@@ -286,6 +305,8 @@ static adv_result check_gltf_asset(const adv__mesh_source* src, const char* p, c
         r = adv__fail_at(ADV_ERR_UNSUPPORTED, src->name, 0, "glTF version \"%.16s\" is not 2.x",
                          version);
     else
+        r = check_accessors(src, root);
+    if (r == ADV_OK)
         r = check_primitives(src, root);
     json_decref(root);
     return r;

@@ -234,6 +234,10 @@ def gltf_files(f):
     f["gltf_huge_count.gltf"] = gltf_doc(accessors__0__count=1 << 31,
                                          accessors__0__bufferView=None)
     f["gltf_count_exceeds_view.gltf"] = gltf_doc(accessors__0__count=40)
+    # found by fuzz_mesh: assimp read the first "count" (0) and asked for 64 GiB
+    f["gltf_duplicate_key.gltf"] = gltf_doc().replace(
+        b"\"componentType\": 5125, \"count\": 3", b"\"componentType\": 5125, \"count\": 0, \"count\": 3")
+    f["gltf_zero_count.gltf"] = gltf_doc(accessors__1__count=0)
     f["gltf_index_out_of_range.gltf"] = gltf_doc(buffers__0__uri=data_uri(
         struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<3I", 0, 1, 99)))
     f["gltf_nan.gltf"] = gltf_doc(buffers__0__uri=data_uri(
@@ -265,6 +269,9 @@ def gltf_files(f):
     f["gltf_empty_line_strip.gltf"] = gltf_doc(meshes__0__primitives__0__mode=3,
                                                meshes__0__primitives__0__indices=None,
                                                accessors__0__count=0)
+    f["gltf_short_line_strip.gltf"] = gltf_doc(meshes__0__primitives__0__mode=3,
+                                               meshes__0__primitives__0__indices=None,
+                                               accessors__0__count=1)
 
     tri = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<3I", 0, 1, 2)
     js = gltf_doc(buffers__0={"byteLength": 48})
