@@ -247,7 +247,10 @@ static adv_result check_accessors(const adv__mesh_source* src, const json_t* roo
             return adv__fail_at(ADV_ERR_FORMAT, src->name, 0,
                                 "accessors[%zu].count is %s; glTF requires an integer of at "
                                 "least 1",
-                                i, !count ? "missing" : json_is_integer(count) ? "below 1" : "not an integer");
+                                i,
+                                !count                   ? "missing"
+                                : json_is_integer(count) ? "below 1"
+                                                         : "not an integer");
     }
     return ADV_OK;
 }
