@@ -23,6 +23,7 @@
 #include <advgl/solids.h>
 #include <advgl/texture.h>
 
+#include "box_model.h"
 #include "pinhole_ref.h"
 
 #include <math.h>
@@ -71,14 +72,6 @@ static struct fixture {
     adv_texture ramp, white;
     adv_projector_gl pg;
 } f;
-
-static void box_model(mat4 m, const double lo[3], const double hi[3])
-{
-    glm_translate_make(m, (vec3){ (float)(lo[0] + hi[0]) / 2, (float)(lo[1] + hi[1]) / 2,
-                                  (float)(lo[2] + hi[2]) / 2 });
-    glm_scale(m, (vec3){ (float)(hi[0] - lo[0]) / 2, (float)(hi[1] - lo[1]) / 2,
-                         (float)(hi[2] - lo[2]) / 2 });
-}
 
 static int setup(void** state)
 {

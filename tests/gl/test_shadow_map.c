@@ -22,6 +22,7 @@
  *  (7) bad parameters are refused, naming the field. */
 #include "advgl_test.h"
 #include "test_canvas.h"
+#include "box_model.h"
 #include "shadow_analytic.h"
 
 #include <advgl/shadow_map_gl.h>
@@ -54,14 +55,6 @@ static struct fixture {
     adv_scene_light lights[LIGHTS];
     adv_shadow_map sm;
 } f;
-
-static void box_model(mat4 m, const double lo[3], const double hi[3])
-{
-    glm_translate_make(m, (vec3){ (float)(lo[0] + hi[0]) / 2, (float)(lo[1] + hi[1]) / 2,
-                                  (float)(lo[2] + hi[2]) / 2 });
-    glm_scale(m, (vec3){ (float)(hi[0] - lo[0]) / 2, (float)(hi[1] - lo[1]) / 2,
-                         (float)(hi[2] - lo[2]) / 2 });
-}
 
 static int setup(void** state)
 {
