@@ -11,6 +11,7 @@ enum { SCALES = 16 }; /* scales 1..16 get their own atlas; larger ones use the 1
 typedef struct sized {
     adv_glyph_atlas atlas;
     adv_font_gl gl;
+    bool failed; /* the atlas could not be made (logged once): this scale draws bitmap */
 } sized;
 
 struct adv_text_fonts {
@@ -94,6 +95,8 @@ static adv_font_gl* sized_font(struct adv_text_fonts* f, int scale)
     sized* z = &f->sizes[i];
     if (z->gl.program.id)
         return &z->gl;
+    if (z->failed)
+        return NULL; /* not again every frame */
     adv_font* font = NULL;
     adv_font_desc d = { .path = adv_font_path(f->font), .pixel_size = (uint32_t)(9 * (i + 1) + 1) };
     adv_result r = adv_font_create(&font, &d);
@@ -104,6 +107,9 @@ static adv_font_gl* sized_font(struct adv_text_fonts* f, int scale)
         r = adv_font_gl_init(&z->gl, &z->atlas);
     if (r != ADV_OK) {
         adv_glyph_atlas_deinit(&z->atlas);
+        z->failed = true;
+        adv_logf(ADV_LOG_WARN, "adv_text: no atlas at scale %d (see above); its labels use the "
+                 "bitmap font", i + 1);
         return NULL;
     }
     return &z->gl;
