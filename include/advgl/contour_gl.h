@@ -156,7 +156,8 @@ typedef struct adv_contour_legend_desc {
     uint32_t bands;     /* 0: a continuous ramp; else that many bands (as the table) */
     float lo, hi;       /* the values at the bottom and the top of the bar */
     uint32_t labels;    /* value labels from lo to hi; default 0: bands + 1 (at the band
-                             edges), 5 for a ramp; 1: at lo only */
+                             edges) for up to 63 bands, else (and for a ramp) 5; 1: at lo
+                             only */
     const char* format; /* printf format of a label's value; default "%.3g" */
     const char* title;  /* optional, above the bar */
     int text_scale;     /* adv_text_style.scale; default 0: 2 */

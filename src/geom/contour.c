@@ -1,6 +1,8 @@
 /* advgl_geom: scalar maps and per-vertex fields for contouring (course 5.11, 5.12); see
- * advgl/contour.h. The texture images are src/image/contour_image.c. */
+ * advgl/contour.h. The texel tables are src/geom/contour_table.c. */
 #include <advgl/contour.h>
+
+#include "vec3_internal.h"
 
 #include <float.h>
 #include <math.h>
@@ -68,16 +70,6 @@ static void sub3(double out[3], const float* a, const float* b)
     for (int k = 0; k < 3; k++)
         out[k] = (double)a[k] - b[k];
 }
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-static void cross3(double out[3], const double a[3], const double b[3])
-{
-    out[0] = a[1] * b[2] - a[2] * b[1];
-    out[1] = a[2] * b[0] - a[0] * b[2];
-    out[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 /* A triangle as Moller-Trumbore reads it: a corner and the two edges from it. */
 typedef struct ray_tri {
@@ -91,21 +83,21 @@ typedef struct ray_tri {
 static double ray_triangle(const double o[3], const double dir[3], const ray_tri* tri)
 {
     double pv[3], tv[3], qv[3];
-    cross3(pv, dir, tri->e2);
-    double det = dot3(tri->e1, pv);
+    adv__cross3(pv, dir, tri->e2);
+    double det = adv__dot3(tri->e1, pv);
     if (fabs(det) < 1e-300)
         return -1.0;
     double inv = 1.0 / det;
     for (int k = 0; k < 3; k++)
         tv[k] = o[k] - tri->a[k];
-    double u = dot3(tv, pv) * inv;
+    double u = adv__dot3(tv, pv) * inv;
     if (u < -TOL || u > 1.0 + TOL)
         return -1.0;
-    cross3(qv, tv, tri->e1);
-    double v = dot3(dir, qv) * inv;
+    adv__cross3(qv, tv, tri->e1);
+    double v = adv__dot3(dir, qv) * inv;
     if (v < -TOL || u + v > 1.0 + TOL)
         return -1.0;
-    return dot3(tri->e2, qv) * inv;
+    return adv__dot3(tri->e2, qv) * inv;
 }
 
 adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
@@ -123,7 +115,7 @@ adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
         double diag[3] = { 0, 0, 0 };
         if (adv_mesh_bounds(m, lo, hi))
             sub3(diag, hi, lo);
-        eps = 1e-4 * sqrt(dot3(diag, diag));
+        eps = 1e-4 * sqrt(adv__dot3(diag, diag));
     }
     /* Every face as a fan of triangles, set up once. */
     size_t tris = 0;
@@ -151,7 +143,7 @@ adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
         const float* n = m->normals + 3 * i;
         double o[3] = { p[0], p[1], p[2] };
         double dir[3] = { -(double)n[0], -(double)n[1], -(double)n[2] };
-        double len = sqrt(dot3(dir, dir));
+        double len = sqrt(adv__dot3(dir, dir));
         double best = DBL_MAX;
         if (len > 0.0) {
             for (int k = 0; k < 3; k++)
@@ -191,10 +183,10 @@ adv_result adv_contour_field_curvature(float* dst, const adv_mesh* m)
             double e[3], dn[3];
             sub3(e, m->positions + 3 * j, m->positions + 3 * i);
             sub3(dn, m->normals + 3 * j, m->normals + 3 * i);
-            double e2 = dot3(e, e);
+            double e2 = adv__dot3(e, e);
             if (!(e2 > 1e-24)) /* duplicated vertices (seams, poles) make no edge */
                 continue;
-            double kappa = dot3(dn, e) / e2;
+            double kappa = adv__dot3(dn, e) / e2;
             sum[i] += kappa;
             sum[j] += kappa;
             edges[i]++;

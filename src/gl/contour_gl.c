@@ -309,7 +309,7 @@ adv_result adv_contour_legend_draw(adv_text* text, const adv_contour_legend_desc
     if (!d.height)
         d.height = 200;
     if (!d.labels)
-        d.labels = d.bands ? d.bands + 1 : 5;
+        d.labels = d.bands && d.bands < 64 ? d.bands + 1 : 5; /* every band edge, or 5 */
     if (!d.format)
         d.format = "%.3g";
     if (!d.text_scale)
@@ -343,8 +343,9 @@ adv_result adv_contour_legend_draw(adv_text* text, const adv_contour_legend_desc
     adv_result r = ADV_OK;
     for (uint32_t k = 0; k < d.labels && r == ADV_OK; k++) {
         double f = d.labels > 1 ? (double)k / (d.labels - 1) : 0.0;
-        int y = (int)lround(d.height * (1.0 - f)); /* pixels below the bar's top */
-        fill(left + d.width, top - y, 4, 1, clip, white);
+        /* the bar covers window rows top - height .. top - 1: f = 1 ticks its top row */
+        int y = (int)lround((d.height - 1) * (1.0 - f)); /* rows below the bar's top row */
+        fill(left + d.width, top - 1 - y, 4, 1, clip, white);
         char label[64];
         snprintf(label, sizeof label, d.format, d.lo + f * (d.hi - d.lo));
         adv__gl_state_restore(&saved); /* the labels see the caller's scissor */

@@ -614,6 +614,46 @@ static void test_width_across_depth(void** state)
     adv_texture_deinit(&single);
 }
 
+/* The legend: each band in its rows from the bottom (lo) up, the top and bottom labels' ticks
+ * on the bar's own top and bottom rows (not the frame's), and a default of more than 63 bands
+ * drawn (5 labels). Window rows from the top: the bar at x 10..29, rows 10..109. */
+static void test_legend(void** state)
+{
+    (void)state;
+    adv_text text;
+    assert_int_equal(adv_text_init(&text), ADV_OK);
+    adv_target_bind(&fx.target);
+    glViewport(0, 0, W, H);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const adv_contour_legend_desc d = { .x = 10, .y = 10, .width = 20, .height = 100,
+                                        .bands = 4, .lo = 0, .hi = 1,
+                                        .colormap = ADV_COLORMAP_TERRAIN };
+    assert_int_equal(adv_contour_legend_draw(&text, &d), ADV_OK);
+    adv_image img;
+    end(&img, "legend");
+    for (int i = 0; i < 4; i++) { /* band i: rows 109 - 25 i - 24 .. 109 - 25 i */
+        float rgb[3];
+        adv_contour_colormap_eval(rgb, ADV_COLORMAP_TERRAIN, (i + 0.5f) / 4);
+        const uint8_t* px = adv_image_row_u8(&img, (uint32_t)(109 - 25 * i - 12)) + 4 * 20;
+        for (int c = 0; c < 3; c++)
+            assert_true(abs(px[c] - (int)lroundf(rgb[c] * 255)) <= 1);
+    }
+    const uint8_t* top = adv_image_row_u8(&img, 10) + 4 * 32;
+    const uint8_t* bottom = adv_image_row_u8(&img, 109) + 4 * 32;
+    const uint8_t* above = adv_image_row_u8(&img, 9) + 4 * 32;
+    const uint8_t* below = adv_image_row_u8(&img, 110) + 4 * 32;
+    print_message("legend ticks: top row %u, bottom row %u, above %u, below %u\n", top[0],
+                  bottom[0], above[0], below[0]);
+    assert_true(top[0] == 255 && bottom[0] == 255);
+    assert_true(above[0] < 128 && below[0] < 128);
+    adv_contour_legend_desc many = d;
+    many.bands = 100;
+    assert_int_equal(adv_contour_legend_draw(&text, &many), ADV_OK);
+    adv_image_deinit(&img);
+    adv_text_deinit(&text);
+}
+
 /* Bad input: a clear message naming the field, nothing drawn. */
 static void test_errors(void** state)
 {
@@ -643,6 +683,7 @@ int main(void)
         cmocka_unit_test(test_ticks_at_known_spacing),
         cmocka_unit_test(test_bands_classification),
         cmocka_unit_test(test_width_across_depth),
+        cmocka_unit_test(test_legend),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
