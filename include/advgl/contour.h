@@ -93,8 +93,11 @@ typedef struct adv_contour_thickness_desc {
 adv_result adv_contour_field_thickness(float* dst, const adv_mesh* m,
                                        const adv_contour_thickness_desc* desc);
 
-/* Curvature: per vertex, the mean over the vertex's edges (i, j) of the normal curvature
- * along the edge, (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2, from the mesh's vertex normals:
+/* Curvature: per vertex, the mean over the vertex's face edges (i, j) -- each edge once per
+ * face it bounds, so an edge inside the mesh counts twice and a border edge once, which
+ * weighs the directions round a border (or seam) vertex by the faces it has there -- of the
+ * normal curvature along the edge, (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2, from the
+ * mesh's vertex normals:
  * an estimate of the mean curvature, positive where the surface bends away from its normals
  * (a sphere of radius r with outward normals: exactly 1 / r at every vertex), 0 on a plane.
  * On a saddle the directions cancel towards 0, as the mean curvature does. A vertex on no
