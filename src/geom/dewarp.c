@@ -116,7 +116,9 @@ static bool fisheye_invert(const adv_lens* L, double theta_d, double* theta, int
             *steps = 0;
         return true;
     }
-    double t = theta_d;
+    /* Start below pi/2 (theta_d may exceed pi where theta does not): Newton then walks up
+     * the rising part of the curve; the range and slope checks hold for where it goes. */
+    double t = fmin(theta_d, 1.5707963267948966);
     for (int i = 0; i <= ADV_LENS_MAX_ITERATIONS; i++) {
         double d;
         const double e = fisheye_theta_d(L, t, &d) - theta_d;

@@ -81,6 +81,15 @@ static void test_fisheye_models(void** state)
     const double n = sqrt(wide[0] * wide[0] + wide[1] * wide[1] + wide[2] * wide[2]);
     for (int i = 0; i < 3; i++)
         assert_true(fabs(back[i] - wide[i] / n) < 1e-10);
+    /* theta_d past pi where theta is not (k1 0.02, theta 2.8: theta_d 3.24): the inverse
+     * starts below pi / 2, not at theta_d, which it would refuse at once */
+    adv_lens mild = { .model = ADV_LENS_FISHEYE, .k = { f, f, 0, 0 }, .k1 = 0.02 };
+    const double far[3] = { sin(2.8), 0, cos(2.8) };
+    assert_true(adv_lens_project(&mild, far, px));
+    assert_true(px[0] > f * 3.14159265358979323846);
+    assert_true(adv_lens_unproject(&mild, px, back, NULL));
+    for (int i = 0; i < 3; i++)
+        assert_true(fabs(back[i] - far[i]) < 1e-10);
 }
 
 /* The table of advgl/dewarp.h: the grid's error against the exact map, per density. */

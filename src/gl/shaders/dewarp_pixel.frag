@@ -108,7 +108,10 @@ bool unproject(vec2 px, out vec3 dir)
                 return false;
             t -= e / slope;
         }
-        if (t < 0.0 || t >= PI)
+        float slope;
+        /* converged, as the CPU inverse insists (a lens whose curve turns back can leave
+         * Newton wandering: no pixel then, not a wrong one) */
+        if (t < 0.0 || t >= PI || abs(theta_d(t, slope) - td) > 1e-4)
             return false;
     }
     dir = td > 0.0 ? vec3(xd * (sin(t) / td), cos(t)) : vec3(0.0, 0.0, 1.0);
