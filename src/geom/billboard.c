@@ -2,31 +2,15 @@
  * double so the normal meets the eye to float precision. */
 #include <advgl/billboard.h>
 
+#include "vec3_internal.h"
+
 #include <math.h>
 #include <stdlib.h>
 
-static double dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-static void cross3(double out[3], const double a[3], const double b[3])
-{
-    double r[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-    out[0] = r[0], out[1] = r[1], out[2] = r[2];
-}
-/* v normalised; false (v unchanged) when it is too short to have a direction. */
-static bool normalize3(double v[3])
-{
-    double len = sqrt(dot3(v, v));
-    if (!(len > 1e-12))
-        return false;
-    v[0] /= len, v[1] /= len, v[2] /= len;
-    return true;
-}
 /* v minus its component along the unit vector u. */
 static void reject3(double out[3], const double v[3], const double u[3])
 {
-    double k = dot3(v, u);
+    double k = adv__dot3(v, u);
     out[0] = v[0] - k * u[0], out[1] = v[1] - k * u[1], out[2] = v[2] - k * u[2];
 }
 
@@ -59,7 +43,7 @@ void adv_billboard_matrix(float out[16], const float view[16], const float cente
     ADV_ASSERT((unsigned)d.kind < ADV_BILLBOARD_KIND_COUNT);
     double right[3], up[3], n[3];
     double axis[3] = { d.axis[0], d.axis[1], d.axis[2] };
-    if (!normalize3(axis))
+    if (!adv__normalize3(axis))
         axis[0] = 0, axis[1] = 1, axis[2] = 0;
     double to_eye[3];
     eye_of(to_eye, view);
@@ -77,24 +61,24 @@ void adv_billboard_matrix(float out[16], const float view[16], const float cente
     case ADV_BILLBOARD_CYLINDRICAL:
         up[0] = axis[0], up[1] = axis[1], up[2] = axis[2];
         reject3(n, to_eye, up);
-        if (!normalize3(n)) { /* the eye on the axis: face the screen's back axis */
+        if (!adv__normalize3(n)) { /* the eye on the axis: face the screen's back axis */
             reject3(n, screen_back, up);
-            if (!normalize3(n))
-                reject3(n, screen_up, up), normalize3(n);
+            if (!adv__normalize3(n))
+                reject3(n, screen_up, up), adv__normalize3(n);
         }
-        cross3(right, up, n);
+        adv__cross3(right, up, n);
         break;
     default: /* ADV_BILLBOARD_SPHERICAL */
         n[0] = to_eye[0], n[1] = to_eye[1], n[2] = to_eye[2];
-        if (!normalize3(n))
+        if (!adv__normalize3(n))
             n[0] = screen_back[0], n[1] = screen_back[1], n[2] = screen_back[2];
         reject3(up, axis, n);
-        if (!normalize3(up)) { /* looking along the axis: the screen's up instead */
+        if (!adv__normalize3(up)) { /* looking along the axis: the screen's up instead */
             reject3(up, screen_up, n);
-            if (!normalize3(up))
-                reject3(up, screen_back, n), normalize3(up);
+            if (!adv__normalize3(up))
+                reject3(up, screen_back, n), adv__normalize3(up);
         }
-        cross3(right, up, n);
+        adv__cross3(right, up, n);
         break;
     }
     double w = d.width > 0 ? d.width : 1.0, h = d.height > 0 ? d.height : 1.0;
