@@ -45,7 +45,7 @@ extern "C" {
  * set), in pixels squared; exact (an integer, exactly representable below 2^24). nearest may
  * be NULL; else nearest[y w + x] = the index y' w + x' of such a nearest pixel (ties: one of
  * them), UINT32_MAX when none is set. Scratch through allocator (NULL: malloc), freed before
- * return. ADV_ERR_INVALID_ARGUMENT (logged) for a zero size or width * height over 2^31;
+ * return. ADV_ERR_INVALID_ARGUMENT (logged) for a zero size or width * height of 2^31 or more;
  * ADV_ERR_OUT_OF_MEMORY. */
 adv_result adv_distance_transform(float* dst, uint32_t* nearest, const uint8_t* mask,
                                   uint32_t width, uint32_t height,

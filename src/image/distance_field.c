@@ -54,9 +54,10 @@ adv_result adv_distance_transform(float* dst, uint32_t* nearest, const uint8_t* 
                                   const adv_allocator* allocator)
 {
     ADV_ASSERT(dst && mask);
-    if (width == 0 || height == 0 || (uint64_t)width * height > ((uint64_t)1 << 31)) {
+    /* the product under 2^31, so each side fits the int of the 1D passes */
+    if (width == 0 || height == 0 || (uint64_t)width * height >= ((uint64_t)1 << 31)) {
         adv_logf(ADV_LOG_ERROR, "adv_distance_transform: size %ux%u (width and height must be "
-                                "at least 1, their product at most 2^31)",
+                                "at least 1, their product below 2^31)",
                  width, height);
         return ADV_ERR_INVALID_ARGUMENT;
     }

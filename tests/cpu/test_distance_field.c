@@ -121,6 +121,9 @@ static void test_allocator_and_errors(void** st)
     assert_true(dst[0] == 4.0f && dst[2] == 0.0f && dst[3] == 5.0f && dst[5] == 1.0f);
     adv_test_log_capture();
     adv_test_expect_invalid(adv_distance_transform(dst, NULL, mask, 0, 2, NULL), "size 0x2");
+    /* one side of 2^31 would overflow the passes' int length: refused before any access */
+    adv_test_expect_invalid(adv_distance_transform(dst, NULL, mask, 1u << 31, 1, NULL),
+                            "size 2147483648x1");
     adv_image img = { 0 };
     assert_int_equal(adv_image_init(&img, 4, 4, 2, ADV_PIXEL_U8, NULL), ADV_OK);
     adv_image out;
