@@ -227,6 +227,26 @@ static void test_sdf_atlas(void** state)
         inside += mid[x] > 128;
     assert_true(inside >= 4);
     assert_true(mid[0] < 64); /* the spread's margin around the outline */
+    /* What a coverage atlas would not pass: the glyph is the coverage glyph grown by the
+     * spread on each side, its outer texel is a full spread away (0), and the values climb to
+     * the edge over the spread, about 128 / 8 a texel, not in one or two anti-aliased texels. */
+    adv_glyph_atlas cov;
+    assert_int_equal(adv_font_atlas_init(&cov, font,
+                                         &(adv_font_atlas_desc){ .mode = ADV_GLYPH_COVERAGE,
+                                                                 .codepoints = cps,
+                                                                 .codepoint_count = 3 }),
+                     ADV_OK);
+    const adv_glyph* oc = adv_glyph_atlas_find(&cov, 'o');
+    print_message("'o' at 32 px: SDF %u x %u, coverage %u x %u\n", o->w, o->h, oc->w, oc->h);
+    assert_int_equal(o->w, oc->w + 16);
+    assert_int_equal(o->h, oc->h + 16);
+    assert_true(mid[0] <= 8);
+    int ramp = 0; /* texels strictly between outside and the edge, left of the stroke */
+    for (uint32_t x = 0; x < o->w / 2 && mid[x] <= 128; x++)
+        ramp += mid[x] > 8 && mid[x] < 128;
+    print_message("'o' SDF ramp: %d texels between 8 and 128\n", ramp);
+    assert_true(ramp >= 5);
+    adv_glyph_atlas_deinit(&cov);
     adv_glyph_atlas_deinit(&atlas);
     adv_font_destroy(font);
 }
