@@ -351,6 +351,12 @@ static void test_bottom_up_source(void** state)
         warp(b, up.id, &d, (path)p);
         int n;
         assert_true(max_diff_inside(a, b, &d, &n) <= 1);
+        /* compared over most of the picture, and a checkerboard came out (not two blanks) */
+        size_t dark = 0, light = 0;
+        for (size_t i = 0; i < (size_t)W * H; i++)
+            dark += a[i] < 64, light += a[i] > 192;
+        assert_true(n > W * H / 2);
+        assert_true(dark > (size_t)W * H / 8 && light > (size_t)W * H / 8);
     }
     adv_texture_deinit(&down), adv_texture_deinit(&up);
     free(ideal), free(distorted), free(flipped), free(a), free(b);
