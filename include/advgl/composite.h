@@ -178,7 +178,8 @@ void adv_composite_pixel(double out[4], const double a[4], const double b[4], ad
                          adv_composite_alpha alpha);
 
 /* In place: colour channels multiplied by alpha (U8: rounded to the nearest step), or divided
- * by it (0 where alpha is 0; U8: rounded and clamped to 255). RGBA images (ADV_ASSERT).
+ * by it (0 where alpha is 0; U8: rounded and clamped to 255). adv_image_premultiply: RGBA or
+ * grey + alpha images; adv_image_unpremultiply: RGBA (ADV_ASSERT).
  * Premultiplying an 8-bit image loses colour precision where alpha is small: convert to F32
  * first (adv_image_convert) when the result is to be made straight again. */
 void adv_image_premultiply(adv_image* img);

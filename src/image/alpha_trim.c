@@ -1,5 +1,6 @@
 /* Premultiplied alpha, colour dilation and the procedural tree cut-out (advgl/alpha_trim.h). */
 #include <advgl/alpha_trim.h>
+#include <advgl/composite.h>
 #include <advgl/distance_field.h>
 #include <advgl/noise.h>
 
@@ -20,13 +21,7 @@ adv_result adv_alpha_premultiply(adv_image* img)
     ADV_ASSERT(img && img->pixels);
     if (!has_alpha(img, "adv_alpha_premultiply"))
         return ADV_ERR_INVALID_ARGUMENT;
-    uint32_t a = img->channels - 1;
-    for (uint32_t y = 0; y < img->height; y++)
-        for (uint32_t x = 0; x < img->width; x++) {
-            float alpha = adv_image_get(img, x, y, a);
-            for (uint32_t c = 0; c < a; c++)
-                adv_image_set(img, x, y, c, adv_image_get(img, x, y, c) * alpha);
-        }
+    adv_image_premultiply(img); /* composite.h's, for grey + alpha too */
     return ADV_OK;
 }
 

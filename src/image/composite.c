@@ -433,20 +433,21 @@ adv_result adv_composite_images(adv_image* dst, const adv_image* src,
 
 void adv_image_premultiply(adv_image* img)
 {
-    ADV_ASSERT(img && img->channels == 4);
+    ADV_ASSERT(img && (img->channels == 4 || img->channels == 2));
+    const uint32_t n = img->channels, a = n - 1; /* alpha last, the colour before it */
     for (uint32_t y = 0; y < img->height; y++) {
         if (img->type == ADV_PIXEL_U8) {
             uint8_t* p = adv_image_row_u8(img, y);
-            for (uint32_t x = 0; x < img->width; x++, p += 4)
-                for (int c = 0; c < 3; c++) {
-                    uint32_t t = (uint32_t)p[c] * p[3] + 128u;
+            for (uint32_t x = 0; x < img->width; x++, p += n)
+                for (uint32_t c = 0; c < a; c++) {
+                    uint32_t t = (uint32_t)p[c] * p[a] + 128u;
                     p[c] = (uint8_t)((t + (t >> 8)) >> 8);
                 }
         } else {
             float* p = adv_image_row_f32(img, y);
-            for (uint32_t x = 0; x < img->width; x++, p += 4)
-                for (int c = 0; c < 3; c++)
-                    p[c] *= p[3];
+            for (uint32_t x = 0; x < img->width; x++, p += n)
+                for (uint32_t c = 0; c < a; c++)
+                    p[c] *= p[a];
         }
     }
 }
