@@ -47,8 +47,8 @@ extern "C" {
 
 typedef struct adv_dewarp_gl {
     adv_distortion_warp warp; /* the grid pass (advgl/distortion_gl.h) */
-    adv_program pixel[2];     /* fullscreen.vert + dewarp_pixel.frag, per adv_dewarp_direction */
-    adv_fullscreen triangle;
+    adv_program pixel[2];     /* fullscreen.vert + dewarp_pixel.frag, per adv_dewarp_direction,
+                                 drawn with warp's full-screen triangle */
 } adv_dewarp_gl;
 
 /* Compile the programs. ADV_ERR_SHADER (logged) on failure. Changes, and restores: the VAO

@@ -18,8 +18,6 @@ adv_result adv_dewarp_gl_init(adv_dewarp_gl* d)
                                                                 .fs = &adv_glsl_dewarp_pixel_frag,
                                                                 .defines = defines[i],
                                                                 .label = labels[i] });
-    if (r == ADV_OK)
-        r = adv_fullscreen_init(&d->triangle);
     if (r != ADV_OK)
         adv_dewarp_gl_deinit(d);
     return r;
@@ -31,7 +29,6 @@ void adv_dewarp_gl_deinit(adv_dewarp_gl* d)
     adv_distortion_warp_deinit(&d->warp);
     adv_program_deinit(&d->pixel[0]);
     adv_program_deinit(&d->pixel[1]);
-    adv_fullscreen_deinit(&d->triangle);
 }
 
 void adv_dewarp_draw_grid(const adv_dewarp_gl* d, GLuint source, const adv_gl_mesh* grid)
@@ -54,20 +51,9 @@ void adv_dewarp_draw_pixels(const adv_dewarp_gl* d, GLuint source, const adv_dew
     const float sw = (float)(desc->source_width ? desc->source_width : desc->width);
     const float sh = (float)(desc->source_height ? desc->source_height : desc->height);
 
-    adv__gl_state saved;
-    adv__gl_state_save_only(&saved, ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(1) |
-                                        ADV__GL_DEPTH | ADV__GL_STENCIL | ADV__GL_BLEND |
-                                        ADV__GL_RASTER); /* leaves unit 0 active */
-    adv__gl_pass_raster();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_COLOR_LOGIC_OP);
-    glDisable(GL_STENCIL_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     const adv_program* p = &d->pixel[desc->direction == ADV_DEWARP_PRODUCE];
-    glUseProgram(p->id);
-    adv__gl_bind_texture(0, GL_TEXTURE_2D, source, 0);
-    glUniform1i(adv_program_uniform(p, "image"), 0);
+    adv__gl_state saved;
+    adv__textured_pass_begin(&saved, p, source, (const float[4]){ 0, 0, 0, -1 }, false);
     glUniform1i(adv_program_uniform(p, "model"), (GLint)L->model);
     glUniform4f(adv_program_uniform(p, "lens_k"), (float)L->k.fx, (float)L->k.fy, (float)L->k.cx,
                 (float)L->k.cy);
@@ -80,6 +66,6 @@ void adv_dewarp_draw_pixels(const adv_dewarp_gl* d, GLuint source, const adv_dew
     glUniform2f(adv_program_uniform(p, "dst_size"), (float)desc->width, (float)desc->height);
     glUniform2f(adv_program_uniform(p, "src_size"), sw, sh);
     glUniform1i(adv_program_uniform(p, "bottom_up"), desc->source_bottom_up);
-    adv_fullscreen_draw(&d->triangle);
+    adv_fullscreen_draw(&d->warp.triangle); /* the warp pass's own */
     adv__gl_state_restore(&saved);
 }

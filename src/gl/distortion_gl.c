@@ -54,10 +54,8 @@ adv_result adv_distortion_grid_upload(adv_gl_mesh* dst, const adv_mesh* grid)
     (ADV__GL_PROGRAM | ADV__GL_TEXTURES | ADV__GL_UNITS(1) | ADV__GL_DEPTH | ADV__GL_STENCIL |     \
      ADV__GL_BLEND | ADV__GL_RASTER)
 
-/* Save the state, switch off what would interfere with a plain textured pass, bind the
- * program and the texture on unit 0, and set the sampler and the outside colour. */
-static void pass_begin(adv__gl_state* saved, const adv_program* p, GLuint texture,
-                       const float outside[4], bool keep_depth)
+void adv__textured_pass_begin(adv__gl_state* saved, const adv_program* p, GLuint texture,
+                              const float outside[4], bool keep_depth)
 {
     adv__gl_state_save_only(saved, PASS_GROUPS); /* leaves unit 0 active */
     adv__gl_pass_raster();
@@ -81,7 +79,7 @@ void adv_distortion_warp_draw_grid(const adv_distortion_warp* w, GLuint observer
 {
     ADV_ASSERT(w && grid);
     adv__gl_state saved;
-    pass_begin(&saved, &w->grid, observer_texture, discard_outside, false);
+    adv__textured_pass_begin(&saved, &w->grid, observer_texture, discard_outside, false);
     adv_gl_mesh_draw(grid);
     adv__gl_state_restore(&saved);
 }
@@ -91,7 +89,7 @@ void adv_distortion_warp_draw_keystone(const adv_distortion_warp* w, GLuint obse
 {
     ADV_ASSERT(w);
     adv__gl_state saved;
-    pass_begin(&saved, &w->keystone, observer_texture, discard_outside, false);
+    adv__textured_pass_begin(&saved, &w->keystone, observer_texture, discard_outside, false);
     glUniformMatrix4fv(adv_program_uniform(&w->keystone, "texture_matrix"), 1, GL_FALSE,
                        &texture_matrix[0][0]);
     adv_fullscreen_draw(&w->triangle);
@@ -117,7 +115,7 @@ void adv_distortion_warp_draw_projected(const adv_distortion_warp* w, GLuint pro
     glm_mat4_mul(bias, projector_view_projection, projector_matrix);
     float outside[4] = { unlit[0], unlit[1], unlit[2], unlit[3] < 0 ? 0 : unlit[3] };
     adv__gl_state saved;
-    pass_begin(&saved, &w->surface, projector_texture, outside, true);
+    adv__textured_pass_begin(&saved, &w->surface, projector_texture, outside, true);
     glUniformMatrix4fv(adv_program_uniform(&w->surface, "view_projection"), 1, GL_FALSE,
                        &view_projection[0][0]);
     glUniformMatrix4fv(adv_program_uniform(&w->surface, "projector_matrix"), 1, GL_FALSE,

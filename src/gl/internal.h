@@ -227,6 +227,14 @@ void adv__gl_pass_raster(void);
  * so that later glBindTexture calls go to it. Save ADV__GL_TEXTURES (and the units) around. */
 void adv__gl_bind_texture(GLuint unit, GLenum target, GLuint texture, GLuint sampler);
 
+/* The start of a plain textured pass (the warps of distortion_gl.c and dewarp_gl.c): saves
+ * program, unit 0, depth, stencil, blending and rasterisation into saved (restore it after),
+ * switches off the depth test (unless keep_depth), stencil, blending and logic op, writes
+ * every colour channel, binds p and texture on unit 0 with its own parameters, and sets p's
+ * "image" (0) and "outside" (a colour, alpha < 0: discard) uniforms where p has them. */
+void adv__textured_pass_begin(adv__gl_state* saved, const adv_program* p, GLuint texture,
+                              const float outside[4], bool keep_depth);
+
 /* Every one of items * per_item floats finite, or ADV_ERR_INVALID_ARGUMENT logged as
  * "WHO: FIELD[i] (ITEM n) is not finite" (src/gl/lines_gl.c; the uploads of lines and points). */
 adv_result adv__check_finite(const char* who, const char* field, const float* values, size_t items,
