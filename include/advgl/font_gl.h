@@ -22,6 +22,8 @@ typedef struct adv_font_gl {
     adv_texture texture; /* the atlas image, GL_R8 swizzled to luminance */
     GLuint vao, vbo;
     const adv_glyph_atlas* atlas; /* the caller's: it must outlive the adv_font_gl */
+    GLint u_transform, u_atlas, u_atlas_size, u_spread, u_edge, u_mode, u_color; /* looked up
+                                                                                 once */
 } adv_font_gl;
 
 /* Upload atlas (linear filtering; nearest for ADV_GLYPH_BITMAP; clamped). ADV_ERR_SHADER as

@@ -46,6 +46,14 @@ adv_result adv_font_gl_init(adv_font_gl* f, const adv_glyph_atlas* atlas)
                           (const void*)(2 * sizeof(float)));
     adv_gl_label(GL_BUFFER, f->vbo, "adv_font_gl quads");
     adv__gl_state_restore(&saved);
+    const adv_program* pr = &f->program; /* every label draws: no lookups per draw */
+    f->u_transform = adv_program_uniform(pr, "u_transform");
+    f->u_atlas = adv_program_uniform(pr, "u_atlas");
+    f->u_atlas_size = adv_program_uniform(pr, "u_atlas_size");
+    f->u_spread = adv_program_uniform(pr, "u_spread");
+    f->u_edge = adv_program_uniform(pr, "u_edge");
+    f->u_mode = adv_program_uniform(pr, "u_mode");
+    f->u_color = adv_program_uniform(pr, "u_color");
     return ADV_OK;
 }
 
@@ -95,20 +103,24 @@ static adv_result draw(adv_font_gl* f, const float transform[16], const char* te
                        const adv_font_gl_style* st, const float* box)
 {
     const adv_glyph_atlas* a = f->atlas;
-    size_t n = adv_glyph_layout_build(NULL, 0, a, text, SIZE_MAX, NULL);
+    /* one layout: a quad per codepoint at most, so strlen quads always hold it */
+    size_t cap = strlen(text);
+    adv_glyph_quad* q = malloc((cap ? cap : 1) * sizeof *q);
+    size_t n = q ? adv_glyph_layout_build(q, cap, a, text, SIZE_MAX, NULL) : 0;
+    ADV_ASSERT(n <= cap);
     bool has_box = box && st->background[3] > 0;
     size_t quads = n + has_box;
-    if (quads == 0)
-        return ADV_OK;
-    adv_glyph_quad* q = malloc((n ? n : 1) * sizeof *q);
-    float* v = malloc(quads * 24 * sizeof *v);
-    if (!q || !v) {
+    float* v = q && quads ? malloc(quads * 24 * sizeof *v) : NULL;
+    if (!q || (quads && !v)) {
         free(q);
         free(v);
-        adv_logf(ADV_LOG_ERROR, "adv_font_gl_draw: out of memory for %zu quads", quads);
+        adv_logf(ADV_LOG_ERROR, "adv_font_gl_draw: out of memory for %zu quads", cap + 1);
         return ADV_ERR_OUT_OF_MEMORY;
     }
-    adv_glyph_layout_build(q, n, a, text, SIZE_MAX, NULL);
+    if (quads == 0) {
+        free(q);
+        return ADV_OK;
+    }
     float* p = v;
     if (has_box) {
         put_quad(p, box[0], box[1], box[2], box[3], 0, 0, 0, 0);
@@ -136,15 +148,13 @@ static adv_result draw(adv_font_gl* f, const float transform[16], const char* te
     glBindBuffer(GL_ARRAY_BUFFER, f->vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(quads * 24 * sizeof *v), v, GL_STREAM_DRAW);
     free(v);
-    const adv_program* pr = &f->program;
-    glUseProgram(pr->id);
-    glUniformMatrix4fv(adv_program_uniform(pr, "u_transform"), 1, GL_FALSE, transform);
-    glUniform1i(adv_program_uniform(pr, "u_atlas"), 0);
-    glUniform2f(adv_program_uniform(pr, "u_atlas_size"), (float)a->image.width,
-                (float)a->image.height);
-    glUniform1f(adv_program_uniform(pr, "u_spread"), a->sdf_spread);
-    glUniform1f(adv_program_uniform(pr, "u_edge"), st->sdf_edge);
-    GLint mode = adv_program_uniform(pr, "u_mode"), color = adv_program_uniform(pr, "u_color");
+    glUseProgram(f->program.id);
+    glUniformMatrix4fv(f->u_transform, 1, GL_FALSE, transform);
+    glUniform1i(f->u_atlas, 0);
+    glUniform2f(f->u_atlas_size, (float)a->image.width, (float)a->image.height);
+    glUniform1f(f->u_spread, a->sdf_spread);
+    glUniform1f(f->u_edge, st->sdf_edge);
+    GLint mode = f->u_mode, color = f->u_color;
     if (has_box) {
         glUniform1i(mode, MODE_SOLID);
         set_color(color, st->background);
