@@ -140,7 +140,9 @@ typedef struct adv_mosaic_desc {
                           mipmaps (GL_LINEAR); at most ADV_MOSAIC_MAX_LEVELS */
     uint32_t border;   /* texels around each image; 0 (default): 2^(levels - 1), the least
                           that keeps them apart; fewer keeps fewer levels apart */
-    uint32_t max_width, max_height; /* the largest atlas; 0 (default): 4096 each */
+    uint32_t max_width, max_height; /* the largest atlas; 0 (default): 4096 each; rounded down
+                                       to a power of two (power_of_two) or a multiple of
+                                       2^(levels - 1) */
     bool power_of_two;              /* default off: the atlas's sides are the least multiples
                                        of 2^(levels - 1) found to hold the cells; on: the
                                        least powers of two (adv_pack_rects_fit) */

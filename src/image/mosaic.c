@@ -20,6 +20,15 @@ uint32_t adv_mosaic_safe_levels(uint32_t border, uint32_t x, uint32_t y, uint32_
 }
 
 /* Which texel of an axis of n the border at i (i < 0 or i >= n) reads. */
+/* The largest power of two <= v (v >= 1). */
+static uint32_t floor_pow2(uint32_t v)
+{
+    uint32_t p = 1;
+    while (p <= v / 2)
+        p *= 2;
+    return p;
+}
+
 static uint32_t wrap_index(int64_t i, uint32_t n, adv_mip_wrap wrap)
 {
     if (wrap == ADV_MIP_WRAP_CLAMP)
@@ -194,6 +203,11 @@ static adv_result layout(adv_mosaic* m, const adv_mosaic_image* images, size_t c
     uint32_t max_w = d->max_width ? d->max_width : DEFAULT_MAX_SIZE;
     uint32_t max_h = d->max_height ? d->max_height : DEFAULT_MAX_SIZE;
     adv_pack_desc pd = { .align = 1u << (levels - 1), .allocator = a };
+    /* The bin grows by doubling up to the maximum, and stops there: a maximum that is no
+     * power of two (or no multiple of the alignment) would give an atlas of that odd size,
+     * whose coarse levels no longer halve it exactly. */
+    max_w = d->power_of_two ? floor_pow2(max_w) : max_w / pd.align * pd.align;
+    max_h = d->power_of_two ? floor_pow2(max_h) : max_h / pd.align * pd.align;
     adv_result r = adv_pack_rects_fit(cells, count, &pd, max_w, max_h, &m->width, &m->height);
     if (r == ADV_OK && !d->power_of_two)
         r = shrink(cells, count, &pd, &m->width, &m->height);

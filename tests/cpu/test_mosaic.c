@@ -381,6 +381,26 @@ static void test_mosaic_levels(void** state)
     print_message("mosaic of %d images: %u x %u atlas (power of two: %u x %u), border %u\n", N,
                   m.width, m.height, p2.width, p2.height, m.border);
     adv_mosaic_deinit(&p2);
+    /* A maximum that is no power of two nor a multiple of 8 bounds the atlas, never sets its
+     * size: 300 x 100 with power_of_two gives powers of two (or does not fit), without it
+     * multiples of 8. */
+    adv_mosaic odd;
+    adv_result r = adv_mosaic_build(&odd, in, N, &(adv_mosaic_desc){ .levels = 4,
+                                                                     .power_of_two = true,
+                                                                     .max_width = 300,
+                                                                     .max_height = 100 });
+    /* 256 x 64 is too small for the 13 (the old code grew to 300 x 100 and said yes) */
+    assert_int_equal(r, ADV_ERR_LIMIT);
+    assert_true(adv_test_log_contains("max_width x max_height = 256 x 64"));
+    adv_test_log_clear();
+    assert_int_equal(adv_mosaic_build(&odd, in, N, &(adv_mosaic_desc){ .levels = 4,
+                                                                       .max_width = 300,
+                                                                       .max_height = 100 }),
+                     ADV_OK);
+    print_message("under 300 x 100: %u x %u\n", odd.width, odd.height);
+    assert_true(odd.width % 8 == 0 && odd.height % 8 == 0 && odd.width <= 300 &&
+                odd.height <= 100);
+    adv_mosaic_deinit(&odd);
     /* the cells (image + border) apart, aligned, inside */
     for (int i = 0; i < N; i++) {
         const adv_mosaic_rect* a = &m.rects[i];
